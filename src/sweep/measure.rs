@@ -1,0 +1,251 @@
+//! Steady-state metrics integrated exactly over the steps.
+//!
+//! F jumps where the flanks meet, so uniform samples of it are biased; the
+//! steps end at the switching events, so Gauss–Legendre on each step's dense
+//! output integrates F, F², p and p² without that bias. Extrema come from the
+//! dense output too, not from step end points.
+
+use crate::integrate::Observer;
+use crate::integrate::dopri5::Dense;
+use crate::model::{Gear, Mode};
+use serde::{Deserialize, Serialize};
+
+/// What is measured of one steady state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// RMS of F about its mean (the paper's "variational" response).
+    pub f_rms: f64,
+    pub f_mean: f64,
+    pub f_max: f64,
+    pub f_min: f64,
+    pub p_rms: f64,
+    pub p_mean: f64,
+    pub p_max: f64,
+    pub p_min: f64,
+}
+
+impl Metrics {
+    pub const NAN: Metrics = Metrics {
+        f_rms: f64::NAN,
+        f_mean: f64::NAN,
+        f_max: f64::NAN,
+        f_min: f64::NAN,
+        p_rms: f64::NAN,
+        p_mean: f64::NAN,
+        p_max: f64::NAN,
+        p_min: f64::NAN,
+    };
+
+    /// Metric by name, as the CLI and the TUI name them.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        Some(match name {
+            "f_rms" => self.f_rms,
+            "f_mean" => self.f_mean,
+            "f_max" => self.f_max,
+            "f_min" => self.f_min,
+            "p_rms" => self.p_rms,
+            "p_mean" => self.p_mean,
+            "p_max" => self.p_max,
+            "p_min" => self.p_min,
+            _ => return None,
+        })
+    }
+
+    pub const NAMES: [&'static str; 8] = [
+        "f_rms", "f_mean", "f_max", "f_min", "p_rms", "p_mean", "p_max", "p_min",
+    ];
+}
+
+/// Tooth impact class of a steady state, from min p (MODEL.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Impact {
+    /// min p > d: the drive flank never separates.
+    None,
+    /// −d < min p ≤ d: the drive flank separates, the coast flank is not hit.
+    Single,
+    /// min p ≤ −d: both flanks are hit (with d = 0: both flanks carry load).
+    Double,
+}
+
+impl Impact {
+    pub fn classify(p_min: f64, d: f64) -> Impact {
+        if p_min > d {
+            Impact::None
+        } else if p_min > -d {
+            Impact::Single
+        } else {
+            Impact::Double
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Impact::None => "none",
+            Impact::Single => "single",
+            Impact::Double => "double",
+        }
+    }
+}
+
+// 5-point Gauss–Legendre on [0, 1]: exact for polynomials of degree 9, so for
+// p² of the quartic dense output.
+const GL_X: [f64; 5] = [
+    0.046_910_077_030_668,
+    0.230_765_344_947_158,
+    0.5,
+    0.769_234_655_052_842,
+    0.953_089_922_969_332,
+];
+const GL_W: [f64; 5] = [
+    0.118_463_442_528_095,
+    0.239_314_335_249_683,
+    0.284_444_444_444_444,
+    0.239_314_335_249_683,
+    0.118_463_442_528_095,
+];
+
+/// Accumulates integrals and extrema over the measured window.
+pub struct Measure<'a> {
+    gear: &'a Gear,
+    // Integrals are of deviations from reference values, so the RMS does not
+    // lose digits to cancellation against a large mean.
+    f_ref: f64,
+    p_ref: f64,
+    duration: f64,
+    f1: f64,
+    f2: f64,
+    p1: f64,
+    p2: f64,
+    f_max: f64,
+    f_min: f64,
+    p_max: f64,
+    p_min: f64,
+}
+
+impl<'a> Measure<'a> {
+    pub fn new(gear: &'a Gear, f_ref: f64, p_ref: f64) -> Self {
+        Measure {
+            gear,
+            f_ref,
+            p_ref,
+            duration: 0.0,
+            f1: 0.0,
+            f2: 0.0,
+            p1: 0.0,
+            p2: 0.0,
+            f_max: f64::NEG_INFINITY,
+            f_min: f64::INFINITY,
+            p_max: f64::NEG_INFINITY,
+            p_min: f64::INFINITY,
+        }
+    }
+
+    pub fn metrics(&self) -> Metrics {
+        let t = self.duration;
+        let (fm, pm) = (self.f1 / t, self.p1 / t);
+        Metrics {
+            f_rms: (self.f2 / t - fm * fm).max(0.0).sqrt(),
+            f_mean: self.f_ref + fm,
+            f_max: self.f_max,
+            f_min: self.f_min,
+            p_rms: (self.p2 / t - pm * pm).max(0.0).sqrt(),
+            p_mean: self.p_ref + pm,
+            p_max: self.p_max,
+            p_min: self.p_min,
+        }
+    }
+
+    fn force(&self, dense: &Dense<2>, th: f64, mode: Mode) -> f64 {
+        let y = dense.eval(th);
+        self.gear.mesh_force(dense.time(th), y[0], y[1], mode)
+    }
+}
+
+/// Golden-section search for the extremum of `g` (sign +1: max, −1: min) in [a, b].
+fn golden(g: impl Fn(f64) -> f64, sign: f64, mut a: f64, mut b: f64) -> f64 {
+    const R: f64 = 0.618_033_988_749_895;
+    let mut c = b - R * (b - a);
+    let mut d = a + R * (b - a);
+    let (mut gc, mut gd) = (sign * g(c), sign * g(d));
+    for _ in 0..40 {
+        if gc > gd {
+            b = d;
+            d = c;
+            gd = gc;
+            c = b - R * (b - a);
+            gc = sign * g(c);
+        } else {
+            a = c;
+            c = d;
+            gc = gd;
+            d = a + R * (b - a);
+            gd = sign * g(d);
+        }
+    }
+    sign * gc.max(gd)
+}
+
+impl Observer for Measure<'_> {
+    fn piece(&mut self, dense: &Dense<2>, th_end: f64, mode: Mode) {
+        let h = dense.h * th_end;
+        if h <= 0.0 {
+            return;
+        }
+        self.duration += h;
+        // integrals
+        let mut fs = [0.0; 7];
+        let mut ps = [0.0; 7];
+        let mut vs = [0.0; 7];
+        let mut ths = [0.0; 7];
+        ths[6] = th_end;
+        for (i, x) in GL_X.iter().enumerate() {
+            let th = x * th_end;
+            ths[i + 1] = th;
+            let y = dense.eval(th);
+            let f = self.gear.mesh_force(dense.time(th), y[0], y[1], mode) - self.f_ref;
+            let p = y[0] - self.p_ref;
+            self.f1 += h * GL_W[i] * f;
+            self.f2 += h * GL_W[i] * f * f;
+            self.p1 += h * GL_W[i] * p;
+            self.p2 += h * GL_W[i] * p * p;
+            fs[i + 1] = f + self.f_ref;
+            ps[i + 1] = y[0];
+            vs[i + 1] = y[1];
+        }
+        for &j in &[0usize, 6] {
+            let y = dense.eval(ths[j]);
+            ps[j] = y[0];
+            vs[j] = y[1];
+            fs[j] = self.gear.mesh_force(dense.time(ths[j]), y[0], y[1], mode);
+        }
+        // extrema of p: at the ends, or where the dense velocity changes sign
+        for j in 0..7 {
+            self.p_max = self.p_max.max(ps[j]);
+            self.p_min = self.p_min.min(ps[j]);
+            self.f_max = self.f_max.max(fs[j]);
+            self.f_min = self.f_min.min(fs[j]);
+        }
+        for j in 0..6 {
+            if (vs[j] > 0.0) != (vs[j + 1] > 0.0) {
+                let p = |th| dense.component(0, th);
+                let sign = if vs[j] > 0.0 { 1.0 } else { -1.0 };
+                let ext = golden(p, sign, ths[j], ths[j + 1]);
+                self.p_max = self.p_max.max(ext);
+                self.p_min = self.p_min.min(ext);
+            }
+        }
+        // extrema of F: refine around interior samples that beat their neighbours
+        let (mut f_max, mut f_min) = (self.f_max, self.f_min);
+        let f = |th| self.force(dense, th, mode);
+        for j in 1..6 {
+            if fs[j] >= fs[j - 1] && fs[j] >= fs[j + 1] {
+                f_max = f_max.max(golden(f, 1.0, ths[j - 1], ths[j + 1]));
+            }
+            if fs[j] <= fs[j - 1] && fs[j] <= fs[j + 1] {
+                f_min = f_min.min(golden(f, -1.0, ths[j - 1], ths[j + 1]));
+            }
+        }
+        (self.f_max, self.f_min) = (f_max, f_min);
+    }
+}
