@@ -21,8 +21,9 @@ pub struct Tolerances {
 impl Default for Tolerances {
     fn default() -> Self {
         Tolerances {
-            rtol: 1e-9,
-            atol: 1e-9,
+            // measured: F RMS within 1.3e-7 of a 100x tighter run (BENCHMARKS.md)
+            rtol: 1e-8,
+            atol: 1e-8,
         }
     }
 }

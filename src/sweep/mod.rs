@@ -11,6 +11,7 @@
 pub mod grid;
 pub mod measure;
 pub mod settle;
+pub mod trace;
 
 pub use grid::{Direction, Grid};
 pub use measure::{Impact, Metrics};
