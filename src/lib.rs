@@ -2,6 +2,9 @@
 //! solver with continuation, presets for every case of the paper, and the
 //! shells (CLI, TUI) that drive them.
 
+pub mod cli;
+pub mod export;
 pub mod integrate;
 pub mod model;
+pub mod preset;
 pub mod sweep;
