@@ -58,3 +58,78 @@ fn linear_oscillator_matches_its_closed_form() {
         assert_eq!(pt.period, Some(1));
     }
 }
+
+/// Undamped parametric resonance (Mathieu instability near ω = 2): the
+/// solution grows without bound. The point is flagged, the sweep goes on and
+/// the next point starts again from rest.
+#[test]
+fn a_diverging_point_is_flagged_and_the_sweep_goes_on() {
+    let p = Params {
+        zeta: 0.0,
+        k1a: 0.9,
+        ..linear()
+    };
+    let settings = SweepSettings {
+        grid: Grid {
+            from: 1.0,
+            to: 2.0,
+            step: 0.5,
+        },
+        ..SweepSettings::default()
+    };
+    let pts = collect(&p, &settings, Direction::Down);
+    assert_eq!(pts.len(), 3);
+    assert_eq!(pts[0].status, Status::Diverged, "ω = 2 should diverge");
+    assert!(pts[0].metrics.f_rms.is_nan());
+    // ω = 1.5 lies outside the instability tongue: solved, from rest again
+    assert_eq!(pts[1].status, Status::Ok);
+    assert!(pts[1].periods >= settings.settle_first);
+}
+
+#[test]
+fn a_sweep_stops_when_cancelled_or_told_to() {
+    let p = Params::default();
+    let settings = SweepSettings::default();
+    let n = run(&p, &settings, Direction::Up, &|| true, &mut |_| {
+        ControlFlow::Continue(())
+    });
+    assert_eq!(n, 0);
+    let mut seen = vec![];
+    let n = run(&p, &settings, Direction::Up, &|| false, &mut |pt| {
+        seen.push(pt.omega);
+        if seen.len() == 3 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    });
+    assert_eq!(n, 3);
+    assert_eq!(seen, settings.grid.omegas(Direction::Up)[..3]);
+}
+
+#[test]
+fn trace_sits_on_the_steady_state_and_shows_the_contact_surfaces() {
+    let p = Params {
+        tp: 0.4,
+        rk: 1.0,
+        ..Params::default()
+    };
+    let settings = SweepSettings::default();
+    let (pt, tr) = trace::trace(&p, &settings, 0.8, None, 2, 100).unwrap();
+    assert_eq!(tr.d, 1.0);
+    // two periods sampled, from phase 0
+    let big_t = 2.0 * std::f64::consts::PI / 0.8;
+    assert!((tr.t.last().unwrap() - 2.0 * big_t).abs() < 1e-9);
+    assert!(tr.t.len() >= 200);
+    // the trace repeats the measured steady state; its samples never go
+    // below the true minimum the measurement found on the dense output
+    let pmin = tr.p.iter().cloned().fold(f64::INFINITY, f64::min);
+    let m = pt.metrics.p_min;
+    assert!(pmin >= m - 1e-9 && pmin < m + 1e-2, "{pmin} vs {m}");
+    // F vanishes in the dead zone
+    for (p, f) in tr.p.iter().zip(&tr.f) {
+        if p.abs() < 0.999 {
+            assert_eq!(*f, 0.0);
+        }
+    }
+}

@@ -1,0 +1,172 @@
+//! The real binary, as a script would drive it: output, exit codes, files.
+
+use std::process::Command;
+
+fn hypoid(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("hypoid-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn sweep_writes_one_csv_row_per_point_and_direction() {
+    let dir = scratch("csv");
+    let out = dir.join("fig03.csv");
+    let (code, _, err) = hypoid(&[
+        "sweep",
+        "--preset",
+        "fig03",
+        "--from",
+        "0.5",
+        "--to",
+        "0.9",
+        "--step",
+        "0.1",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], hypoid::export::CSV_HEADER);
+    assert_eq!(lines.len(), 1 + 2 * 5);
+    assert!(lines[1].starts_with("0.5,up,"));
+    assert!(lines[6].starts_with("0.9,down,"), "{}", lines[6]);
+    assert!(lines.iter().skip(1).all(|l| l.ends_with(",ok")));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn json_and_table_formats() {
+    let (code, out, _) = hypoid(&[
+        "sweep",
+        "--preset",
+        "table1-light",
+        "--from",
+        "0.5",
+        "--to",
+        "0.6",
+        "--step",
+        "0.1",
+        "-f",
+        "json",
+        "--direction",
+        "up",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 2);
+    assert_eq!(v[0]["direction"], "up");
+    assert!(v[1]["f_rms"].as_f64().unwrap() > 0.0);
+    let (code, out, _) = hypoid(&[
+        "sweep", "--preset", "fig03", "--from", "0.7", "--to", "0.8", "--step", "0.05", "-f",
+        "table",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("increasing ω") && out.contains("decreasing ω"),
+        "{out}"
+    );
+    assert!(out.contains("<>"), "the jump region is marked:\n{out}");
+}
+
+#[test]
+fn bad_input_exits_2_and_says_what_and_where() {
+    let (code, _, err) = hypoid(&["sweep", "--preset", "nosuch"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("nosuch") && err.contains("hypoid presets"),
+        "{err}"
+    );
+    let bad = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/bad/negative_rk.ron"
+    );
+    let (code, _, err) = hypoid(&["sweep", "--preset", bad]);
+    assert_eq!(code, 2);
+    assert!(err.contains("negative_rk.ron:6:9: rk"), "{err}");
+    let (code, _, err) = hypoid(&["sweep", "--set", "rk=abc"]);
+    assert_eq!((code, err.contains("rk")), (2, true), "{err}");
+    let (code, _, err) = hypoid(&["sweep", "--set", "zeta=-1"]);
+    assert_eq!((code, err.contains("zeta")), (2, true), "{err}");
+    let (code, _, err) = hypoid(&["sweep", "--from", "2", "--to", "1"]);
+    assert_eq!((code, err.contains("below")), (2, true), "{err}");
+    let (code, _, _) = hypoid(&["sweep", "--settle", "soon"]);
+    assert_eq!(code, 2);
+    let (code, _, err) = hypoid(&["trace", "--omega", "-1"]);
+    assert_eq!((code, err.contains("omega")), (2, true), "{err}");
+}
+
+#[test]
+fn an_unwritable_output_fails_with_1_and_leaves_nothing() {
+    let dir = scratch("unwritable");
+    let target = dir.join("missing-folder").join("out.csv");
+    let (code, _, err) = hypoid(&[
+        "sweep",
+        "--from",
+        "0.5",
+        "--to",
+        "0.6",
+        "--step",
+        "0.1",
+        "-o",
+        target.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("cannot write"), "{err}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn presets_lists_every_case_and_shows_one() {
+    let (code, out, _) = hypoid(&["presets"]);
+    assert_eq!(code, 0);
+    assert_eq!(out.lines().count(), 49);
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("fig05d") && l.contains("k1a = k2a = 0.2"))
+    );
+    let (code, out, _) = hypoid(&["presets", "show", "fig12c"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("compare_ltv: true"));
+    hypoid::preset::Preset::parse(&out, "shown").unwrap();
+}
+
+#[test]
+fn trace_prints_time_histories_of_the_steady_state() {
+    let (code, out, err) = hypoid(&[
+        "trace",
+        "--preset",
+        "fig03",
+        "--omega",
+        "0.8",
+        "--periods",
+        "2",
+        "--samples",
+        "50",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("impact double"), "{err}");
+    let rows: Vec<&str> = out.lines().collect();
+    assert_eq!(rows[0], "t,p,v,f");
+    assert!(rows.len() > 100);
+    let (code, _, err) = hypoid(&[
+        "trace", "--preset", "fig03", "--omega", "0.5", "--branch", "up",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("impact none"), "{err}");
+}
