@@ -164,3 +164,40 @@ fn auto_settling_agrees_with_long_marching() {
         }
     }
 }
+
+/// The light-load case with k1a = k2a = 0.2 has a period-2 (subharmonic)
+/// branch on its decreasing sweep: auto settling reports period 2 and the same
+/// F RMS as marching 1000 periods, wherever the long run found a period.
+#[test]
+fn subharmonic_branch_of_fig05d_matches_long_marching() {
+    let (_, p) = Preset::load("fig05d").unwrap();
+    let grid = Grid {
+        from: 1.4,
+        to: 1.6,
+        step: 0.02,
+    };
+    let auto = settings(grid);
+    let long = SweepSettings {
+        settle: Settle::Fixed(1000),
+        ..auto.clone()
+    };
+    let a = sweep::collect(&p.params, &auto, Direction::Down);
+    let b = sweep::collect(&p.params, &long, Direction::Down);
+    let mut period_two = 0;
+    for (x, y) in a.iter().zip(&b) {
+        if y.period.is_none() {
+            continue; // not periodic: chaotic band
+        }
+        assert_eq!(x.period, y.period, "ω = {}", x.omega);
+        period_two += (x.period == Some(2)) as usize;
+        let rel = (x.metrics.f_rms - y.metrics.f_rms).abs() / y.metrics.f_rms;
+        assert!(
+            rel < 1e-6,
+            "ω = {}: {} vs {}",
+            x.omega,
+            x.metrics.f_rms,
+            y.metrics.f_rms
+        );
+    }
+    assert!(period_two >= 5, "no period-2 branch found");
+}

@@ -15,6 +15,8 @@ pub const MAX_M: usize = 8;
 /// How much larger than the tolerance the one-period difference must be
 /// before a longer period is believed.
 const CLEARLY_NOT_PERIOD_ONE: f64 = 100.0;
+/// How close a divisor period must repeat, relative to the tolerance.
+const DIVISOR_SLACK: f64 = 10.0;
 /// Rates above this are treated as this: the correction stays finite near a fold.
 const MAX_RATE: f64 = 0.999;
 
@@ -70,10 +72,20 @@ impl Strobe {
                 0.0
             };
             if a / (1.0 - rate) <= tol {
-                return Some(m);
+                return Some(self.least_divisor_period(m, tol));
             }
         }
         None
+    }
+
+    /// A converged m-periodic state may repeat after a divisor of m already: a
+    /// rotating approach (complex multipliers of the m-map) can defeat the rate
+    /// estimate for the true period while a multiple of it passes.
+    fn least_divisor_period(&self, m: usize, tol: f64) -> usize {
+        (1..m)
+            .filter(|d| m % d == 0)
+            .find(|&d| self.diff(d, 0).is_some_and(|x| x <= DIVISOR_SLACK * tol))
+            .unwrap_or(m)
     }
 
     /// The period seen in the newest states without the rate correction, for
@@ -130,5 +142,26 @@ mod tests {
             s.push([a * ang.cos(), a * ang.sin()]);
         }
         assert_eq!(s.converged(1e-8), None);
+    }
+
+    #[test]
+    fn a_period_two_orbit_approached_by_rotation_is_reported_as_period_two() {
+        // x(kT) alternates between two points; the error of the two-period map
+        // rotates by 120° and shrinks by 0.9 each time, so the six-period
+        // difference falls first.
+        let mut s = Strobe::default();
+        let mut found = None;
+        for k in 0..400 {
+            let j = (k / 2) as f64;
+            let e = 1e-5 * 0.9f64.powf(j);
+            let ang = j * 2.0 * std::f64::consts::PI / 3.0;
+            let c = if k % 2 == 0 { [1.0, 0.5] } else { [-1.0, -0.5] };
+            s.push([c[0] + e * ang.cos(), c[1] + e * ang.sin()]);
+            found = s.converged(1e-8);
+            if found.is_some() {
+                break;
+            }
+        }
+        assert_eq!(found, Some(2));
     }
 }
