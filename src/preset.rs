@@ -168,9 +168,10 @@ impl Preset {
             }],
         };
         if !path.exists() {
-            return Err(fail(format!(
+            return Err(fail(
                 "no embedded preset of this name and no such file (`hypoid presets` lists the names)"
-            )));
+                    .to_string(),
+            ));
         }
         let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read: {e}")))?;
         let name = path

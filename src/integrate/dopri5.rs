@@ -109,6 +109,8 @@ pub fn step<const N: usize>(
     }
 }
 
+// Component loops index several stage vectors at once: clearer than zips.
+#[allow(clippy::needless_range_loop)]
 impl<const N: usize> Step<N> {
     /// Hairer's scaled RMS norm of the local error estimate.
     pub fn error_norm(&self, atol: f64, rtol: f64) -> f64 {

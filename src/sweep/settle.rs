@@ -83,7 +83,7 @@ impl Strobe {
     /// estimate for the true period while a multiple of it passes.
     fn least_divisor_period(&self, m: usize, tol: f64) -> usize {
         (1..m)
-            .filter(|d| m % d == 0)
+            .filter(|d| m.is_multiple_of(*d))
             .find(|&d| self.diff(d, 0).is_some_and(|x| x <= DIVISOR_SLACK * tol))
             .unwrap_or(m)
     }
