@@ -114,9 +114,14 @@ pub fn step<const N: usize>(
 impl<const N: usize> Step<N> {
     /// Hairer's scaled RMS norm of the local error estimate.
     pub fn error_norm(&self, atol: f64, rtol: f64) -> f64 {
+        self.error_norm_of(N, atol, rtol)
+    }
+
+    /// The same over the first `n` components only.
+    pub fn error_norm_of(&self, n: usize, atol: f64, rtol: f64) -> f64 {
         let k = &self.k;
         let mut sum = 0.0;
-        for i in 0..N {
+        for i in 0..n.min(N) {
             let e = self.h
                 * (E1 * k[0][i]
                     + E3 * k[2][i]
@@ -127,7 +132,7 @@ impl<const N: usize> Step<N> {
             let sc = atol + rtol * self.y0[i].abs().max(self.y1[i].abs());
             sum += (e / sc) * (e / sc);
         }
-        (sum / N as f64).sqrt()
+        (sum / n.min(N) as f64).sqrt()
     }
 
     /// The continuous extension over this step (fourth order, C¹ at the ends).

@@ -36,13 +36,13 @@ const SAMPLES: usize = 4;
 
 /// Signed distance inside the mode: ≥ 0 while the mode holds.
 #[inline(always)]
-fn inside(s: &Surface, dense: &Dense<2>, th: f64) -> f64 {
+fn inside<const N: usize>(s: &Surface, dense: &Dense<N>, th: f64) -> f64 {
     s.side * (dense.component(0, th) - s.level)
 }
 
 /// Its rate of change, from the dense velocity.
 #[inline(always)]
-fn inside_rate(s: &Surface, dense: &Dense<2>, th: f64) -> f64 {
+fn inside_rate<const N: usize>(s: &Surface, dense: &Dense<N>, th: f64) -> f64 {
     s.side * dense.component(1, th)
 }
 
@@ -88,7 +88,7 @@ fn illinois(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 
 /// First θ in (0, 1] where the step leaves its mode through `s`, if it does.
 /// `started_on` says the step starts on this very surface (just switched).
-fn first_exit(s: &Surface, dense: &Dense<2>, started_on: bool) -> Option<f64> {
+fn first_exit<const N: usize>(s: &Surface, dense: &Dense<N>, started_on: bool) -> Option<f64> {
     let mut a = 0.0;
     let mut ga = inside(s, dense, 0.0);
     if started_on {
@@ -129,10 +129,10 @@ fn first_exit(s: &Surface, dense: &Dense<2>, started_on: bool) -> Option<f64> {
 }
 
 /// The earliest exit of a step through any surface of its mode.
-pub fn earliest_exit(
+pub fn earliest_exit<const N: usize>(
     surfaces: &[Option<Surface>; 2],
     n: usize,
-    dense: &Dense<2>,
+    dense: &Dense<N>,
     started_on: Option<f64>,
 ) -> Option<(f64, Surface)> {
     let mut best: Option<(f64, Surface)> = None;

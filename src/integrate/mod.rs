@@ -46,15 +46,15 @@ pub enum Failure {
 }
 
 /// Receives every accepted piece of trajectory, already cut at switching events.
-pub trait Observer {
+pub trait Observer<const N: usize = 2> {
     /// The dense output over θ ∈ [0, th_end] of one step, in `mode`.
-    fn piece(&mut self, dense: &Dense<2>, th_end: f64, mode: Mode);
+    fn piece(&mut self, dense: &Dense<N>, th_end: f64, mode: Mode);
     /// A switching event at time `t`.
     fn event(&mut self, _t: f64, _from: Mode, _to: Mode) {}
 }
 
-impl Observer for () {
-    fn piece(&mut self, _: &Dense<2>, _: f64, _: Mode) {}
+impl<const N: usize> Observer<N> for () {
+    fn piece(&mut self, _: &Dense<N>, _: f64, _: Mode) {}
 }
 
 /// Counts of work done.
@@ -75,6 +75,30 @@ impl std::ops::AddAssign for Work {
     }
 }
 
+/// What is integrated: the gear pair's state (p, v) first, possibly followed
+/// by quantities carried along it (the variational equations).
+pub trait System<const N: usize> {
+    fn gear(&self) -> &Gear;
+    /// Right-hand side in a contact mode.
+    fn rhs(&self, t: f64, y: &[f64; N], mode: Mode) -> [f64; N];
+    /// The carried quantities just after a switching event on the surface.
+    fn switch(&self, _t: f64, y: [f64; N], _from: Mode, _to: Mode) -> [f64; N] {
+        y
+    }
+    /// Components under error control: the state's; carried ones follow it.
+    const CONTROLLED: usize = 2;
+}
+
+impl System<2> for Gear {
+    fn gear(&self) -> &Gear {
+        self
+    }
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &[f64; 2], mode: Mode) -> [f64; 2] {
+        [y[1], self.accel(t, y[0], y[1], mode)]
+    }
+}
+
 /// Bound beyond which a state counts as diverged.
 const BLOWUP: f64 = 1e8;
 /// Cap on steps in one call (a period), against endless chatter.
@@ -86,24 +110,47 @@ const MAX_STEPS: u64 = 200_000;
 pub fn advance(
     gear: &Gear,
     tol: Tolerances,
-    mut t: f64,
+    t: f64,
     t_end: f64,
     state: State,
     h0: f64,
-    obs: &mut impl Observer,
+    obs: &mut impl Observer<2>,
 ) -> Result<(State, Work), (Failure, Work)> {
+    let (y, mode, work) =
+        advance_system(gear, tol, t, t_end, [state.p, state.v], state.mode, h0, obs)?;
+    Ok((
+        State {
+            p: y[0],
+            v: y[1],
+            mode,
+        },
+        work,
+    ))
+}
+
+/// [`advance`] for any [`System`]: components 0 and 1 are p and v.
+#[allow(clippy::too_many_arguments)]
+pub fn advance_system<const N: usize, S: System<N>>(
+    sys: &S,
+    tol: Tolerances,
+    mut t: f64,
+    t_end: f64,
+    mut y: [f64; N],
+    mut mode: Mode,
+    h0: f64,
+    obs: &mut impl Observer<N>,
+) -> Result<([f64; N], Mode, Work), (Failure, Work)> {
+    let gear = sys.gear();
     let mut work = Work::default();
-    let mut mode = state.mode;
-    let mut y = [state.p, state.v];
     let mut h = h0.min(t_end - t);
     let h_min = 1e-12 * (t_end - t).max(1.0);
     let mut on_surface: Option<f64> = None;
     let mut zero_events = 0u32;
 
-    let rhs_for = |mode: Mode| move |t: f64, y: &[f64; 2]| [y[1], gear.accel(t, y[0], y[1], mode)];
-    let skip_events = gear.symmetric_without_backlash();
+    let rhs_for = |mode: Mode| move |t: f64, y: &[f64; N]| sys.rhs(t, y, mode);
+    let with_events = !gear.symmetric_without_backlash();
     let (mut surf, mut nsurf) = events::surfaces(mode, gear.d);
-    if skip_events {
+    if !with_events {
         nsurf = 0;
     }
     let mut f = rhs_for(mode);
@@ -116,9 +163,9 @@ pub fn advance(
         }
         let last = t + h >= t_end;
         let hh = if last { t_end - t } else { h };
-        let s: Step<2> = step(&mut f, t, &y, &f0, hh);
+        let s: Step<N> = step(&mut f, t, &y, &f0, hh);
         work.rhs_evals += 6;
-        let err = s.error_norm(tol.atol, tol.rtol);
+        let err = s.error_norm_of(S::CONTROLLED, tol.atol, tol.rtol);
         if !err.is_finite() || !s.y1.iter().all(|x| x.abs() < BLOWUP) {
             if hh <= h_min || !y.iter().all(|x| x.is_finite()) {
                 return Err((Failure::Diverged, work));
@@ -155,7 +202,7 @@ pub fn advance(
             Some((th, surface)) => {
                 obs.piece(&dense, th, mode);
                 let te = dense.time(th);
-                let ye = dense.eval(th);
+                let mut ye = dense.eval(th);
                 obs.event(te, mode, surface.next);
                 work.events += 1;
                 if th * hh < h_min {
@@ -168,7 +215,8 @@ pub fn advance(
                 }
                 t = if th >= 1.0 && last { t_end } else { te };
                 // Sit exactly on the surface so the new mode starts inside itself.
-                y = [surface.level, ye[1]];
+                ye[0] = surface.level;
+                y = sys.switch(t, ye, mode, surface.next);
                 mode = surface.next;
                 (surf, nsurf) = events::surfaces(mode, gear.d);
                 f = rhs_for(mode);
@@ -177,18 +225,9 @@ pub fn advance(
                 on_surface = Some(surface.level);
             }
         }
-        if !last || t < t_end {
-            h = h_next.min(hh.max(h_next));
-        }
+        h = h_next;
     }
-    Ok((
-        State {
-            p: y[0],
-            v: y[1],
-            mode,
-        },
-        work,
-    ))
+    Ok((y, mode, work))
 }
 
 #[cfg(test)]
