@@ -8,3 +8,5 @@ pub mod integrate;
 pub mod model;
 pub mod preset;
 pub mod sweep;
+pub mod tui;
+pub mod worker;

@@ -1,0 +1,197 @@
+//! The one key table: input handling, the help overlay and the status-line
+//! hints all read [`BINDINGS`], so they cannot drift apart.
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+/// What a key asks for; what it means may depend on the focused panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    Quit,
+    Help,
+    Close,
+    Up,
+    Down,
+    /// Smaller value in the parameter panel, cursor left in the chart.
+    Left,
+    Right,
+    StepShrink,
+    StepGrow,
+    Edit,
+    Confirm,
+    Backspace,
+    Type(char),
+    Restore,
+    Focus,
+    Branch,
+    Picker,
+    Save,
+    Export,
+    Pin,
+    Ltv,
+}
+
+/// Which keys are live: the overlays take the keyboard while open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Normal,
+    Edit,
+    Picker,
+    Help,
+}
+
+impl Mode {
+    pub fn title(self) -> &'static str {
+        match self {
+            Mode::Normal => "Explorer",
+            Mode::Edit => "Typing a value",
+            Mode::Picker => "Preset picker",
+            Mode::Help => "Help",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    Code(KeyCode),
+    Char(char),
+    Ctrl(char),
+    /// Any printable character, handed on as [`Action::Type`].
+    Printable,
+}
+
+pub struct Binding {
+    pub mode: Mode,
+    pub keys: &'static [Key],
+    /// How the keys are written in help and hints.
+    pub label: &'static str,
+    pub action: Action,
+    pub what: &'static str,
+    /// The status line's short name; `None`: only in the help overlay.
+    pub hint: Option<&'static str>,
+}
+
+use Key::{Char, Code, Ctrl};
+
+const fn b(
+    mode: Mode,
+    keys: &'static [Key],
+    label: &'static str,
+    action: Action,
+    what: &'static str,
+    hint: Option<&'static str>,
+) -> Binding {
+    Binding {
+        mode,
+        keys,
+        label,
+        action,
+        what,
+        hint,
+    }
+}
+
+#[rustfmt::skip]
+pub const BINDINGS: &[Binding] = &[
+    // normal
+    b(Mode::Normal, &[Char('q'), Ctrl('c')], "q", Action::Quit, "quit (also Ctrl-C)", Some("quit")),
+    b(Mode::Normal, &[Char('?')], "?", Action::Help, "this help", Some("help")),
+    b(Mode::Normal, &[Code(KeyCode::Tab), Code(KeyCode::BackTab)], "Tab", Action::Focus, "focus parameters / chart", Some("focus")),
+    b(Mode::Normal, &[Code(KeyCode::Up), Char('k')], "↑ k", Action::Up, "previous parameter", None),
+    b(Mode::Normal, &[Code(KeyCode::Down), Char('j')], "↓ j", Action::Down, "next parameter", None),
+    b(Mode::Normal, &[Code(KeyCode::Left), Char('h')], "← h", Action::Left, "value down / cursor left", None),
+    b(Mode::Normal, &[Code(KeyCode::Right), Char('l')], "→ l", Action::Right, "value up / cursor right", Some("change")),
+    b(Mode::Normal, &[Char('[')], "[", Action::StepShrink, "shrink the step (÷10)", None),
+    b(Mode::Normal, &[Char(']')], "]", Action::StepGrow, "grow the step (×10)", Some("step")),
+    b(Mode::Normal, &[Code(KeyCode::Enter)], "Enter", Action::Edit, "type an exact value", Some("type")),
+    b(Mode::Normal, &[Char('r')], "r", Action::Restore, "restore the preset's value", Some("reset")),
+    b(Mode::Normal, &[Char('b')], "b", Action::Branch, "trace the up / down branch", None),
+    b(Mode::Normal, &[Char('p')], "p", Action::Picker, "pick a preset", Some("presets")),
+    b(Mode::Normal, &[Char('s')], "s", Action::Save, "save as a RON preset", Some("save")),
+    b(Mode::Normal, &[Char('e')], "e", Action::Export, "export the sweep as CSV", Some("csv")),
+    b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin / unpin the curve", Some("pin")),
+    b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
+    // typing a value
+    b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
+    b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),
+    b(Mode::Edit, &[Code(KeyCode::Backspace)], "⌫", Action::Backspace, "delete a character", Some("delete")),
+    b(Mode::Edit, &[Key::Printable], "0-9 . - e", Action::Type(' '), "type (π optional)", None),
+    // preset picker
+    b(Mode::Picker, &[Code(KeyCode::Up), Char('k')], "↑ k", Action::Up, "previous preset", Some("previous")),
+    b(Mode::Picker, &[Code(KeyCode::Down), Char('j')], "↓ j", Action::Down, "next preset", Some("next")),
+    b(Mode::Picker, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "load it and sweep", Some("load")),
+    b(Mode::Picker, &[Code(KeyCode::Esc), Char('q'), Char('p')], "Esc", Action::Close, "close the picker", Some("close")),
+    // help
+    b(Mode::Help, &[Code(KeyCode::Esc), Char('?'), Char('q')], "Esc ?", Action::Close, "close the help", Some("close")),
+    // Ctrl-C quits from anywhere
+    b(Mode::Edit, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+    b(Mode::Picker, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+    b(Mode::Help, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+];
+
+fn matches(key: Key, ev: &KeyEvent) -> bool {
+    let ctrl = ev.modifiers.contains(KeyModifiers::CONTROL);
+    match key {
+        Code(c) => ev.code == c && !ctrl,
+        Char(c) => ev.code == KeyCode::Char(c) && !ctrl,
+        Ctrl(c) => ev.code == KeyCode::Char(c) && ctrl,
+        Key::Printable => matches!(ev.code, KeyCode::Char(_)) && !ctrl,
+    }
+}
+
+/// The action a key press asks for in `mode`.
+pub fn action_for(mode: Mode, ev: &KeyEvent) -> Option<Action> {
+    if ev.kind == KeyEventKind::Release {
+        return None;
+    }
+    let binding = BINDINGS
+        .iter()
+        .filter(|b| b.mode == mode)
+        .find(|b| b.keys.iter().any(|&k| matches(k, ev)))?;
+    Some(match (binding.action, ev.code) {
+        (Action::Type(_), KeyCode::Char(c)) => Action::Type(c),
+        (a, _) => a,
+    })
+}
+
+/// The status-line hints of a mode, as (keys, short name).
+pub fn hints(mode: Mode) -> impl Iterator<Item = (&'static str, &'static str)> {
+    BINDINGS
+        .iter()
+        .filter(move |b| b.mode == mode)
+        .filter_map(|b| Some((b.label, b.hint?)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(c: KeyCode) -> KeyEvent {
+        KeyEvent::new(c, KeyModifiers::NONE)
+    }
+
+    #[test]
+    fn ctrl_c_quits_and_typing_is_only_in_edit_mode() {
+        let ctrl_c = KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        assert_eq!(action_for(Mode::Normal, &ctrl_c), Some(Action::Quit));
+        assert_eq!(
+            action_for(Mode::Normal, &key(KeyCode::Char('c'))),
+            Some(Action::Pin)
+        );
+        assert_eq!(
+            action_for(Mode::Edit, &key(KeyCode::Char('q'))),
+            Some(Action::Type('q'))
+        );
+        assert_eq!(action_for(Mode::Normal, &key(KeyCode::Char('Z'))), None);
+        for mode in [Mode::Edit, Mode::Picker, Mode::Help] {
+            assert_eq!(action_for(mode, &ctrl_c), Some(Action::Quit), "{mode:?}");
+        }
+    }
+
+    #[test]
+    fn every_binding_has_a_key_and_a_description() {
+        for b in BINDINGS {
+            assert!(!b.keys.is_empty() && !b.label.is_empty() && !b.what.is_empty());
+        }
+        assert!(hints(Mode::Normal).any(|(k, _)| k == "?"));
+    }
+}

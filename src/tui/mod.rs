@@ -1,0 +1,170 @@
+//! The interactive explorer: terminal setup, the event loop, and nothing
+//! numeric. Input, worker reports and a frame tick are multiplexed with
+//! `select!`, so the UI thread never waits on the solver; it redraws only when
+//! something changed, at most `fps` times a second.
+
+pub mod app;
+pub mod keys;
+pub mod rows;
+pub mod theme;
+pub mod ui;
+
+pub use theme::MarkerKind;
+
+use crate::worker::{self, Worker};
+use app::{App, Effect};
+use crossbeam_channel::{Receiver, select, tick, unbounded};
+use ratatui::Terminal;
+use ratatui::backend::CrosstermBackend;
+use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event};
+use ratatui::crossterm::execute;
+use ratatui::crossterm::terminal::{
+    EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
+};
+use std::io::{self, Stdout};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+use theme::Theme;
+
+pub struct TuiOptions {
+    /// Embedded preset name or RON file path.
+    pub preset: String,
+    pub fps: u32,
+    pub marker: MarkerKind,
+    pub mouse: bool,
+}
+
+impl Default for TuiOptions {
+    fn default() -> Self {
+        TuiOptions {
+            preset: crate::preset::DEFAULT.into(),
+            fps: 20,
+            marker: MarkerKind::Braille,
+            mouse: false,
+        }
+    }
+}
+
+/// Whether mouse capture is on, for the panic hook to undo it.
+static MOUSE_CAPTURED: AtomicBool = AtomicBool::new(false);
+
+/// Puts the terminal back: cooked mode, main screen, no mouse capture.
+fn restore_terminal() {
+    let mut out = io::stdout();
+    if MOUSE_CAPTURED.swap(false, Ordering::SeqCst) {
+        let _ = execute!(out, DisableMouseCapture);
+    }
+    let _ = execute!(out, LeaveAlternateScreen, ratatui::crossterm::cursor::Show);
+    let _ = disable_raw_mode();
+}
+
+/// A panic in the UI restores the terminal before the message is printed.
+/// A panic on a solver thread is caught and shown in the status line by the
+/// worker, so it must neither restore the terminal nor print over the screen.
+fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let on_solver = std::thread::current()
+            .name()
+            .is_some_and(|n| n.starts_with(worker::THREAD_PREFIX));
+        if !on_solver {
+            restore_terminal();
+            previous(info);
+        }
+    }));
+}
+
+/// Restores the terminal however `run` ends.
+struct TerminalGuard;
+
+impl Drop for TerminalGuard {
+    fn drop(&mut self) {
+        restore_terminal();
+    }
+}
+
+fn setup_terminal(
+    mouse: bool,
+) -> Result<(TerminalGuard, Terminal<CrosstermBackend<Stdout>>), String> {
+    let fail = |e: io::Error| format!("cannot set up the terminal: {e}");
+    enable_raw_mode().map_err(fail)?;
+    let guard = TerminalGuard;
+    execute!(io::stdout(), EnterAlternateScreen).map_err(fail)?;
+    if mouse {
+        execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
+        MOUSE_CAPTURED.store(true, Ordering::SeqCst);
+    }
+    let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
+    terminal.clear().map_err(fail)?;
+    Ok((guard, terminal))
+}
+
+/// crossterm's `read` blocks, so input gets a thread of its own.
+fn spawn_input() -> Receiver<io::Result<Event>> {
+    let (tx, rx) = unbounded();
+    std::thread::Builder::new()
+        .name("hypoid-input".into())
+        .spawn(move || {
+            loop {
+                let ev = event::read();
+                let failed = ev.is_err();
+                if tx.send(ev).is_err() || failed {
+                    break;
+                }
+            }
+        })
+        .expect("spawn input thread");
+    rx
+}
+
+fn dispatch(worker: &Worker, effects: Vec<Effect>) {
+    for e in effects {
+        match e {
+            Effect::Sweep(job) => worker.submit(job),
+            Effect::Trace(job) => worker.submit_trace(job),
+        }
+    }
+}
+
+/// Opens the explorer full-screen until `q` or Ctrl-C. `Err` is a message for stderr.
+pub fn run(opts: TuiOptions) -> Result<(), String> {
+    let mut app = App::load(&opts.preset)?;
+    app.marker = opts.marker;
+    let theme = Theme::from_env();
+    install_panic_hook();
+    let (_guard, mut terminal) = setup_terminal(opts.mouse)?;
+    let worker = Worker::spawn();
+    let input = spawn_input();
+    let frame_tick = tick(Duration::from_secs(1) / opts.fps.clamp(1, 240));
+    dispatch(&worker, app.restart());
+    let mut dirty = true;
+    let draw_fail = |e: io::Error| format!("cannot draw: {e}");
+    while !app.quit {
+        select! {
+            recv(input) -> ev => match ev {
+                Ok(Ok(Event::Key(k))) => { dispatch(&worker, app.on_key(&k)); dirty = true; }
+                Ok(Ok(Event::Mouse(m))) => { dispatch(&worker, app.on_mouse(&m)); dirty = true; }
+                Ok(Ok(Event::Resize(..))) => dirty = true,
+                Ok(Ok(_)) => {}
+                Ok(Err(e)) => return Err(format!("cannot read the terminal: {e}")),
+                Err(_) => return Err("input thread ended".into()),
+            },
+            recv(worker.reports()) -> r => {
+                // take everything that is waiting, then draw once
+                for report in r.into_iter().chain(worker.reports().try_iter()) {
+                    let (effects, changed) = app.on_report(report);
+                    dispatch(&worker, effects);
+                    dirty |= changed;
+                }
+            },
+            recv(frame_tick) -> _ => {
+                // the elapsed times in the status line advance while solving
+                if dirty || app.is_solving() {
+                    terminal.draw(|f| ui::draw(f, &app, &theme)).map_err(draw_fail)?;
+                    dirty = false;
+                }
+            },
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,306 @@
+//! The rows of the parameter panel: what each shows, how a step or typed
+//! text changes it, and whether it differs from the preset. Every change is
+//! checked with the core's validation before it is accepted.
+
+use crate::model::{PARAM_NAMES, Params, Variant};
+use crate::sweep::{Metrics, Settle, SweepSettings};
+
+/// Everything the panel edits: the case, the sweep, and what is plotted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setup {
+    pub params: Params,
+    pub settings: SweepSettings,
+    /// Index into [`Metrics::NAMES`].
+    pub metric: usize,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Row {
+    Model,
+    Param(&'static str),
+    From,
+    To,
+    Step,
+    Settle,
+    Measure,
+    Metric,
+}
+
+/// The rows, in panel order.
+pub fn all() -> Vec<Row> {
+    let mut rows = vec![Row::Model];
+    rows.extend(PARAM_NAMES.iter().map(|n| Row::Param(n)));
+    rows.extend([
+        Row::From,
+        Row::To,
+        Row::Step,
+        Row::Settle,
+        Row::Measure,
+        Row::Metric,
+    ]);
+    rows
+}
+
+/// "F rms", "p min", ... as the chart names a metric.
+pub fn metric_label(index: usize) -> String {
+    let name = Metrics::NAMES[index % Metrics::NAMES.len()];
+    let (q, stat) = name.split_once('_').unwrap_or((name, ""));
+    let q = if q == "f" { "F" } else { q };
+    format!("{q} {stat}")
+}
+
+fn is_angle(name: &str) -> bool {
+    name.starts_with("phi_")
+}
+
+/// Shortest readable number: up to 6 significant decimals, no trailing zeros.
+pub fn num(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// Removes the float noise that repeated steps accumulate (0.1 + 0.2).
+fn tidy(v: f64) -> f64 {
+    (v * 1e10).round() / 1e10
+}
+
+fn settle_count(s: Settle) -> f64 {
+    match s {
+        Settle::Auto => 0.0,
+        Settle::Fixed(n) => n as f64,
+    }
+}
+
+/// Why a candidate setup is refused, if it is.
+pub fn check(s: &Setup) -> Result<(), String> {
+    let mut errs = s.params.validate().err().unwrap_or_default();
+    errs.extend(s.settings.validate().err().unwrap_or_default());
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(errs.join("; "))
+    }
+}
+
+impl Row {
+    pub fn label(self) -> &'static str {
+        match self {
+            Row::Model => "model",
+            Row::Param(n) => n,
+            Row::From => "ω from",
+            Row::To => "ω to",
+            Row::Step => "ω step",
+            Row::Settle => "settle",
+            Row::Measure => "measure",
+            Row::Metric => "plot",
+        }
+    }
+
+    /// The value as shown; angles in units of π.
+    pub fn value(self, s: &Setup) -> String {
+        let g = &s.settings.grid;
+        match self {
+            Row::Model => s.params.model.name().into(),
+            Row::Param(n) => {
+                let v = num(s.params.get(n).unwrap_or(f64::NAN));
+                if is_angle(n) { format!("{v}π") } else { v }
+            }
+            Row::From => num(g.from),
+            Row::To => num(g.to),
+            Row::Step => num(g.step),
+            Row::Settle => match s.settings.settle {
+                Settle::Auto => "auto".into(),
+                Settle::Fixed(n) => format!("{n} periods"),
+            },
+            Row::Measure => format!("{} periods", s.settings.measure),
+            Row::Metric => metric_label(s.metric),
+        }
+    }
+
+    /// The text the editor starts with: the value, without units.
+    pub fn edit_text(self, s: &Setup) -> String {
+        match self {
+            Row::Param(n) => num(s.params.get(n).unwrap_or(0.0)),
+            Row::Settle => match s.settings.settle {
+                Settle::Auto => "auto".into(),
+                Settle::Fixed(n) => n.to_string(),
+            },
+            Row::Measure => s.settings.measure.to_string(),
+            Row::Metric => Metrics::NAMES[s.metric].into(),
+            _ => self.value(s),
+        }
+    }
+
+    /// Rows that pick from a list ignore the step.
+    pub fn is_choice(self) -> bool {
+        matches!(self, Row::Model | Row::Metric)
+    }
+
+    fn is_integer(self) -> bool {
+        matches!(self, Row::Settle | Row::Measure)
+    }
+
+    pub fn default_step(self) -> f64 {
+        match self {
+            Row::Model | Row::Metric | Row::Measure => 1.0,
+            Row::Settle => 10.0,
+            Row::Param("tp") => 0.1,
+            Row::Param(_) => 0.01,
+            Row::From | Row::To => 0.1,
+            Row::Step => 0.005,
+        }
+    }
+
+    /// The step after `[` (grow = false) or `]`; integer rows stay ≥ 1.
+    pub fn rescale_step(self, step: f64, grow: bool) -> f64 {
+        let s = tidy(if grow { step * 10.0 } else { step / 10.0 });
+        if self.is_integer() {
+            s.max(1.0)
+        } else {
+            s.max(1e-9)
+        }
+    }
+
+    /// Whether changing this row needs a new sweep (the metric only replots).
+    pub fn resweeps(self) -> bool {
+        self != Row::Metric
+    }
+
+    /// `s` moved by `dir` (±1) steps; refused if the result is invalid.
+    pub fn nudge(self, s: &Setup, dir: i32, step: f64) -> Result<Setup, String> {
+        let mut out = s.clone();
+        let delta = dir as f64 * step;
+        let cycle = |i: usize, n: usize| (i as i64 + dir as i64).rem_euclid(n as i64) as usize;
+        match self {
+            Row::Model => {
+                let i = Variant::ALL.iter().position(|v| *v == s.params.model);
+                out.params.model = Variant::ALL[cycle(i.unwrap_or(0), Variant::ALL.len())];
+            }
+            Row::Metric => out.metric = cycle(s.metric, Metrics::NAMES.len()),
+            Row::Param(n) => {
+                out.params
+                    .set_value(n, tidy(s.params.get(n).unwrap_or(0.0) + delta));
+            }
+            Row::From => out.settings.grid.from = tidy(s.settings.grid.from + delta),
+            Row::To => out.settings.grid.to = tidy(s.settings.grid.to + delta),
+            Row::Step => out.settings.grid.step = tidy(s.settings.grid.step + delta),
+            Row::Settle => {
+                let n = (settle_count(s.settings.settle) + delta).round();
+                out.settings.settle = if n < 1.0 {
+                    Settle::Auto
+                } else {
+                    Settle::Fixed(n as u32)
+                };
+            }
+            Row::Measure => {
+                let n = (s.settings.measure as f64 + delta).round();
+                out.settings.measure = n.max(0.0) as u32;
+            }
+        }
+        check(&out).map(|_| out)
+    }
+
+    /// `s` with this row set from typed text; refused if unreadable or invalid.
+    pub fn parse(self, s: &Setup, text: &str) -> Result<Setup, String> {
+        let t = text.trim();
+        let mut out = s.clone();
+        let number = || -> Result<f64, String> {
+            let bare = t.trim_end_matches('π').trim_end_matches("pi").trim();
+            bare.parse::<f64>()
+                .map_err(|_| format!("{}: `{t}` is not a number", self.label()))
+        };
+        let count = || -> Result<u32, String> {
+            t.parse::<u32>()
+                .map_err(|_| format!("{}: `{t}` is not a whole number", self.label()))
+        };
+        match self {
+            Row::Model => out.params.set_text("model", t)?,
+            Row::Param(n) => {
+                out.params.set_value(n, number()?);
+            }
+            Row::From => out.settings.grid.from = number()?,
+            Row::To => out.settings.grid.to = number()?,
+            Row::Step => out.settings.grid.step = number()?,
+            Row::Settle => {
+                out.settings.settle = if t.eq_ignore_ascii_case("auto") {
+                    Settle::Auto
+                } else {
+                    Settle::Fixed(count()?)
+                }
+            }
+            Row::Measure => out.settings.measure = count()?,
+            Row::Metric => {
+                out.metric = Metrics::NAMES.iter().position(|n| *n == t).ok_or_else(|| {
+                    format!("plot: `{t}` is not one of {}", Metrics::NAMES.join(", "))
+                })?
+            }
+        }
+        check(&out).map(|_| out)
+    }
+
+    /// `s` with this row taken from `original`.
+    pub fn restore(self, s: &Setup, original: &Setup) -> Setup {
+        let mut out = s.clone();
+        let (o, og) = (&original.params, &original.settings);
+        match self {
+            Row::Model => out.params.model = o.model,
+            Row::Param(n) => {
+                out.params.set_value(n, o.get(n).unwrap_or(0.0));
+            }
+            Row::From => out.settings.grid.from = og.grid.from,
+            Row::To => out.settings.grid.to = og.grid.to,
+            Row::Step => out.settings.grid.step = og.grid.step,
+            Row::Settle => out.settings.settle = og.settle,
+            Row::Measure => out.settings.measure = og.measure,
+            Row::Metric => out.metric = original.metric,
+        }
+        out
+    }
+
+    pub fn changed(self, s: &Setup, original: &Setup) -> bool {
+        self.value(s) != self.value(original)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup() -> Setup {
+        Setup {
+            params: Params::default(),
+            settings: SweepSettings::default(),
+            metric: 0,
+        }
+    }
+
+    #[test]
+    fn angles_show_in_units_of_pi_and_accept_a_pi_suffix() {
+        let s = setup();
+        assert_eq!(Row::Param("phi_k1").value(&s), "-0.57π");
+        let t = Row::Param("phi_k1").parse(&s, "0.25π").unwrap();
+        assert_eq!(t.params.phi_k1, 0.25);
+    }
+
+    #[test]
+    fn settle_steps_down_to_auto_and_invalid_grids_are_refused() {
+        let mut s = setup();
+        s.settings.settle = Settle::Fixed(5);
+        let t = Row::Settle.nudge(&s, -1, 10.0).unwrap();
+        assert_eq!(t.settings.settle, Settle::Auto);
+        let e = Row::From.parse(&s, "3").unwrap_err();
+        assert!(e.contains("below"), "{e}");
+        assert!(Row::Measure.nudge(&setup(), -1, 1.0).is_err());
+    }
+
+    #[test]
+    fn steps_accumulate_without_float_noise() {
+        let mut s = setup();
+        for _ in 0..3 {
+            s = Row::Param("zeta").nudge(&s, 1, 0.1).unwrap();
+        }
+        assert_eq!(Row::Param("zeta").value(&s), "0.35");
+        assert_eq!(Row::Measure.rescale_step(1.0, false), 1.0);
+    }
+}

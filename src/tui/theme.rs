@@ -1,0 +1,166 @@
+//! Colours, and a monochrome theme for `NO_COLOR`.
+//!
+//! Under `NO_COLOR` crossterm 0.29 writes every colour change as a bare
+//! `ESC[m`, which also drops bold and reversed. The monochrome theme therefore
+//! sets no colour at all (so ratatui never emits a colour change) and tells
+//! things apart by modifiers and glyphs alone.
+
+use crate::sweep::{Direction, Impact};
+use ratatui::style::{Color, Modifier, Style};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Theme {
+    pub mono: bool,
+    pub up: Style,
+    pub down: Style,
+    pub ltv: Style,
+    pub pinned: Style,
+    pub cursor: Style,
+    pub axis: Style,
+    pub dim: Style,
+    pub title: Style,
+    pub focus_border: Style,
+    pub selected: Style,
+    pub changed: Style,
+    pub error: Style,
+    pub ok: Style,
+    pub key: Style,
+    pub contact: Style,
+    pub trace: Style,
+    impact_up: [Style; 3],
+    impact_down: [Style; 3],
+}
+
+/// True when `NO_COLOR` is set and not empty (no-color.org).
+pub fn no_color_requested() -> bool {
+    std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty())
+}
+
+fn class_index(i: Impact) -> usize {
+    match i {
+        Impact::None => 0,
+        Impact::Single => 1,
+        Impact::Double => 2,
+    }
+}
+
+/// The paper's symbol for a point of a sweep of this class.
+pub fn impact_glyph(dir: Direction, i: Impact) -> char {
+    match dir {
+        Direction::Up => ['*', '·', '+'][class_index(i)],
+        Direction::Down => ['□', '○', '▽'][class_index(i)],
+    }
+}
+
+impl Theme {
+    pub fn from_env() -> Theme {
+        if no_color_requested() {
+            Theme::mono()
+        } else {
+            Theme::color()
+        }
+    }
+
+    pub fn color() -> Theme {
+        let fg = |c| Style::new().fg(c);
+        Theme {
+            mono: false,
+            up: fg(Color::LightCyan),
+            down: fg(Color::LightMagenta),
+            ltv: fg(Color::Yellow),
+            pinned: fg(Color::DarkGray),
+            cursor: fg(Color::White),
+            axis: fg(Color::Gray),
+            dim: fg(Color::DarkGray),
+            title: Style::new().add_modifier(Modifier::BOLD),
+            focus_border: fg(Color::LightBlue),
+            selected: Style::new().bg(Color::Blue).fg(Color::White),
+            changed: fg(Color::Yellow).add_modifier(Modifier::BOLD),
+            error: fg(Color::LightRed).add_modifier(Modifier::BOLD),
+            ok: fg(Color::LightGreen),
+            key: fg(Color::LightCyan).add_modifier(Modifier::BOLD),
+            contact: fg(Color::Red),
+            trace: fg(Color::LightGreen),
+            impact_up: [fg(Color::Cyan), fg(Color::Green), fg(Color::LightRed)],
+            impact_down: [fg(Color::Magenta), fg(Color::Yellow), fg(Color::Red)],
+        }
+    }
+
+    pub fn mono() -> Theme {
+        let m = |modifier| Style::new().add_modifier(modifier);
+        let plain = Style::new();
+        Theme {
+            mono: true,
+            up: m(Modifier::BOLD),
+            down: plain,
+            ltv: m(Modifier::DIM),
+            pinned: m(Modifier::DIM),
+            cursor: m(Modifier::BOLD),
+            axis: plain,
+            dim: m(Modifier::DIM),
+            title: m(Modifier::BOLD),
+            focus_border: m(Modifier::BOLD),
+            selected: m(Modifier::REVERSED),
+            changed: m(Modifier::BOLD | Modifier::UNDERLINED),
+            error: m(Modifier::BOLD | Modifier::REVERSED),
+            ok: plain,
+            key: m(Modifier::BOLD),
+            contact: m(Modifier::DIM),
+            trace: m(Modifier::BOLD),
+            // the glyphs differ per class and sweep; modifiers add emphasis
+            impact_up: [
+                plain,
+                m(Modifier::BOLD),
+                m(Modifier::BOLD | Modifier::REVERSED),
+            ],
+            impact_down: [
+                plain,
+                m(Modifier::BOLD),
+                m(Modifier::BOLD | Modifier::REVERSED),
+            ],
+        }
+    }
+
+    pub fn sweep(&self, dir: Direction) -> Style {
+        match dir {
+            Direction::Up => self.up,
+            Direction::Down => self.down,
+        }
+    }
+
+    pub fn impact(&self, dir: Direction, i: Impact) -> Style {
+        match dir {
+            Direction::Up => self.impact_up[class_index(i)],
+            Direction::Down => self.impact_down[class_index(i)],
+        }
+    }
+}
+
+/// How chart lines are drawn; `dot` and `halfblock` are fallbacks for fonts
+/// without braille.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum MarkerKind {
+    #[default]
+    Braille,
+    Dot,
+    #[value(name = "halfblock")]
+    HalfBlock,
+}
+
+impl MarkerKind {
+    pub fn marker(self) -> ratatui::symbols::Marker {
+        use ratatui::symbols::Marker;
+        match self {
+            MarkerKind::Braille => Marker::Braille,
+            MarkerKind::Dot => Marker::Dot,
+            MarkerKind::HalfBlock => Marker::HalfBlock,
+        }
+    }
+}
+
+impl std::str::FromStr for MarkerKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        <MarkerKind as clap::ValueEnum>::from_str(s, true)
+    }
+}

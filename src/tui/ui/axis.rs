@@ -1,0 +1,89 @@
+//! Autoscaled axes with round tick values. ratatui spreads an axis's labels
+//! evenly from one bound to the other, so the bounds are made the outer
+//! ticks and every label then sits at its value.
+
+use ratatui::style::Style;
+use ratatui::text::Line;
+use ratatui::widgets::Axis;
+
+/// Round ticks covering `[lo, hi]`, at most `max_ticks` of them (≥ 3: a
+/// range across zero needs two intervals).
+pub fn ticks(lo: f64, hi: f64, max_ticks: usize) -> Vec<f64> {
+    let (mut lo, mut hi) = if lo.is_finite() && hi.is_finite() {
+        (lo.min(hi), lo.max(hi))
+    } else {
+        (0.0, 1.0)
+    };
+    if hi - lo < 1e-12 * (1.0 + lo.abs()) {
+        let pad = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+        lo -= pad;
+        hi += pad;
+    }
+    let intervals = max_ticks.max(3) - 1;
+    let raw = (hi - lo) / intervals as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| ((hi / s).ceil() - (lo / s).floor()) as usize <= intervals)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).floor() as i64;
+    let last = (hi / step).ceil() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+/// Shortest label that tells the ticks apart.
+fn label(v: f64, step: f64) -> String {
+    let decimals = (0..=6)
+        .find(|d| {
+            let scaled = step * 10f64.powi(*d);
+            (scaled - scaled.round()).abs() < 1e-6 * scaled.max(1.0)
+        })
+        .unwrap_or(6) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.starts_with('-') && s.trim_start_matches(['-', '0', '.']).is_empty() {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// An axis from the data range, with `max_ticks` labels at most.
+pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'a> {
+    let t = ticks(lo, hi, max_ticks);
+    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+    let labels: Vec<Line> = t.iter().map(|v| Line::from(label(*v, step))).collect();
+    Axis::default()
+        .title(title)
+        .style(style)
+        .bounds([t[0], t[t.len() - 1]])
+        .labels(labels)
+}
+
+/// Min and max of finite values, if there are any.
+pub fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values
+        .filter(|v| v.is_finite())
+        .fold(None, |acc, v| match acc {
+            None => Some((v, v)),
+            Some((a, b)) => Some((a.min(v), b.max(v))),
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_cover_the_range() {
+        let t = ticks(0.2, 2.0, 6);
+        assert_eq!(t.first(), Some(&0.0));
+        assert_eq!(t.last(), Some(&2.0));
+        assert!(t.len() <= 6, "{t:?}");
+        let t = ticks(0.013, 0.087, 5);
+        assert!(t[0] <= 0.013 && *t.last().unwrap() >= 0.087, "{t:?}");
+        assert!(ticks(1.0, 1.0, 4).len() >= 2);
+        assert_eq!(label(0.25, 0.25), "0.25");
+        assert_eq!(label(-0.0, 0.5), "0.0");
+    }
+}

@@ -1,0 +1,217 @@
+//! The response chart: the chosen metric against ω for both sweeps, the
+//! paper's impact symbols on the points, the LTV counterpart dashed, a pinned
+//! curve faint, and the frequency cursor with its readout.
+
+use super::super::app::{App, DIRECTIONS, Focus, Sweeps};
+use super::super::rows::metric_label;
+use super::super::theme::{Theme, impact_glyph};
+use super::axis;
+use crate::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
+use crate::worker::Curve;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Chart, Dataset, GraphType};
+
+const CLASSES: [Impact; 3] = [Impact::None, Impact::Single, Impact::Double];
+
+/// (ω, value) of the solved points of one sweep, in sweep order.
+fn line(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
+    points
+        .iter()
+        .filter(|p| p.status == Status::Ok)
+        .filter_map(|p| Some((p.omega, p.metrics.get(metric)?)))
+        .filter(|(_, y)| y.is_finite())
+        .collect()
+}
+
+/// Points of one impact class, thinned so that symbols do not fill every
+/// cell and hide the line; a point where the class changes is always kept.
+/// The two sweeps are thinned out of phase, so that where they coincide the
+/// symbols of both show.
+fn class_points(
+    points: &[SweepPoint],
+    metric: &str,
+    class: Impact,
+    (stride, n): (usize, usize),
+) -> Vec<(f64, f64)> {
+    let phase = |p: &SweepPoint| match p.direction {
+        Direction::Up => 0,
+        Direction::Down => stride / 2,
+    };
+    let mut out = Vec::new();
+    let mut prev: Option<Impact> = None;
+    for p in points {
+        if p.status != Status::Ok {
+            prev = None;
+            continue;
+        }
+        let boundary = prev != Some(p.impact);
+        prev = Some(p.impact);
+        let grid_index = match p.direction {
+            Direction::Up => p.index,
+            Direction::Down => n.saturating_sub(p.index + 1),
+        };
+        let shown = boundary || grid_index % stride == phase(p);
+        if let Some(y) = p.metrics.get(metric).filter(|y| y.is_finite())
+            && p.impact == class
+            && shown
+        {
+            out.push((p.omega, y));
+        }
+    }
+    out
+}
+
+/// A polyline cut into dashes of `dash` points with gaps as long.
+fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
+    pts.windows(2)
+        .enumerate()
+        .filter(|(i, _)| (i / dash).is_multiple_of(2))
+        .map(|(_, w)| w.to_vec())
+        .collect()
+}
+
+fn value_span(app: &App, dir: Direction, theme: &Theme, metric: &str) -> Vec<Span<'static>> {
+    let arrow = if dir == Direction::Up { "↑" } else { "↓" };
+    let p = app.main.at(dir, app.cursor, app.grid_len());
+    match p {
+        Some(p) if p.status == Status::Ok => {
+            let v = p.metrics.get(metric).unwrap_or(f64::NAN);
+            vec![
+                Span::styled(format!(" {arrow}{v:.4} "), theme.sweep(dir)),
+                Span::styled(
+                    format!("{} {}", impact_glyph(dir, p.impact), p.impact.name()),
+                    theme.impact(dir, p.impact),
+                ),
+            ]
+        }
+        Some(p) => vec![Span::styled(
+            format!(" {arrow}{}", p.status.name()),
+            theme.error,
+        )],
+        None => vec![Span::styled(format!(" {arrow}…"), theme.dim)],
+    }
+}
+
+fn legend(theme: &Theme, show_ltv: bool, pinned: bool) -> Line<'static> {
+    let mut spans = Vec::new();
+    for dir in DIRECTIONS {
+        let glyphs: String = CLASSES.iter().map(|c| impact_glyph(dir, *c)).collect();
+        spans.push(Span::styled(format!(" ━{} ", dir.name()), theme.sweep(dir)));
+        spans.push(Span::styled(glyphs, theme.sweep(dir)));
+    }
+    if show_ltv {
+        spans.push(Span::styled(" ╌LTV", theme.ltv));
+    }
+    if pinned {
+        spans.push(Span::styled(" ─pin", theme.pinned));
+    }
+    spans.push(Span::raw(" "));
+    Line::from(spans).right_aligned()
+}
+
+pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let metric = Metrics::NAMES[app.setup.metric];
+    let label = metric_label(app.setup.metric);
+    let marker = app.marker.marker();
+    let focused = app.focus == Focus::Chart;
+    let omega = app.cursor_omega();
+
+    let mut readout = vec![Span::styled(format!(" ω {omega:.3}"), theme.cursor)];
+    for dir in DIRECTIONS {
+        readout.extend(value_span(app, dir, theme, metric));
+    }
+    readout.push(Span::raw(" "));
+    let block = Block::bordered()
+        .border_style(if focused {
+            theme.focus_border
+        } else {
+            theme.dim
+        })
+        .title(Line::styled(format!(" {label} vs ω "), theme.title))
+        .title(legend(theme, app.show_ltv, app.pinned.is_some()))
+        .title_bottom(Line::from(readout));
+
+    let inner = block.inner(area);
+    let plot_width = inner.width.saturating_sub(8).max(1) as usize;
+    let n = app.grid_len().max(1);
+    // one symbol of each sweep about every fourth cell
+    let stride = (4 * n).div_ceil(plot_width).max(1);
+
+    let main: Vec<_> = DIRECTIONS
+        .iter()
+        .map(|&d| (d, line(app.main.get(d), metric)))
+        .collect();
+    let ltv: Vec<_> = if app.show_ltv {
+        DIRECTIONS
+            .iter()
+            .map(|&d| line(app.sweeps(Curve::Ltv).get(d), metric))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let ltv_dashes: Vec<_> = ltv.iter().flat_map(|l| dashes(l, stride.max(2))).collect();
+    let pinned: Vec<_> = app
+        .pinned
+        .iter()
+        .flat_map(|s: &Sweeps| DIRECTIONS.map(|d| line(s.get(d), metric)))
+        .collect();
+    let markers: Vec<_> = DIRECTIONS
+        .iter()
+        .flat_map(|&d| {
+            CLASSES.map(|c| (d, c, class_points(app.main.get(d), metric, c, (stride, n))))
+        })
+        .collect();
+
+    let all_y = main
+        .iter()
+        .flat_map(|(_, l)| l)
+        .chain(ltv.iter().flatten())
+        .chain(pinned.iter().flatten())
+        .map(|p| p.1);
+    let (ylo, yhi) = axis::range(all_y).unwrap_or((0.0, 1.0));
+    let grid = app.setup.settings.grid;
+    let x_axis = axis::axis(
+        "ω",
+        grid.from,
+        grid.to,
+        (inner.width / 9).max(2) as usize,
+        theme.axis,
+    );
+    let y_axis = axis::axis("", ylo, yhi, (inner.height / 3).max(2) as usize, theme.axis);
+    let y_ticks = axis::ticks(ylo, yhi, (inner.height / 3).max(2) as usize);
+    let cursor = [
+        (omega, y_ticks[0]),
+        (omega, *y_ticks.last().unwrap_or(&1.0)),
+    ];
+
+    let line_set = |data, style: Style| {
+        Dataset::default()
+            .data(data)
+            .graph_type(GraphType::Line)
+            .marker(marker)
+            .style(style)
+    };
+    let cursor_style = if focused { theme.cursor } else { theme.dim };
+    let mut sets = vec![line_set(&cursor[..], cursor_style)];
+    sets.extend(pinned.iter().map(|l| line_set(l, theme.pinned)));
+    sets.extend(ltv_dashes.iter().map(|l| line_set(l, theme.ltv)));
+    sets.extend(main.iter().map(|(d, l)| line_set(l, theme.sweep(*d))));
+    sets.extend(markers.iter().map(|(d, c, pts)| {
+        Dataset::default()
+            .data(pts)
+            .graph_type(GraphType::Scatter)
+            .marker(Marker::Custom(impact_glyph(*d, *c)))
+            .style(theme.impact(*d, *c))
+    }));
+
+    let chart = Chart::new(sets)
+        .block(block)
+        .x_axis(x_axis)
+        .y_axis(y_axis)
+        .legend_position(None);
+    frame.render_widget(chart, area);
+}

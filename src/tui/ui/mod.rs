@@ -1,0 +1,91 @@
+//! Drawing: one module per screen region, all reading the [`App`] state.
+//!
+//! ```text
+//! ┌params─┐┌chart (metric vs ω)──────────┐
+//! │       ││                             │
+//! │       │└─────────────────────────────┘
+//! │       │┌p(t)──────────────┐┌p' vs p──┐
+//! └───────┘└──────────────────┘└─────────┘
+//! status: preset, progress, solver, message / key hints
+//! ```
+
+mod axis;
+mod chart;
+mod help;
+mod params;
+mod picker;
+mod status;
+mod trace;
+
+use super::app::App;
+use super::theme::Theme;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Wrap};
+
+/// Smallest terminal the layout works in.
+pub const MIN_WIDTH: u16 = 60;
+pub const MIN_HEIGHT: u16 = 18;
+/// Width of the parameter panel.
+const PARAMS_WIDTH: u16 = 29;
+
+pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
+    let area = frame.area();
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        too_small(frame, area);
+    } else {
+        let [body, status_area] =
+            Layout::vertical([Constraint::Fill(1), Constraint::Length(2)]).areas(area);
+        let [params_area, right] =
+            Layout::horizontal([Constraint::Length(PARAMS_WIDTH), Constraint::Fill(1)]).areas(body);
+        let [chart_area, trace_area] =
+            Layout::vertical([Constraint::Percentage(60), Constraint::Fill(1)]).areas(right);
+        params::render(frame, params_area, app, theme);
+        chart::render(frame, chart_area, app, theme);
+        trace::render(frame, trace_area, app, theme);
+        status::render(frame, status_area, app, theme);
+        if app.picker.is_some() {
+            picker::render(frame, body, app, theme);
+        }
+        if app.help {
+            help::render(frame, body, app, theme);
+        }
+    }
+    if theme.mono {
+        strip_colors(frame);
+    }
+}
+
+fn too_small(frame: &mut Frame, area: Rect) {
+    let text = vec![
+        Line::from("Terminal too small"),
+        Line::from(format!(
+            "{}×{} here, {MIN_WIDTH}×{MIN_HEIGHT} needed",
+            area.width, area.height
+        )),
+        Line::from("enlarge it, or press q to quit"),
+    ];
+    frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), area);
+}
+
+/// Under NO_COLOR no cell may carry a colour: crossterm would turn the colour
+/// change into a bare reset that also clears bold and reversed.
+fn strip_colors(frame: &mut Frame) {
+    for cell in frame.buffer_mut().content.iter_mut() {
+        cell.set_style(Style::new().fg(Color::Reset).bg(Color::Reset));
+    }
+}
+
+/// A rectangle of at most `w`×`h` centred in `area`.
+fn centered(area: Rect, w: u16, h: u16) -> Rect {
+    let w = w.min(area.width);
+    let h = h.min(area.height);
+    Rect::new(
+        area.x + (area.width - w) / 2,
+        area.y + (area.height - h) / 2,
+        w,
+        h,
+    )
+}

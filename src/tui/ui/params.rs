@@ -1,0 +1,73 @@
+//! The parameter panel: every row with its value, changed rows marked, the
+//! selected row's step in the bottom border, the editor in place.
+
+use super::super::app::{App, Focus};
+use super::super::theme::Theme;
+use crate::tui::rows;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, List, ListItem, ListState};
+
+const LABEL_WIDTH: usize = 9;
+
+pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let focused = app.focus == Focus::Params;
+    let border = if focused {
+        theme.focus_border
+    } else {
+        theme.dim
+    };
+    let row = app.row();
+    let step = if row.is_choice() {
+        "←/→ choose".to_string()
+    } else {
+        format!("step {}", rows::num(app.step()))
+    };
+    let block = Block::bordered()
+        .border_style(border)
+        .title(Line::styled(" Parameters ", theme.title))
+        .title_bottom(Line::styled(format!(" {step} "), theme.dim).right_aligned());
+    let value_width = (area.width as usize).saturating_sub(LABEL_WIDTH + 5);
+    let items: Vec<ListItem> = app
+        .rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let changed = r.changed(&app.setup, &app.original);
+            let mark = if changed { "•" } else { " " };
+            let editing = app.editor.as_ref().filter(|_| i == app.selected);
+            let value = match editing {
+                Some(ed) => Span::styled(
+                    format!("{:>w$}", format!("{}▏", ed.text), w = value_width),
+                    theme.changed.add_modifier(Modifier::UNDERLINED),
+                ),
+                None => Span::styled(
+                    format!("{:>w$}", r.value(&app.setup), w = value_width),
+                    if changed {
+                        theme.changed
+                    } else {
+                        ratatui::style::Style::new()
+                    },
+                ),
+            };
+            ListItem::new(Line::from(vec![
+                Span::styled(mark, theme.changed),
+                Span::raw(format!("{:<LABEL_WIDTH$} ", r.label())),
+                value,
+            ]))
+        })
+        .collect();
+    let highlight = if focused {
+        theme.selected
+    } else {
+        theme
+            .selected
+            .remove_modifier(Modifier::REVERSED)
+            .add_modifier(Modifier::BOLD)
+    };
+    let list = List::new(items).block(block).highlight_style(highlight);
+    let mut state = ListState::default().with_selected(Some(app.selected));
+    frame.render_stateful_widget(list, area, &mut state);
+}

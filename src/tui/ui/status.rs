@@ -1,0 +1,85 @@
+//! The status line: preset and whether it is modified, each sweep's
+//! progress, the solver state and the last message; below it the key hints
+//! of the current mode, from the key table.
+
+use super::super::app::{App, DIRECTIONS, RunState};
+use super::super::keys;
+use super::super::theme::Theme;
+use crate::worker::Curve;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+fn progress_spans(app: &App, curve: Curve, theme: &Theme) -> Vec<Span<'static>> {
+    let mut spans = Vec::new();
+    for dir in DIRECTIONS {
+        let p = app.progress(curve, dir);
+        if p.state == RunState::Idle {
+            continue;
+        }
+        let arrow = if dir == crate::sweep::Direction::Up {
+            "↑"
+        } else {
+            "↓"
+        };
+        let ms = p
+            .elapsed_ms()
+            .map(|m| format!(" {m}ms"))
+            .unwrap_or_default();
+        let style = match p.state {
+            RunState::Failed(_) => theme.error,
+            _ => theme.sweep(dir),
+        };
+        spans.push(Span::styled(
+            format!("{arrow}{}/{}{ms} ", p.done, p.total),
+            style,
+        ));
+    }
+    spans
+}
+
+pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let mut top = vec![Span::styled(app.preset_name.clone(), theme.title)];
+    if app.is_modified() {
+        top.push(Span::styled(" (modified)", theme.changed));
+    }
+    top.push(Span::raw("  "));
+    top.extend(progress_spans(app, Curve::Main, theme));
+    if app.show_ltv {
+        top.push(Span::styled("LTV ", theme.ltv));
+        top.extend(progress_spans(app, Curve::Ltv, theme));
+    }
+    let failed = DIRECTIONS.iter().any(|&d| {
+        [Curve::Main, Curve::Ltv]
+            .iter()
+            .any(|&c| matches!(app.progress(c, d).state, RunState::Failed(_)))
+    });
+    let (state, style) = if failed {
+        ("solver error", theme.error)
+    } else if app.is_solving() {
+        ("solving…", theme.changed)
+    } else {
+        ("done", theme.ok)
+    };
+    top.push(Span::styled(format!("[{state}]"), style));
+    if let Some(m) = &app.message {
+        let style = if m.error { theme.error } else { theme.dim };
+        top.push(Span::styled(format!("  {}", m.text), style));
+    }
+
+    // whole hints only, in table order, as many as fit
+    let mut hints = Vec::new();
+    let mut width = 0;
+    for (key, what) in keys::hints(app.mode()) {
+        let w = key.chars().count() + what.chars().count() + 3;
+        if width + w > area.width as usize + 2 {
+            break;
+        }
+        width += w;
+        hints.push(Span::styled(key, theme.key));
+        hints.push(Span::raw(format!(" {what}  ")));
+    }
+    let lines = vec![Line::from(top), Line::from(hints)];
+    frame.render_widget(Paragraph::new(lines), area);
+}

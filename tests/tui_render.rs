@@ -1,0 +1,216 @@
+//! Rendering into ratatui's TestBackend: panels, a chart with data, the help
+//! overlay, the too-small message, and the monochrome theme.
+
+use hypoid::model::Params;
+use hypoid::sweep::trace::Trace;
+use hypoid::sweep::{Direction, Grid, Impact, Metrics, Status, SweepPoint, SweepSettings};
+use hypoid::tui::app::{App, TraceState};
+use hypoid::tui::keys::BINDINGS;
+use hypoid::tui::theme::Theme;
+use hypoid::tui::ui;
+use hypoid::worker::{Curve, Report};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use ratatui::style::{Color, Modifier};
+use std::sync::OnceLock;
+
+fn text(buf: &Buffer) -> String {
+    let w = buf.area.width as usize;
+    let cells = &buf.content;
+    cells
+        .chunks(w)
+        .map(|row| row.iter().map(|c| c.symbol()).collect::<String>())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn render(app: &App, theme: &Theme, w: u16, h: u16) -> Buffer {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| ui::draw(f, app, theme)).unwrap();
+    t.backend().buffer().clone()
+}
+
+/// A real solved point, so that the literal survives new fields in the core.
+fn template() -> SweepPoint {
+    static T: OnceLock<SweepPoint> = OnceLock::new();
+    *T.get_or_init(|| {
+        let settings = SweepSettings {
+            grid: Grid {
+                from: 1.0,
+                to: 1.0,
+                step: 0.1,
+            },
+            ..SweepSettings::default()
+        };
+        hypoid::sweep::collect(&Params::default(), &settings, Direction::Up)[0]
+    })
+}
+
+fn point(dir: Direction, index: usize, omega: f64, f_rms: f64, impact: Impact) -> SweepPoint {
+    SweepPoint {
+        index,
+        omega,
+        direction: dir,
+        metrics: Metrics {
+            f_rms,
+            p_min: 0.0,
+            ..Metrics::NAN
+        },
+        impact,
+        status: Status::Ok,
+        ..template()
+    }
+}
+
+/// The preset with both sweeps solved synthetically: a resonance peak, the
+/// impact class changing along it.
+fn solved_app() -> App {
+    let mut app = App::load("table1-heavy").unwrap();
+    app.restart();
+    let grid = app.setup.settings.grid;
+    let n = grid.len();
+    for dir in [Direction::Up, Direction::Down] {
+        for k in 0..n {
+            let i = if dir == Direction::Up { k } else { n - 1 - k };
+            let w = grid.omega(i);
+            let peak = 1.0 / ((1.0 - w * w).powi(2) + 0.04).sqrt();
+            let impact = match peak {
+                p if p > 3.0 => Impact::Double,
+                p if p > 1.5 => Impact::Single,
+                _ => Impact::None,
+            };
+            let bump = if dir == Direction::Down { 0.3 } else { 0.0 };
+            app.on_report(Report::Point {
+                generation: app.generation,
+                curve: Curve::Main,
+                point: point(dir, k, w, peak + bump, impact),
+            });
+        }
+        app.on_report(Report::Finished {
+            generation: app.generation,
+            curve: Curve::Main,
+            direction: dir,
+            points: n,
+            elapsed_ms: 123,
+        });
+    }
+    let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();
+    app.trace = TraceState::Ready {
+        direction: Direction::Up,
+        trace: Trace {
+            omega: 1.0,
+            d: 1.0,
+            p: t.iter().map(|t| 1.5 + 2.0 * t.sin()).collect(),
+            v: t.iter().map(|t| 2.0 * t.cos()).collect(),
+            f: t.iter().map(|_| 0.0).collect(),
+            t,
+        },
+    };
+    app
+}
+
+#[test]
+fn the_panels_and_a_chart_with_data_render_at_80x24_and_160x48() {
+    let app = solved_app();
+    for (w, h) in [(80, 24), (160, 48)] {
+        let screen = text(&render(&app, &Theme::color(), w, h));
+        for needle in [
+            "Parameters",
+            "tp",
+            "2.01",
+            "-0.57π",
+            "ω step",
+            "F rms vs ω",
+            "━up",
+            "p(t)",
+            "p' vs p",
+            "table1-heavy",
+            "↑181/181 123ms",
+            "↓181/181 123ms",
+            "[done]",
+            "q quit",
+        ] {
+            assert!(
+                screen.contains(needle),
+                "{w}×{h}: no `{needle}` in\n{screen}"
+            );
+        }
+        // impact symbols of both sweeps are drawn on the curve
+        let chart_rows: String = screen.lines().take(h as usize * 6 / 10).collect();
+        for glyph in ['*', '·', '+', '□', '○', '▽'] {
+            let inside = chart_rows.matches(glyph).count();
+            // the legend holds each glyph once; the data add more
+            assert!(inside >= 2, "{w}×{h}: `{glyph}` only {inside}×\n{screen}");
+        }
+        // braille cells: the lines are drawn
+        assert!(
+            screen
+                .chars()
+                .any(|c| ('\u{2801}'..='\u{28ff}').contains(&c))
+        );
+        // the cursor readout shows both sweeps at ω = 1
+        assert!(screen.contains("ω 1.000"), "{screen}");
+    }
+}
+
+#[test]
+fn the_help_overlay_lists_every_binding_of_the_key_table() {
+    let mut app = solved_app();
+    app.help = true;
+    for (w, h) in [(80, 24), (160, 48)] {
+        let screen = text(&render(&app, &Theme::color(), w, h));
+        assert!(screen.contains("Help"), "{screen}");
+        for b in BINDINGS {
+            assert!(
+                screen.contains(b.what),
+                "{w}×{h}: help lacks `{}`\n{screen}",
+                b.what
+            );
+        }
+        assert!(screen.contains("▽ double"));
+    }
+}
+
+#[test]
+fn a_terminal_too_small_gets_a_message() {
+    let app = solved_app();
+    let screen = text(&render(&app, &Theme::color(), 40, 10));
+    assert!(screen.contains("Terminal too small"), "{screen}");
+    assert!(!screen.contains("Parameters"));
+}
+
+#[test]
+fn the_monochrome_theme_sets_no_colour_and_keeps_sweeps_apart_by_modifiers() {
+    let app = solved_app();
+    let buf = render(&app, &Theme::mono(), 80, 24);
+    assert!(
+        buf.content
+            .iter()
+            .all(|c| c.fg == Color::Reset && c.bg == Color::Reset),
+        "a colour would become a bare reset under NO_COLOR"
+    );
+    assert!(
+        buf.content
+            .iter()
+            .any(|c| c.modifier.contains(Modifier::BOLD))
+    );
+    assert!(
+        buf.content
+            .iter()
+            .any(|c| c.modifier.contains(Modifier::REVERSED))
+    );
+    let screen = text(&buf);
+    for glyph in ['*', '□', '▽'] {
+        assert!(screen.contains(glyph));
+    }
+}
+
+#[test]
+fn the_picker_shows_presets_with_titles() {
+    let mut app = solved_app();
+    app.update(hypoid::tui::keys::Action::Picker);
+    let screen = text(&render(&app, &Theme::color(), 160, 48));
+    assert!(screen.contains("fig12d"), "{screen}");
+    assert!(screen.contains("Fig. 12(d)"), "{screen}");
+}

@@ -1,0 +1,217 @@
+//! The background solver: generations, cancellation, order, panics, traces.
+
+use crossbeam_channel::RecvTimeoutError;
+use hypoid::model::Params;
+use hypoid::sweep::{Direction, Grid, SweepSettings};
+use hypoid::worker::{Curve, Report, SweepJob, TraceJob, Worker};
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+fn settings(from: f64, to: f64, step: f64) -> SweepSettings {
+    SweepSettings {
+        grid: Grid { from, to, step },
+        ..SweepSettings::default()
+    }
+}
+
+fn job(generation: u64, settings: SweepSettings, params: Params) -> SweepJob {
+    SweepJob {
+        generation,
+        settings,
+        curves: vec![(Curve::Main, params)],
+    }
+}
+
+/// Reports until both directions of `generation` finished or failed.
+fn until_done(worker: &Worker, generation: u64) -> Vec<Report> {
+    let mut out = Vec::new();
+    let mut ended = 0;
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while ended < 2 {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let r = match worker.reports().recv_timeout(left) {
+            Ok(r) => r,
+            Err(RecvTimeoutError::Timeout) => panic!("no end of generation {generation}"),
+            Err(e) => panic!("{e}"),
+        };
+        if let Report::Finished { generation: g, .. } | Report::Failed { generation: g, .. } = &r
+            && *g == generation
+        {
+            ended += 1;
+        }
+        out.push(r);
+    }
+    out
+}
+
+#[test]
+fn points_arrive_in_sweep_order_for_each_direction() {
+    let worker = Worker::spawn();
+    worker.submit(job(1, settings(0.5, 1.5, 0.1), Params::default()));
+    let reports = until_done(&worker, 1);
+    let mut seen: HashMap<Direction, Vec<(usize, f64)>> = HashMap::new();
+    for r in &reports {
+        if let Report::Point {
+            generation, point, ..
+        } = r
+        {
+            assert_eq!(*generation, 1);
+            seen.entry(point.direction)
+                .or_default()
+                .push((point.index, point.omega));
+        }
+    }
+    for (dir, pts) in seen {
+        assert_eq!(pts.len(), 11, "{dir:?}");
+        assert!(
+            pts.iter().enumerate().all(|(i, p)| p.0 == i),
+            "{dir:?}: {pts:?}"
+        );
+        let rising = pts.windows(2).all(|w| w[1].1 > w[0].1);
+        assert_eq!(rising, dir == Direction::Up, "{dir:?}: {pts:?}");
+    }
+    let finished: Vec<_> = reports
+        .iter()
+        .filter_map(|r| match r {
+            Report::Finished { points, .. } => Some(*points),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(finished, [11, 11]);
+}
+
+#[test]
+fn a_new_generation_stops_the_old_job_within_a_point() {
+    let worker = Worker::spawn();
+    // a long sweep: thousands of points, minutes of work
+    worker.submit(job(1, settings(0.2, 2.0, 0.0005), Params::default()));
+    let mut old_points = 0;
+    while old_points < 4 {
+        if let Report::Point { generation: 1, .. } = worker.reports().recv().unwrap() {
+            old_points += 1;
+        }
+    }
+    let submitted = Instant::now();
+    worker.submit(job(2, settings(0.9, 1.1, 0.1), Params::default()));
+    let reports = until_done(&worker, 2);
+    let late_old: Vec<_> = reports
+        .iter()
+        .filter(|r| matches!(r, Report::Point { generation: 1, .. }))
+        .collect();
+    // at most the point each thread had already handed over
+    assert!(
+        late_old.len() <= 2,
+        "{} stale points after the switch",
+        late_old.len()
+    );
+    assert!(
+        !reports
+            .iter()
+            .any(|r| matches!(r, Report::Finished { generation: 1, .. })),
+        "the old job ran to its end"
+    );
+    let new_points = reports
+        .iter()
+        .filter(|r| matches!(r, Report::Point { generation: 2, .. }))
+        .count();
+    assert_eq!(new_points, 6);
+    assert!(submitted.elapsed() < Duration::from_secs(20));
+    // and nothing of generation 1 keeps coming afterwards
+    std::thread::sleep(Duration::from_millis(200));
+    assert!(
+        worker
+            .reports()
+            .try_iter()
+            .all(|r| !matches!(r, Report::Point { generation: 1, .. }))
+    );
+}
+
+#[test]
+fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
+    let worker = Worker::with_solver(Arc::new(|params, settings, dir, cancel, on_point| {
+        if params.tp < 0.0 {
+            panic!("synthetic failure");
+        }
+        hypoid::sweep::run(params, settings, dir, cancel, on_point)
+    }));
+    let bad = Params {
+        tp: -1.0,
+        ..Params::default()
+    };
+    worker.submit(job(2, settings(0.5, 0.7, 0.1), bad));
+    let reports = until_done(&worker, 2);
+    let failures: Vec<_> = reports
+        .iter()
+        .filter_map(|r| match r {
+            Report::Failed { message, .. } => Some(message.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(failures.len(), 2, "{reports:?}");
+    assert!(
+        failures.iter().all(|m| m.contains("synthetic failure")),
+        "{failures:?}"
+    );
+    worker.submit(job(3, settings(0.5, 0.7, 0.1), Params::default()));
+    let reports = until_done(&worker, 3);
+    assert_eq!(
+        reports
+            .iter()
+            .filter(|r| matches!(r, Report::Finished { generation: 3, .. }))
+            .count(),
+        2
+    );
+}
+
+#[test]
+fn a_trace_starts_on_the_branch_of_the_chosen_point() {
+    let worker = Worker::spawn();
+    let s = settings(0.9, 1.0, 0.1);
+    worker.submit(job(1, s.clone(), Params::default()));
+    let reports = until_done(&worker, 1);
+    let point = reports
+        .iter()
+        .find_map(|r| match r {
+            Report::Point { point, .. } if point.direction == Direction::Down => Some(*point),
+            _ => None,
+        })
+        .unwrap();
+    worker.submit_trace(TraceJob {
+        generation: 7,
+        params: Params::default(),
+        settings: s,
+        omega: point.omega,
+        direction: Direction::Down,
+        start: point.end,
+        periods: 3,
+        per_period: 50,
+    });
+    let r = worker
+        .reports()
+        .recv_timeout(Duration::from_secs(30))
+        .unwrap();
+    match r {
+        Report::Trace {
+            generation: 7,
+            direction: Direction::Down,
+            result: Ok(tr),
+            ..
+        } => {
+            assert!(tr.t.len() >= 150, "{}", tr.t.len());
+            let p_min = tr.p.iter().cloned().fold(f64::INFINITY, f64::min);
+            let p_max = tr.p.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            // the same steady state the sweep measured, up to the sampling
+            // of the extrema (50 samples a period)
+            let tol = 0.01 * (point.metrics.p_max - point.metrics.p_min);
+            assert!(
+                (p_min - point.metrics.p_min).abs() < tol
+                    && (p_max - point.metrics.p_max).abs() < tol,
+                "trace p in [{p_min}, {p_max}], sweep [{}, {}]",
+                point.metrics.p_min,
+                point.metrics.p_max
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
