@@ -63,6 +63,11 @@ pub struct SolveArgs {
     /// Periods measured (rounded up to a multiple of the detected period).
     #[arg(long, default_value_t = SweepSettings::default().measure)]
     pub measure: u32,
+    /// How each point reaches its steady state: `shoot` (Newton on the period
+    /// map, checked against marching; reports Floquet stability) or `march`
+    /// (time-marching only). `--settle N` always marches.
+    #[arg(long, value_enum, default_value = "shoot")]
+    pub method: MethodArg,
     /// Relative and absolute local error tolerance of the integrator.
     #[arg(long, default_value_t = SweepSettings::default().tol.rtol)]
     pub rtol: f64,
@@ -88,6 +93,12 @@ pub struct GridArgs {
     /// Grid step in ω (default: the preset's).
     #[arg(long)]
     pub step: Option<f64>,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodArg {
+    March,
+    Shoot,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -215,6 +226,10 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         settle_tol: solve.settle_tol,
         max_periods: solve.max_periods,
         measure: solve.measure,
+        method: match solve.method {
+            MethodArg::March => sweep::Method::March,
+            MethodArg::Shoot => sweep::Method::Shoot,
+        },
         tol: crate::integrate::Tolerances {
             rtol: solve.rtol,
             atol: solve.rtol,

@@ -51,9 +51,13 @@ struct Row<'a> {
     period: Option<u32>,
     rhs_evals: u64,
     status: &'a str,
+    solved_by: &'a str,
+    newton_iterations: u32,
+    max_multiplier: Option<f64>,
+    stable: Option<bool>,
 }
 
-pub const CSV_HEADER: &str = "omega,direction,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,periods,period,rhs_evals,status";
+pub const CSV_HEADER: &str = "omega,direction,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,periods,period,rhs_evals,status,solved_by,newton_iterations,max_multiplier,stable";
 
 fn row(p: &SweepPoint) -> Row<'_> {
     let m = &p.metrics;
@@ -74,6 +78,10 @@ fn row(p: &SweepPoint) -> Row<'_> {
         period: p.period,
         rhs_evals: p.work.rhs_evals,
         status: p.status.name(),
+        solved_by: p.solved_by.name(),
+        newton_iterations: p.newton_iterations,
+        max_multiplier: p.floquet.map(|f| f.max_modulus()),
+        stable: p.floquet.map(|f| f.stable()),
     }
 }
 
@@ -95,14 +103,18 @@ pub fn csv_line(p: &SweepPoint) -> String {
     .map(num)
     .join(",");
     format!(
-        "{},{},{nums},{},{},{},{},{}",
+        "{},{},{nums},{},{},{},{},{},{},{},{},{}",
         num(r.omega),
         r.direction,
         r.impact,
         r.periods,
         r.period.map(|m| m.to_string()).unwrap_or_default(),
         r.rhs_evals,
-        r.status
+        r.status,
+        r.solved_by,
+        r.newton_iterations,
+        r.max_multiplier.map(num).unwrap_or_default(),
+        r.stable.map(|s| s.to_string()).unwrap_or_default(),
     )
 }
 

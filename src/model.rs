@@ -366,6 +366,30 @@ impl Gear {
         c.force - c.l * k * (self.zeta2 * v + (p - off))
     }
 
+    /// p'' and the stiffness L·k the variational equations see, from one evaluation.
+    #[inline(always)]
+    pub fn accel_and_stiffness(&self, t: f64, p: f64, v: f64, mode: Mode) -> (f64, f64) {
+        let c = self.coeffs(t);
+        let (k, off) = self.contact(&c, mode);
+        let lk = c.l * k;
+        (c.force - lk * (self.zeta2 * v + (p - off)), lk)
+    }
+
+    /// 2ζ
+    pub fn zeta2(&self) -> f64 {
+        self.zeta2
+    }
+
+    /// Δa/v at a switch on a contact surface at time t: the jump of p''
+    /// divided by the crossing velocity, −2ζ·L·(k_new − k_old). It is the
+    /// non-trivial entry of the saltation matrix [[1, 0], [Δa/v, 1]], and
+    /// bounded even at grazing.
+    pub fn saltation(&self, t: f64, from: Mode, to: Mode) -> f64 {
+        let c = self.coeffs(t);
+        let k = |m| self.contact(&c, m).0;
+        -self.zeta2 * c.l * (k(to) - k(from))
+    }
+
     /// Dynamic mesh force F = 2ζ·g(p, v) + f(p) (Eq. 36) in a given mode.
     #[inline(always)]
     pub fn mesh_force(&self, t: f64, p: f64, v: f64, mode: Mode) -> f64 {

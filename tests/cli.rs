@@ -45,7 +45,7 @@ fn sweep_writes_one_csv_row_per_point_and_direction() {
     assert_eq!(lines.len(), 1 + 2 * 5);
     assert!(lines[1].starts_with("0.5,up,"));
     assert!(lines[6].starts_with("0.9,down,"), "{}", lines[6]);
-    assert!(lines.iter().skip(1).all(|l| l.ends_with(",ok")));
+    assert!(lines.iter().skip(1).all(|l| l.contains(",ok,")));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -1,7 +1,9 @@
 //! What the paper states of its cases, reproduced by the solver.
 
 use hypoid::preset::Preset;
-use hypoid::sweep::{self, Direction, Grid, Impact, Settle, Status, SweepPoint, SweepSettings};
+use hypoid::sweep::{
+    self, Direction, Grid, Impact, Method, Settle, Status, SweepPoint, SweepSettings,
+};
 
 fn settings(grid: Grid) -> SweepSettings {
     SweepSettings {
@@ -140,7 +142,10 @@ fn auto_settling_agrees_with_long_marching() {
         to: 1.9,
         step: 0.1,
     };
-    let auto = settings(grid);
+    let auto = SweepSettings {
+        method: Method::March,
+        ..settings(grid)
+    };
     let long = SweepSettings {
         settle: Settle::Fixed(600),
         ..auto.clone()
@@ -176,7 +181,10 @@ fn subharmonic_branch_of_fig05d_matches_long_marching() {
         to: 1.6,
         step: 0.02,
     };
-    let auto = settings(grid);
+    let auto = SweepSettings {
+        method: Method::March,
+        ..settings(grid)
+    };
     let long = SweepSettings {
         settle: Settle::Fixed(1000),
         ..auto.clone()

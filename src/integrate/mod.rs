@@ -7,6 +7,7 @@
 
 pub mod dopri5;
 pub mod events;
+pub mod variational;
 
 use crate::model::{Gear, Mode};
 use dopri5::{Dense, Step, step, step_factor};

@@ -10,17 +10,19 @@
 
 pub mod grid;
 pub mod measure;
+mod point;
 pub mod settle;
+pub mod shoot;
 pub mod trace;
 
 pub use grid::{Direction, Grid};
 pub use measure::{Impact, Metrics};
 
-use crate::integrate::{self, Failure, Observer, State, Tolerances, Work};
+pub use point::solve_point;
+
+use crate::integrate::{State, Tolerances, Work};
 use crate::model::{Gear, Params};
-use measure::Measure;
 use serde::{Deserialize, Serialize};
-use settle::Strobe;
 use std::ops::ControlFlow;
 
 /// How long each point settles before it is measured.
@@ -31,6 +33,76 @@ pub enum Settle {
     Auto,
     /// A fixed number of periods.
     Fixed(u32),
+}
+
+/// How each point reaches its steady state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Time-marching until the stroboscopic map settles.
+    March,
+    /// Newton shooting on the period map, checked against marching; with
+    /// `Settle::Auto` only (a fixed settling length means marching).
+    #[default]
+    Shoot,
+}
+
+/// How a point was solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolvedBy {
+    /// Newton from the previous point's state.
+    Newton,
+    /// Marching first (the branch ended or Newton failed), then Newton.
+    MarchNewton,
+    /// Marching only.
+    March,
+}
+
+impl SolvedBy {
+    pub fn name(self) -> &'static str {
+        match self {
+            SolvedBy::Newton => "newton",
+            SolvedBy::MarchNewton => "march_newton",
+            SolvedBy::March => "march",
+        }
+    }
+}
+
+/// Floquet stability of a periodic steady state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Floquet {
+    /// The two multipliers (eigenvalues of the monodromy matrix of the
+    /// m-period map), as (re, im).
+    pub multipliers: [(f64, f64); 2],
+}
+
+impl Floquet {
+    pub fn from_monodromy(phi: [[f64; 2]; 2]) -> Floquet {
+        let tr = phi[0][0] + phi[1][1];
+        let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+        let disc = tr * tr - 4.0 * det;
+        let multipliers = if disc >= 0.0 {
+            let r = disc.sqrt();
+            [((tr + r) / 2.0, 0.0), ((tr - r) / 2.0, 0.0)]
+        } else {
+            let i = (-disc).sqrt() / 2.0;
+            [(tr / 2.0, i), (tr / 2.0, -i)]
+        };
+        Floquet { multipliers }
+    }
+
+    /// Largest modulus: below 1 the orbit is stable.
+    pub fn max_modulus(&self) -> f64 {
+        self.multipliers
+            .iter()
+            .map(|(re, im)| re.hypot(*im))
+            .fold(0.0, f64::max)
+    }
+
+    pub fn stable(&self) -> bool {
+        self.max_modulus() < 1.0
+    }
 }
 
 /// Everything about a sweep but the model parameters.
@@ -49,6 +121,7 @@ pub struct SweepSettings {
     /// Periods measured where no period was found.
     pub measure_unsettled: u32,
     pub tol: Tolerances,
+    pub method: Method,
 }
 
 impl Default for SweepSettings {
@@ -62,6 +135,7 @@ impl Default for SweepSettings {
             measure: 1,
             measure_unsettled: 32,
             tol: Tolerances::default(),
+            method: Method::default(),
         }
     }
 }
@@ -129,12 +203,11 @@ pub struct SweepPoint {
     pub status: Status,
     /// State at the end of the point (phase 0 of the excitation).
     pub end: State,
-}
-
-/// Initial step of every period: fixed per frequency so that the period map is
-/// a deterministic, smooth function of the state.
-fn initial_step(gear: &Gear) -> f64 {
-    gear.period().min(2.0 * std::f64::consts::PI) / 64.0
+    pub solved_by: SolvedBy,
+    /// Newton corrections taken (0 when marched only).
+    pub newton_iterations: u32,
+    /// Stability of the periodic orbit, where one was found and examined.
+    pub floquet: Option<Floquet>,
 }
 
 /// At rest at the static deflection, in drive contact.
@@ -144,121 +217,6 @@ pub fn static_state(params: &Params, gear: &Gear) -> State {
         p,
         v: 0.0,
         mode: gear.mode_of(p, 0.0),
-    }
-}
-
-/// One period from phase 0 to phase 0 (time restarts at 0 each period: every
-/// coefficient is T-periodic, and small t keeps full precision).
-fn one_period(
-    gear: &Gear,
-    tol: Tolerances,
-    x: State,
-    obs: &mut impl Observer,
-) -> Result<(State, Work), (Failure, Work)> {
-    integrate::advance(gear, tol, 0.0, gear.period(), x, initial_step(gear), obs)
-}
-
-/// Solves one frequency point from `start`: settle, detect the period, measure.
-/// `index` and `direction` only label the result.
-pub fn solve_point(
-    params: &Params,
-    settings: &SweepSettings,
-    (index, direction, omega): (usize, Direction, f64),
-    start: State,
-    first: bool,
-    cancel: &dyn Fn() -> bool,
-) -> SweepPoint {
-    let gear = Gear::new(params, omega);
-    let tol = settings.tol;
-    let mut work = Work::default();
-    let mut x = start;
-    let mut strobe = Strobe::default();
-    strobe.push([x.p, x.v]);
-    let min_periods = if first { settings.settle_first } else { 0 };
-    let cap = match settings.settle {
-        Settle::Auto => settings.max_periods.max(min_periods),
-        Settle::Fixed(n) => {
-            if first {
-                n.max(settings.settle_first)
-            } else {
-                n
-            }
-        }
-    };
-    let point = |metrics, impact, periods, period: Option<usize>, work, status, end| SweepPoint {
-        index,
-        omega,
-        direction,
-        metrics,
-        impact,
-        periods,
-        period: period.map(|m| m as u32),
-        work,
-        status,
-        end,
-    };
-    let fail = |status, work, x, periods| {
-        point(Metrics::NAN, Impact::None, periods, None, work, status, x)
-    };
-    let mut periods = 0u32;
-    let mut period: Option<usize> = None;
-    while periods < cap {
-        if cancel() {
-            return fail(Status::Cancelled, work, x, periods);
-        }
-        match one_period(&gear, tol, x, &mut ()) {
-            Ok((nx, w)) => {
-                work += w;
-                x = nx;
-            }
-            Err((f, w)) => {
-                work += w;
-                return fail(status_of(f), work, x, periods + 1);
-            }
-        }
-        periods += 1;
-        strobe.push([x.p, x.v]);
-        if settings.settle == Settle::Auto && periods >= min_periods {
-            period = strobe.converged(settings.settle_tol);
-            if period.is_some() {
-                break;
-            }
-        }
-    }
-    if let Settle::Fixed(_) = settings.settle {
-        period = strobe.apparent_period(settings.settle_tol);
-    }
-    let window = match period {
-        Some(m) => settings.measure.div_ceil(m as u32) * m as u32,
-        None => settings.measure.max(settings.measure_unsettled),
-    };
-    let f_ref = (1.0 + params.eta) * params.tp;
-    let mut meas = Measure::new(&gear, f_ref, params.static_deflection());
-    for _ in 0..window {
-        if cancel() {
-            return fail(Status::Cancelled, work, x, periods);
-        }
-        match one_period(&gear, tol, x, &mut meas) {
-            Ok((nx, w)) => {
-                work += w;
-                x = nx;
-            }
-            Err((f, w)) => {
-                work += w;
-                return fail(status_of(f), work, x, periods + 1);
-            }
-        }
-        periods += 1;
-    }
-    let m = meas.metrics();
-    let impact = Impact::classify(m.p_min, gear.d);
-    point(m, impact, periods, period, work, Status::Ok, x)
-}
-
-fn status_of(f: Failure) -> Status {
-    match f {
-        Failure::Diverged => Status::Diverged,
-        Failure::StepCollapse => Status::StepCollapse,
     }
 }
 

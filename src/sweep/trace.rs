@@ -1,6 +1,7 @@
 //! Time histories of a steady state (the paper's Fig. 3 b–d).
 
-use super::{Status, SweepPoint, SweepSettings, one_period, solve_point, static_state};
+use super::point::one_period;
+use super::{Status, SweepPoint, SweepSettings, solve_point, static_state};
 use crate::integrate::dopri5::Dense;
 use crate::integrate::{Observer, State};
 use crate::model::{Gear, Mode, Params};

@@ -1,0 +1,203 @@
+//! One frequency point: settle by marching (or shooting), detect the period,
+//! measure the steady state.
+
+use super::measure::Measure;
+use super::settle::Strobe;
+use super::{
+    Direction, Impact, Method, Metrics, Settle, SolvedBy, Status, SweepPoint, SweepSettings, shoot,
+};
+use crate::integrate::{self, Failure, Observer, State, Work};
+use crate::model::{Gear, Params};
+
+/// Initial step of every period: fixed per frequency so that the period map is
+/// a deterministic, smooth function of the state.
+pub(super) fn initial_step(gear: &Gear) -> f64 {
+    gear.period().min(2.0 * std::f64::consts::PI) / 64.0
+}
+
+/// One period from phase 0 to phase 0 (time restarts at 0 each period: every
+/// coefficient is T-periodic, and small t keeps full precision).
+pub(super) fn one_period(
+    gear: &Gear,
+    tol: integrate::Tolerances,
+    x: State,
+    obs: &mut impl Observer,
+) -> Result<(State, Work), (Failure, Work)> {
+    integrate::advance(gear, tol, 0.0, gear.period(), x, initial_step(gear), obs)
+}
+
+/// Why a point stopped before it was measured.
+pub(super) enum Stop {
+    Failed(Failure),
+    Cancelled,
+}
+
+/// The running state of one point's solution: where it is and what it cost.
+pub(super) struct PointSolver<'a> {
+    pub params: &'a Params,
+    pub settings: &'a SweepSettings,
+    pub gear: Gear,
+    pub cancel: &'a dyn Fn() -> bool,
+    pub x: State,
+    pub work: Work,
+    pub periods: u32,
+    pub strobe: Strobe,
+}
+
+impl<'a> PointSolver<'a> {
+    pub fn new(
+        params: &'a Params,
+        settings: &'a SweepSettings,
+        omega: f64,
+        start: State,
+        cancel: &'a dyn Fn() -> bool,
+    ) -> Self {
+        let mut strobe = Strobe::default();
+        strobe.push([start.p, start.v]);
+        PointSolver {
+            params,
+            settings,
+            gear: Gear::new(params, omega),
+            cancel,
+            x: start,
+            work: Work::default(),
+            periods: 0,
+            strobe,
+        }
+    }
+
+    /// One period of marching, with `obs` watching.
+    pub fn period(&mut self, obs: &mut impl Observer) -> Result<(), Stop> {
+        if (self.cancel)() {
+            return Err(Stop::Cancelled);
+        }
+        let r = one_period(&self.gear, self.settings.tol, self.x, obs);
+        self.periods += 1;
+        match r {
+            Ok((nx, w)) => {
+                self.work += w;
+                self.x = nx;
+                self.strobe.push([nx.p, nx.v]);
+                Ok(())
+            }
+            Err((f, w)) => {
+                self.work += w;
+                Err(Stop::Failed(f))
+            }
+        }
+    }
+
+    /// Marches up to `cap` periods in all; in auto mode stops once the
+    /// stroboscopic map has converged after at least `min` periods.
+    pub fn march(&mut self, min: u32, cap: u32) -> Result<Option<usize>, Stop> {
+        let auto = self.settings.settle == Settle::Auto;
+        while self.periods < cap {
+            self.period(&mut ())?;
+            if auto && self.periods >= min {
+                let m = self.strobe.converged(self.settings.settle_tol);
+                if m.is_some() {
+                    return Ok(m);
+                }
+            }
+        }
+        Ok(if auto {
+            None
+        } else {
+            self.strobe.apparent_period(self.settings.settle_tol)
+        })
+    }
+
+    /// Periods measured for a detected period (or none).
+    pub fn window(&self, period: Option<usize>) -> u32 {
+        let s = self.settings;
+        match period {
+            Some(m) => s.measure.div_ceil(m as u32) * m as u32,
+            None => s.measure.max(s.measure_unsettled),
+        }
+    }
+
+    /// Measures `window` periods from the current state.
+    pub fn measure(&mut self, window: u32) -> Result<Metrics, Stop> {
+        let f_ref = (1.0 + self.params.eta) * self.params.tp;
+        let gear = self.gear;
+        let mut meas = Measure::new(&gear, f_ref, self.params.static_deflection());
+        for _ in 0..window {
+            self.period(&mut meas)?;
+        }
+        Ok(meas.metrics())
+    }
+}
+
+/// A point's result apart from its labels.
+pub(super) struct Outcome {
+    pub metrics: Metrics,
+    pub period: Option<usize>,
+    pub solved_by: SolvedBy,
+    pub newton_iterations: u32,
+    pub floquet: Option<super::Floquet>,
+}
+
+/// Solves one frequency point from `start`: settle, detect the period, measure.
+/// `index` and `direction` only label the result.
+pub fn solve_point(
+    params: &Params,
+    settings: &SweepSettings,
+    (index, direction, omega): (usize, Direction, f64),
+    start: State,
+    first: bool,
+    cancel: &dyn Fn() -> bool,
+) -> SweepPoint {
+    let mut ps = PointSolver::new(params, settings, omega, start, cancel);
+    // The first point of a sweep comes from rest: marching settles it.
+    // A fixed number of settling periods is a marching request.
+    let shooting = settings.method == Method::Shoot && settings.settle == Settle::Auto;
+    let result = match (shooting, first) {
+        (true, true) => shoot::solve_from_rest(&mut ps),
+        (true, false) => shoot::solve(&mut ps),
+        (false, _) => march_point(&mut ps, first),
+    };
+    let (metrics, status, o) = match result {
+        Ok(o) => (o.metrics, Status::Ok, Some(o)),
+        Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),
+        Err(Stop::Failed(Failure::Diverged)) => (Metrics::NAN, Status::Diverged, None),
+        Err(Stop::Failed(Failure::StepCollapse)) => (Metrics::NAN, Status::StepCollapse, None),
+    };
+    SweepPoint {
+        index,
+        omega,
+        direction,
+        metrics,
+        impact: if status == Status::Ok {
+            Impact::classify(metrics.p_min, ps.gear.d)
+        } else {
+            Impact::None
+        },
+        periods: ps.periods,
+        period: o.as_ref().and_then(|o| o.period).map(|m| m as u32),
+        work: ps.work,
+        status,
+        end: ps.x,
+        solved_by: o.as_ref().map_or(SolvedBy::March, |o| o.solved_by),
+        newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
+        floquet: o.and_then(|o| o.floquet),
+    }
+}
+
+/// Time-marching: settle, then measure.
+pub(super) fn march_point(ps: &mut PointSolver, first: bool) -> Result<Outcome, Stop> {
+    let s = ps.settings;
+    let min = if first { s.settle_first } else { 0 };
+    let cap = match s.settle {
+        Settle::Auto => s.max_periods.max(min),
+        Settle::Fixed(n) => n.max(min),
+    };
+    let period = ps.march(min, cap)?;
+    let metrics = ps.measure(ps.window(period))?;
+    Ok(Outcome {
+        metrics,
+        period,
+        solved_by: SolvedBy::March,
+        newton_iterations: 0,
+        floquet: None,
+    })
+}

@@ -1,0 +1,337 @@
+//! Newton shooting on the stroboscopic map, with Floquet multipliers.
+//!
+//! Marching to a steady state pays for the whole transient; Newton on
+//! x = P^m(x), with the monodromy matrix from the variational equations
+//! (saltation at every contact switch), needs a few periods. The answer must
+//! be the very branch marching reaches, so an orbit is taken only if Newton
+//! converged, it is stable, and the march from the starting state really heads
+//! into it; otherwise the point marches (this is how a sweep jumps) and tries
+//! Newton again from the marched state.
+
+use super::point::{Outcome, PointSolver, Stop, initial_step};
+use super::settle::dist;
+use super::{Floquet, SolvedBy};
+use crate::integrate::variational::{self, Variational};
+use crate::integrate::{Failure, State, Tolerances, Work, advance_system};
+use crate::model::Gear;
+
+/// The m-period map from x and its monodromy matrix.
+pub struct PeriodMap {
+    pub end: [f64; 2],
+    pub phi: [[f64; 2]; 2],
+}
+
+/// Integrates the state with its variational equations over `m` periods.
+/// `saltation: false` exists only to show, in a test, that it is needed.
+pub fn period_map(
+    gear: &Gear,
+    tol: Tolerances,
+    x: [f64; 2],
+    m: usize,
+    saltation: bool,
+    work: &mut Work,
+) -> Result<PeriodMap, Failure> {
+    let sys = Variational { gear, saltation };
+    let mut y = variational::start(x);
+    let mut mode = gear.mode_of(x[0], x[1]);
+    for _ in 0..m {
+        let r = advance_system(
+            &sys,
+            tol,
+            0.0,
+            gear.period(),
+            y,
+            mode,
+            initial_step(gear),
+            &mut (),
+        );
+        match r {
+            Ok((ny, nm, w)) => {
+                *work += w;
+                y = ny;
+                mode = nm;
+            }
+            Err((f, w)) => {
+                *work += w;
+                return Err(f);
+            }
+        }
+    }
+    Ok(PeriodMap {
+        end: [y[0], y[1]],
+        phi: variational::matrix(&y),
+    })
+}
+
+/// Newton corrections at most per attempt.
+const MAX_NEWTON: u32 = 8;
+/// Attempts (Newton, then march and Newton again) before marching to the cap.
+const ATTEMPTS: usize = 4;
+/// Periods marched between attempts.
+const MARCH_BETWEEN: u32 = 6;
+/// An orbit whose motion comes within this many start distances of a contact
+/// surface may lose or gain a contact on the way in: check by marching.
+const GRAZING_SAFETY: f64 = 4.0;
+/// Multipliers this close to the unit circle: the basin may be narrow.
+const NEAR_BIFURCATION: f64 = 0.95;
+/// Periods marched toward a slowly attracting orbit, in units of its period.
+const SLOW_CHECK: u32 = 4;
+/// Periods a doubtful orbit is marched toward before it is believed.
+const MAX_VALIDATE: u32 = 16;
+
+/// A converged periodic orbit.
+#[derive(Clone, Copy)]
+struct Orbit {
+    x: [f64; 2],
+    floquet: Floquet,
+    phi: [[f64; 2]; 2],
+    iterations: u32,
+    /// P^m(x0): the march from the starting state, m periods on.
+    first_image: [f64; 2],
+}
+
+fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).abs().max((a[1] - b[1]).abs())
+}
+
+/// Newton on x = P^m(x) from x0. None if it does not converge.
+fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>, Stop> {
+    let mut x = x0;
+    let mut first_image = None;
+    for it in 0..=MAX_NEWTON {
+        if (ps.cancel)() {
+            return Err(Stop::Cancelled);
+        }
+        ps.periods += m as u32;
+        let Ok(pm) = period_map(&ps.gear, ps.settings.tol, x, m, true, &mut ps.work) else {
+            return Ok(None);
+        };
+        let first = *first_image.get_or_insert(pm.end);
+        if dist(&pm.end, &x) <= ps.settings.settle_tol {
+            return Ok(Some(Orbit {
+                x: pm.end,
+                floquet: Floquet::from_monodromy(pm.phi),
+                phi: pm.phi,
+                iterations: it,
+                first_image: first,
+            }));
+        }
+        // (Φ − I)·δ = −(P(x) − x)
+        let r = [pm.end[0] - x[0], pm.end[1] - x[1]];
+        let a = [
+            [pm.phi[0][0] - 1.0, pm.phi[0][1]],
+            [pm.phi[1][0], pm.phi[1][1] - 1.0],
+        ];
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        if det.abs() < 1e-12 || !det.is_finite() {
+            return Ok(None);
+        }
+        let d = [
+            -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
+            -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
+        ];
+        x = [x[0] + d[0], x[1] + d[1]];
+    }
+    Ok(None)
+}
+
+/// Closest approach of the orbit's extremes to a contact surface it might
+/// cross or stop crossing.
+fn contact_margin(p_min: f64, p_max: f64, d: f64) -> f64 {
+    let surfaces: &[f64] = if d > 0.0 { &[d, -d] } else { &[0.0] };
+    surfaces
+        .iter()
+        .flat_map(|s| [(p_min - s).abs(), (p_max - s).abs()])
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Marches from `from` toward the orbit until `judge(periods, distance)` says
+/// it is clearly inside the orbit's basin (`Some(true)`) or clearly not.
+/// Returns the verdict and the last state.
+fn march_toward(
+    ps: &mut PointSolver,
+    from: [f64; 2],
+    orbit: &Orbit,
+    m: usize,
+    judge: &dyn Fn(u32, f64) -> Option<bool>,
+) -> Result<(bool, State), Stop> {
+    let e0 = max_norm(from, orbit.x);
+    let mut x = State {
+        p: from[0],
+        v: from[1],
+        mode: ps.gear.mode_of(from[0], from[1]),
+    };
+    let mut k = 0;
+    while k < MAX_VALIDATE {
+        for _ in 0..m {
+            if (ps.cancel)() {
+                return Err(Stop::Cancelled);
+            }
+            let r = super::point::one_period(&ps.gear, ps.settings.tol, x, &mut ());
+            ps.periods += 1;
+            k += 1;
+            match r {
+                Ok((nx, w)) => {
+                    ps.work += w;
+                    x = nx;
+                }
+                Err((f, w)) => {
+                    ps.work += w;
+                    return Err(Stop::Failed(f));
+                }
+            }
+        }
+        let e = max_norm([x.p, x.v], orbit.x);
+        if e > 2.0 * e0 {
+            return Ok((false, x));
+        }
+        if let Some(verdict) = judge(k, e) {
+            return Ok((verdict, x));
+        }
+    }
+    Ok((false, x))
+}
+
+/// Solves a point that continues from the previous one (never the first of a sweep).
+pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
+    let mut m = 1usize;
+    for attempt in 0..ATTEMPTS {
+        let x0 = [ps.x.p, ps.x.v];
+        let orbit = newton(ps, x0, m)?;
+        // Where the march from x0 has got to, whatever Newton found.
+        let mut frontier = None;
+        if let Some(o) = orbit.filter(|o| o.floquet.stable()) {
+            frontier = Some(o.first_image);
+            let e0 = max_norm(x0, o.x);
+            // The march from x0 must behave as the linearisation predicts.
+            let pred = [
+                o.phi[0][0] * (x0[0] - o.x[0]) + o.phi[0][1] * (x0[1] - o.x[1]),
+                o.phi[1][0] * (x0[0] - o.x[0]) + o.phi[1][1] * (x0[1] - o.x[1]),
+            ];
+            let e1 = [o.first_image[0] - o.x[0], o.first_image[1] - o.x[1]];
+            let linear = max_norm(e1, pred) <= 0.25 * e0 + 1e-9;
+            if linear {
+                let saved = (ps.x, ps.strobe.clone());
+                ps.x = State {
+                    p: o.x[0],
+                    v: o.x[1],
+                    mode: ps.gear.mode_of(o.x[0], o.x[1]),
+                };
+                let metrics = ps.measure(ps.window(Some(m)))?;
+                let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
+                let grazing = margin < GRAZING_SAFETY * e0;
+                let near_fold = o.floquet.max_modulus() > NEAR_BIFURCATION;
+                // A grazing orbit must be approached until the contacts can no
+                // longer change; a slowly attracting one need only be seen
+                // coming nearer.
+                let judge = |k: u32, e: f64| {
+                    if grazing {
+                        (e <= margin / GRAZING_SAFETY).then_some(true)
+                    } else {
+                        (k >= SLOW_CHECK * m as u32).then_some(e < e0)
+                    }
+                };
+                let reached = if grazing || near_fold {
+                    let (ok, last) = march_toward(ps, o.first_image, &o, m, &judge)?;
+                    if !ok {
+                        frontier = Some([last.p, last.v]);
+                    }
+                    ok
+                } else {
+                    true
+                };
+                if reached {
+                    return Ok(Outcome {
+                        metrics,
+                        period: Some(m),
+                        solved_by: if attempt == 0 {
+                            SolvedBy::Newton
+                        } else {
+                            SolvedBy::MarchNewton
+                        },
+                        newton_iterations: o.iterations,
+                        floquet: Some(o.floquet),
+                    });
+                }
+                (ps.x, ps.strobe) = saved;
+            }
+        } else if let Some(o) = orbit {
+            frontier = Some(o.first_image);
+        }
+        // Not taken: march on from where the march from x0 has got to, and
+        // let marching itself say whether it settles (the sweep may be jumping).
+        if let Some(f) = frontier {
+            ps.x = State {
+                p: f[0],
+                v: f[1],
+                mode: ps.gear.mode_of(f[0], f[1]),
+            };
+            ps.strobe.push(f);
+        }
+        let cap = ps.periods + MARCH_BETWEEN;
+        if let Some(mm) = march_auto(ps, cap)? {
+            return finish_marched(ps, mm);
+        }
+        m = ps.strobe.apparent_period(1e-3).unwrap_or(1);
+    }
+    let cap = ps.settings.max_periods.max(ps.periods);
+    match march_auto(ps, cap)? {
+        Some(mm) => finish_marched(ps, mm),
+        None => finish_unsettled(ps),
+    }
+}
+
+/// The first point of a sweep, from rest: marching settles it (for at least
+/// `settle_first` periods, as in marching), then its stability is examined.
+pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
+    let s = ps.settings;
+    let cap = s.max_periods.max(s.settle_first);
+    while ps.periods < s.settle_first {
+        ps.period(&mut ())?;
+    }
+    let converged = ps.strobe.converged(s.settle_tol);
+    match converged.map_or_else(|| march_auto(ps, cap), |m| Ok(Some(m)))? {
+        Some(m) => finish_marched(ps, m),
+        None => finish_unsettled(ps),
+    }
+}
+
+/// Marches until the stroboscopic map converges or `cap` periods are spent.
+fn march_auto(ps: &mut PointSolver, cap: u32) -> Result<Option<usize>, Stop> {
+    while ps.periods < cap {
+        ps.period(&mut ())?;
+        if let Some(m) = ps.strobe.converged(ps.settings.settle_tol) {
+            return Ok(Some(m));
+        }
+    }
+    Ok(None)
+}
+
+/// A point that marched to the cap without settling: measured over the long window.
+fn finish_unsettled(ps: &mut PointSolver) -> Result<Outcome, Stop> {
+    let metrics = ps.measure(ps.window(None))?;
+    Ok(Outcome {
+        metrics,
+        period: None,
+        solved_by: SolvedBy::March,
+        newton_iterations: 0,
+        floquet: None,
+    })
+}
+
+/// A point that settled by marching: measure it, and examine its stability.
+fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
+    let x = [ps.x.p, ps.x.v];
+    ps.periods += m as u32;
+    let floquet = period_map(&ps.gear, ps.settings.tol, x, m, true, &mut ps.work)
+        .ok()
+        .map(|pm| Floquet::from_monodromy(pm.phi));
+    let metrics = ps.measure(ps.window(Some(m)))?;
+    Ok(Outcome {
+        metrics,
+        period: Some(m),
+        solved_by: SolvedBy::March,
+        newton_iterations: 0,
+        floquet,
+    })
+}
