@@ -1,23 +1,47 @@
 //! `hypoid`: a terminal explorer for hypoid gear dynamics. With no subcommand
 //! it opens the explorer; the other subcommands drive the same core headless.
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use hypoid::cli::{self, BenchCmd, CliError, SweepCmd, TraceCmd};
+use hypoid::tui::{MarkerKind, TuiOptions};
 
 #[derive(Parser, Debug)]
 #[command(
     name = "hypoid",
     version,
     about = "Frequency response of a nonlinear time-varying hypoid gear pair (backlash, asymmetric drive/coast mesh stiffness)",
-    long_about = None
+    long_about = None,
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand: the explorer's options.
+    #[command(flatten)]
+    tui: TuiArgs,
+}
+
+/// Options of the explorer.
+#[derive(Args, Debug, Clone)]
+struct TuiArgs {
+    /// Embedded preset name (see `hypoid presets`) or path to a RON file.
+    #[arg(long, short = 'p', default_value = hypoid::preset::DEFAULT)]
+    preset: String,
+    /// Most redraws per second (lower it over slow SSH links).
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=240))]
+    fps: u32,
+    /// Chart marker: braille (finest), dot or halfblock for fonts without braille.
+    #[arg(long, value_enum, default_value = "braille")]
+    marker: MarkerKind,
+    /// Capture the mouse (off by default so the terminal's selection works).
+    #[arg(long)]
+    mouse: bool,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Open the interactive explorer (the default with no subcommand).
+    Tui(TuiArgs),
     /// Solve up and down frequency sweeps and print every point's metrics.
     Sweep(SweepCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
@@ -37,12 +61,24 @@ enum PresetsAction {
     Show { name: String },
 }
 
+fn explore(t: &TuiArgs) -> Result<(), CliError> {
+    // Check the preset before the terminal is taken over, so that a bad one
+    // is reported like everywhere else: file:line:col, exit code 2.
+    hypoid::preset::Preset::load(&t.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    hypoid::tui::run(TuiOptions {
+        preset: t.preset.clone(),
+        fps: t.fps,
+        marker: t.marker,
+        mouse: t.mouse,
+    })
+    .map_err(CliError::Other)
+}
+
 fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match &cli.command {
-        None => Err(CliError::Input(
-            "the explorer is not built yet: use a subcommand (see --help)".into(),
-        )),
+        None => explore(&cli.tui),
+        Some(Command::Tui(t)) => explore(t),
         Some(Command::Sweep(c)) => cli::run_sweep(c),
         Some(Command::Trace(c)) => cli::run_trace(c),
         Some(Command::Presets { action }) => cli::run_presets(match action {

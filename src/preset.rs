@@ -34,6 +34,7 @@ pub struct Preset {
 /// One thing wrong, and where.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Problem {
+    /// 1-based; 0 when the problem is with the file as a whole.
     pub line: usize,
     pub col: usize,
     pub message: String,
@@ -53,7 +54,12 @@ impl fmt::Display for PresetError {
             if i > 0 {
                 writeln!(f)?;
             }
-            write!(f, "{}:{}:{}: {}", self.origin, p.line, p.col, p.message)?;
+            if p.line == 0 {
+                // about the file as a whole: no position to give
+                write!(f, "{}: {}", self.origin, p.message)?;
+            } else {
+                write!(f, "{}:{}:{}: {}", self.origin, p.line, p.col, p.message)?;
+            }
         }
         Ok(())
     }
@@ -162,8 +168,8 @@ impl Preset {
         let fail = |message: String| PresetError {
             origin: name_or_path.to_string(),
             problems: vec![Problem {
-                line: 1,
-                col: 1,
+                line: 0,
+                col: 0,
                 message,
             }],
         };
@@ -216,8 +222,8 @@ pub fn files_in(dir: &Path) -> Vec<(String, Result<Preset, PresetError>)> {
                     .map_err(|e| PresetError {
                         origin: origin.clone(),
                         problems: vec![Problem {
-                            line: 1,
-                            col: 1,
+                            line: 0,
+                            col: 0,
                             message: format!("cannot read: {e}"),
                         }],
                     })
