@@ -96,13 +96,14 @@ fn setup_terminal(
     let fail = |e: io::Error| format!("cannot set up the terminal: {e}");
     enable_raw_mode().map_err(fail)?;
     let guard = TerminalGuard;
-    execute!(io::stdout(), EnterAlternateScreen).map_err(fail)?;
+    // Cleared by hand: `Terminal::clear` asks for the cursor position, a
+    // round trip that a slow link or a bare pty may not answer in time.
+    execute!(io::stdout(), EnterAlternateScreen, Clear(ClearType::All)).map_err(fail)?;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
         MOUSE_CAPTURED.store(true, Ordering::SeqCst);
     }
-    let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
-    terminal.clear().map_err(fail)?;
+    let terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
     Ok((guard, terminal))
 }
 
