@@ -60,6 +60,10 @@ pub struct SolveArgs {
     /// Cap on settling periods per point in auto mode.
     #[arg(long, default_value_t = SweepSettings::default().max_periods)]
     pub max_periods: u32,
+    /// Cap on periods per point with --method shoot where no periodic orbit
+    /// was found (chaotic bands).
+    #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods)]
+    pub shoot_max_periods: u32,
     /// Periods measured (rounded up to a multiple of the detected period).
     #[arg(long, default_value_t = SweepSettings::default().measure)]
     pub measure: u32,
@@ -225,6 +229,7 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         settle_first: solve.settle_first,
         settle_tol: solve.settle_tol,
         max_periods: solve.max_periods,
+        shoot_max_periods: solve.shoot_max_periods,
         measure: solve.measure,
         method: match solve.method {
             MethodArg::March => sweep::Method::March,

@@ -294,6 +294,13 @@ pub struct Gear {
     e: Harmonic,
 }
 
+/// sin ωt and cos ωt: every time-varying term is a sinusoid of one frequency.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Phase {
+    pub sin: f64,
+    pub cos: f64,
+}
+
 /// Time-varying coefficients at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct Coeffs {
@@ -335,9 +342,22 @@ impl Gear {
         2.0 * PI / self.omega
     }
 
+    /// sin ωt and cos ωt.
+    #[inline(always)]
+    pub fn phase(&self, t: f64) -> Phase {
+        let (sin, cos) = (self.omega * t).sin_cos();
+        Phase { sin, cos }
+    }
+
     #[inline(always)]
     pub fn coeffs(&self, t: f64) -> Coeffs {
-        let (s, c) = (self.omega * t).sin_cos();
+        self.coeffs_at(self.phase(t))
+    }
+
+    /// Every time-varying coefficient from one phase.
+    #[inline(always)]
+    pub fn coeffs_at(&self, ph: Phase) -> Coeffs {
+        let (s, c) = (ph.sin, ph.cos);
         let lp = 1.0 + self.lp.at(s, c);
         let lg = 1.0 + self.lg.at(s, c);
         Coeffs {
@@ -361,15 +381,13 @@ impl Gear {
     /// p'' in a given contact mode (the formula extended smoothly past its surfaces).
     #[inline(always)]
     pub fn accel(&self, t: f64, p: f64, v: f64, mode: Mode) -> f64 {
-        let c = self.coeffs(t);
-        let (k, off) = self.contact(&c, mode);
-        c.force - c.l * k * (self.zeta2 * v + (p - off))
+        self.accel_and_stiffness_at(self.phase(t), p, v, mode).0
     }
 
     /// p'' and the stiffness L·k the variational equations see, from one evaluation.
     #[inline(always)]
-    pub fn accel_and_stiffness(&self, t: f64, p: f64, v: f64, mode: Mode) -> (f64, f64) {
-        let c = self.coeffs(t);
+    pub fn accel_and_stiffness_at(&self, ph: Phase, p: f64, v: f64, mode: Mode) -> (f64, f64) {
+        let c = self.coeffs_at(ph);
         let (k, off) = self.contact(&c, mode);
         let lk = c.l * k;
         (c.force - lk * (self.zeta2 * v + (p - off)), lk)
@@ -393,7 +411,12 @@ impl Gear {
     /// Dynamic mesh force F = 2ζ·g(p, v) + f(p) (Eq. 36) in a given mode.
     #[inline(always)]
     pub fn mesh_force(&self, t: f64, p: f64, v: f64, mode: Mode) -> f64 {
-        let c = self.coeffs(t);
+        self.mesh_force_at(self.phase(t), p, v, mode)
+    }
+
+    #[inline(always)]
+    pub fn mesh_force_at(&self, ph: Phase, p: f64, v: f64, mode: Mode) -> f64 {
+        let c = self.coeffs_at(ph);
         let (k, off) = self.contact(&c, mode);
         k * (self.zeta2 * v + (p - off))
     }

@@ -5,11 +5,13 @@
 //! so a step that crossed a surface is cut back to the crossing found on its
 //! dense output, and integration restarts there in the new mode.
 
+pub mod clock;
 pub mod dopri5;
 pub mod events;
 pub mod variational;
 
-use crate::model::{Gear, Mode};
+use crate::model::{Gear, Mode, Phase};
+use clock::Clock;
 use dopri5::{Dense, Step, step, step_factor};
 
 /// Local error tolerances of the stepper.
@@ -80,8 +82,8 @@ impl std::ops::AddAssign for Work {
 /// by quantities carried along it (the variational equations).
 pub trait System<const N: usize> {
     fn gear(&self) -> &Gear;
-    /// Right-hand side in a contact mode.
-    fn rhs(&self, t: f64, y: &[f64; N], mode: Mode) -> [f64; N];
+    /// Right-hand side in a contact mode, at excitation phase `ph`.
+    fn rhs(&self, ph: Phase, y: &[f64; N], mode: Mode) -> [f64; N];
     /// The carried quantities just after a switching event on the surface.
     fn switch(&self, _t: f64, y: [f64; N], _from: Mode, _to: Mode) -> [f64; N] {
         y
@@ -95,8 +97,8 @@ impl System<2> for Gear {
         self
     }
     #[inline(always)]
-    fn rhs(&self, t: f64, y: &[f64; 2], mode: Mode) -> [f64; 2] {
-        [y[1], self.accel(t, y[0], y[1], mode)]
+    fn rhs(&self, ph: Phase, y: &[f64; 2], mode: Mode) -> [f64; 2] {
+        [y[1], self.accel_and_stiffness_at(ph, y[0], y[1], mode).0]
     }
 }
 
@@ -148,7 +150,9 @@ pub fn advance_system<const N: usize, S: System<N>>(
     let mut on_surface: Option<f64> = None;
     let mut zero_events = 0u32;
 
-    let rhs_for = |mode: Mode| move |t: f64, y: &[f64; N]| sys.rhs(t, y, mode);
+    let clock = Clock::new(gear.omega);
+    let clock = &clock;
+    let rhs_for = |mode: Mode| move |t: f64, y: &[f64; N]| sys.rhs(clock.phase(t), y, mode);
     let with_events = !gear.symmetric_without_backlash();
     let (mut surf, mut nsurf) = events::surfaces(mode, gear.d);
     if !with_events {
@@ -164,6 +168,7 @@ pub fn advance_system<const N: usize, S: System<N>>(
         }
         let last = t + h >= t_end;
         let hh = if last { t_end - t } else { h };
+        clock.anchor(t);
         let s: Step<N> = step(&mut f, t, &y, &f0, hh);
         work.rhs_evals += 6;
         let err = s.error_norm_of(S::CONTROLLED, tol.atol, tol.rtol);

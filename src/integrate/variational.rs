@@ -5,7 +5,7 @@
 //! Layout: [p, v, Φ11, Φ21, Φ12, Φ22] (Φ column by column).
 
 use super::System;
-use crate::model::{Gear, Mode};
+use crate::model::{Gear, Mode, Phase};
 
 pub struct Variational<'a> {
     pub gear: &'a Gear,
@@ -39,8 +39,8 @@ impl System<6> for Variational<'_> {
     }
 
     #[inline(always)]
-    fn rhs(&self, t: f64, y: &[f64; 6], mode: Mode) -> [f64; 6] {
-        let (a, lk) = self.gear.accel_and_stiffness(t, y[0], y[1], mode);
+    fn rhs(&self, ph: Phase, y: &[f64; 6], mode: Mode) -> [f64; 6] {
+        let (a, lk) = self.gear.accel_and_stiffness_at(ph, y[0], y[1], mode);
         let c = self.gear.zeta2();
         [
             y[1],

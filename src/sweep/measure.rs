@@ -6,6 +6,7 @@
 //! dense output too, not from step end points.
 
 use crate::integrate::Observer;
+use crate::integrate::clock::Clock;
 use crate::integrate::dopri5::Dense;
 use crate::model::{Gear, Mode};
 use serde::{Deserialize, Serialize};
@@ -108,6 +109,7 @@ const GL_W: [f64; 5] = [
 /// Accumulates integrals and extrema over the measured window.
 pub struct Measure<'a> {
     gear: &'a Gear,
+    clock: Clock,
     // Integrals are of deviations from reference values, so the RMS does not
     // lose digits to cancellation against a large mean.
     f_ref: f64,
@@ -127,6 +129,7 @@ impl<'a> Measure<'a> {
     pub fn new(gear: &'a Gear, f_ref: f64, p_ref: f64) -> Self {
         Measure {
             gear,
+            clock: Clock::new(gear.omega),
             f_ref,
             p_ref,
             duration: 0.0,
@@ -158,7 +161,8 @@ impl<'a> Measure<'a> {
 
     fn force(&self, dense: &Dense<2>, th: f64, mode: Mode) -> f64 {
         let y = dense.eval(th);
-        self.gear.mesh_force(dense.time(th), y[0], y[1], mode)
+        self.gear
+            .mesh_force_at(self.clock.phase(dense.time(th)), y[0], y[1], mode)
     }
 }
 
@@ -168,7 +172,7 @@ fn golden(g: impl Fn(f64) -> f64, sign: f64, mut a: f64, mut b: f64) -> f64 {
     let mut c = b - R * (b - a);
     let mut d = a + R * (b - a);
     let (mut gc, mut gd) = (sign * g(c), sign * g(d));
-    for _ in 0..40 {
+    for _ in 0..25 {
         if gc > gd {
             b = d;
             d = c;
@@ -192,6 +196,7 @@ impl Observer for Measure<'_> {
         if h <= 0.0 {
             return;
         }
+        self.clock.anchor(dense.t0);
         self.duration += h;
         // integrals
         let mut fs = [0.0; 7];
@@ -203,7 +208,7 @@ impl Observer for Measure<'_> {
             let th = x * th_end;
             ths[i + 1] = th;
             let y = dense.eval(th);
-            let f = self.gear.mesh_force(dense.time(th), y[0], y[1], mode) - self.f_ref;
+            let f = self.force(dense, th, mode) - self.f_ref;
             let p = y[0] - self.p_ref;
             self.f1 += h * GL_W[i] * f;
             self.f2 += h * GL_W[i] * f * f;
@@ -217,7 +222,7 @@ impl Observer for Measure<'_> {
             let y = dense.eval(ths[j]);
             ps[j] = y[0];
             vs[j] = y[1];
-            fs[j] = self.gear.mesh_force(dense.time(ths[j]), y[0], y[1], mode);
+            fs[j] = self.force(dense, ths[j], mode);
         }
         // extrema of p: at the ends, or where the dense velocity changes sign
         for j in 0..7 {
@@ -236,13 +241,16 @@ impl Observer for Measure<'_> {
             }
         }
         // extrema of F: refine around interior samples that beat their neighbours
+        // An interior peak of a smooth F rises above its sample by less than
+        // the samples' local variation: refine only where that could matter.
         let (mut f_max, mut f_min) = (self.f_max, self.f_min);
         let f = |th| self.force(dense, th, mode);
         for j in 1..6 {
-            if fs[j] >= fs[j - 1] && fs[j] >= fs[j + 1] {
+            let reach = 2.0 * ((fs[j] - fs[j - 1]).abs() + (fs[j + 1] - fs[j]).abs());
+            if fs[j] >= fs[j - 1] && fs[j] >= fs[j + 1] && fs[j] + reach > f_max {
                 f_max = f_max.max(golden(f, 1.0, ths[j - 1], ths[j + 1]));
             }
-            if fs[j] <= fs[j - 1] && fs[j] <= fs[j + 1] {
+            if fs[j] <= fs[j - 1] && fs[j] <= fs[j + 1] && fs[j] - reach < f_min {
                 f_min = f_min.min(golden(f, -1.0, ths[j - 1], ths[j + 1]));
             }
         }

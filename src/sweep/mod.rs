@@ -18,7 +18,7 @@ pub mod trace;
 pub use grid::{Direction, Grid};
 pub use measure::{Impact, Metrics};
 
-pub use point::solve_point;
+pub use point::{Start, solve_point};
 
 use crate::integrate::{State, Tolerances, Work};
 use crate::model::{Gear, Params};
@@ -114,6 +114,9 @@ pub struct SweepSettings {
     pub settle_first: u32,
     /// Cap on settling periods per point in auto mode.
     pub max_periods: u32,
+    /// Cap on periods per point when shooting found no orbit: Newton handles
+    /// the slowly settling points, so what still marches is mostly chaos.
+    pub shoot_max_periods: u32,
     /// Convergence tolerance of the stroboscopic map (relative to the state's size).
     pub settle_tol: f64,
     /// Periods measured (rounded up to a multiple of the detected period).
@@ -131,6 +134,7 @@ impl Default for SweepSettings {
             settle: Settle::Auto,
             settle_first: 300,
             max_periods: 400,
+            shoot_max_periods: 120,
             settle_tol: 1e-8,
             measure: 1,
             measure_unsettled: 32,
@@ -230,17 +234,22 @@ pub fn run(
     cancel: &dyn Fn() -> bool,
     on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
 ) -> usize {
-    let mut state: Option<State> = None;
+    let mut start = Start::Rest;
     let mut done = 0;
     for (index, omega) in settings.grid.omegas(dir).into_iter().enumerate() {
-        let first = state.is_none();
-        let start = state.unwrap_or_else(|| static_state(params, &Gear::new(params, omega)));
-        let point = solve_point(params, settings, (index, dir, omega), start, first, cancel);
+        let point = solve_point(params, settings, (index, dir, omega), start, cancel);
         if point.status == Status::Cancelled {
             break;
         }
         // A failed point is flagged; the next one starts again from rest.
-        state = (point.status == Status::Ok).then_some(point.end);
+        start = if point.status == Status::Ok {
+            Start::Continue {
+                state: point.end,
+                period: point.period,
+            }
+        } else {
+            Start::Rest
+        };
         done += 1;
         if on_point(point).is_break() {
             break;

@@ -42,6 +42,12 @@ pub(super) struct PointSolver<'a> {
     pub work: Work,
     pub periods: u32,
     pub strobe: Strobe,
+    /// Period of the branch being continued, if known.
+    pub period_hint: Option<usize>,
+    /// Periods the current state lies from the start along the trajectory
+    /// (Newton iterations do not move it), to end a period-m point in the
+    /// same phase of its cycle whichever way it was solved.
+    pub phase: u32,
 }
 
 impl<'a> PointSolver<'a> {
@@ -63,6 +69,8 @@ impl<'a> PointSolver<'a> {
             work: Work::default(),
             periods: 0,
             strobe,
+            period_hint: None,
+            phase: 0,
         }
     }
 
@@ -77,6 +85,7 @@ impl<'a> PointSolver<'a> {
             Ok((nx, w)) => {
                 self.work += w;
                 self.x = nx;
+                self.phase += 1;
                 self.strobe.push([nx.p, nx.v]);
                 Ok(())
             }
@@ -137,17 +146,35 @@ pub(super) struct Outcome {
     pub floquet: Option<super::Floquet>,
 }
 
-/// Solves one frequency point from `start`: settle, detect the period, measure.
+/// Where a point starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// At rest at the static deflection: the first point of a sweep.
+    Rest,
+    /// From the previous point's final state, whose period is a hint for
+    /// the branch being continued.
+    Continue { state: State, period: Option<u32> },
+}
+
+/// Solves one frequency point: settle, detect the period, measure.
 /// `index` and `direction` only label the result.
 pub fn solve_point(
     params: &Params,
     settings: &SweepSettings,
     (index, direction, omega): (usize, Direction, f64),
-    start: State,
-    first: bool,
+    start: Start,
     cancel: &dyn Fn() -> bool,
 ) -> SweepPoint {
-    let mut ps = PointSolver::new(params, settings, omega, start, cancel);
+    let (state, first, hint) = match start {
+        Start::Rest => (
+            super::static_state(params, &Gear::new(params, omega)),
+            true,
+            None,
+        ),
+        Start::Continue { state, period } => (state, false, period),
+    };
+    let mut ps = PointSolver::new(params, settings, omega, state, cancel);
+    ps.period_hint = hint.map(|m| m as usize);
     // The first point of a sweep comes from rest: marching settles it.
     // A fixed number of settling periods is a marching request.
     let shooting = settings.method == Method::Shoot && settings.settle == Settle::Auto;
@@ -155,7 +182,18 @@ pub fn solve_point(
         (true, true) => shoot::solve_from_rest(&mut ps),
         (true, false) => shoot::solve(&mut ps),
         (false, _) => march_point(&mut ps, first),
-    };
+    }
+    .and_then(|o| {
+        // A period-m orbit ends on the point of its cycle that a whole number
+        // of cycles from the start reaches: the next point's start, and so
+        // its branch, does not depend on how many periods this one took.
+        if let Some(m) = o.period {
+            while !ps.phase.is_multiple_of(m as u32) {
+                ps.period(&mut ())?;
+            }
+        }
+        Ok(o)
+    });
     let (metrics, status, o) = match result {
         Ok(o) => (o.metrics, Status::Ok, Some(o)),
         Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),

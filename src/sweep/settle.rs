@@ -88,6 +88,16 @@ impl Strobe {
             .unwrap_or(m)
     }
 
+    /// The period the newest states come closest to repeating with, long
+    /// before they have converged: a guess for Newton on the m-period map.
+    pub fn likely_period(&self) -> usize {
+        let d: Vec<(usize, f64)> = (1..=MAX_M)
+            .filter_map(|m| Some((m, self.diff(m, 0)?)))
+            .collect();
+        let best = d.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+        d.iter().find(|x| x.1 <= 2.0 * best).map_or(1, |x| x.0)
+    }
+
     /// The period seen in the newest states without the rate correction, for
     /// a fixed settling length that was not chosen by convergence.
     pub fn apparent_period(&self, tol: f64) -> Option<usize> {
@@ -163,5 +173,18 @@ mod tests {
             }
         }
         assert_eq!(found, Some(2));
+    }
+
+    #[test]
+    fn likely_period_guesses_a_slowly_settling_cycle() {
+        // period 2 with an error of 1e-2 that shrinks slowly (rate 0.95)
+        let mut s = Strobe::default();
+        for k in 0..20 {
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            let e = 1e-2 * 0.95f64.powi(k);
+            s.push([1.0 + 0.5 * sign + e, 0.3 * sign]);
+        }
+        assert_eq!(s.converged(1e-8), None);
+        assert_eq!(s.likely_period(), 2);
     }
 }

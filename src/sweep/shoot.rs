@@ -65,19 +65,22 @@ pub fn period_map(
 
 /// Newton corrections at most per attempt.
 const MAX_NEWTON: u32 = 8;
-/// Attempts (Newton, then march and Newton again) before marching to the cap.
-const ATTEMPTS: usize = 4;
-/// Periods marched between attempts.
+/// Periods marched after the first failed attempt, doubling up to the most.
 const MARCH_BETWEEN: u32 = 6;
+const MAX_MARCH_BETWEEN: u32 = 24;
 /// An orbit whose motion comes within this many start distances of a contact
 /// surface may lose or gain a contact on the way in: check by marching.
 const GRAZING_SAFETY: f64 = 4.0;
 /// Multipliers this close to the unit circle: the basin may be narrow.
 const NEAR_BIFURCATION: f64 = 0.95;
+/// After a jump, how much nearer the march must come to an orbit (relative to
+/// where Newton started) before the orbit is believed.
+const JUMP_SETTLED: f64 = 0.2;
 /// Periods marched toward a slowly attracting orbit, in units of its period.
 const SLOW_CHECK: u32 = 4;
-/// Periods a doubtful orbit is marched toward before it is believed.
-const MAX_VALIDATE: u32 = 16;
+/// Cycles (of m periods) a doubtful orbit is marched toward before it is
+/// given up.
+const MAX_VALIDATE_CYCLES: u32 = 8;
 
 /// A converged periodic orbit.
 #[derive(Clone, Copy)]
@@ -98,6 +101,7 @@ fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
 fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>, Stop> {
     let mut x = x0;
     let mut first_image = None;
+    let mut last_residual = f64::INFINITY;
     for it in 0..=MAX_NEWTON {
         if (ps.cancel)() {
             return Err(Stop::Cancelled);
@@ -118,6 +122,13 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         }
         // (Φ − I)·δ = −(P(x) − x)
         let r = [pm.end[0] - x[0], pm.end[1] - x[1]];
+        // Newton near its root shrinks the residual every step; growth after
+        // the first steps means there is no orbit here to converge to.
+        let residual = r[0].abs().max(r[1].abs());
+        if it >= 2 && residual > last_residual {
+            return Ok(None);
+        }
+        last_residual = residual;
         let a = [
             [pm.phi[0][0] - 1.0, pm.phi[0][1]],
             [pm.phi[1][0], pm.phi[1][1] - 1.0],
@@ -147,14 +158,14 @@ fn contact_margin(p_min: f64, p_max: f64, d: f64) -> f64 {
 
 /// Marches from `from` toward the orbit until `judge(periods, distance)` says
 /// it is clearly inside the orbit's basin (`Some(true)`) or clearly not.
-/// Returns the verdict and the last state.
+/// Returns the verdict, the last state and the periods marched.
 fn march_toward(
     ps: &mut PointSolver,
     from: [f64; 2],
     orbit: &Orbit,
     m: usize,
     judge: &dyn Fn(u32, f64) -> Option<bool>,
-) -> Result<(bool, State), Stop> {
+) -> Result<(bool, State, u32), Stop> {
     let e0 = max_norm(from, orbit.x);
     let mut x = State {
         p: from[0],
@@ -162,7 +173,7 @@ fn march_toward(
         mode: ps.gear.mode_of(from[0], from[1]),
     };
     let mut k = 0;
-    while k < MAX_VALIDATE {
+    while k < MAX_VALIDATE_CYCLES * m as u32 {
         for _ in 0..m {
             if (ps.cancel)() {
                 return Err(Stop::Cancelled);
@@ -183,25 +194,28 @@ fn march_toward(
         }
         let e = max_norm([x.p, x.v], orbit.x);
         if e > 2.0 * e0 {
-            return Ok((false, x));
+            return Ok((false, x, k));
         }
         if let Some(verdict) = judge(k, e) {
-            return Ok((verdict, x));
+            return Ok((verdict, x, k));
         }
     }
-    Ok((false, x))
+    Ok((false, x, k))
 }
 
 /// Solves a point that continues from the previous one (never the first of a sweep).
 pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
-    let mut m = 1usize;
-    for attempt in 0..ATTEMPTS {
+    let mut m = ps.period_hint.unwrap_or(1);
+    let cap = ps.settings.shoot_max_periods;
+    let mut gap = MARCH_BETWEEN;
+    for attempt in 0.. {
         let x0 = [ps.x.p, ps.x.v];
         let orbit = newton(ps, x0, m)?;
         // Where the march from x0 has got to, whatever Newton found.
+        // (state, periods it lies ahead of x0 along the march)
         let mut frontier = None;
         if let Some(o) = orbit.filter(|o| o.floquet.stable()) {
-            frontier = Some(o.first_image);
+            frontier = Some((o.first_image, m as u32));
             let e0 = max_norm(x0, o.x);
             // The march from x0 must behave as the linearisation predicts.
             let pred = [
@@ -211,7 +225,9 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
             let e1 = [o.first_image[0] - o.x[0], o.first_image[1] - o.x[1]];
             let linear = max_norm(e1, pred) <= 0.25 * e0 + 1e-9;
             if linear {
-                let saved = (ps.x, ps.strobe.clone());
+                // o.x continues x0's phase: it is the orbit point the march
+                // from x0 approaches every m periods.
+                let saved = (ps.x, ps.strobe.clone(), ps.phase);
                 ps.x = State {
                     p: o.x[0],
                     v: o.x[1],
@@ -221,20 +237,25 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
                 let grazing = margin < GRAZING_SAFETY * e0;
                 let near_fold = o.floquet.max_modulus() > NEAR_BIFURCATION;
+                // After a failed attempt the state is somewhere in a transient,
+                // not near a continued orbit: only marching says where it goes.
+                let jumping = attempt > 0;
                 // A grazing orbit must be approached until the contacts can no
                 // longer change; a slowly attracting one need only be seen
                 // coming nearer.
                 let judge = |k: u32, e: f64| {
                     if grazing {
                         (e <= margin / GRAZING_SAFETY).then_some(true)
+                    } else if jumping {
+                        (e <= JUMP_SETTLED * e0).then_some(true)
                     } else {
                         (k >= SLOW_CHECK * m as u32).then_some(e < e0)
                     }
                 };
-                let reached = if grazing || near_fold {
-                    let (ok, last) = march_toward(ps, o.first_image, &o, m, &judge)?;
+                let reached = if grazing || near_fold || jumping {
+                    let (ok, last, k) = march_toward(ps, o.first_image, &o, m, &judge)?;
                     if !ok {
-                        frontier = Some([last.p, last.v]);
+                        frontier = Some(([last.p, last.v], m as u32 + k));
                     }
                     ok
                 } else {
@@ -253,32 +274,33 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                         floquet: Some(o.floquet),
                     });
                 }
-                (ps.x, ps.strobe) = saved;
+                (ps.x, ps.strobe, ps.phase) = saved;
             }
         } else if let Some(o) = orbit {
-            frontier = Some(o.first_image);
+            frontier = Some((o.first_image, m as u32));
         }
         // Not taken: march on from where the march from x0 has got to, and
         // let marching itself say whether it settles (the sweep may be jumping).
-        if let Some(f) = frontier {
+        if let Some((f, ahead)) = frontier {
             ps.x = State {
                 p: f[0],
                 v: f[1],
                 mode: ps.gear.mode_of(f[0], f[1]),
             };
+            ps.phase += ahead;
             ps.strobe.push(f);
         }
-        let cap = ps.periods + MARCH_BETWEEN;
-        if let Some(mm) = march_auto(ps, cap)? {
+        if let Some(mm) = march_auto(ps, ps.periods + gap)? {
             return finish_marched(ps, mm);
         }
-        m = ps.strobe.apparent_period(1e-3).unwrap_or(1);
+        if ps.periods >= cap {
+            break;
+        }
+        // A long transient (after a jump) is tried ever less often.
+        gap = (2 * gap).min(MAX_MARCH_BETWEEN);
+        m = ps.strobe.likely_period();
     }
-    let cap = ps.settings.max_periods.max(ps.periods);
-    match march_auto(ps, cap)? {
-        Some(mm) => finish_marched(ps, mm),
-        None => finish_unsettled(ps),
-    }
+    finish_unsettled(ps)
 }
 
 /// The first point of a sweep, from rest: marching settles it (for at least

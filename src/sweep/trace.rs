@@ -1,7 +1,7 @@
 //! Time histories of a steady state (the paper's Fig. 3 b–d).
 
 use super::point::one_period;
-use super::{Status, SweepPoint, SweepSettings, solve_point, static_state};
+use super::{Start, Status, SweepPoint, SweepSettings, solve_point};
 use crate::integrate::dopri5::Dense;
 use crate::integrate::{Observer, State};
 use crate::model::{Gear, Mode, Params};
@@ -64,16 +64,14 @@ pub fn trace(
     per_period: usize,
 ) -> Result<(SweepPoint, Trace), Status> {
     let gear = Gear::new(params, omega);
-    let first = start.is_none();
-    let x0 = start.unwrap_or_else(|| static_state(params, &gear));
-    let point = solve_point(
-        params,
-        settings,
-        (0, Direction::Up, omega),
-        x0,
-        first,
-        &|| false,
-    );
+    let from = match start {
+        None => Start::Rest,
+        Some(state) => Start::Continue {
+            state,
+            period: None,
+        },
+    };
+    let point = solve_point(params, settings, (0, Direction::Up, omega), from, &|| false);
     if point.status != Status::Ok {
         return Err(point.status);
     }
