@@ -214,3 +214,35 @@ fn the_picker_shows_presets_with_titles() {
     assert!(screen.contains("fig12d"), "{screen}");
     assert!(screen.contains("Fig. 12(d)"), "{screen}");
 }
+
+/// Floquet stability on screen: points whose largest multiplier is close to
+/// the unit circle are marked on the chart, and the trace panel shows the
+/// traced point's multipliers.
+#[test]
+fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
+    use hypoid::sweep::Floquet;
+    let mut app = solved_app();
+    let glyphs = |app: &App| {
+        let screen = text(&render(app, &Theme::color(), 80, 24));
+        let chart_rows: String = screen.lines().take(13).collect();
+        (chart_rows.matches('!').count(), screen)
+    };
+    let (before, _) = glyphs(&app);
+    assert_eq!(before, 0, "no point is near a bifurcation yet");
+    // the points near ω = 1 of the up sweep: a complex pair of modulus 0.98
+    let mut marked = 0;
+    for sweep in [&mut app.main.up, &mut app.main.down] {
+        for p in sweep.iter_mut() {
+            let near = p.direction == Direction::Up && (p.omega - 1.0).abs() < 0.051;
+            let r: f64 = if near { 0.98 } else { 0.5 };
+            marked += near as usize;
+            p.floquet = Some(Floquet {
+                multipliers: [(0.0, r), (0.0, -r)],
+            });
+        }
+    }
+    assert!(marked >= 5);
+    let (after, screen) = glyphs(&app);
+    assert!(after >= 3, "near-bifurcation points not marked:\n{screen}");
+    assert!(screen.contains("|μ| 0.980 near bifurcation"), "{screen}");
+}

@@ -17,6 +17,26 @@ use ratatui::widgets::{Block, Chart, Dataset, GraphType};
 
 const CLASSES: [Impact; 3] = [Impact::None, Impact::Single, Impact::Double];
 
+/// Largest Floquet multiplier modulus above which a point is marked as close
+/// to a bifurcation (fold, period doubling): the branch may end nearby.
+pub const NEAR_BIFURCATION: f64 = 0.95;
+/// The mark drawn on such points.
+pub const BIFURCATION_GLYPH: char = '!';
+
+/// (ω, value) of the points of one sweep close to a bifurcation.
+fn near_bifurcation(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
+    points
+        .iter()
+        .filter(|p| p.status == Status::Ok)
+        .filter(|p| {
+            p.floquet
+                .is_some_and(|f| f.max_modulus() > NEAR_BIFURCATION)
+        })
+        .filter_map(|p| Some((p.omega, p.metrics.get(metric)?)))
+        .filter(|(_, y)| y.is_finite())
+        .collect()
+}
+
 /// (ω, value) of the solved points of one sweep, in sweep order.
 fn line(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
     points
@@ -74,19 +94,33 @@ fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
         .collect()
 }
 
-fn value_span(app: &App, dir: Direction, theme: &Theme, metric: &str) -> Vec<Span<'static>> {
+fn value_span(
+    app: &App,
+    dir: Direction,
+    theme: &Theme,
+    metric: &str,
+    with_multiplier: bool,
+) -> Vec<Span<'static>> {
     let arrow = if dir == Direction::Up { "↑" } else { "↓" };
     let p = app.main.at(dir, app.cursor, app.grid_len());
     match p {
         Some(p) if p.status == Status::Ok => {
             let v = p.metrics.get(metric).unwrap_or(f64::NAN);
-            vec![
+            let mut spans = vec![
                 Span::styled(format!(" {arrow}{v:.4} "), theme.sweep(dir)),
                 Span::styled(
                     format!("{} {}", impact_glyph(dir, p.impact), p.impact.name()),
                     theme.impact(dir, p.impact),
                 ),
-            ]
+            ];
+            if with_multiplier && let Some(f) = p.floquet {
+                let near = f.max_modulus() > NEAR_BIFURCATION;
+                spans.push(Span::styled(
+                    format!(" |μ|{:.3}", f.max_modulus()),
+                    if near { theme.error } else { theme.dim },
+                ));
+            }
+            spans
         }
         Some(p) => vec![Span::styled(
             format!(" {arrow}{}", p.status.name()),
@@ -121,8 +155,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let omega = app.cursor_omega();
 
     let mut readout = vec![Span::styled(format!(" ω {omega:.3}"), theme.cursor)];
+    // the multipliers' moduli fit beside the values on a wide chart; the
+    // trace panel shows the multipliers of the traced branch in full
+    let with_multiplier = area.width >= 72;
     for dir in DIRECTIONS {
-        readout.extend(value_span(app, dir, theme, metric));
+        readout.extend(value_span(app, dir, theme, metric, with_multiplier));
     }
     readout.push(Span::raw(" "));
     let block = Block::bordered()
@@ -158,6 +195,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .pinned
         .iter()
         .flat_map(|s: &Sweeps| DIRECTIONS.map(|d| line(s.get(d), metric)))
+        .collect();
+    let near: Vec<_> = DIRECTIONS
+        .iter()
+        .map(|&d| near_bifurcation(app.main.get(d), metric))
         .collect();
     let markers: Vec<_> = DIRECTIONS
         .iter()
@@ -206,6 +247,13 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .graph_type(GraphType::Scatter)
             .marker(Marker::Custom(impact_glyph(*d, *c)))
             .style(theme.impact(*d, *c))
+    }));
+    sets.extend(near.iter().map(|pts| {
+        Dataset::default()
+            .data(pts)
+            .graph_type(GraphType::Scatter)
+            .marker(Marker::Custom(BIFURCATION_GLYPH))
+            .style(theme.error)
     }));
 
     let chart = Chart::new(sets)

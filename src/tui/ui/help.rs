@@ -36,6 +36,13 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
         }
         lines.push(Line::from(spans));
     }
+    lines.push(Line::from(vec![
+        Span::styled(format!(" {}", super::chart::BIFURCATION_GLYPH), theme.error),
+        Span::raw(format!(
+            " near a bifurcation: |μ| > {}",
+            super::chart::NEAR_BIFURCATION
+        )),
+    ]));
     lines
 }
 

@@ -5,11 +5,12 @@
 use super::super::app::{App, TraceState};
 use super::super::theme::Theme;
 use super::axis;
+use crate::sweep::SweepPoint;
 use crate::sweep::trace::Trace;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
-use ratatui::text::Line;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
@@ -23,11 +24,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 "↓"
             };
             let title = format!(" p(t) ω {:.3}{arrow} ", trace.omega);
-            Some((trace, title))
+            Some((trace, title, *direction))
         }
         _ => None,
     };
-    let Some((tr, title)) = trace else {
+    let Some((tr, title, direction)) = trace else {
         let text = match &app.trace {
             TraceState::Pending { omega, direction } => {
                 format!("tracing ω {omega:.3} on the {} branch…", direction.name())
@@ -47,8 +48,52 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         return;
     };
     let marker = app.marker.marker();
-    render_time(frame, time_area, tr, &title, marker, theme);
+    let point = app
+        .main
+        .get(direction)
+        .iter()
+        .find(|p| (p.omega - tr.omega).abs() < 1e-12);
+    let stability = point.map(|p| stability_line(p, theme)).unwrap_or_default();
+    render_time(frame, time_area, tr, (&title, stability), marker, theme);
     render_phase(frame, phase_area, tr, marker, theme);
+}
+
+/// How the traced point was solved and its Floquet multipliers.
+fn stability_line(p: &SweepPoint, theme: &Theme) -> Line<'static> {
+    let how = format!(" {}", p.solved_by.name().replace('_', "+"));
+    let Some(f) = p.floquet else {
+        let what = match p.period {
+            None => " no period found".to_string(),
+            Some(m) => format!(" period {m}"),
+        };
+        return Line::from(vec![
+            Span::styled(what, theme.dim),
+            Span::styled(format!("{how} "), theme.dim),
+        ]);
+    };
+    let [(re, im), (re2, _)] = f.multipliers;
+    let period = match p.period {
+        Some(m) if m > 1 => format!(" P{m}"),
+        _ => String::new(),
+    };
+    let near = f.max_modulus() > super::chart::NEAR_BIFURCATION;
+    // the multipliers themselves while stable; their modulus where it decides
+    let (text, style) = if !f.stable() {
+        (format!(" |μ| {:.3} unstable", f.max_modulus()), theme.error)
+    } else if near {
+        (
+            format!(" |μ| {:.3} near bifurcation", f.max_modulus()),
+            theme.error,
+        )
+    } else if im != 0.0 {
+        (format!(" μ {re:.2}±{:.2}i stable", im.abs()), theme.dim)
+    } else {
+        (format!(" μ {re:.2}, {re2:.2} stable"), theme.dim)
+    };
+    Line::from(vec![
+        Span::styled(text, style),
+        Span::styled(format!("{period}{how} "), theme.dim),
+    ])
 }
 
 fn line_set(data: &[(f64, f64)], marker: ratatui::symbols::Marker, style: Style) -> Dataset<'_> {
@@ -68,7 +113,7 @@ fn render_time(
     frame: &mut Frame,
     area: Rect,
     tr: &Trace,
-    title: &str,
+    (title, stability): (&str, Line<'static>),
     marker: ratatui::symbols::Marker,
     theme: &Theme,
 ) {
@@ -101,7 +146,8 @@ fn render_time(
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(title.to_string(), theme.title))
-        .title(Line::styled(" ─±d ", theme.contact).right_aligned());
+        .title(Line::styled(" ─±d ", theme.contact).right_aligned())
+        .title_bottom(stability);
     let chart = Chart::new(sets)
         .block(block)
         .x_axis(x)
