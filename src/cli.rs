@@ -196,6 +196,11 @@ pub struct BenchCmd {
     /// where the up and down sweeps agree.
     #[arg(long)]
     pub check: bool,
+    /// Also time the explorer's path: a parameter change submitted to the
+    /// background worker until its first point arrives, and until the whole
+    /// curve has (as when a key is pressed).
+    #[arg(long)]
+    pub latency: bool,
 }
 
 /// The preset with `--set` overrides applied, validated.
@@ -431,6 +436,9 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         best * 2.0 * 1e9 / evals as f64
     );
     println!("failed points {failed}, no period found {unsettled}");
+    if cmd.latency {
+        latency(&preset.params, &s, cmd.repeat.max(1));
+    }
     if cmd.check {
         let mut tight = s.clone();
         tight.tol.rtol /= 100.0;
@@ -443,6 +451,48 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// Times jobs through the explorer's worker, each with rk nudged as an arrow
+/// key would, from submission to the first point and to the last.
+fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
+    use crate::worker::{Curve, Report, SweepJob, Worker};
+    let worker = Worker::spawn();
+    let (mut first, mut whole) = (Vec::new(), Vec::new());
+    let n = s.grid.len();
+    for g in 1..=u64::from(repeat) {
+        let mut p = params.clone();
+        p.rk += 0.01 * g as f64;
+        let t0 = Instant::now();
+        worker.submit(SweepJob {
+            generation: g,
+            settings: s.clone(),
+            curves: vec![(Curve::Main, p)],
+        });
+        let (mut got_first, mut finished) = (None, 0);
+        while finished < 2 {
+            match worker.reports().recv() {
+                Ok(Report::Point { generation, .. }) if generation == g => {
+                    got_first.get_or_insert(t0.elapsed());
+                }
+                Ok(Report::Finished { generation, .. }) if generation == g => finished += 1,
+                Ok(Report::Failed { generation, .. }) if generation == g => finished += 1,
+                Ok(_) => {}
+                Err(_) => return,
+            }
+        }
+        first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
+        whole.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    let stats = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v[v.len() / 2], v[v.len() - 1])
+    };
+    let (f_med, f_max) = stats(&mut first);
+    let (w_med, w_max) = stats(&mut whole);
+    println!(
+        "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
+    );
 }
 
 /// Largest relative F RMS deviation from a reference sweep, over the points

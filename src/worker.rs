@@ -215,6 +215,11 @@ fn sweep_loop(
                         curve: *curve,
                         point,
                     });
+                    // Two solver threads fill a 2-core machine: without a
+                    // yield the UI thread, woken by this point, waited a time
+                    // slice to draw it (first point 2.5 ms median, 5 ms max,
+                    // against 0.25 ms / 0.6 ms with it: `hypoid bench --latency`).
+                    thread::yield_now();
                     ControlFlow::Continue(())
                 })
             }));

@@ -76,6 +76,10 @@ const NEAR_BIFURCATION: f64 = 0.95;
 /// After a jump, how much nearer the march must come to an orbit (relative to
 /// where Newton started) before the orbit is believed.
 const JUMP_SETTLED: f64 = 0.2;
+/// From rest, how much nearer the march must come to an orbit, and in how
+/// many periods at most.
+const FROM_REST_SETTLED: f64 = 0.05;
+const FROM_REST_CYCLES: u32 = 40;
 /// Periods marched toward a slowly attracting orbit, in units of its period.
 const SLOW_CHECK: u32 = 4;
 /// Cycles (of m periods) a doubtful orbit is marched toward before it is
@@ -163,7 +167,7 @@ fn march_toward(
     ps: &mut PointSolver,
     from: [f64; 2],
     orbit: &Orbit,
-    m: usize,
+    (m, max_cycles): (usize, u32),
     judge: &dyn Fn(u32, f64) -> Option<bool>,
 ) -> Result<(bool, State, u32), Stop> {
     let e0 = max_norm(from, orbit.x);
@@ -173,7 +177,7 @@ fn march_toward(
         mode: ps.gear.mode_of(from[0], from[1]),
     };
     let mut k = 0;
-    while k < MAX_VALIDATE_CYCLES * m as u32 {
+    while k < max_cycles * m as u32 {
         for _ in 0..m {
             if (ps.cancel)() {
                 return Err(Stop::Cancelled);
@@ -253,7 +257,8 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                     }
                 };
                 let reached = if grazing || near_fold || jumping {
-                    let (ok, last, k) = march_toward(ps, o.first_image, &o, m, &judge)?;
+                    let (ok, last, k) =
+                        march_toward(ps, o.first_image, &o, (m, MAX_VALIDATE_CYCLES), &judge)?;
                     if !ok {
                         frontier = Some(([last.p, last.v], m as u32 + k));
                     }
@@ -306,6 +311,30 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 /// The first point of a sweep, from rest: marching settles it (for at least
 /// `settle_first` periods, as in marching), then its stability is examined.
 pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
+    // Newton straight from rest, believed only once the march from rest is
+    // seen closing in on the orbit: a sweep's first point on screen at once.
+    let x0 = [ps.x.p, ps.x.v];
+    if let Some(o) = newton(ps, x0, 1)?.filter(|o| o.floquet.stable()) {
+        let e0 = max_norm(x0, o.x);
+        let judge = |_, e: f64| (e <= FROM_REST_SETTLED * e0).then_some(true);
+        let (ok, _, _) = march_toward(ps, o.first_image, &o, (1, FROM_REST_CYCLES), &judge)?;
+        if ok {
+            ps.x = State {
+                p: o.x[0],
+                v: o.x[1],
+                mode: ps.gear.mode_of(o.x[0], o.x[1]),
+            };
+            let metrics = ps.measure(ps.window(Some(1)))?;
+            return Ok(Outcome {
+                metrics,
+                period: Some(1),
+                solved_by: SolvedBy::Newton,
+                newton_iterations: o.iterations,
+                floquet: Some(o.floquet),
+            });
+        }
+    }
+    // Otherwise marching settles it, for `settle_first` periods at least.
     let s = ps.settings;
     let cap = s.max_periods.max(s.settle_first);
     while ps.periods < s.settle_first {
