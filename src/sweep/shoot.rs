@@ -75,7 +75,7 @@ const GRAZING_SAFETY: f64 = 4.0;
 const NEAR_BIFURCATION: f64 = 0.95;
 /// After a jump, how much nearer the march must come to an orbit (relative to
 /// where Newton started) before the orbit is believed.
-const JUMP_SETTLED: f64 = 0.2;
+const JUMP_SETTLED: f64 = 0.5;
 /// From rest, how much nearer the march must come to an orbit, and in how
 /// many periods at most.
 const FROM_REST_SETTLED: f64 = 0.05;
@@ -240,7 +240,8 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 let metrics = ps.measure(ps.window(Some(m)))?;
                 let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
                 let grazing = margin < GRAZING_SAFETY * e0;
-                let near_fold = o.floquet.max_modulus() > NEAR_BIFURCATION;
+                let rho = o.floquet.max_modulus();
+                let near_fold = rho > NEAR_BIFURCATION;
                 // After a failed attempt the state is somewhere in a transient,
                 // not near a continued orbit: only marching says where it goes.
                 let jumping = attempt > 0;
@@ -251,7 +252,11 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                     if grazing {
                         (e <= margin / GRAZING_SAFETY).then_some(true)
                     } else if jumping {
-                        (e <= JUMP_SETTLED * e0).then_some(true)
+                        // closing in as the multipliers say it should
+                        let cycles = k / m as u32;
+                        let expected = rho.powi(cycles as i32) * e0;
+                        (cycles >= 3 && e <= JUMP_SETTLED * e0 && e <= 2.0 * expected)
+                            .then_some(true)
                     } else {
                         (k >= SLOW_CHECK * m as u32).then_some(e < e0)
                     }

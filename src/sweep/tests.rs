@@ -75,6 +75,7 @@ fn a_diverging_point_is_flagged_and_the_sweep_goes_on() {
             to: 2.0,
             step: 0.5,
         },
+        method: Method::March,
         ..SweepSettings::default()
     };
     let pts = collect(&p, &settings, Direction::Down);
