@@ -138,22 +138,31 @@ fn render_time(
         .into_iter()
         .map(|p| [(0.0, p), (t_end, p)])
         .collect();
-    let mut sets: Vec<_> = walls
-        .iter()
-        .map(|w| line_set(w, marker, theme.contact))
-        .collect();
-    sets.push(line_set(&pts, marker, theme.trace));
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(title.to_string(), theme.title))
         .title(Line::styled(" ─±d ", theme.contact).right_aligned())
         .title_bottom(stability);
-    let chart = Chart::new(sets)
+    let chart = with_walls(&walls, &pts, marker, theme)
         .block(block)
         .x_axis(x)
-        .y_axis(y)
-        .legend_position(None);
+        .y_axis(y);
     frame.render_widget(chart, area);
+}
+
+/// The trajectory over the contact surfaces.
+fn with_walls<'a>(
+    walls: &'a [[(f64, f64); 2]],
+    pts: &'a [(f64, f64)],
+    marker: ratatui::symbols::Marker,
+    theme: &Theme,
+) -> Chart<'a> {
+    let mut sets: Vec<_> = walls
+        .iter()
+        .map(|w| line_set(w, marker, theme.contact))
+        .collect();
+    sets.push(line_set(pts, marker, theme.trace));
+    Chart::new(sets).legend_position(None)
 }
 
 fn render_phase(
@@ -176,18 +185,12 @@ fn render_phase(
         .into_iter()
         .map(|p| [(p, v0), (p, v1)])
         .collect();
-    let mut sets: Vec<_> = walls
-        .iter()
-        .map(|w| line_set(w, marker, theme.contact))
-        .collect();
-    sets.push(line_set(&pts, marker, theme.trace));
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(" p' vs p ", theme.title));
-    let chart = Chart::new(sets)
+    let chart = with_walls(&walls, &pts, marker, theme)
         .block(block)
         .x_axis(x)
-        .y_axis(y)
-        .legend_position(None);
+        .y_axis(y);
     frame.render_widget(chart, area);
 }
