@@ -1,12 +1,12 @@
 //! App state transitions driven by key events: no terminal, no threads.
 
-use hypoid::model::Params;
-use hypoid::sweep::{Direction, Grid, Impact, Metrics, Status, SweepPoint, SweepSettings};
+mod common;
+use common::template;
+use hypoid::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
 use hypoid::tui::rows::Row;
 use hypoid::worker::{Curve, Report};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
-use std::sync::OnceLock;
 
 fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
     app.on_key(&KeyEvent::new(code, KeyModifiers::NONE))
@@ -29,22 +29,6 @@ fn select(app: &mut App, row: Row) {
     while app.row() != row {
         press(app, KeyCode::Down);
     }
-}
-
-/// A real solved point, so that the literal survives new fields in the core.
-fn template() -> SweepPoint {
-    static T: OnceLock<SweepPoint> = OnceLock::new();
-    *T.get_or_init(|| {
-        let settings = SweepSettings {
-            grid: Grid {
-                from: 1.0,
-                to: 1.0,
-                step: 0.1,
-            },
-            ..SweepSettings::default()
-        };
-        hypoid::sweep::collect(&Params::default(), &settings, Direction::Up)[0]
-    })
 }
 
 fn point(dir: Direction, index: usize, omega: f64) -> SweepPoint {

@@ -1,9 +1,10 @@
 //! Rendering into ratatui's TestBackend: panels, a chart with data, the help
 //! overlay, the too-small message, and the monochrome theme.
 
-use hypoid::model::Params;
+mod common;
+use common::template;
 use hypoid::sweep::trace::Trace;
-use hypoid::sweep::{Direction, Grid, Impact, Metrics, Status, SweepPoint, SweepSettings};
+use hypoid::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid::tui::app::{App, TraceState};
 use hypoid::tui::keys::BINDINGS;
 use hypoid::tui::theme::Theme;
@@ -13,7 +14,6 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier};
-use std::sync::OnceLock;
 
 fn text(buf: &Buffer) -> String {
     let w = buf.area.width as usize;
@@ -29,22 +29,6 @@ fn render(app: &App, theme: &Theme, w: u16, h: u16) -> Buffer {
     let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
     t.draw(|f| ui::draw(f, app, theme)).unwrap();
     t.backend().buffer().clone()
-}
-
-/// A real solved point, so that the literal survives new fields in the core.
-fn template() -> SweepPoint {
-    static T: OnceLock<SweepPoint> = OnceLock::new();
-    *T.get_or_init(|| {
-        let settings = SweepSettings {
-            grid: Grid {
-                from: 1.0,
-                to: 1.0,
-                step: 0.1,
-            },
-            ..SweepSettings::default()
-        };
-        hypoid::sweep::collect(&Params::default(), &settings, Direction::Up)[0]
-    })
 }
 
 fn point(dir: Direction, index: usize, omega: f64, f_rms: f64, impact: Impact) -> SweepPoint {
