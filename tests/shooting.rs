@@ -36,8 +36,12 @@ fn monodromy_matches_central_differences_only_with_saltation() {
     };
     let x = [end.end.p, end.end.v];
     let mut w = Work::default();
-    let with = period_map(&gear, tol, x, 1, true, &mut w).unwrap().phi;
-    let without = period_map(&gear, tol, x, 1, false, &mut w).unwrap().phi;
+    let with = period_map(&gear, tol, (x, 1), true, &mut w, &mut ())
+        .unwrap()
+        .phi;
+    let without = period_map(&gear, tol, (x, 1), false, &mut w, &mut ())
+        .unwrap()
+        .phi;
     let h = 1e-6;
     let mut worst_with: f64 = 0.0;
     let mut worst_without: f64 = 0.0;
@@ -46,8 +50,12 @@ fn monodromy_matches_central_differences_only_with_saltation() {
         let mut xm = x;
         xp[j] += h;
         xm[j] -= h;
-        let fp = period_map(&gear, tol, xp, 1, true, &mut w).unwrap().end;
-        let fm = period_map(&gear, tol, xm, 1, true, &mut w).unwrap().end;
+        let fp = period_map(&gear, tol, (xp, 1), true, &mut w, &mut ())
+            .unwrap()
+            .end;
+        let fm = period_map(&gear, tol, (xm, 1), true, &mut w, &mut ())
+            .unwrap()
+            .end;
         for i in 0..2 {
             let fd = (fp[i] - fm[i]) / (2.0 * h);
             worst_with = worst_with.max((with[i][j] - fd).abs() / (1.0 + fd.abs()));
@@ -78,7 +86,15 @@ fn linear_oscillator_multipliers_have_the_closed_form_modulus() {
             rtol: 1e-11,
             atol: 1e-11,
         };
-        let pm = period_map(&gear, tol, [3.0, 0.1], 1, true, &mut Work::default()).unwrap();
+        let pm = period_map(
+            &gear,
+            tol,
+            ([3.0, 0.1], 1),
+            true,
+            &mut Work::default(),
+            &mut (),
+        )
+        .unwrap();
         let f = Floquet::from_monodromy(pm.phi);
         let exact = (-p.zeta * 2.0 * std::f64::consts::PI / omega).exp();
         assert!(

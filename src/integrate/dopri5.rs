@@ -175,6 +175,12 @@ impl<const N: usize> Dense<N> {
         r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
     }
 
+    /// The first two components: (p, v) of the gear pair.
+    #[inline(always)]
+    pub fn state(&self, th: f64) -> [f64; 2] {
+        [self.component(0, th), self.component(1, th)]
+    }
+
     pub fn eval(&self, th: f64) -> Vector<N> {
         std::array::from_fn(|i| self.component(i, th))
     }

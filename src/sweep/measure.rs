@@ -159,8 +159,8 @@ impl<'a> Measure<'a> {
         }
     }
 
-    fn force(&self, dense: &Dense<2>, th: f64, mode: Mode) -> f64 {
-        let y = dense.eval(th);
+    fn force<const N: usize>(&self, dense: &Dense<N>, th: f64, mode: Mode) -> f64 {
+        let y = dense.state(th);
         self.gear
             .mesh_force_at(self.clock.phase(dense.time(th)), y[0], y[1], mode)
     }
@@ -190,8 +190,10 @@ fn golden(g: impl Fn(f64) -> f64, sign: f64, mut a: f64, mut b: f64) -> f64 {
     sign * gc.max(gd)
 }
 
-impl Observer for Measure<'_> {
-    fn piece(&mut self, dense: &Dense<2>, th_end: f64, mode: Mode) {
+// Generic over the state size: the variational equations' last Newton period
+// is measured as it is integrated.
+impl<const N: usize> Observer<N> for Measure<'_> {
+    fn piece(&mut self, dense: &Dense<N>, th_end: f64, mode: Mode) {
         let h = dense.h * th_end;
         if h <= 0.0 {
             return;
@@ -207,7 +209,7 @@ impl Observer for Measure<'_> {
         for (i, x) in GL_X.iter().enumerate() {
             let th = x * th_end;
             ths[i + 1] = th;
-            let y = dense.eval(th);
+            let y = dense.state(th);
             let f = self.force(dense, th, mode) - self.f_ref;
             let p = y[0] - self.p_ref;
             self.f1 += h * GL_W[i] * f;
@@ -219,7 +221,7 @@ impl Observer for Measure<'_> {
             vs[i + 1] = y[1];
         }
         for &j in &[0usize, 6] {
-            let y = dense.eval(ths[j]);
+            let y = dense.state(ths[j]);
             ps[j] = y[0];
             vs[j] = y[1];
             fs[j] = self.force(dense, ths[j], mode);

@@ -8,11 +8,13 @@
 //! into it; otherwise the point marches (this is how a sweep jumps) and tries
 //! Newton again from the marched state.
 
+use super::Metrics;
+use super::measure::Measure;
 use super::point::{Outcome, PointSolver, Stop, initial_step};
 use super::settle::dist;
 use super::{Floquet, SolvedBy};
 use crate::integrate::variational::{self, Variational};
-use crate::integrate::{Failure, State, Tolerances, Work, advance_system};
+use crate::integrate::{Failure, Observer, State, Tolerances, Work, advance_system};
 use crate::model::Gear;
 
 /// The m-period map from x and its monodromy matrix.
@@ -26,10 +28,10 @@ pub struct PeriodMap {
 pub fn period_map(
     gear: &Gear,
     tol: Tolerances,
-    x: [f64; 2],
-    m: usize,
+    (x, m): ([f64; 2], usize),
     saltation: bool,
     work: &mut Work,
+    obs: &mut impl Observer<6>,
 ) -> Result<PeriodMap, Failure> {
     let sys = Variational { gear, saltation };
     let mut y = variational::start(x);
@@ -43,7 +45,7 @@ pub fn period_map(
             y,
             mode,
             initial_step(gear),
-            &mut (),
+            obs,
         );
         match r {
             Ok((ny, nm, w)) => {
@@ -63,6 +65,9 @@ pub fn period_map(
     })
 }
 
+/// A first residual below this (relative to the state) makes the next
+/// iteration likely the last; far from an orbit (chaos) it rarely is.
+const LIKELY_LAST: f64 = 0.01;
 /// Newton corrections at most per attempt.
 const MAX_NEWTON: u32 = 8;
 /// Periods marched after the first failed attempt, doubling up to the most.
@@ -95,6 +100,9 @@ struct Orbit {
     iterations: u32,
     /// P^m(x0): the march from the starting state, m periods on.
     first_image: [f64; 2],
+    /// The steady state measured along the converging iteration, when the
+    /// measured window is one cycle.
+    metrics: Option<Metrics>,
 }
 
 fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -106,12 +114,26 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
     let mut x = x0;
     let mut first_image = None;
     let mut last_residual = f64::INFINITY;
+    let gear = ps.gear;
+    let f_ref = (1.0 + ps.params.eta) * ps.params.tp;
+    let p_ref = ps.params.static_deflection();
+    // (not where the branch came out of chaos: Newton rarely converges there)
+    let one_cycle = ps.window(Some(m)) == m as u32 && ps.period_hint.is_some();
     for it in 0..=MAX_NEWTON {
         if (ps.cancel)() {
             return Err(Stop::Cancelled);
         }
         ps.periods += m as u32;
-        let Ok(pm) = period_map(&ps.gear, ps.settings.tol, x, m, true, &mut ps.work) else {
+        // After one correction the map is nearly linear (the next residual
+        // ~1e-10 after a first of ~1e-2), so this iteration is likely the
+        // last: its trajectory is the orbit, measured on the way.
+        let likely_last = it > 0 && last_residual < LIKELY_LAST * (1.0 + x[0].abs());
+        let mut meas = (one_cycle && likely_last).then(|| Measure::new(&gear, f_ref, p_ref));
+        let mapped = match meas.as_mut() {
+            Some(obs) => period_map(&gear, ps.settings.tol, (x, m), true, &mut ps.work, obs),
+            None => period_map(&gear, ps.settings.tol, (x, m), true, &mut ps.work, &mut ()),
+        };
+        let Ok(pm) = mapped else {
             return Ok(None);
         };
         let first = *first_image.get_or_insert(pm.end);
@@ -122,6 +144,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
                 phi: pm.phi,
                 iterations: it,
                 first_image: first,
+                metrics: meas.map(|m| m.metrics()),
             }));
         }
         // (Φ − I)·δ = −(P(x) − x)
@@ -148,6 +171,20 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         x = [x[0] + d[0], x[1] + d[1]];
     }
     Ok(None)
+}
+
+/// Puts the point on the orbit and measures it, unless Newton's last
+/// iteration already did.
+fn on_orbit(ps: &mut PointSolver, o: &Orbit, m: usize) -> Result<Metrics, Stop> {
+    ps.x = State {
+        p: o.x[0],
+        v: o.x[1],
+        mode: ps.gear.mode_of(o.x[0], o.x[1]),
+    };
+    match o.metrics {
+        Some(metrics) => Ok(metrics),
+        None => ps.measure(ps.window(Some(m))),
+    }
 }
 
 /// Closest approach of the orbit's extremes to a contact surface it might
@@ -232,12 +269,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 // o.x continues x0's phase: it is the orbit point the march
                 // from x0 approaches every m periods.
                 let saved = (ps.x, ps.strobe.clone(), ps.phase);
-                ps.x = State {
-                    p: o.x[0],
-                    v: o.x[1],
-                    mode: ps.gear.mode_of(o.x[0], o.x[1]),
-                };
-                let metrics = ps.measure(ps.window(Some(m)))?;
+                let metrics = on_orbit(ps, &o, m)?;
                 let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
                 let grazing = margin < GRAZING_SAFETY * e0;
                 let rho = o.floquet.max_modulus();
@@ -324,12 +356,7 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         let judge = |_, e: f64| (e <= FROM_REST_SETTLED * e0).then_some(true);
         let (ok, _, _) = march_toward(ps, o.first_image, &o, (1, FROM_REST_CYCLES), &judge)?;
         if ok {
-            ps.x = State {
-                p: o.x[0],
-                v: o.x[1],
-                mode: ps.gear.mode_of(o.x[0], o.x[1]),
-            };
-            let metrics = ps.measure(ps.window(Some(1)))?;
+            let metrics = on_orbit(ps, &o, 1)?;
             return Ok(Outcome {
                 metrics,
                 period: Some(1),
@@ -379,9 +406,16 @@ fn finish_unsettled(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
     let x = [ps.x.p, ps.x.v];
     ps.periods += m as u32;
-    let floquet = period_map(&ps.gear, ps.settings.tol, x, m, true, &mut ps.work)
-        .ok()
-        .map(|pm| Floquet::from_monodromy(pm.phi));
+    let floquet = period_map(
+        &ps.gear,
+        ps.settings.tol,
+        (x, m),
+        true,
+        &mut ps.work,
+        &mut (),
+    )
+    .ok()
+    .map(|pm| Floquet::from_monodromy(pm.phi));
     let metrics = ps.measure(ps.window(Some(m)))?;
     Ok(Outcome {
         metrics,
