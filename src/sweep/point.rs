@@ -74,26 +74,33 @@ impl<'a> PointSolver<'a> {
         }
     }
 
-    /// One period of marching, with `obs` watching.
-    pub fn period(&mut self, obs: &mut impl Observer) -> Result<(), Stop> {
+    /// One period from any state, counted in this point's cost; the point's
+    /// own state is left as it is.
+    pub fn period_from(&mut self, x: State, obs: &mut impl Observer) -> Result<State, Stop> {
         if (self.cancel)() {
             return Err(Stop::Cancelled);
         }
-        let r = one_period(&self.gear, self.settings.tol, self.x, obs);
+        let r = one_period(&self.gear, self.settings.tol, x, obs);
         self.periods += 1;
         match r {
             Ok((nx, w)) => {
                 self.work += w;
-                self.x = nx;
-                self.phase += 1;
-                self.strobe.push([nx.p, nx.v]);
-                Ok(())
+                Ok(nx)
             }
             Err((f, w)) => {
                 self.work += w;
                 Err(Stop::Failed(f))
             }
         }
+    }
+
+    /// One period of marching, with `obs` watching.
+    pub fn period(&mut self, obs: &mut impl Observer) -> Result<(), Stop> {
+        let nx = self.period_from(self.x, obs)?;
+        self.x = nx;
+        self.phase += 1;
+        self.strobe.push([nx.p, nx.v]);
+        Ok(())
     }
 
     /// Marches up to `cap` periods in all; in auto mode stops once the

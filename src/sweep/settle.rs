@@ -33,10 +33,6 @@ pub(super) fn dist(a: &[f64; 2], b: &[f64; 2]) -> f64 {
 }
 
 impl Strobe {
-    pub fn clear(&mut self) {
-        self.states.clear();
-    }
-
     pub fn push(&mut self, x: [f64; 2]) {
         if self.states.len() == 3 * MAX_M + 1 {
             self.states.pop_front();

@@ -216,22 +216,8 @@ fn march_toward(
     let mut k = 0;
     while k < max_cycles * m as u32 {
         for _ in 0..m {
-            if (ps.cancel)() {
-                return Err(Stop::Cancelled);
-            }
-            let r = super::point::one_period(&ps.gear, ps.settings.tol, x, &mut ());
-            ps.periods += 1;
+            x = ps.period_from(x, &mut ())?;
             k += 1;
-            match r {
-                Ok((nx, w)) => {
-                    ps.work += w;
-                    x = nx;
-                }
-                Err((f, w)) => {
-                    ps.work += w;
-                    return Err(Stop::Failed(f));
-                }
-            }
         }
         let e = max_norm([x.p, x.v], orbit.x);
         if e > 2.0 * e0 {
@@ -244,7 +230,9 @@ fn march_toward(
     Ok((false, x, k))
 }
 
-/// Solves a point that continues from the previous one (never the first of a sweep).
+/// Solves a point that continues from the previous one (never the first of a
+/// sweep). Shooting runs with `Settle::Auto` only, so `ps.march` here stops
+/// once the stroboscopic map has converged.
 pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     let mut m = ps.period_hint.unwrap_or(1);
     let cap = ps.settings.shoot_max_periods;
@@ -332,7 +320,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
             ps.phase += ahead;
             ps.strobe.push(f);
         }
-        if let Some(mm) = march_auto(ps, ps.periods + gap)? {
+        if let Some(mm) = ps.march(0, ps.periods + gap)? {
             return finish_marched(ps, mm);
         }
         if ps.periods >= cap {
@@ -373,21 +361,10 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         ps.period(&mut ())?;
     }
     let converged = ps.strobe.converged(s.settle_tol);
-    match converged.map_or_else(|| march_auto(ps, cap), |m| Ok(Some(m)))? {
+    match converged.map_or_else(|| ps.march(0, cap), |m| Ok(Some(m)))? {
         Some(m) => finish_marched(ps, m),
         None => finish_unsettled(ps),
     }
-}
-
-/// Marches until the stroboscopic map converges or `cap` periods are spent.
-fn march_auto(ps: &mut PointSolver, cap: u32) -> Result<Option<usize>, Stop> {
-    while ps.periods < cap {
-        ps.period(&mut ())?;
-        if let Some(m) = ps.strobe.converged(ps.settings.settle_tol) {
-            return Ok(Some(m));
-        }
-    }
-    Ok(None)
 }
 
 /// A point that marched to the cap without settling: measured over the long window.
