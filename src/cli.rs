@@ -1,13 +1,16 @@
 //! The headless command line: argument types and the subcommands that drive
 //! the core for batch work and scripts. No numerics of its own.
 
-use crate::export;
-use crate::model::Params;
-use crate::preset::{self, Preset};
-use crate::sweep::{self, Direction, Settle, SweepPoint, SweepSettings};
 use clap::{Args, ValueEnum};
+use hypoid_core::Params;
+use hypoid_core::export;
+use hypoid_core::names::Named;
+use hypoid_core::preset::{self, Preset};
+use hypoid_core::{
+    self as core, Direction, Method, ParamId, Settle, Status, SweepPoint, SweepSettings,
+    Tolerances, Violation,
+};
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// An error and the exit code it maps to.
 #[derive(Debug)]
@@ -70,11 +73,16 @@ pub struct SolveArgs {
     /// How each point reaches its steady state: `shoot` (Newton on the period
     /// map, checked against marching; reports Floquet stability) or `march`
     /// (time-marching only). `--settle N` always marches.
-    #[arg(long, value_enum, default_value = "shoot")]
-    pub method: MethodArg,
+    #[arg(long, default_value = "shoot", value_parser = named::<Method>)]
+    pub method: Method,
     /// Relative and absolute local error tolerance of the integrator.
     #[arg(long, default_value_t = SweepSettings::default().tol.rtol)]
     pub rtol: f64,
+}
+
+/// A core enum from its serde name (`shoot`, `up`), listing the names when wrong.
+pub fn named<T: Named>(s: &str) -> std::result::Result<T, String> {
+    T::parse(s).ok_or_else(|| format!("expected {}", T::choices()))
 }
 
 fn parse_settle(s: &str) -> std::result::Result<Settle, String> {
@@ -97,12 +105,6 @@ pub struct GridArgs {
     /// Grid step in ω (default: the preset's).
     #[arg(long)]
     pub step: Option<f64>,
-}
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MethodArg {
-    March,
-    Shoot,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -157,8 +159,8 @@ pub struct TraceCmd {
     /// Reach ω along a sweep (`up` from the grid's lowest ω, `down` from its
     /// highest) instead of settling from rest: picks a branch where the
     /// response is multi-valued.
-    #[arg(long, value_enum)]
-    pub branch: Option<Branch>,
+    #[arg(long, value_parser = named::<Direction>)]
+    pub branch: Option<Direction>,
     #[command(flatten)]
     pub grid: GridArgs,
     /// Output format.
@@ -170,43 +172,16 @@ pub struct TraceCmd {
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Branch {
-    Up,
-    Down,
-}
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceFormat {
     Csv,
     Json,
-}
-
-#[derive(Args, Debug)]
-pub struct BenchCmd {
-    #[command(flatten)]
-    pub case: CaseArgs,
-    #[command(flatten)]
-    pub solve: SolveArgs,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    /// Runs to time; the fastest is reported.
-    #[arg(long, default_value_t = 5)]
-    pub repeat: u32,
-    /// Also solve at a 100× tighter tolerance and report the F RMS deviation
-    /// where the up and down sweeps agree.
-    #[arg(long)]
-    pub check: bool,
-    /// Also time the explorer's path: a parameter change submitted to the
-    /// background worker until its first point arrives, and until the whole
-    /// curve has (as when a key is pressed).
-    #[arg(long)]
-    pub latency: bool,
 }
 
 /// The preset with `--set` overrides applied, validated.
 pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
     let (name, mut preset) =
         Preset::load(&case.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    let mut given = Vec::new();
     for kv in &case.set {
         let (k, v) = kv
             .split_once('=')
@@ -215,11 +190,21 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
             .params
             .set_text(k.trim(), v)
             .map_err(|e| CliError::Input(format!("--set {kv}: {e}")))?;
+        given.extend(ParamId::parse(k.trim()));
     }
     preset
         .params
         .validate()
-        .map_err(|e| CliError::Input(format!("invalid parameters: {}", e.join("; "))))?;
+        .map_err(|e| CliError::Input(format!("invalid parameters: {}", Violation::joined(&e))))?;
+    // (after every --set: a later `model=` decides)
+    let model = preset.params.model;
+    for id in given.iter().filter(|id| !id.used_by(model)) {
+        eprintln!(
+            "warning: --set {}: the {} model ignores this parameter",
+            id.name(),
+            model.name()
+        );
+    }
     Ok((name, preset))
 }
 
@@ -236,22 +221,19 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         max_periods: solve.max_periods,
         shoot_max_periods: solve.shoot_max_periods,
         measure: solve.measure,
-        method: match solve.method {
-            MethodArg::March => sweep::Method::March,
-            MethodArg::Shoot => sweep::Method::Shoot,
-        },
-        tol: crate::integrate::Tolerances {
+        method: solve.method,
+        tol: Tolerances {
             rtol: solve.rtol,
             atol: solve.rtol,
         },
         ..SweepSettings::default()
     };
     s.validate()
-        .map_err(|e| CliError::Input(format!("invalid settings: {}", e.join("; "))))?;
+        .map_err(|e| CliError::Input(format!("invalid settings: {}", Violation::joined(&e))))?;
     Ok(s)
 }
 
-fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
+pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
     match output {
         Some(path) => export::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),
@@ -269,12 +251,12 @@ fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
     }
 }
 
-fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<SweepPoint> {
+pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<SweepPoint> {
     match which {
-        Which::Up => sweep::collect(params, s, Direction::Up),
-        Which::Down => sweep::collect(params, s, Direction::Down),
+        Which::Up => core::collect(params, s, Direction::Up),
+        Which::Down => core::collect(params, s, Direction::Down),
         Which::Both => {
-            let (mut up, down) = sweep::collect_both(params, s);
+            let (mut up, down) = core::collect_both(params, s);
             up.extend(down);
             up
         }
@@ -291,10 +273,7 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
         Format::Table => export::table(&points),
     };
     emit(&cmd.output, &text)?;
-    let failed = points
-        .iter()
-        .filter(|p| p.status != sweep::Status::Ok)
-        .count();
+    let failed = points.iter().filter(|p| p.status != Status::Ok).count();
     if failed > 0 {
         eprintln!(
             "warning: {failed} point(s) failed to solve (status column); the sweep restarted from rest after each"
@@ -314,12 +293,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
     let start = match cmd.branch {
         None => None,
-        Some(b) => {
-            let dir = if b == Branch::Up {
-                Direction::Up
-            } else {
-                Direction::Down
-            };
+        Some(dir) => {
             // sweep the grid part that leads to ω, then continue from its end
             let g = &mut s.grid;
             match dir {
@@ -333,18 +307,19 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
                     dir.name()
                 )));
             }
-            let pts = sweep::collect(&preset.params, &s, dir);
-            let last = pts.last().filter(|p| p.status == sweep::Status::Ok);
+            let pts = core::collect(&preset.params, &s, dir);
+            let last = pts.last().filter(|p| p.status == Status::Ok);
             last.map(|p| p.end)
         }
     };
-    let (point, tr) = sweep::trace::trace(
+    let (point, tr) = core::trace(
         &preset.params,
         &s,
         cmd.omega,
         start,
         cmd.periods,
         cmd.samples,
+        &|| false,
     )
     .map_err(|st| {
         CliError::Other(format!(
@@ -391,133 +366,4 @@ pub fn run_presets(show: Option<&str>) -> Result<()> {
             emit(&None, &out)
         }
     }
-}
-
-pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
-    let (name, preset) = load_case(&cmd.case)?;
-    let s = settings(&preset, &cmd.grid, &cmd.solve)?;
-    let mut best = f64::INFINITY;
-    let mut points = Vec::new();
-    for _ in 0..cmd.repeat.max(1) {
-        let t0 = Instant::now();
-        points = solve_sweeps(&preset.params, &s, Which::Both);
-        best = best.min(t0.elapsed().as_secs_f64());
-    }
-    let evals: u64 = points.iter().map(|p| p.work.rhs_evals).sum();
-    let periods: u64 = points.iter().map(|p| p.periods as u64).sum();
-    let failed = points
-        .iter()
-        .filter(|p| p.status != sweep::Status::Ok)
-        .count();
-    let unsettled = points.iter().filter(|p| p.period.is_none()).count();
-    println!("case          {name} ({})", preset.title);
-    println!(
-        "grid          ω {}..{} step {}, both directions: {} points",
-        s.grid.from,
-        s.grid.to,
-        s.grid.step,
-        points.len()
-    );
-    println!(
-        "wall (best of {}) {:.3} s on 2 threads",
-        cmd.repeat.max(1),
-        best
-    );
-    println!(
-        "rhs evals     {evals} ({:.0} per point)",
-        evals as f64 / points.len() as f64
-    );
-    println!(
-        "periods       {periods} ({:.1} per point)",
-        periods as f64 / points.len() as f64
-    );
-    println!(
-        "cpu per eval  {:.1} ns (wall × 2 threads / evals, upper bound)",
-        best * 2.0 * 1e9 / evals as f64
-    );
-    println!("failed points {failed}, no period found {unsettled}");
-    if cmd.latency {
-        latency(&preset.params, &s, cmd.repeat.max(1));
-    }
-    if cmd.check {
-        let mut tight = s.clone();
-        tight.tol.rtol /= 100.0;
-        tight.tol.atol /= 100.0;
-        tight.settle_tol /= 100.0;
-        let reference = solve_sweeps(&preset.params, &tight, Which::Both);
-        let (dev, at, compared) = agreement(&points, &reference);
-        println!(
-            "accuracy      max |ΔF rms|/F rms = {dev:.2e} at ω = {at} over {compared} points where up and down agree (reference: 100× tighter tolerances)"
-        );
-    }
-    Ok(())
-}
-
-/// Times jobs through the explorer's worker, each with rk nudged as an arrow
-/// key would, from submission to the first point and to the last.
-fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
-    use crate::worker::{Curve, Report, SweepJob, Worker};
-    let worker = Worker::spawn();
-    let (mut first, mut whole) = (Vec::new(), Vec::new());
-    let n = s.grid.len();
-    for g in 1..=u64::from(repeat) {
-        let mut p = params.clone();
-        p.rk += 0.01 * g as f64;
-        let t0 = Instant::now();
-        worker.submit(SweepJob {
-            generation: g,
-            settings: s.clone(),
-            curves: vec![(Curve::Main, p)],
-        });
-        let (mut got_first, mut finished) = (None, 0);
-        while finished < 2 {
-            match worker.reports().recv() {
-                Ok(Report::Point { generation, .. }) if generation == g => {
-                    got_first.get_or_insert(t0.elapsed());
-                }
-                Ok(Report::Finished { generation, .. }) if generation == g => finished += 1,
-                Ok(Report::Failed { generation, .. }) if generation == g => finished += 1,
-                Ok(_) => {}
-                Err(_) => return,
-            }
-        }
-        first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
-        whole.push(t0.elapsed().as_secs_f64() * 1e3);
-    }
-    let stats = |v: &mut Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        (v[v.len() / 2], v[v.len() - 1])
-    };
-    let (f_med, f_max) = stats(&mut first);
-    let (w_med, w_max) = stats(&mut whole);
-    println!(
-        "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
-    );
-}
-
-/// Largest relative F RMS deviation from a reference sweep, over the points
-/// where both sweeps of both runs agree (away from the multi-valued regions,
-/// where a tolerance change may move a jump by a grid step).
-fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usize) {
-    let n = points.len() / 2;
-    let (up, down) = points.split_at(n);
-    let (rup, rdown) = reference.split_at(n);
-    let mut worst = (0.0, f64::NAN, 0);
-    for i in 0..n {
-        let j = n - 1 - i;
-        let (u, d, ru, rd) = (&up[i], &down[j], &rup[i], &rdown[j]);
-        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
-        let agree = rel(u.metrics.f_rms, d.metrics.f_rms) < 1e-4
-            && rel(ru.metrics.f_rms, rd.metrics.f_rms) < 1e-4;
-        if !agree || u.period != Some(1) {
-            continue;
-        }
-        worst.2 += 1;
-        let dev = rel(u.metrics.f_rms, ru.metrics.f_rms);
-        if dev > worst.0 {
-            worst.0 = dev;
-            worst.1 = u.omega;
-        }
-    }
-    worst
 }

@@ -1,12 +1,8 @@
-//! Hypoid gear pair dynamics: the model of the seed paper, a frequency-sweep
-//! solver with continuation, presets for every case of the paper, and the
-//! shells (CLI, TUI) that drive them.
+//! The shells of `hypoid` around its numeric core ([`hypoid_core`]): the
+//! headless command line, the background solver worker and the explorer.
 
+pub mod bench;
 pub mod cli;
-pub mod export;
-pub mod integrate;
-pub mod model;
-pub mod preset;
-pub mod sweep;
+mod lane;
 pub mod tui;
 pub mod worker;

@@ -1,9 +1,10 @@
 //! `hypoid`: a terminal explorer for hypoid gear dynamics. With no subcommand
 //! it opens the explorer; the other subcommands drive the same core headless.
 
-use clap::{Args, Parser, Subcommand};
-use hypoid::cli::{self, BenchCmd, CliError, SweepCmd, TraceCmd};
-use hypoid::tui::{MarkerKind, TuiOptions};
+use clap::{Parser, Subcommand};
+use hypoid::bench::{self, BenchCmd};
+use hypoid::cli::{self, CliError, SweepCmd, TraceCmd};
+use hypoid::tui::TuiOptions;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -18,30 +19,13 @@ struct Cli {
     command: Option<Command>,
     /// With no subcommand: the explorer's options.
     #[command(flatten)]
-    tui: TuiArgs,
-}
-
-/// Options of the explorer.
-#[derive(Args, Debug, Clone)]
-struct TuiArgs {
-    /// Embedded preset name (see `hypoid presets`) or path to a RON file.
-    #[arg(long, short = 'p', default_value = hypoid::preset::DEFAULT)]
-    preset: String,
-    /// Most redraws per second (lower it over slow SSH links).
-    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=240))]
-    fps: u32,
-    /// Chart marker: braille (finest), dot or halfblock for fonts without braille.
-    #[arg(long, value_enum, default_value = "braille")]
-    marker: MarkerKind,
-    /// Capture the mouse (off by default so the terminal's selection works).
-    #[arg(long)]
-    mouse: bool,
+    tui: TuiOptions,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Open the interactive explorer (the default with no subcommand).
-    Tui(TuiArgs),
+    Tui(TuiOptions),
     /// Solve up and down frequency sweeps and print every point's metrics.
     Sweep(SweepCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
@@ -61,17 +45,11 @@ enum PresetsAction {
     Show { name: String },
 }
 
-fn explore(t: &TuiArgs) -> Result<(), CliError> {
+fn explore(t: &TuiOptions) -> Result<(), CliError> {
     // Check the preset before the terminal is taken over, so that a bad one
     // is reported like everywhere else: file:line:col, exit code 2.
-    hypoid::preset::Preset::load(&t.preset).map_err(|e| CliError::Input(e.to_string()))?;
-    hypoid::tui::run(TuiOptions {
-        preset: t.preset.clone(),
-        fps: t.fps,
-        marker: t.marker,
-        mouse: t.mouse,
-    })
-    .map_err(CliError::Other)
+    hypoid_core::Preset::load(&t.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    hypoid::tui::run(t.clone()).map_err(CliError::Other)
 }
 
 fn main() {
@@ -85,7 +63,7 @@ fn main() {
             Some(PresetsAction::Show { name }) => Some(name.as_str()),
             None => None,
         }),
-        Some(Command::Bench(c)) => cli::run_bench(c),
+        Some(Command::Bench(c)) => bench::run_bench(c),
     };
     if let Err(e) = result {
         eprintln!("hypoid: {}", e.message());

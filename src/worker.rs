@@ -1,20 +1,23 @@
-//! Background solver: one thread per sweep direction plus one for traces.
+//! Background solver: one thread per sweep direction plus one for traces,
+//! each fed by a newest-wins [`Lane`].
 //!
 //! Every job carries a generation. Submitting a job makes it the newest one;
-//! older jobs notice within one integration period (the core asks `cancel`
-//! every period) and stop, and every report is tagged with its generation so
-//! that the receiver can drop stale ones. Panics inside a job are caught and
+//! older jobs, sweeps and traces alike, notice within one integration period
+//! (the core asks `cancel` every period) and stop, and every report is tagged
+//! with its generation so that the receiver can drop stale ones. Panics inside a job are caught and
 //! reported as [`Report::Failed`]: the threads survive them.
 
-use crate::integrate::State;
-use crate::model::Params;
-use crate::sweep::trace::{Trace, trace};
-use crate::sweep::{self, Direction, SweepPoint, SweepSettings};
+use crate::lane::Lane;
+use crate::tui::sweeps::DIRECTIONS;
 use crossbeam_channel::{Receiver, Sender, unbounded};
+use hypoid_core::Params;
+use hypoid_core::State;
+use hypoid_core::names::Named;
+use hypoid_core::{self as core, Direction, SweepPoint, SweepSettings};
+use hypoid_core::{Trace, trace};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::thread;
 use std::time::Instant;
 
@@ -31,7 +34,7 @@ pub enum Curve {
     Ltv,
 }
 
-/// The signature of [`sweep::run`]; tests substitute a synthetic solver.
+/// The signature of [`hypoid_core::run`]; tests substitute a synthetic solver.
 pub type SolverFn = dyn Fn(
         &Params,
         &SweepSettings,
@@ -95,12 +98,11 @@ pub enum Report {
     },
 }
 
-/// Handle to the solver threads. Dropping it lets them finish and exit.
+/// Handle to the solver threads. Dropping it stops them.
 pub struct Worker {
-    generation: Arc<AtomicU64>,
-    trace_generation: Arc<AtomicU64>,
-    sweeps: Vec<Sender<SweepJob>>,
-    traces: Sender<TraceJob>,
+    /// One lane per sweep direction: both get every sweep job.
+    sweeps: [Arc<Lane<SweepJob>>; 2],
+    traces: Arc<Lane<TraceJob>>,
     reports: Receiver<Report>,
 }
 
@@ -110,35 +112,36 @@ impl Default for Worker {
     }
 }
 
+fn spawn_thread(name: String, body: impl FnOnce() + Send + 'static) {
+    thread::Builder::new()
+        .name(format!("{THREAD_PREFIX}-{name}"))
+        .spawn(body)
+        .expect("spawn solver thread");
+}
+
 impl Worker {
     /// Threads driving the real sweep core.
     pub fn spawn() -> Worker {
-        Worker::with_solver(Arc::new(sweep::run))
+        Worker::with_solver(Arc::new(core::run))
     }
 
     pub fn with_solver(solver: Arc<SolverFn>) -> Worker {
-        let generation = Arc::new(AtomicU64::new(0));
-        let trace_generation = Arc::new(AtomicU64::new(0));
         let (report_tx, reports) = unbounded();
-        let mut sweeps = Vec::new();
-        for dir in [Direction::Up, Direction::Down] {
-            let (tx, rx) = unbounded();
-            sweeps.push(tx);
-            let (gen_, out, solver) = (generation.clone(), report_tx.clone(), solver.clone());
-            thread::Builder::new()
-                .name(format!("{THREAD_PREFIX}-{}", dir.name()))
-                .spawn(move || sweep_loop(dir, &rx, &gen_, &out, &*solver))
-                .expect("spawn solver thread");
+        let sweeps: [Arc<Lane<SweepJob>>; 2] = Default::default();
+        for (dir, lane) in DIRECTIONS.into_iter().zip(&sweeps) {
+            let (lane, out, solver) = (lane.clone(), report_tx.clone(), solver.clone());
+            spawn_thread(dir.name().into(), move || {
+                serve(&lane, |g, job, stale| {
+                    sweep_job(dir, g, job, stale, &out, &*solver)
+                })
+            });
         }
-        let (traces, rx) = unbounded();
-        let gen_ = trace_generation.clone();
-        thread::Builder::new()
-            .name(format!("{THREAD_PREFIX}-trace"))
-            .spawn(move || trace_loop(&rx, &gen_, &report_tx))
-            .expect("spawn trace thread");
+        let traces: Arc<Lane<TraceJob>> = Arc::default();
+        let lane = traces.clone();
+        spawn_thread("trace".into(), move || {
+            serve(&lane, |g, job, stale| trace_job(g, job, stale, &report_tx))
+        });
         Worker {
-            generation,
-            trace_generation,
             sweeps,
             traces,
             reports,
@@ -147,17 +150,13 @@ impl Worker {
 
     /// Makes `job` the newest: whatever runs with an older generation stops.
     pub fn submit(&self, job: SweepJob) {
-        self.generation.store(job.generation, Ordering::SeqCst);
-        for tx in &self.sweeps {
-            // A send fails only if the thread is gone, which catch_unwind prevents.
-            let _ = tx.send(job.clone());
+        for lane in &self.sweeps {
+            lane.submit(job.generation, job.clone());
         }
     }
 
     pub fn submit_trace(&self, job: TraceJob) {
-        self.trace_generation
-            .store(job.generation, Ordering::SeqCst);
-        let _ = self.traces.send(job);
+        self.traces.submit(job.generation, job);
     }
 
     pub fn reports(&self) -> &Receiver<Report> {
@@ -167,19 +166,11 @@ impl Worker {
 
 impl Drop for Worker {
     fn drop(&mut self) {
-        // Stops running jobs; the threads exit when their channels close.
-        self.generation.store(u64::MAX, Ordering::SeqCst);
-        self.trace_generation.store(u64::MAX, Ordering::SeqCst);
+        for lane in &self.sweeps {
+            lane.close();
+        }
+        self.traces.close();
     }
-}
-
-/// The newest job waiting, skipping any that were overtaken while queued.
-fn newest<T>(rx: &Receiver<T>) -> Option<T> {
-    let mut job = rx.recv().ok()?;
-    while let Ok(next) = rx.try_recv() {
-        job = next;
-    }
-    Some(job)
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
@@ -190,85 +181,87 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-fn sweep_loop(
-    dir: Direction,
-    rx: &Receiver<SweepJob>,
-    generation: &AtomicU64,
-    out: &Sender<Report>,
-    solver: &SolverFn,
-) {
-    while let Some(job) = newest(rx) {
-        let g = job.generation;
-        let stale = || generation.load(Ordering::SeqCst) != g;
-        for (curve, params) in &job.curves {
-            if stale() {
-                break;
-            }
-            let started = Instant::now();
-            let run = catch_unwind(AssertUnwindSafe(|| {
-                solver(params, &job.settings, dir, &stale, &mut |point| {
-                    if stale() {
-                        return ControlFlow::Break(());
-                    }
-                    let _ = out.send(Report::Point {
-                        generation: g,
-                        curve: *curve,
-                        point,
-                    });
-                    // Two solver threads fill a 2-core machine: without a
-                    // yield the UI thread, woken by this point, waited a time
-                    // slice to draw it (first point 2.5 ms median, 5 ms max,
-                    // against 0.25 ms / 0.6 ms with it: `hypoid bench --latency`).
-                    thread::yield_now();
-                    ControlFlow::Continue(())
-                })
-            }));
-            let report = match run {
-                Ok(_) if stale() => break,
-                Ok(points) => Report::Finished {
-                    generation: g,
-                    curve: *curve,
-                    direction: dir,
-                    points,
-                    elapsed_ms: started.elapsed().as_millis() as u64,
-                },
-                Err(payload) => Report::Failed {
-                    generation: g,
-                    curve: *curve,
-                    direction: dir,
-                    message: format!("solver panicked: {}", panic_message(&*payload)),
-                },
-            };
-            let _ = out.send(report);
-        }
+/// Runs every job the lane hands out until it closes; a job gets a check
+/// that says when a newer one has come. Panics are caught by the jobs.
+fn serve<J>(lane: &Lane<J>, mut run: impl FnMut(u64, J, &dyn Fn() -> bool)) {
+    while let Some((g, job)) = lane.take() {
+        run(g, job, &|| !lane.is_current(g));
     }
 }
 
-fn trace_loop(rx: &Receiver<TraceJob>, generation: &AtomicU64, out: &Sender<Report>) {
-    while let Some(job) = newest(rx) {
-        if generation.load(Ordering::SeqCst) != job.generation {
-            continue;
+fn sweep_job(
+    dir: Direction,
+    g: u64,
+    job: SweepJob,
+    stale: &dyn Fn() -> bool,
+    out: &Sender<Report>,
+    solver: &SolverFn,
+) {
+    for (curve, params) in &job.curves {
+        if stale() {
+            return;
         }
+        let started = Instant::now();
         let run = catch_unwind(AssertUnwindSafe(|| {
-            trace(
-                &job.params,
-                &job.settings,
-                job.omega,
-                Some(job.start),
-                job.periods,
-                job.per_period,
-            )
+            solver(params, &job.settings, dir, stale, &mut |point| {
+                if stale() {
+                    return ControlFlow::Break(());
+                }
+                let _ = out.send(Report::Point {
+                    generation: g,
+                    curve: *curve,
+                    point,
+                });
+                // Two solver threads fill a 2-core machine: without a
+                // yield the UI thread, woken by this point, waited a time
+                // slice to draw it (first point 2.5 ms median, 5 ms max,
+                // against 0.25 ms / 0.6 ms with it: `hypoid bench --latency`).
+                thread::yield_now();
+                ControlFlow::Continue(())
+            })
         }));
-        let result = match run {
-            Ok(Ok((_, tr))) => Ok(tr),
-            Ok(Err(status)) => Err(format!("trace {}", status.name())),
-            Err(payload) => Err(format!("trace panicked: {}", panic_message(&*payload))),
+        let report = match run {
+            Ok(_) if stale() => return,
+            Ok(points) => Report::Finished {
+                generation: g,
+                curve: *curve,
+                direction: dir,
+                points,
+                elapsed_ms: started.elapsed().as_millis() as u64,
+            },
+            Err(payload) => Report::Failed {
+                generation: g,
+                curve: *curve,
+                direction: dir,
+                message: format!("solver panicked: {}", panic_message(&*payload)),
+            },
         };
-        let _ = out.send(Report::Trace {
-            generation: job.generation,
-            omega: job.omega,
-            direction: job.direction,
-            result,
-        });
+        let _ = out.send(report);
     }
+}
+
+fn trace_job(g: u64, job: TraceJob, stale: &dyn Fn() -> bool, out: &Sender<Report>) {
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        trace(
+            &job.params,
+            &job.settings,
+            job.omega,
+            Some(job.start),
+            job.periods,
+            job.per_period,
+            stale,
+        )
+    }));
+    let result = match run {
+        Ok(_) if stale() => return,
+        Ok(Ok((_, tr))) => Ok(tr),
+        Ok(Err(status)) => Err(format!("trace {}", status.name())),
+        Err(payload) => Err(format!("trace panicked: {}", panic_message(&*payload))),
+    };
+    let _ = out.send(Report::Trace {
+        generation: g,
+        omega: job.omega,
+        direction: job.direction,
+        result,
+    });
 }

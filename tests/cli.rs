@@ -41,10 +41,17 @@ fn sweep_writes_one_csv_row_per_point_and_direction() {
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&out).unwrap();
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0], hypoid::export::CSV_HEADER);
+    // the columns scripts read: unchanged since the first version
+    assert_eq!(
+        lines[0],
+        "omega,direction,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,periods,period,rhs_evals,status,solved_by,newton_iterations,max_multiplier,stable"
+    );
     assert_eq!(lines.len(), 1 + 2 * 5);
     assert!(lines[1].starts_with("0.5,up,"));
+    // grid values print as the decimals the grid means, not 0.7000000000000001
+    assert!(lines[3].starts_with("0.7,up,"), "{}", lines[3]);
     assert!(lines[6].starts_with("0.9,down,"), "{}", lines[6]);
+    assert!(lines[8].starts_with("0.7,down,"), "{}", lines[8]);
     assert!(lines.iter().skip(1).all(|l| l.contains(",ok,")));
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -93,11 +100,17 @@ fn bad_input_exits_2_and_says_what_and_where() {
     );
     let bad = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/bad/negative_rk.ron"
+        "/crates/hypoid-core/tests/fixtures/bad/negative_rk.ron"
     );
     let (code, _, err) = hypoid(&["sweep", "--preset", bad]);
     assert_eq!(code, 2);
-    assert!(err.contains("negative_rk.ron:6:9: rk"), "{err}");
+    assert!(err.contains("negative_rk.ron:6:13: rk"), "{err}");
+    let (code, _, err) = hypoid(&["sweep", "--set", "rkk=1"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("rkk") && err.contains("lambda_pa, lambda_ga"),
+        "{err}"
+    );
     let (code, _, err) = hypoid(&["sweep", "--set", "rk=abc"]);
     assert_eq!((code, err.contains("rk")), (2, true), "{err}");
     let (code, _, err) = hypoid(&["sweep", "--set", "zeta=-1"]);
@@ -143,7 +156,7 @@ fn presets_lists_every_case_and_shows_one() {
     let (code, out, _) = hypoid(&["presets", "show", "fig12c"]);
     assert_eq!(code, 0);
     assert!(out.contains("compare_ltv: true"));
-    hypoid::preset::Preset::parse(&out, "shown").unwrap();
+    hypoid_core::preset::Preset::parse(&out, "shown").unwrap();
 }
 
 #[test]
@@ -169,4 +182,24 @@ fn trace_prints_time_histories_of_the_steady_state() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("impact none"), "{err}");
+}
+
+#[test]
+fn a_parameter_the_model_ignores_is_set_with_a_warning() {
+    let grid = ["--from", "1", "--to", "1.1", "--step", "0.1"];
+    let run = |set: &[&str]| {
+        let mut args = vec!["sweep", "--direction", "up"];
+        args.extend(grid);
+        args.extend(set);
+        hypoid(&args)
+    };
+    let (code, out, err) = run(&["--set", "rk=0.5", "--set", "model=backlash_only"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("warning") && err.contains("rk"), "{err}");
+    // and it changes nothing: the same sweep as without it
+    let (_, plain, _) = run(&["--set", "model=backlash_only"]);
+    assert_eq!(out, plain);
+    let (code, _, err) = run(&["--set", "rk=0.5"]);
+    assert_eq!(code, 0);
+    assert!(!err.contains("warning"), "{err}");
 }

@@ -2,10 +2,12 @@
 
 mod common;
 use common::template;
-use hypoid::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
 use hypoid::tui::rows::Row;
 use hypoid::worker::{Curve, Report};
+use hypoid_core::names::Named;
+use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
+use hypoid_core::{Metric, ParamId};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
@@ -50,7 +52,7 @@ fn point(dir: Direction, index: usize, omega: f64) -> SweepPoint {
 fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generation() {
     let mut app = app();
     let generation = app.generation;
-    select(&mut app, Row::Param("rk"));
+    select(&mut app, Row::Param(ParamId::Rk));
     assert!(!app.is_modified());
     let effects = press(&mut app, KeyCode::Right);
     assert!(
@@ -58,7 +60,7 @@ fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generatio
         "{}",
         app.setup.params.rk
     );
-    assert!(Row::Param("rk").changed(&app.setup, &app.original));
+    assert!(Row::Param(ParamId::Rk).changed(&app.setup, &app.original));
     assert!(app.is_modified());
     assert_eq!(app.generation, generation + 1);
     match effects.as_slice() {
@@ -79,7 +81,7 @@ fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generatio
 #[test]
 fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     let mut app = app();
-    select(&mut app, Row::Param("rk"));
+    select(&mut app, Row::Param(ParamId::Rk));
     let generation = app.generation;
     press(&mut app, KeyCode::Enter);
     typed(&mut app, "abc");
@@ -100,7 +102,7 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     press(&mut app, KeyCode::Esc);
     assert!(app.editor.is_none());
     // and a good one is taken, in units of π for an angle
-    select(&mut app, Row::Param("phi_k2"));
+    select(&mut app, Row::Param(ParamId::PhiK2));
     press(&mut app, KeyCode::Enter);
     typed(&mut app, "0.25π");
     let effects = press(&mut app, KeyCode::Enter);
@@ -111,7 +113,7 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
 #[test]
 fn r_restores_the_preset_value() {
     let mut app = app();
-    select(&mut app, Row::Param("zeta"));
+    select(&mut app, Row::Param(ParamId::Zeta));
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Right);
     assert!((app.setup.params.zeta - 0.07).abs() < 1e-12);
@@ -124,7 +126,7 @@ fn r_restores_the_preset_value() {
 #[test]
 fn brackets_change_the_step() {
     let mut app = app();
-    select(&mut app, Row::Param("tp"));
+    select(&mut app, Row::Param(ParamId::Tp));
     assert_eq!(app.step(), 0.1);
     press(&mut app, KeyCode::Char(']'));
     assert_eq!(app.step(), 1.0);
@@ -140,7 +142,7 @@ fn brackets_change_the_step() {
 #[test]
 fn an_invalid_step_is_refused_and_the_old_value_stays() {
     let mut app = app();
-    select(&mut app, Row::Param("k1a"));
+    select(&mut app, Row::Param(ParamId::K1a));
     press(&mut app, KeyCode::Char(']'));
     press(&mut app, KeyCode::Char(']'));
     // 0.05 + 1 breaks |k1a| < 1
@@ -158,7 +160,7 @@ fn the_plotted_metric_changes_without_a_new_sweep() {
     let effects = press(&mut app, KeyCode::Right);
     assert!(effects.is_empty());
     assert_eq!(app.generation, generation);
-    assert_eq!(app.setup.metric, 1);
+    assert_eq!(app.setup.metric, Metric::FMean);
 }
 
 #[test]
@@ -200,7 +202,7 @@ fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
 fn stale_points_are_dropped_and_current_ones_kept() {
     let mut app = app();
     let old = app.generation;
-    select(&mut app, Row::Param("eta"));
+    select(&mut app, Row::Param(ParamId::Eta));
     press(&mut app, KeyCode::Right);
     let (_, changed) = app.on_report(Report::Point {
         generation: old,
@@ -258,7 +260,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut app = app();
     app.out_dir = dir.clone();
-    select(&mut app, Row::Param("rk"));
+    select(&mut app, Row::Param(ParamId::Rk));
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Char('e'));
     assert!(app.message.as_ref().unwrap().error, "nothing to export yet");
@@ -286,7 +288,7 @@ fn save_and_export_write_files_and_show_their_paths() {
             .text
             .contains(&ron.display().to_string())
     );
-    let (_, saved) = hypoid::preset::Preset::load(ron.to_str().unwrap()).unwrap();
+    let (_, saved) = hypoid_core::preset::Preset::load(ron.to_str().unwrap()).unwrap();
     assert!((saved.params.rk - 1.25).abs() < 1e-12);
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -304,4 +306,30 @@ fn help_opens_and_closes_and_q_quits() {
     assert!(!app.quit);
     app.on_key(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));
     assert!(app.quit);
+}
+
+#[test]
+fn a_parameter_the_model_ignores_changes_without_a_new_sweep() {
+    let mut app = app();
+    select(&mut app, Row::Model);
+    // full → asymmetry_only → backlash_only, which ignores rk
+    press(&mut app, KeyCode::Right);
+    press(&mut app, KeyCode::Right);
+    assert_eq!(app.setup.params.model.name(), "backlash_only");
+    select(&mut app, Row::Param(ParamId::Rk));
+    assert!(Row::Param(ParamId::Rk).ignored(&app.setup));
+    let generation = app.generation;
+    let effects = press(&mut app, KeyCode::Right);
+    assert!((app.setup.params.rk - 1.25).abs() < 1e-12);
+    assert!(effects.is_empty(), "{effects:?}");
+    assert_eq!(app.generation, generation);
+    let msg = app.message.as_ref().unwrap();
+    assert!(msg.text.contains("ignores"), "{}", msg.text);
+    // a parameter it reads still re-solves
+    select(&mut app, Row::Param(ParamId::Zeta));
+    assert!(!Row::Param(ParamId::Zeta).ignored(&app.setup));
+    assert!(matches!(
+        press(&mut app, KeyCode::Right).as_slice(),
+        [Effect::Sweep(_)]
+    ));
 }

@@ -88,7 +88,7 @@ fn the_explorer_runs_in_a_terminal_and_quits_cleanly() {
     s.send("j");
     s.send("\x1b[C");
     s.wait_for("the change", |t| {
-        t.contains("tp = 2.11") && t.contains("(modified)")
+        t.contains("Tp = 2.11") && t.contains("(modified)")
     });
     s.wait_for("the new sweep", |t| {
         t.contains("↓181/181") && t.contains("[done]")

@@ -3,13 +3,13 @@
 
 mod common;
 use common::template;
-use hypoid::sweep::trace::Trace;
-use hypoid::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid::tui::app::{App, TraceState};
 use hypoid::tui::keys::BINDINGS;
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
 use hypoid::worker::{Curve, Report};
+use hypoid_core::Trace;
+use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
@@ -101,7 +101,7 @@ fn the_panels_and_a_chart_with_data_render_at_80x24_and_160x48() {
         let screen = text(&render(&app, &Theme::color(), w, h));
         for needle in [
             "Parameters",
-            "tp",
+            "Tp",
             "2.01",
             "-0.57π",
             "ω step",
@@ -204,7 +204,7 @@ fn the_picker_shows_presets_with_titles() {
 /// traced point's multipliers.
 #[test]
 fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
-    use hypoid::sweep::Floquet;
+    use hypoid_core::Floquet;
     let mut app = solved_app();
     let glyphs = |app: &App| {
         let screen = text(&render(app, &Theme::color(), 80, 24));

@@ -1,9 +1,9 @@
 //! The background solver: generations, cancellation, order, panics, traces.
 
 use crossbeam_channel::RecvTimeoutError;
-use hypoid::model::Params;
-use hypoid::sweep::{Direction, Grid, SweepSettings};
 use hypoid::worker::{Curve, Report, SweepJob, TraceJob, Worker};
+use hypoid_core::Params;
+use hypoid_core::{Direction, Grid, SweepSettings};
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -91,7 +91,7 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
     let (sw, lt) = (switched.clone(), late.clone());
     let worker = Worker::with_solver(Arc::new(move |params, settings, dir, cancel, on_point| {
         let long_job = settings.grid.step < 0.001;
-        hypoid::sweep::run(params, settings, dir, cancel, &mut |pt| {
+        hypoid_core::run(params, settings, dir, cancel, &mut |pt| {
             let flow = on_point(pt);
             if long_job && sw.load(Ordering::SeqCst) && flow.is_continue() {
                 lt.fetch_add(1, Ordering::SeqCst);
@@ -132,7 +132,7 @@ fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
         if params.tp < 0.0 {
             panic!("synthetic failure");
         }
-        hypoid::sweep::run(params, settings, dir, cancel, on_point)
+        hypoid_core::run(params, settings, dir, cancel, on_point)
     }));
     let bad = Params {
         tp: -1.0,

@@ -4,8 +4,11 @@
 //! something changed, at most `fps` times a second.
 
 pub mod app;
+pub mod files;
 pub mod keys;
+pub mod picker;
 pub mod rows;
+pub mod sweeps;
 pub mod theme;
 pub mod ui;
 
@@ -26,23 +29,21 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 use theme::Theme;
 
+/// Options of the explorer: the command line's, with their defaults here only.
+#[derive(clap::Args, Debug, Clone)]
 pub struct TuiOptions {
-    /// Embedded preset name or RON file path.
+    /// Embedded preset name (see `hypoid presets`) or path to a RON file.
+    #[arg(long, short = 'p', default_value = hypoid_core::preset::DEFAULT)]
     pub preset: String,
+    /// Most redraws per second (lower it over slow SSH links).
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=240))]
     pub fps: u32,
+    /// Chart marker: braille (finest), dot or halfblock for fonts without braille.
+    #[arg(long, value_enum, default_value = "braille")]
     pub marker: MarkerKind,
+    /// Capture the mouse (off by default so the terminal's selection works).
+    #[arg(long)]
     pub mouse: bool,
-}
-
-impl Default for TuiOptions {
-    fn default() -> Self {
-        TuiOptions {
-            preset: crate::preset::DEFAULT.into(),
-            fps: 20,
-            marker: MarkerKind::Braille,
-            mouse: false,
-        }
-    }
 }
 
 /// Whether mouse capture is on, for the panic hook to undo it.

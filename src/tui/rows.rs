@@ -2,22 +2,22 @@
 //! text changes it, and whether it differs from the preset. Every change is
 //! checked with the core's validation before it is accepted.
 
-use crate::model::{PARAM_NAMES, Params, Variant};
-use crate::sweep::{Metrics, Settle, SweepSettings};
+use hypoid_core::names::Named;
+use hypoid_core::{Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
 
 /// Everything the panel edits: the case, the sweep, and what is plotted.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Setup {
     pub params: Params,
     pub settings: SweepSettings,
-    /// Index into [`Metrics::NAMES`].
-    pub metric: usize,
+    /// What the chart plots.
+    pub metric: Metric,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Row {
     Model,
-    Param(&'static str),
+    Param(ParamId),
     From,
     To,
     Step,
@@ -29,7 +29,7 @@ pub enum Row {
 /// The rows, in panel order.
 pub fn all() -> Vec<Row> {
     let mut rows = vec![Row::Model];
-    rows.extend(PARAM_NAMES.iter().map(|n| Row::Param(n)));
+    rows.extend(ParamId::ALL.iter().map(|&p| Row::Param(p)));
     rows.extend([
         Row::From,
         Row::To,
@@ -39,18 +39,6 @@ pub fn all() -> Vec<Row> {
         Row::Metric,
     ]);
     rows
-}
-
-/// "F rms", "p min", ... as the chart names a metric.
-pub fn metric_label(index: usize) -> String {
-    let name = Metrics::NAMES[index % Metrics::NAMES.len()];
-    let (q, stat) = name.split_once('_').unwrap_or((name, ""));
-    let q = if q == "f" { "F" } else { q };
-    format!("{q} {stat}")
-}
-
-fn is_angle(name: &str) -> bool {
-    name.starts_with("phi_")
 }
 
 /// Shortest readable number: up to 6 significant decimals, no trailing zeros.
@@ -79,7 +67,7 @@ pub fn check(s: &Setup) -> Result<(), String> {
     if errs.is_empty() {
         Ok(())
     } else {
-        Err(errs.join("; "))
+        Err(Violation::joined(&errs))
     }
 }
 
@@ -87,7 +75,7 @@ impl Row {
     pub fn label(self) -> &'static str {
         match self {
             Row::Model => "model",
-            Row::Param(n) => n,
+            Row::Param(p) => p.spec().label,
             Row::From => "ω from",
             Row::To => "ω to",
             Row::Step => "ω step",
@@ -102,9 +90,9 @@ impl Row {
         let g = &s.settings.grid;
         match self {
             Row::Model => s.params.model.name().into(),
-            Row::Param(n) => {
-                let v = num(s.params.get(n).unwrap_or(f64::NAN));
-                if is_angle(n) { format!("{v}π") } else { v }
+            Row::Param(p) => {
+                let v = num(s.params.get(p));
+                if p.spec().angle { format!("{v}π") } else { v }
             }
             Row::From => num(g.from),
             Row::To => num(g.to),
@@ -114,20 +102,20 @@ impl Row {
                 Settle::Fixed(n) => format!("{n} periods"),
             },
             Row::Measure => format!("{} periods", s.settings.measure),
-            Row::Metric => metric_label(s.metric),
+            Row::Metric => s.metric.label().into(),
         }
     }
 
     /// The text the editor starts with: the value, without units.
     pub fn edit_text(self, s: &Setup) -> String {
         match self {
-            Row::Param(n) => num(s.params.get(n).unwrap_or(0.0)),
+            Row::Param(p) => num(s.params.get(p)),
             Row::Settle => match s.settings.settle {
                 Settle::Auto => "auto".into(),
                 Settle::Fixed(n) => n.to_string(),
             },
             Row::Measure => s.settings.measure.to_string(),
-            Row::Metric => Metrics::NAMES[s.metric].into(),
+            Row::Metric => s.metric.name().into(),
             _ => self.value(s),
         }
     }
@@ -145,8 +133,7 @@ impl Row {
         match self {
             Row::Model | Row::Metric | Row::Measure => 1.0,
             Row::Settle => 10.0,
-            Row::Param("tp") => 0.1,
-            Row::Param(_) => 0.01,
+            Row::Param(p) => p.spec().step,
             Row::From | Row::To => 0.1,
             Row::Step => 0.005,
         }
@@ -162,9 +149,25 @@ impl Row {
         }
     }
 
-    /// Whether changing this row needs a new sweep (the metric only replots).
-    pub fn resweeps(self) -> bool {
-        self != Row::Metric
+    /// Whether changing this row needs a new sweep: the metric only
+    /// replots, and a parameter the model ignores changes nothing.
+    pub fn resweeps(self, s: &Setup) -> bool {
+        self != Row::Metric && !self.ignored(s)
+    }
+
+    /// A parameter the model variant of `s` does not read.
+    pub fn ignored(self, s: &Setup) -> bool {
+        matches!(self, Row::Param(p) if !p.used_by(s.params.model))
+    }
+
+    /// What the row is, for the panel's border.
+    pub fn describe(self) -> String {
+        match self {
+            Row::Param(p) => format!("{}: {}", p.name(), p.spec().description),
+            Row::Model => format!("model: {}", Variant::choices()),
+            Row::Metric => "plot: the metric against ω".into(),
+            _ => self.label().into(),
+        }
     }
 
     /// `s` moved by `dir` (±1) steps; refused if the result is invalid.
@@ -174,14 +177,15 @@ impl Row {
         let cycle = |i: usize, n: usize| (i as i64 + dir as i64).rem_euclid(n as i64) as usize;
         match self {
             Row::Model => {
-                let i = Variant::ALL.iter().position(|v| *v == s.params.model);
-                out.params.model = Variant::ALL[cycle(i.unwrap_or(0), Variant::ALL.len())];
+                let all = Variant::all();
+                let i = all.iter().position(|v| *v == s.params.model);
+                out.params.model = all[cycle(i.unwrap_or(0), all.len())];
             }
-            Row::Metric => out.metric = cycle(s.metric, Metrics::NAMES.len()),
-            Row::Param(n) => {
-                out.params
-                    .set_value(n, tidy(s.params.get(n).unwrap_or(0.0) + delta));
+            Row::Metric => {
+                let i = Metric::ALL.iter().position(|m| *m == s.metric);
+                out.metric = Metric::ALL[cycle(i.unwrap_or(0), Metric::ALL.len())];
             }
+            Row::Param(p) => out.params.set(p, tidy(s.params.get(p) + delta)),
             Row::From => out.settings.grid.from = tidy(s.settings.grid.from + delta),
             Row::To => out.settings.grid.to = tidy(s.settings.grid.to + delta),
             Row::Step => out.settings.grid.step = tidy(s.settings.grid.step + delta),
@@ -216,9 +220,7 @@ impl Row {
         };
         match self {
             Row::Model => out.params.set_text("model", t)?,
-            Row::Param(n) => {
-                out.params.set_value(n, number()?);
-            }
+            Row::Param(p) => out.params.set(p, number()?),
             Row::From => out.settings.grid.from = number()?,
             Row::To => out.settings.grid.to = number()?,
             Row::Step => out.settings.grid.step = number()?,
@@ -231,9 +233,8 @@ impl Row {
             }
             Row::Measure => out.settings.measure = count()?,
             Row::Metric => {
-                out.metric = Metrics::NAMES.iter().position(|n| *n == t).ok_or_else(|| {
-                    format!("plot: `{t}` is not one of {}", Metrics::NAMES.join(", "))
-                })?
+                out.metric = Metric::parse(t)
+                    .ok_or_else(|| format!("plot: `{t}` is not one of {}", Metric::names()))?
             }
         }
         check(&out).map(|_| out)
@@ -245,9 +246,7 @@ impl Row {
         let (o, og) = (&original.params, &original.settings);
         match self {
             Row::Model => out.params.model = o.model,
-            Row::Param(n) => {
-                out.params.set_value(n, o.get(n).unwrap_or(0.0));
-            }
+            Row::Param(p) => out.params.set(p, o.get(p)),
             Row::From => out.settings.grid.from = og.grid.from,
             Row::To => out.settings.grid.to = og.grid.to,
             Row::Step => out.settings.grid.step = og.grid.step,
@@ -271,15 +270,15 @@ mod tests {
         Setup {
             params: Params::default(),
             settings: SweepSettings::default(),
-            metric: 0,
+            metric: Metric::FRms,
         }
     }
 
     #[test]
     fn angles_show_in_units_of_pi_and_accept_a_pi_suffix() {
         let s = setup();
-        assert_eq!(Row::Param("phi_k1").value(&s), "-0.57π");
-        let t = Row::Param("phi_k1").parse(&s, "0.25π").unwrap();
+        assert_eq!(Row::Param(ParamId::PhiK1).value(&s), "-0.57π");
+        let t = Row::Param(ParamId::PhiK1).parse(&s, "0.25π").unwrap();
         assert_eq!(t.params.phi_k1, 0.25);
     }
 
@@ -298,9 +297,9 @@ mod tests {
     fn steps_accumulate_without_float_noise() {
         let mut s = setup();
         for _ in 0..3 {
-            s = Row::Param("zeta").nudge(&s, 1, 0.1).unwrap();
+            s = Row::Param(ParamId::Zeta).nudge(&s, 1, 0.1).unwrap();
         }
-        assert_eq!(Row::Param("zeta").value(&s), "0.35");
+        assert_eq!(Row::Param(ParamId::Zeta).value(&s), "0.35");
         assert_eq!(Row::Measure.rescale_step(1.0, false), 1.0);
     }
 }

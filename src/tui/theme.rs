@@ -5,7 +5,7 @@
 //! sets no colour at all (so ratatui never emits a colour change) and tells
 //! things apart by modifiers and glyphs alone.
 
-use crate::sweep::{Direction, Impact};
+use hypoid_core::{Direction, Impact};
 use ratatui::style::{Color, Modifier, Style};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +41,14 @@ fn class_index(i: Impact) -> usize {
         Impact::None => 0,
         Impact::Single => 1,
         Impact::Double => 2,
+    }
+}
+
+/// The arrow that stands for a sweep direction.
+pub fn arrow(dir: Direction) -> &'static str {
+    match dir {
+        Direction::Up => "↑",
+        Direction::Down => "↓",
     }
 }
 

@@ -1,7 +1,7 @@
 //! Helpers shared by the explorer's integration tests.
 
-use hypoid::model::Params;
-use hypoid::sweep::{Direction, Grid, SweepPoint, SweepSettings};
+use hypoid_core::Params;
+use hypoid_core::{Direction, Grid, SweepPoint, SweepSettings};
 use std::sync::OnceLock;
 
 /// A real solved point, so that literals built from it survive new fields in
@@ -17,6 +17,6 @@ pub fn template() -> SweepPoint {
             },
             ..SweepSettings::default()
         };
-        hypoid::sweep::collect(&Params::default(), &settings, Direction::Up)[0]
+        hypoid_core::collect(&Params::default(), &settings, Direction::Up)[0]
     })
 }

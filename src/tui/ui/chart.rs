@@ -3,11 +3,11 @@
 //! curve faint, and the frequency cursor with its readout.
 
 use super::super::app::{App, DIRECTIONS, Focus, Sweeps};
-use super::super::rows::metric_label;
-use super::super::theme::{Theme, impact_glyph};
+use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
-use crate::sweep::{Direction, Impact, Metrics, Status, SweepPoint};
 use crate::worker::Curve;
+use hypoid_core::names::Named;
+use hypoid_core::{Direction, Impact, Metric, Status, SweepPoint};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -17,32 +17,27 @@ use ratatui::widgets::{Block, Chart, Dataset, GraphType};
 
 const CLASSES: [Impact; 3] = [Impact::None, Impact::Single, Impact::Double];
 
-/// Largest Floquet multiplier modulus above which a point is marked as close
-/// to a bifurcation (fold, period doubling): the branch may end nearby.
-pub const NEAR_BIFURCATION: f64 = 0.95;
-/// The mark drawn on such points.
+/// The mark drawn on points close to a bifurcation (fold, period
+/// doubling): the branch may end nearby.
 pub const BIFURCATION_GLYPH: char = '!';
 
 /// (ω, value) of the points of one sweep close to a bifurcation.
-fn near_bifurcation(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
+fn near_bifurcation(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
     points
         .iter()
         .filter(|p| p.status == Status::Ok)
-        .filter(|p| {
-            p.floquet
-                .is_some_and(|f| f.max_modulus() > NEAR_BIFURCATION)
-        })
-        .filter_map(|p| Some((p.omega, p.metrics.get(metric)?)))
+        .filter(|p| p.floquet.is_some_and(|f| f.near_bifurcation()))
+        .map(|p| (p.omega, metric.of(&p.metrics)))
         .filter(|(_, y)| y.is_finite())
         .collect()
 }
 
 /// (ω, value) of the solved points of one sweep, in sweep order.
-fn line(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
+fn line(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
     points
         .iter()
         .filter(|p| p.status == Status::Ok)
-        .filter_map(|p| Some((p.omega, p.metrics.get(metric)?)))
+        .map(|p| (p.omega, metric.of(&p.metrics)))
         .filter(|(_, y)| y.is_finite())
         .collect()
 }
@@ -53,7 +48,7 @@ fn line(points: &[SweepPoint], metric: &str) -> Vec<(f64, f64)> {
 /// symbols of both show.
 fn class_points(
     points: &[SweepPoint],
-    metric: &str,
+    metric: Metric,
     class: Impact,
     (stride, n): (usize, usize),
 ) -> Vec<(f64, f64)> {
@@ -70,15 +65,10 @@ fn class_points(
         }
         let boundary = prev != Some(p.impact);
         prev = Some(p.impact);
-        let grid_index = match p.direction {
-            Direction::Up => p.index,
-            Direction::Down => n.saturating_sub(p.index + 1),
-        };
+        let grid_index = p.direction.grid_index(p.index, n).unwrap_or(0);
         let shown = boundary || grid_index % stride == phase(p);
-        if let Some(y) = p.metrics.get(metric).filter(|y| y.is_finite())
-            && p.impact == class
-            && shown
-        {
+        let y = metric.of(&p.metrics);
+        if y.is_finite() && p.impact == class && shown {
             out.push((p.omega, y));
         }
     }
@@ -98,14 +88,14 @@ fn value_span(
     app: &App,
     dir: Direction,
     theme: &Theme,
-    metric: &str,
+    metric: Metric,
     with_multiplier: bool,
 ) -> Vec<Span<'static>> {
-    let arrow = if dir == Direction::Up { "↑" } else { "↓" };
+    let arrow = arrow(dir);
     let p = app.main.at(dir, app.cursor, app.grid_len());
     match p {
         Some(p) if p.status == Status::Ok => {
-            let v = p.metrics.get(metric).unwrap_or(f64::NAN);
+            let v = metric.of(&p.metrics);
             let mut spans = vec![
                 Span::styled(format!(" {arrow}{v:.4} "), theme.sweep(dir)),
                 Span::styled(
@@ -114,7 +104,7 @@ fn value_span(
                 ),
             ];
             if with_multiplier && let Some(f) = p.floquet {
-                let near = f.max_modulus() > NEAR_BIFURCATION;
+                let near = f.near_bifurcation();
                 spans.push(Span::styled(
                     format!(" |μ|{:.3}", f.max_modulus()),
                     if near { theme.error } else { theme.dim },
@@ -148,8 +138,8 @@ fn legend(theme: &Theme, show_ltv: bool, pinned: bool) -> Line<'static> {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let metric = Metrics::NAMES[app.setup.metric];
-    let label = metric_label(app.setup.metric);
+    let metric = app.setup.metric;
+    let label = metric.label();
     let marker = app.marker.marker();
     let focused = app.focus == Focus::Chart;
     let omega = app.cursor_omega();

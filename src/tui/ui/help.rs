@@ -5,7 +5,8 @@ use super::super::app::App;
 use super::super::keys::{Action, BINDINGS, Binding, Mode};
 use super::super::theme::{Theme, impact_glyph};
 use super::centered;
-use crate::sweep::{Direction, Impact};
+use hypoid_core::names::Named;
+use hypoid_core::{Direction, Impact};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -40,7 +41,7 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
         Span::styled(format!(" {}", super::chart::BIFURCATION_GLYPH), theme.error),
         Span::raw(format!(
             " near a bifurcation: |μ| > {}",
-            super::chart::NEAR_BIFURCATION
+            hypoid_core::NEAR_BIFURCATION
         )),
     ]));
     lines

@@ -4,6 +4,7 @@
 use super::super::app::{App, Focus};
 use super::super::theme::Theme;
 use crate::tui::rows;
+use hypoid_core::names::Named;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -20,7 +21,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         theme.dim
     };
     let row = app.row();
-    let step = if row.is_choice() {
+    let step = if row.ignored(&app.setup) {
+        format!("ignored by {}", app.setup.params.model.name())
+    } else if row.is_choice() {
         "←/→ choose".to_string()
     } else {
         format!("step {}", rows::num(app.step()))
@@ -36,6 +39,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .enumerate()
         .map(|(i, r)| {
             let changed = r.changed(&app.setup, &app.original);
+            // a parameter the model does not read is greyed out
+            let ignored = r.ignored(&app.setup);
             let mark = if changed { "•" } else { " " };
             let editing = app.editor.as_ref().filter(|_| i == app.selected);
             let value = match editing {
@@ -45,7 +50,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 ),
                 None => Span::styled(
                     format!("{:>w$}", r.value(&app.setup), w = value_width),
-                    if changed {
+                    if ignored {
+                        theme.dim
+                    } else if changed {
                         theme.changed
                     } else {
                         ratatui::style::Style::new()
@@ -54,7 +61,14 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             };
             ListItem::new(Line::from(vec![
                 Span::styled(mark, theme.changed),
-                Span::raw(format!("{:<LABEL_WIDTH$} ", r.label())),
+                Span::styled(
+                    format!("{:<LABEL_WIDTH$} ", r.label()),
+                    if ignored {
+                        theme.dim
+                    } else {
+                        ratatui::style::Style::new()
+                    },
+                ),
                 value,
             ]))
         })

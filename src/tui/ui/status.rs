@@ -4,7 +4,7 @@
 
 use super::super::app::{App, DIRECTIONS, RunState};
 use super::super::keys;
-use super::super::theme::Theme;
+use super::super::theme::{Theme, arrow};
 use crate::worker::Curve;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -18,11 +18,7 @@ fn progress_spans(app: &App, curve: Curve, theme: &Theme) -> Vec<Span<'static>> 
         if p.state == RunState::Idle {
             continue;
         }
-        let arrow = if dir == crate::sweep::Direction::Up {
-            "↑"
-        } else {
-            "↓"
-        };
+        let arrow = arrow(dir);
         let ms = p
             .elapsed_ms()
             .map(|m| format!(" {m}ms"))

@@ -3,10 +3,11 @@
 //! p' against p.
 
 use super::super::app::{App, TraceState};
-use super::super::theme::Theme;
+use super::super::theme::{Theme, arrow};
 use super::axis;
-use crate::sweep::SweepPoint;
-use crate::sweep::trace::Trace;
+use hypoid_core::SweepPoint;
+use hypoid_core::Trace;
+use hypoid_core::names::Named;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
@@ -18,11 +19,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Layout::horizontal([Constraint::Percentage(60), Constraint::Fill(1)]).areas(area);
     let trace = match &app.trace {
         TraceState::Ready { direction, trace } => {
-            let arrow = if *direction == crate::sweep::Direction::Up {
-                "↑"
-            } else {
-                "↓"
-            };
+            let arrow = arrow(*direction);
             let title = format!(" p(t) ω {:.3}{arrow} ", trace.omega);
             Some((trace, title, *direction))
         }
@@ -76,7 +73,7 @@ fn stability_line(p: &SweepPoint, theme: &Theme) -> Line<'static> {
         Some(m) if m > 1 => format!(" P{m}"),
         _ => String::new(),
     };
-    let near = f.max_modulus() > super::chart::NEAR_BIFURCATION;
+    let near = f.near_bifurcation();
     // the multipliers themselves while stable; their modulus where it decides
     let (text, style) = if !f.stable() {
         (format!(" |μ| {:.3} unstable", f.max_modulus()), theme.error)

@@ -1,0 +1,207 @@
+//! Writers for sweeps and traces (CSV, JSON, aligned table) and atomic file writes.
+
+use crate::metric::Metric;
+use crate::names::Named;
+use crate::sweep::trace::Trace;
+use crate::sweep::{Direction, Status, SweepPoint};
+use serde::ser::{Serialize, SerializeStruct, Serializer};
+use std::io::{self, Write};
+use std::path::Path;
+
+/// Writes a file so that readers see either the old content or the whole new
+/// one: a temporary file beside it, flushed to disk, then renamed over it.
+pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let name = path
+        .file_name()
+        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "not a file path"))?;
+    let tmp = dir.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// One output row: a point of one sweep direction. The header is this row's
+/// serialized field names, one column per [`Metric`] among them, so a new
+/// metric is a new column without an edit here. NaN metrics of failed points
+/// are empty cells in CSV and null in JSON.
+struct Row<'a>(&'a SweepPoint);
+
+/// A finite value, or nothing.
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+impl Serialize for Row<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let p = self.0;
+        let ok = p.status == Status::Ok;
+        let mut s = ser.serialize_struct("Row", Metric::ALL.len() + 11)?;
+        s.serialize_field("omega", &p.omega)?;
+        s.serialize_field("direction", &p.direction)?;
+        for &m in Metric::ALL {
+            s.serialize_field(m.name(), &finite(m.of(&p.metrics)))?;
+        }
+        s.serialize_field("impact", &ok.then_some(p.impact))?;
+        s.serialize_field("periods", &p.periods)?;
+        s.serialize_field("period", &p.period)?;
+        s.serialize_field("rhs_evals", &p.work.rhs_evals)?;
+        s.serialize_field("status", &p.status)?;
+        s.serialize_field("solved_by", &p.solved_by)?;
+        s.serialize_field("newton_iterations", &p.newton_iterations)?;
+        s.serialize_field("max_multiplier", &p.floquet.map(|f| f.max_modulus()))?;
+        s.serialize_field("stable", &p.floquet.map(|f| f.stable()))?;
+        s.end()
+    }
+}
+
+/// Rows as CSV text, the header first.
+fn csv_of<T: Serialize>(rows: impl IntoIterator<Item = T>) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        // Only I/O can fail, and a Vec does not.
+        w.serialize(r).expect("rows serialize to memory");
+    }
+    let bytes = w.into_inner().expect("an in-memory writer flushes");
+    String::from_utf8(bytes).expect("CSV of numbers and names is UTF-8")
+}
+
+/// One CSV row per point, in the order given.
+pub fn csv(points: &[SweepPoint]) -> String {
+    csv_of(points.iter().map(Row))
+}
+
+/// The same rows as a JSON array.
+pub fn json(points: &[SweepPoint]) -> String {
+    let rows: Vec<_> = points.iter().map(Row).collect();
+    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
+    s.push('\n');
+    s
+}
+
+/// The metrics of the side-by-side table.
+const TABLE_METRICS: [Metric; 3] = [Metric::FRms, Metric::FMax, Metric::PMin];
+
+/// Human-readable table. With both directions the sweeps stand side by side
+/// at each ω, and `<>` marks where they differ: the multi-valued region.
+pub fn table(points: &[SweepPoint]) -> String {
+    let up: Vec<_> = points
+        .iter()
+        .filter(|p| p.direction == Direction::Up)
+        .collect();
+    let mut down: Vec<_> = points
+        .iter()
+        .filter(|p| p.direction == Direction::Down)
+        .collect();
+    down.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    let cell = |p: &SweepPoint| {
+        let class = if p.status == Status::Ok {
+            p.impact.name()
+        } else {
+            p.status.name()
+        };
+        let per = p
+            .period
+            .map(|m| m.to_string())
+            .unwrap_or_else(|| "-".into());
+        let values: String = TABLE_METRICS
+            .iter()
+            .map(|m| format!("{:>10.5} ", m.of(&p.metrics)))
+            .collect();
+        format!("{values}{class:<7} {per:>3}")
+    };
+    let labels: String = TABLE_METRICS
+        .iter()
+        .map(|m| format!("{:>10} ", m.label()))
+        .collect();
+    let head = format!("{labels}{:<7} {:>3}", "impact", "m");
+    let width = head.chars().count();
+    let mut out = String::new();
+    if !up.is_empty() && !down.is_empty() && up.len() == down.len() {
+        out += &format!(
+            "{:>7}  {:<width$}  {:<width$}\n",
+            "", "increasing ω", "decreasing ω"
+        );
+        out += &format!("{:>7}  {head}  {head}\n", "ω");
+        for (u, d) in up.iter().zip(&down) {
+            let rel = (u.metrics.f_rms - d.metrics.f_rms).abs() / u.metrics.f_rms.abs().max(1e-12);
+            let mark = if rel > 1e-3 || u.impact != d.impact {
+                "<>"
+            } else {
+                ""
+            };
+            out += &format!("{:>7.4}  {}  {} {mark}\n", u.omega, cell(u), cell(d));
+        }
+    } else {
+        out += &format!("{:>7} {:<4}  {head}\n", "ω", "dir");
+        for p in points {
+            out += &format!("{:>7.4} {:<4}  {}\n", p.omega, p.direction.name(), cell(p));
+        }
+    }
+    out
+}
+
+/// One sample of a trace.
+#[derive(serde::Serialize)]
+struct TraceRow {
+    t: f64,
+    p: f64,
+    v: f64,
+    f: f64,
+}
+
+/// A trace as CSV: t, p, v, F.
+pub fn trace_csv(tr: &Trace) -> String {
+    csv_of((0..tr.t.len()).map(|i| TraceRow {
+        t: tr.t[i],
+        p: tr.p[i],
+        v: tr.v[i],
+        f: tr.f[i],
+    }))
+}
+
+pub fn trace_json(tr: &Trace) -> String {
+    let v = serde_json::json!({
+        "omega": tr.omega, "d": tr.d, "t": tr.t, "p": tr.p, "v": tr.v, "f": tr.f,
+    });
+    let mut s = serde_json::to_string_pretty(&v).expect("trace serializes");
+    s.push('\n');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_replaces_whole_files_and_leaves_no_temporaries() {
+        let dir = std::env::temp_dir().join(format!("hypoid-aw-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("out.csv");
+        atomic_write(&f, b"old").unwrap();
+        atomic_write(&f, b"new content").unwrap();
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), "new content");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 1, "{names:?}");
+        // a folder that does not exist: an error, and nothing written
+        assert!(atomic_write(&dir.join("no/such/out.csv"), b"x").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

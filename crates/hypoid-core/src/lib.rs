@@ -1,0 +1,52 @@
+//! The numeric core of `hypoid`: the hypoid gear pair model of "Effect of
+//! tooth mesh stiffness asymmetric nonlinearity for drive and coast sides on
+//! hypoid gear dynamics", an integrator that steps exactly through the
+//! contact switches, frequency sweeps with continuation, Newton shooting with
+//! Floquet multipliers, presets for every case of the paper, and writers.
+//!
+//! Deterministic, no terminal, no threads but the two of [`collect_both`].
+//! The shells (CLI and explorer) drive it through [`run`], which hands out
+//! one [`SweepPoint`] at a time and asks a cancel check every period.
+//!
+//! ```
+//! use hypoid_core::{Direction, Grid, Metric, Params, SweepSettings, collect};
+//! let settings = SweepSettings {
+//!     grid: Grid { from: 0.5, to: 0.6, step: 0.05 },
+//!     ..SweepSettings::default()
+//! };
+//! let up = collect(&Params::default(), &settings, Direction::Up);
+//! assert_eq!(up.len(), 3);
+//! assert!(Metric::FRms.of(&up[0].metrics) > 0.0);
+//! ```
+
+mod integrate;
+mod metric;
+mod model;
+pub mod names;
+mod param;
+mod sweep;
+mod violation;
+
+pub mod export;
+pub mod preset;
+
+/// Integrator state, tolerances, failures and work counts.
+pub use integrate::{Failure, State, Tolerances, Work};
+/// The typed registry of what is measured of a steady state.
+pub use metric::Metric;
+/// The model: parameters, variants, and the equation of motion at one frequency.
+pub use model::{Gear, Mode, Params, Variant};
+/// The typed registry of the numeric parameters.
+pub use param::{Bound, ParamId, Spec};
+pub use preset::Preset;
+/// The m-period map with its monodromy matrix (Newton shooting's building block).
+pub use sweep::shoot::{PeriodMap, period_map};
+/// Time histories of a steady state.
+pub use sweep::trace::{Trace, trace};
+/// Sweeps and their points.
+pub use sweep::{
+    Direction, Floquet, Grid, Impact, Method, Metrics, NEAR_BIFURCATION, Settle, SolvedBy, Start,
+    Status, SweepPoint, SweepSettings, collect, collect_both, run, solve_point, static_state,
+};
+/// What validation reports.
+pub use violation::Violation;

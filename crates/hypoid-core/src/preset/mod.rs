@@ -1,0 +1,244 @@
+//! Presets: RON files, one per paper case, embedded in the binary; a path to a
+//! RON file works too. Every error names its place as `file:line:col`.
+
+mod locate;
+
+use crate::model::Params;
+use crate::sweep::Grid;
+use crate::violation::Violation;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::path::Path;
+
+include!(concat!(env!("OUT_DIR"), "/embedded_presets.rs"));
+
+/// The preset the explorer opens on.
+pub const DEFAULT: &str = "table1-heavy";
+
+/// One case: the parameters, the grid, and what the paper shows of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    /// What the case is and which figure panel it reproduces.
+    pub title: String,
+    /// Parameters left out are Table 1's (heavy load).
+    #[serde(default)]
+    pub params: Params,
+    #[serde(default)]
+    pub grid: Grid,
+    /// Frequencies whose time histories the paper shows (Fig. 3).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub trace_omegas: Vec<f64>,
+    /// The paper draws the LTV counterpart beside this case (Fig. 12).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub compare_ltv: bool,
+}
+
+/// One thing wrong, and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// 1-based; 0 when the problem is with the file as a whole.
+    pub line: usize,
+    pub col: usize,
+    pub message: String,
+}
+
+/// Everything wrong with one preset source.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PresetError {
+    /// The file (or embedded name) the text came from.
+    pub origin: String,
+    pub problems: Vec<Problem>,
+}
+
+impl fmt::Display for PresetError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, p) in self.problems.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            if p.line == 0 {
+                // about the file as a whole: no position to give
+                write!(f, "{}: {}", self.origin, p.message)?;
+            } else {
+                write!(f, "{}:{}:{}: {}", self.origin, p.line, p.col, p.message)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for PresetError {}
+
+/// RON's span of a bad value starts at the blank after the colon; point at
+/// the value itself when it stands on the same line.
+fn skip_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
+    let Some(l) = text.lines().nth(line.wrapping_sub(1)) else {
+        return (line, col);
+    };
+    let rest = l.chars().skip(col.saturating_sub(1));
+    let blanks = rest.clone().take_while(|c| c.is_whitespace()).count();
+    if rest.count() > blanks {
+        (line, col + blanks)
+    } else {
+        (line, col)
+    }
+}
+
+impl Preset {
+    /// Parses and validates a preset; `origin` names the source in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Preset, PresetError> {
+        let preset: Preset = ron::from_str(text).map_err(|e| {
+            let (line, col) = skip_blanks(text, e.span.start.line, e.span.start.col);
+            PresetError {
+                origin: origin.to_string(),
+                problems: vec![Problem {
+                    line,
+                    col,
+                    message: e.code.to_string(),
+                }],
+            }
+        })?;
+        let mut problems = Vec::new();
+        // at the value the violation is about, else at its section
+        let mut push = |section: &str, v: Violation| {
+            let (line, col) = v
+                .fields
+                .iter()
+                .find_map(|f| locate::value_position(text, &[section, f]))
+                .or_else(|| locate::value_position(text, &[section]))
+                .unwrap_or((0, 0));
+            problems.push(Problem {
+                line,
+                col,
+                message: v.message,
+            });
+        };
+        for v in preset.params.validate().err().unwrap_or_default() {
+            push("params", v);
+        }
+        for v in preset.grid.validate().err().unwrap_or_default() {
+            push("grid", v);
+        }
+        for w in &preset.trace_omegas {
+            if !(w.is_finite() && *w > 0.0) {
+                let message = format!("trace_omegas: {w} is not a frequency > 0");
+                push("trace_omegas", Violation::new("", message));
+            }
+        }
+        if problems.is_empty() {
+            Ok(preset)
+        } else {
+            Err(PresetError {
+                origin: origin.to_string(),
+                problems,
+            })
+        }
+    }
+
+    /// An embedded preset by name, or a RON file by path. Returns the name
+    /// (the file stem for a path) with the preset.
+    pub fn load(name_or_path: &str) -> Result<(String, Preset), PresetError> {
+        if let Some((name, text)) = EMBEDDED.iter().find(|(n, _)| *n == name_or_path) {
+            let p = Preset::parse(text, &format!("presets/{name}.ron"))?;
+            return Ok((name.to_string(), p));
+        }
+        let path = Path::new(name_or_path);
+        let fail = |message: String| PresetError {
+            origin: name_or_path.to_string(),
+            problems: vec![Problem {
+                line: 0,
+                col: 0,
+                message,
+            }],
+        };
+        if !path.exists() {
+            return Err(fail(
+                "no embedded preset of this name and no such file (`hypoid presets` lists the names)"
+                    .to_string(),
+            ));
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| name_or_path.to_string());
+        Ok((name, Preset::parse(&text, name_or_path)?))
+    }
+
+    /// The preset as RON text that [`Preset::parse`] reads back.
+    pub fn to_ron(&self) -> String {
+        let cfg = ron::ser::PrettyConfig::new().struct_names(false);
+        let body = ron::ser::to_string_pretty(self, cfg).expect("a preset always serializes");
+        format!(
+            "// {}\n// Angles are in units of pi; parameters left out are Table 1's.\n{body}\n",
+            self.title
+        )
+    }
+}
+
+/// The embedded presets: (name, RON text), sorted by name.
+pub fn embedded() -> &'static [(&'static str, &'static str)] {
+    EMBEDDED
+}
+
+/// RON files in a folder (the explorer lists `./presets`), sorted by name,
+/// each parsed or with its error.
+pub fn files_in(dir: &Path) -> Vec<(String, Result<Preset, PresetError>)> {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut out: Vec<_> = rd
+        .filter_map(|e| {
+            let p = e.ok()?.path();
+            if p.extension()? != "ron" {
+                return None;
+            }
+            let origin = p.display().to_string();
+            Some((
+                p.file_stem()?.to_string_lossy().into_owned(),
+                std::fs::read_to_string(&p)
+                    .map_err(|e| PresetError {
+                        origin: origin.clone(),
+                        problems: vec![Problem {
+                            line: 0,
+                            col: 0,
+                            message: format!("cannot read: {e}"),
+                        }],
+                    })
+                    .and_then(|t| Preset::parse(&t, &origin)),
+            ))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_embedded_preset_parses_and_validates() {
+        assert_eq!(embedded().len(), 49);
+        for (name, text) in embedded() {
+            let p = Preset::parse(text, name).unwrap_or_else(|e| panic!("{e}"));
+            assert!(!p.title.is_empty(), "{name} has no title");
+        }
+    }
+
+    #[test]
+    fn a_saved_preset_reads_back_identically() {
+        let (_, p) = Preset::load("fig12b").unwrap();
+        let back = Preset::parse(&p.to_ron(), "saved").unwrap();
+        assert_eq!(p, back);
+        assert!(back.compare_ltv);
+    }
+
+    #[test]
+    fn validation_errors_point_at_the_field() {
+        let text = "(\n  title: \"x\",\n  params: (\n    rk: -1.0,\n  ),\n)\n";
+        let e = Preset::parse(text, "f.ron").unwrap_err();
+        assert_eq!(e.to_string(), "f.ron:4:9: rk = -1: must be > 0");
+    }
+}

@@ -1,0 +1,293 @@
+//! Frequency sweeps with continuation (MODEL.md, "Frequency sweep").
+//!
+//! Each point starts from the state the previous one ended in, at a whole
+//! number of periods, so the forcing phase stays continuous; the first point
+//! starts from the static deflection. Where the response is multi-valued the
+//! up and down sweeps therefore follow different branches: the jumps.
+//!
+//! Points are handed out one at a time through a callback, and a cancel check
+//! runs every period, so the CLI and the TUI drive the very same code.
+
+pub mod grid;
+pub mod measure;
+mod point;
+pub mod settle;
+pub mod shoot;
+pub mod trace;
+
+pub use grid::{Direction, Grid};
+pub use measure::{Impact, Metrics};
+
+pub use point::{Start, solve_point};
+
+use crate::integrate::{Failure, State, Tolerances, Work};
+use crate::model::{Gear, Params};
+use crate::violation::{self, Violation};
+use serde::{Deserialize, Serialize};
+use std::ops::ControlFlow;
+use strum::VariantArray;
+
+/// How long each point settles before it is measured.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Settle {
+    /// Until the stroboscopic map has converged for some period m ≤ 8.
+    Auto,
+    /// A fixed number of periods.
+    Fixed(u32),
+}
+
+/// How each point reaches its steady state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default, VariantArray)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Time-marching until the stroboscopic map settles.
+    March,
+    /// Newton shooting on the period map, checked against marching; with
+    /// `Settle::Auto` only (a fixed settling length means marching).
+    #[default]
+    Shoot,
+}
+
+/// How a point was solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, VariantArray)]
+#[serde(rename_all = "snake_case")]
+pub enum SolvedBy {
+    /// Newton from the previous point's state.
+    Newton,
+    /// Marching first (the branch ended or Newton failed), then Newton.
+    MarchNewton,
+    /// Marching only.
+    March,
+}
+
+/// Largest Floquet multiplier modulus above which an orbit counts as close to
+/// a bifurcation: shooting then checks it by marching, and the explorer marks it.
+pub const NEAR_BIFURCATION: f64 = 0.95;
+
+/// Floquet stability of a periodic steady state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Floquet {
+    /// The two multipliers (eigenvalues of the monodromy matrix of the
+    /// m-period map), as (re, im).
+    pub multipliers: [(f64, f64); 2],
+}
+
+impl Floquet {
+    pub fn from_monodromy(phi: [[f64; 2]; 2]) -> Floquet {
+        let tr = phi[0][0] + phi[1][1];
+        let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+        let disc = tr * tr - 4.0 * det;
+        let multipliers = if disc >= 0.0 {
+            let r = disc.sqrt();
+            [((tr + r) / 2.0, 0.0), ((tr - r) / 2.0, 0.0)]
+        } else {
+            let i = (-disc).sqrt() / 2.0;
+            [(tr / 2.0, i), (tr / 2.0, -i)]
+        };
+        Floquet { multipliers }
+    }
+
+    /// Largest modulus: below 1 the orbit is stable.
+    pub fn max_modulus(&self) -> f64 {
+        self.multipliers
+            .iter()
+            .map(|(re, im)| re.hypot(*im))
+            .fold(0.0, f64::max)
+    }
+
+    pub fn stable(&self) -> bool {
+        self.max_modulus() < 1.0
+    }
+
+    /// Close to a fold or a period doubling: the branch may end nearby.
+    pub fn near_bifurcation(&self) -> bool {
+        self.max_modulus() > NEAR_BIFURCATION
+    }
+}
+
+/// Everything about a sweep but the model parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepSettings {
+    pub grid: Grid,
+    pub settle: Settle,
+    /// Periods the first point of a sweep settles, in both modes (at least).
+    pub settle_first: u32,
+    /// Cap on settling periods per point in auto mode.
+    pub max_periods: u32,
+    /// Cap on periods per point when shooting found no orbit: Newton handles
+    /// the slowly settling points, so what still marches is mostly chaos.
+    pub shoot_max_periods: u32,
+    /// Convergence tolerance of the stroboscopic map (relative to the state's size).
+    pub settle_tol: f64,
+    /// Periods measured (rounded up to a multiple of the detected period).
+    pub measure: u32,
+    /// Periods measured where no period was found.
+    pub measure_unsettled: u32,
+    pub tol: Tolerances,
+    pub method: Method,
+}
+
+impl Default for SweepSettings {
+    fn default() -> Self {
+        SweepSettings {
+            grid: Grid::default(),
+            settle: Settle::Auto,
+            settle_first: 300,
+            max_periods: 400,
+            shoot_max_periods: 120,
+            settle_tol: 1e-8,
+            measure: 1,
+            measure_unsettled: 32,
+            tol: Tolerances::default(),
+            method: Method::default(),
+        }
+    }
+}
+
+impl SweepSettings {
+    pub fn validate(&self) -> Result<(), Vec<Violation>> {
+        let mut errs = self.grid.validate().err().unwrap_or_default();
+        if self.measure == 0 {
+            errs.push(Violation::new(
+                "measure",
+                "measure = 0: at least one period must be measured",
+            ));
+        }
+        if let Settle::Fixed(0) = self.settle {
+            errs.push(Violation::new(
+                "settle",
+                "settle = 0: at least one period must settle",
+            ));
+        }
+        if !(self.settle_tol > 0.0 && self.settle_tol.is_finite()) {
+            errs.push(Violation::new(
+                "settle_tol",
+                format!("settle tolerance = {}: must be > 0", self.settle_tol),
+            ));
+        }
+        let tol_ok = |x: f64| x > 0.0 && x.is_finite();
+        if !(tol_ok(self.tol.rtol) && tol_ok(self.tol.atol)) {
+            errs.push(Violation::new(
+                "rtol",
+                "integration tolerances must be finite and > 0",
+            ));
+        }
+        violation::result(errs)
+    }
+}
+
+/// Whether a point was solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, VariantArray)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    Ok,
+    /// The solution grew without bound; the sweep restarts from rest.
+    Diverged,
+    /// The step size collapsed; the sweep restarts from rest.
+    StepCollapse,
+    /// The job was cancelled while this point was being solved.
+    Cancelled,
+}
+
+impl From<Failure> for Status {
+    fn from(f: Failure) -> Status {
+        match f {
+            Failure::Diverged => Status::Diverged,
+            Failure::StepCollapse => Status::StepCollapse,
+        }
+    }
+}
+
+/// One solved frequency point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// Position in sweep order (0 = first point solved).
+    pub index: usize,
+    pub omega: f64,
+    pub direction: Direction,
+    pub metrics: Metrics,
+    pub impact: Impact,
+    /// Periods integrated: settling plus measuring.
+    pub periods: u32,
+    /// Detected period of the steady state, in excitation periods.
+    pub period: Option<u32>,
+    pub work: Work,
+    pub status: Status,
+    /// State at the end of the point (phase 0 of the excitation).
+    pub end: State,
+    pub solved_by: SolvedBy,
+    /// Newton corrections taken (0 when marched only).
+    pub newton_iterations: u32,
+    /// Stability of the periodic orbit, where one was found and examined.
+    pub floquet: Option<Floquet>,
+}
+
+/// At rest at the static deflection, in drive contact.
+pub fn static_state(params: &Params, gear: &Gear) -> State {
+    let p = params.static_deflection();
+    State {
+        p,
+        v: 0.0,
+        mode: gear.mode_of(p, 0.0),
+    }
+}
+
+/// Runs one sweep, handing every point to `on_point` as soon as it is done.
+/// `on_point` may stop the sweep; `cancel` is asked every period.
+/// Returns the number of points completed.
+pub fn run(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    cancel: &dyn Fn() -> bool,
+    on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
+) -> usize {
+    let mut start = Start::Rest;
+    let mut done = 0;
+    for (index, omega) in settings.grid.omegas(dir).into_iter().enumerate() {
+        let point = solve_point(params, settings, (index, dir, omega), start, cancel);
+        if point.status == Status::Cancelled {
+            break;
+        }
+        // A failed point is flagged; the next one starts again from rest.
+        start = if point.status == Status::Ok {
+            Start::Continue {
+                state: point.end,
+                period: point.period,
+            }
+        } else {
+            Start::Rest
+        };
+        done += 1;
+        if on_point(point).is_break() {
+            break;
+        }
+    }
+    done
+}
+
+/// Runs a sweep to completion and collects its points.
+pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    run(params, settings, dir, &|| false, &mut |p| {
+        pts.push(p);
+        ControlFlow::Continue(())
+    });
+    pts
+}
+
+/// Both directions, on two threads.
+pub fn collect_both(
+    params: &Params,
+    settings: &SweepSettings,
+) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
+    std::thread::scope(|s| {
+        let down = s.spawn(|| collect(params, settings, Direction::Down));
+        let up = collect(params, settings, Direction::Up);
+        (up, down.join().expect("down sweep panicked"))
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,111 @@
+//! Time histories of a steady state (the paper's Fig. 3 b–d).
+
+use super::point::one_period;
+use super::{Start, Status, SweepPoint, SweepSettings, solve_point};
+use crate::integrate::dopri5::Dense;
+use crate::integrate::{Observer, State};
+use crate::model::{Gear, Mode, Params};
+use crate::sweep::Direction;
+
+/// Samples of p, v and F over whole periods of a steady state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trace {
+    pub omega: f64,
+    /// Dead-zone half-width: the contact surfaces are p = ±d.
+    pub d: f64,
+    pub t: Vec<f64>,
+    pub p: Vec<f64>,
+    pub v: Vec<f64>,
+    pub f: Vec<f64>,
+}
+
+impl Trace {
+    /// The contact surfaces the trace moves between.
+    pub fn surfaces(&self) -> impl Iterator<Item = f64> + Clone {
+        crate::model::contact_surfaces(self.d)
+    }
+}
+
+/// Uniform samples, plus every switching point so that contact kinks show.
+struct Sampler<'a> {
+    gear: &'a Gear,
+    offset: f64,
+    dt: f64,
+    next: f64,
+    out: Trace,
+}
+
+impl Sampler<'_> {
+    fn push(&mut self, dense: &Dense<2>, th: f64, mode: Mode) {
+        let y = dense.eval(th);
+        let t = dense.time(th);
+        self.out.t.push(self.offset + t);
+        self.out.p.push(y[0]);
+        self.out.v.push(y[1]);
+        self.out.f.push(self.gear.mesh_force(t, y[0], y[1], mode));
+    }
+}
+
+impl Observer for Sampler<'_> {
+    fn piece(&mut self, dense: &Dense<2>, th_end: f64, mode: Mode) {
+        let t_end = dense.time(th_end) + self.offset;
+        while self.next <= t_end + 1e-12 {
+            let th = ((self.next - self.offset - dense.t0) / dense.h).clamp(0.0, th_end);
+            self.push(dense, th, mode);
+            self.next += self.dt;
+        }
+        if th_end < 1.0 {
+            self.push(dense, th_end, mode);
+        }
+    }
+}
+
+/// Settles at `omega` from `start` (from rest if `None`, as a sweep's first
+/// point), then samples `periods` periods, `per_period` samples each.
+/// `cancel` is asked every period; a cancelled trace is `Status::Cancelled`.
+pub fn trace(
+    params: &Params,
+    settings: &SweepSettings,
+    omega: f64,
+    start: Option<State>,
+    periods: u32,
+    per_period: usize,
+    cancel: &dyn Fn() -> bool,
+) -> Result<(SweepPoint, Trace), Status> {
+    let gear = Gear::new(params, omega);
+    let from = match start {
+        None => Start::Rest,
+        Some(state) => Start::Continue {
+            state,
+            period: None,
+        },
+    };
+    let point = solve_point(params, settings, (0, Direction::Up, omega), from, cancel);
+    if point.status != Status::Ok {
+        return Err(point.status);
+    }
+    let big_t = gear.period();
+    let mut s = Sampler {
+        gear: &gear,
+        offset: 0.0,
+        dt: big_t / per_period.max(1) as f64,
+        next: 0.0,
+        out: Trace {
+            omega,
+            d: gear.d,
+            ..Trace::default()
+        },
+    };
+    let mut x = point.end;
+    for k in 0..periods {
+        if cancel() {
+            return Err(Status::Cancelled);
+        }
+        s.offset = k as f64 * big_t;
+        match one_period(&gear, settings.tol, x, &mut s) {
+            Ok((nx, _)) => x = nx,
+            Err((failure, _)) => return Err(failure.into()),
+        }
+    }
+    Ok((point, s.out))
+}

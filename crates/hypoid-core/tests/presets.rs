@@ -1,0 +1,110 @@
+//! Presets: the paper's cases as files, and malformed files rejected at the
+//! right place. Each fixture under `fixtures/bad/` states on its first line
+//! where its error is and what it says: `// expect: LINE:COL words`.
+
+use hypoid_core::Variant;
+use hypoid_core::preset::{Preset, embedded};
+
+#[test]
+fn every_malformed_fixture_fails_at_its_stated_place() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/bad");
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expect = text
+            .lines()
+            .next()
+            .unwrap()
+            .trim_start_matches("// expect:")
+            .trim();
+        let (place, words) = expect.split_once(' ').unwrap_or((expect, ""));
+        let origin = path.display().to_string();
+        let err = Preset::load(&origin).expect_err(&origin).to_string();
+        let want = format!("{origin}:{place}: ");
+        assert!(
+            err.starts_with(&want),
+            "{err}\n  expected it to start with {want}"
+        );
+        assert!(
+            err.contains(words.trim()),
+            "{err}\n  expected it to say {words}"
+        );
+        n += 1;
+    }
+    assert!(n >= 8, "only {n} fixtures");
+}
+
+#[test]
+fn presets_name_every_panel_of_the_paper() {
+    let names: Vec<&str> = embedded().iter().map(|(n, _)| *n).collect();
+    let mut expected = vec![
+        "table1-heavy".to_string(),
+        "table1-light".into(),
+        "fig03".into(),
+    ];
+    for (fig, panels) in [
+        ("02", "abcd"),
+        ("04", "abcd"),
+        ("05", "abcd"),
+        ("06", "abcd"),
+        ("07", "abcde"),
+        ("08", "abcde"),
+        ("09", "abcdefg"),
+        ("10", "abcdefg"),
+        ("12", "abcdef"),
+    ] {
+        expected.extend(panels.chars().map(|c| format!("fig{fig}{c}")));
+    }
+    for e in &expected {
+        assert!(names.contains(&e.as_str()), "missing preset {e}");
+    }
+    assert_eq!(names.len(), expected.len());
+}
+
+/// The values MODEL.md's case table gives for a few panels.
+#[test]
+fn presets_carry_the_papers_parameters() {
+    let get = |n: &str| Preset::load(n).unwrap().1;
+    let light = 0.4;
+    let p = get("fig02a").params;
+    assert_eq!((p.tp, p.rk), (light, 0.25));
+    let p = get("fig04d").params;
+    assert_eq!((p.tp, p.rk), (2.01, 2.0));
+    let p = get("fig05d").params;
+    assert_eq!((p.tp, p.k1a, p.k2a), (light, 0.2, 0.2));
+    let p = get("fig08e").params;
+    assert_eq!((p.tp, p.k1a, p.k2a), (2.01, 0.05, 0.2));
+    let p = get("fig09c").params;
+    assert_eq!((p.tp, p.k1a, p.phi_k1, p.phi_k2), (light, 0.2, 0.43, -0.75));
+    let p = get("fig10g").params;
+    assert_eq!((p.tp, p.phi_k1, p.phi_k2), (2.01, -0.57, 0.75));
+    let f3 = get("fig03");
+    assert_eq!((f3.params.tp, f3.params.rk), (light, 1.0));
+    assert_eq!(f3.trace_omegas, vec![0.5, 1.0, 0.8]);
+    let models: Vec<Variant> = "abcdef"
+        .chars()
+        .map(|c| get(&format!("fig12{c}")).params.model)
+        .collect();
+    use Variant::*;
+    assert_eq!(
+        models,
+        [
+            AsymmetryOnly,
+            BacklashOnly,
+            Full,
+            AsymmetryOnly,
+            BacklashOnly,
+            Full
+        ]
+    );
+    assert!(get("fig12e").compare_ltv && get("fig12e").params.tp == 2.01);
+    // Table 1 baseline elsewhere
+    let b = get("table1-heavy").params;
+    assert_eq!(
+        (b.zeta, b.eta, b.rk, b.ea, b.phi_e, b.phi_k1, b.phi_k2),
+        (0.05, 0.74, 1.24, 0.49, 0.74, -0.57, -0.75)
+    );
+    let g = get("fig07c").grid;
+    assert_eq!((g.from, g.to, g.step), (0.2, 2.0, 0.01));
+}

@@ -1,0 +1,159 @@
+//! `hypoid bench`: times the sweep as a user runs it, checks its accuracy
+//! against tighter tolerances, and times the explorer's worker.
+
+use crate::cli::{
+    CaseArgs, CliError, GridArgs, SolveArgs, Which, load_case, settings, solve_sweeps,
+};
+use clap::Args;
+use hypoid_core::{Params, Status, SweepPoint, SweepSettings};
+use std::time::Instant;
+
+type Result<T> = std::result::Result<T, CliError>;
+
+#[derive(Args, Debug)]
+pub struct BenchCmd {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Runs to time; the fastest is reported.
+    #[arg(long, default_value_t = 5)]
+    pub repeat: u32,
+    /// Also solve at a 100× tighter tolerance and report the F RMS deviation
+    /// where the up and down sweeps agree.
+    #[arg(long)]
+    pub check: bool,
+    /// Also time the explorer's path: a parameter change submitted to the
+    /// background worker until its first point arrives, and until the whole
+    /// curve has (as when a key is pressed).
+    #[arg(long)]
+    pub latency: bool,
+}
+
+pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
+    let (name, preset) = load_case(&cmd.case)?;
+    let s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    let mut best = f64::INFINITY;
+    let mut points = Vec::new();
+    for _ in 0..cmd.repeat.max(1) {
+        let t0 = Instant::now();
+        points = solve_sweeps(&preset.params, &s, Which::Both);
+        best = best.min(t0.elapsed().as_secs_f64());
+    }
+    let evals: u64 = points.iter().map(|p| p.work.rhs_evals).sum();
+    let periods: u64 = points.iter().map(|p| p.periods as u64).sum();
+    let failed = points.iter().filter(|p| p.status != Status::Ok).count();
+    let unsettled = points.iter().filter(|p| p.period.is_none()).count();
+    println!("case          {name} ({})", preset.title);
+    println!(
+        "grid          ω {}..{} step {}, both directions: {} points",
+        s.grid.from,
+        s.grid.to,
+        s.grid.step,
+        points.len()
+    );
+    println!(
+        "wall (best of {}) {:.3} s on 2 threads",
+        cmd.repeat.max(1),
+        best
+    );
+    println!(
+        "rhs evals     {evals} ({:.0} per point)",
+        evals as f64 / points.len() as f64
+    );
+    println!(
+        "periods       {periods} ({:.1} per point)",
+        periods as f64 / points.len() as f64
+    );
+    println!(
+        "cpu per eval  {:.1} ns (wall × 2 threads / evals, upper bound)",
+        best * 2.0 * 1e9 / evals as f64
+    );
+    println!("failed points {failed}, no period found {unsettled}");
+    if cmd.latency {
+        latency(&preset.params, &s, cmd.repeat.max(1));
+    }
+    if cmd.check {
+        let mut tight = s.clone();
+        tight.tol.rtol /= 100.0;
+        tight.tol.atol /= 100.0;
+        tight.settle_tol /= 100.0;
+        let reference = solve_sweeps(&preset.params, &tight, Which::Both);
+        let (dev, at, compared) = agreement(&points, &reference);
+        println!(
+            "accuracy      max |ΔF rms|/F rms = {dev:.2e} at ω = {at} over {compared} points where up and down agree (reference: 100× tighter tolerances)"
+        );
+    }
+    Ok(())
+}
+
+/// Times jobs through the explorer's worker, each with rk nudged as an arrow
+/// key would, from submission to the first point and to the last.
+fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
+    use crate::worker::{Curve, Report, SweepJob, Worker};
+    let worker = Worker::spawn();
+    let (mut first, mut whole) = (Vec::new(), Vec::new());
+    let n = s.grid.len();
+    for g in 1..=u64::from(repeat) {
+        let mut p = params.clone();
+        p.rk += 0.01 * g as f64;
+        let t0 = Instant::now();
+        worker.submit(SweepJob {
+            generation: g,
+            settings: s.clone(),
+            curves: vec![(Curve::Main, p)],
+        });
+        let (mut got_first, mut finished) = (None, 0);
+        while finished < 2 {
+            match worker.reports().recv() {
+                Ok(Report::Point { generation, .. }) if generation == g => {
+                    got_first.get_or_insert(t0.elapsed());
+                }
+                Ok(Report::Finished { generation, .. }) if generation == g => finished += 1,
+                Ok(Report::Failed { generation, .. }) if generation == g => finished += 1,
+                Ok(_) => {}
+                Err(_) => return,
+            }
+        }
+        first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
+        whole.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    let stats = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v[v.len() / 2], v[v.len() - 1])
+    };
+    let (f_med, f_max) = stats(&mut first);
+    let (w_med, w_max) = stats(&mut whole);
+    println!(
+        "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
+    );
+}
+
+/// Largest relative F RMS deviation from a reference sweep, over the points
+/// where both sweeps of both runs agree (away from the multi-valued regions,
+/// where a tolerance change may move a jump by a grid step).
+fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usize) {
+    let n = points.len() / 2;
+    let (up, down) = points.split_at(n);
+    let (rup, rdown) = reference.split_at(n);
+    let mut worst = (0.0, f64::NAN, 0);
+    for i in 0..n {
+        let j = n - 1 - i;
+        let (u, d, ru, rd) = (&up[i], &down[j], &rup[i], &rdown[j]);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
+        let agree = rel(u.metrics.f_rms, d.metrics.f_rms) < 1e-4
+            && rel(ru.metrics.f_rms, rd.metrics.f_rms) < 1e-4;
+        if !agree || u.period != Some(1) {
+            continue;
+        }
+        worst.2 += 1;
+        let dev = rel(u.metrics.f_rms, ru.metrics.f_rms);
+        if dev > worst.0 {
+            worst.0 = dev;
+            worst.1 = u.omega;
+        }
+    }
+    worst
+}

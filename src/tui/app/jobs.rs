@@ -1,0 +1,133 @@
+//! The explorer's side of the worker: the jobs a change sends, and the
+//! reports that come back, dropped when they are of an older generation.
+
+use super::{App, Effect, TraceState};
+use super::{TRACE_PERIODS, TRACE_SAMPLES};
+use crate::tui::sweeps::RunState;
+use crate::tui::sweeps::Sweeps;
+use crate::worker::{Curve, Report, SweepJob, TraceJob};
+use hypoid_core::Status;
+use hypoid_core::names::Named;
+
+impl App {
+    /// A new generation of every curve: the running jobs are abandoned.
+    pub fn restart(&mut self) -> Vec<Effect> {
+        self.submit(true)
+    }
+
+    pub(super) fn submit(&mut self, rerun_main: bool) -> Vec<Effect> {
+        self.generation += 1;
+        let total = self.grid_len();
+        let mut curves = Vec::new();
+        let start = |app: &mut App, curve: Curve| {
+            *app.sweeps_mut(curve) = Sweeps::default();
+            app.progress.start(curve, total);
+        };
+        if rerun_main {
+            start(self, Curve::Main);
+            curves.push((Curve::Main, self.setup.params.clone()));
+            self.trace_key = None;
+        }
+        if self.show_ltv {
+            if rerun_main || !self.progress.complete(Curve::Ltv) {
+                start(self, Curve::Ltv);
+                curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
+            }
+        } else {
+            self.ltv = Sweeps::default();
+            self.progress.clear(Curve::Ltv);
+        }
+        vec![Effect::Sweep(SweepJob {
+            generation: self.generation,
+            settings: self.setup.settings.clone(),
+            curves,
+        })]
+    }
+
+    /// A trace at the cursor on the chosen branch, once its point is solved.
+    pub(super) fn request_trace(&mut self) -> Option<Effect> {
+        let n = self.grid_len();
+        let point = *self.main.at(self.branch, self.cursor, n)?;
+        let key = (self.generation, self.branch, self.cursor);
+        if point.status != Status::Ok || self.trace_key == Some(key) {
+            return None;
+        }
+        self.trace_key = Some(key);
+        self.trace_generation += 1;
+        self.trace = TraceState::Pending {
+            omega: point.omega,
+            direction: self.branch,
+        };
+        Some(Effect::Trace(TraceJob {
+            generation: self.trace_generation,
+            params: self.setup.params.clone(),
+            settings: self.setup.settings.clone(),
+            omega: point.omega,
+            direction: self.branch,
+            start: point.end,
+            periods: TRACE_PERIODS,
+            per_period: TRACE_SAMPLES,
+        }))
+    }
+
+    /// Takes a worker report; returns the follow-up jobs and whether the
+    /// screen changed (stale reports change nothing).
+    pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
+        match report {
+            Report::Point {
+                generation,
+                curve,
+                point,
+            } => {
+                if generation != self.generation {
+                    return (Vec::new(), false);
+                }
+                let dir = point.direction;
+                self.sweeps_mut(curve).get_mut(dir).push(point);
+                self.progress.get_mut(curve, dir).done += 1;
+                (self.request_trace().into_iter().collect(), true)
+            }
+            Report::Finished {
+                generation,
+                curve,
+                direction,
+                elapsed_ms,
+                ..
+            } => {
+                if generation != self.generation {
+                    return (Vec::new(), false);
+                }
+                self.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
+                (Vec::new(), true)
+            }
+            Report::Failed {
+                generation,
+                curve,
+                direction,
+                message,
+            } => {
+                if generation != self.generation {
+                    return (Vec::new(), false);
+                }
+                self.error(format!("{} sweep: {message}", direction.name()));
+                self.progress.get_mut(curve, direction).state = RunState::Failed(message);
+                (Vec::new(), true)
+            }
+            Report::Trace {
+                generation,
+                direction,
+                result,
+                ..
+            } => {
+                if generation != self.trace_generation {
+                    return (Vec::new(), false);
+                }
+                self.trace = match result {
+                    Ok(trace) => TraceState::Ready { direction, trace },
+                    Err(e) => TraceState::Failed(e),
+                };
+                (Vec::new(), true)
+            }
+        }
+    }
+}

@@ -1,0 +1,448 @@
+//! The explorer's state and its transitions. Pure apart from reading presets
+//! and writing the files the user asks for: no terminal, no threads. Input
+//! becomes an [`Action`], `update` changes the state and returns the
+//! [`Effect`]s (jobs) for the worker; worker reports come back through
+//! `on_report`, which drops everything from an older generation.
+
+mod editor;
+mod jobs;
+
+use super::files;
+use super::keys::{self, Action, Mode};
+use super::picker::{Picked, Picker};
+use super::rows::{self, Row, Setup};
+pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
+use super::theme::MarkerKind;
+use crate::worker::{Curve, SweepJob, TraceJob};
+pub use editor::Editor;
+use hypoid_core::names::Named;
+use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings, Trace};
+use ratatui::crossterm::event::{KeyEvent, MouseEvent, MouseEventKind};
+use std::path::{Path, PathBuf};
+
+/// Periods and samples per period of the trace panel.
+pub const TRACE_PERIODS: u32 = 4;
+pub const TRACE_SAMPLES: usize = 96;
+
+/// Work for the solver threads.
+#[derive(Clone, Debug)]
+pub enum Effect {
+    Sweep(SweepJob),
+    Trace(TraceJob),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Focus {
+    Params,
+    Chart,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TraceState {
+    Empty,
+    Pending { omega: f64, direction: Direction },
+    Ready { direction: Direction, trace: Trace },
+    Failed(String),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    pub text: String,
+    pub error: bool,
+}
+
+pub struct App {
+    /// Name of the loaded preset (file stem for a file).
+    pub preset_name: String,
+    pub preset: Preset,
+    /// The preset's setup: what `r` restores and "changed" compares with.
+    pub original: Setup,
+    pub setup: Setup,
+    pub rows: Vec<Row>,
+    pub steps: Vec<f64>,
+    pub selected: usize,
+    pub focus: Focus,
+    /// Grid index (counted upwards) of the frequency cursor.
+    pub cursor: usize,
+    /// Which sweep's branch the trace panel follows.
+    pub branch: Direction,
+    pub editor: Option<Editor>,
+    pub picker: Option<Picker>,
+    pub help: bool,
+    pub generation: u64,
+    pub main: Sweeps,
+    pub ltv: Sweeps,
+    pub pinned: Option<Sweeps>,
+    pub show_ltv: bool,
+    progress: Board,
+    pub trace: TraceState,
+    pub trace_generation: u64,
+    trace_key: Option<(u64, Direction, usize)>,
+    pub message: Option<Message>,
+    pub quit: bool,
+    /// Where `s` and `e` write.
+    pub out_dir: PathBuf,
+    pub marker: MarkerKind,
+}
+
+fn setup_of(preset: &Preset) -> Setup {
+    Setup {
+        params: preset.params.clone(),
+        settings: SweepSettings {
+            grid: preset.grid,
+            ..SweepSettings::default()
+        },
+        metric: Metric::FRms,
+    }
+}
+
+impl App {
+    /// An explorer on a preset (embedded name or RON path); call
+    /// [`App::restart`] to get its first sweep.
+    pub fn load(source: &str) -> Result<App, String> {
+        let (name, preset) = Preset::load(source).map_err(|e| e.to_string())?;
+        let rows = rows::all();
+        let steps = rows.iter().map(|r| r.default_step()).collect();
+        let mut app = App {
+            preset_name: String::new(),
+            original: setup_of(&preset),
+            setup: setup_of(&preset),
+            preset: preset.clone(),
+            rows,
+            steps,
+            selected: 0,
+            focus: Focus::Params,
+            cursor: 0,
+            branch: Direction::Up,
+            editor: None,
+            picker: None,
+            help: false,
+            generation: 0,
+            main: Sweeps::default(),
+            ltv: Sweeps::default(),
+            pinned: None,
+            show_ltv: false,
+            progress: Default::default(),
+            trace: TraceState::Empty,
+            trace_generation: 0,
+            trace_key: None,
+            message: None,
+            quit: false,
+            out_dir: PathBuf::from("."),
+            marker: MarkerKind::Braille,
+        };
+        app.adopt(name, preset);
+        Ok(app)
+    }
+
+    /// Takes a freshly loaded preset over (keeps steps, focus, pins).
+    fn adopt(&mut self, name: String, preset: Preset) {
+        self.preset_name = name;
+        self.original = setup_of(&preset);
+        self.setup = self.original.clone();
+        self.show_ltv = preset.compare_ltv;
+        let grid = self.setup.settings.grid;
+        let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
+        self.cursor = nearest_index(&grid, focus_omega);
+        self.preset = preset;
+        self.trace = TraceState::Empty;
+    }
+
+    pub fn mode(&self) -> Mode {
+        if self.help {
+            Mode::Help
+        } else if self.picker.is_some() {
+            Mode::Picker
+        } else if self.editor.is_some() {
+            Mode::Edit
+        } else {
+            Mode::Normal
+        }
+    }
+
+    pub fn progress(&self, curve: Curve, dir: Direction) -> &Progress {
+        self.progress.get(curve, dir)
+    }
+
+    pub fn board(&self) -> &Board {
+        &self.progress
+    }
+
+    pub fn sweeps(&self, curve: Curve) -> &Sweeps {
+        match curve {
+            Curve::Main => &self.main,
+            Curve::Ltv => &self.ltv,
+        }
+    }
+
+    fn sweeps_mut(&mut self, curve: Curve) -> &mut Sweeps {
+        match curve {
+            Curve::Main => &mut self.main,
+            Curve::Ltv => &mut self.ltv,
+        }
+    }
+
+    pub fn row(&self) -> Row {
+        self.rows[self.selected]
+    }
+
+    pub fn step(&self) -> f64 {
+        self.steps[self.selected]
+    }
+
+    pub fn is_modified(&self) -> bool {
+        self.rows
+            .iter()
+            .any(|r| r.changed(&self.setup, &self.original))
+    }
+
+    pub fn grid_len(&self) -> usize {
+        self.setup.settings.grid.len()
+    }
+
+    pub fn cursor_omega(&self) -> f64 {
+        self.setup.settings.grid.omega(self.cursor)
+    }
+
+    pub fn is_solving(&self) -> bool {
+        self.progress.is_solving()
+    }
+
+    fn info(&mut self, text: impl Into<String>) {
+        self.message = Some(Message {
+            text: text.into(),
+            error: false,
+        });
+    }
+
+    fn error(&mut self, text: impl Into<String>) {
+        self.message = Some(Message {
+            text: text.into(),
+            error: true,
+        });
+    }
+
+    pub fn on_key(&mut self, ev: &KeyEvent) -> Vec<Effect> {
+        match keys::action_for(self.mode(), ev) {
+            Some(a) => self.update(a),
+            None => Vec::new(),
+        }
+    }
+
+    pub fn on_mouse(&mut self, ev: &MouseEvent) -> Vec<Effect> {
+        let action = match (ev.kind, self.focus) {
+            (MouseEventKind::ScrollUp, Focus::Params) => Action::Up,
+            (MouseEventKind::ScrollDown, Focus::Params) => Action::Down,
+            (MouseEventKind::ScrollUp, Focus::Chart) => Action::Right,
+            (MouseEventKind::ScrollDown, Focus::Chart) => Action::Left,
+            _ => return Vec::new(),
+        };
+        if self.mode() == Mode::Normal {
+            self.update(action)
+        } else {
+            Vec::new()
+        }
+    }
+
+    pub fn update(&mut self, action: Action) -> Vec<Effect> {
+        if action == Action::Quit {
+            self.quit = true;
+            return Vec::new();
+        }
+        match self.mode() {
+            Mode::Help => {
+                if matches!(action, Action::Close | Action::Help) {
+                    self.help = false;
+                }
+                Vec::new()
+            }
+            Mode::Picker => self.update_picker(action),
+            Mode::Edit => self.update_editor(action),
+            Mode::Normal => self.update_normal(action),
+        }
+    }
+
+    fn update_normal(&mut self, action: Action) -> Vec<Effect> {
+        let n_rows = self.rows.len();
+        match action {
+            Action::Quit => self.quit = true,
+            Action::Help => self.help = true,
+            Action::Up => self.selected = (self.selected + n_rows - 1) % n_rows,
+            Action::Down => self.selected = (self.selected + 1) % n_rows,
+            Action::Left | Action::Right => {
+                let dir = if action == Action::Left { -1 } else { 1 };
+                return match self.focus {
+                    Focus::Params => self.nudge(dir),
+                    Focus::Chart => self.move_cursor(dir),
+                };
+            }
+            Action::StepShrink | Action::StepGrow => {
+                let row = self.row();
+                if row.is_choice() {
+                    self.info(format!("{} is a choice: ←/→ go through it", row.label()));
+                } else {
+                    let s = row.rescale_step(self.step(), action == Action::StepGrow);
+                    self.steps[self.selected] = s;
+                    self.info(format!("{} step {}", row.label(), rows::num(s)));
+                }
+            }
+            Action::Edit => self.editor = Some(Editor::new(self.row().edit_text(&self.setup))),
+            Action::Restore => {
+                let row = self.row();
+                let restored = row.restore(&self.setup, &self.original);
+                self.info(format!(
+                    "{} restored to {}",
+                    row.label(),
+                    row.value(&restored)
+                ));
+                return self.apply(row, restored);
+            }
+            Action::Focus => {
+                self.focus = match self.focus {
+                    Focus::Params => Focus::Chart,
+                    Focus::Chart => Focus::Params,
+                }
+            }
+            Action::Branch => {
+                self.branch = self.branch.reverse();
+                self.info(format!("trace follows the {} sweep", self.branch.name()));
+                return self.request_trace().into_iter().collect();
+            }
+            Action::Picker => {
+                self.picker = Some(Picker::open(Path::new("presets"), &self.preset_name))
+            }
+            Action::Save => self.save(),
+            Action::Export => self.export(),
+            Action::Pin => {
+                if self.pinned.take().is_some() {
+                    self.info("overlay removed");
+                } else if self.main.is_empty() {
+                    self.error("nothing to pin yet");
+                } else {
+                    self.pinned = Some(self.main.clone());
+                    self.info("curve pinned as an overlay (c again removes it)");
+                }
+            }
+            Action::Ltv => {
+                self.show_ltv = !self.show_ltv;
+                let on = if self.show_ltv { "shown" } else { "hidden" };
+                self.info(format!("LTV counterpart {on}"));
+                let rerun_main = !self.progress.complete(Curve::Main);
+                return self.submit(rerun_main);
+            }
+            Action::Close | Action::Confirm | Action::Backspace | Action::Type(_) => {}
+        }
+        Vec::new()
+    }
+
+    fn update_picker(&mut self, action: Action) -> Vec<Effect> {
+        let Some(p) = self.picker.as_mut() else {
+            return Vec::new();
+        };
+        match p.update(action) {
+            Picked::Stay => Vec::new(),
+            Picked::Close => {
+                self.picker = None;
+                Vec::new()
+            }
+            Picked::Load(source) => self.load_preset(&source),
+        }
+    }
+
+    /// Loads a preset and starts its sweep; on failure the picker stays open.
+    pub fn load_preset(&mut self, source: &str) -> Vec<Effect> {
+        match Preset::load(source) {
+            Ok((name, preset)) => {
+                self.picker = None;
+                self.adopt(name, preset);
+                self.info(format!("loaded {}", self.preset_name));
+                self.restart()
+            }
+            Err(e) => {
+                self.error(e.to_string());
+                Vec::new()
+            }
+        }
+    }
+
+    fn nudge(&mut self, dir: i32) -> Vec<Effect> {
+        let row = self.row();
+        match row.nudge(&self.setup, dir, self.step()) {
+            Ok(next) => {
+                self.info(format!("{} = {}", row.label(), row.value(&next)));
+                self.apply(row, next)
+            }
+            Err(e) => {
+                self.error(format!("refused: {e}"));
+                Vec::new()
+            }
+        }
+    }
+
+    /// Takes an accepted setup; a change that affects the solution resweeps.
+    fn apply(&mut self, row: Row, next: Setup) -> Vec<Effect> {
+        if next == self.setup {
+            return Vec::new();
+        }
+        let omega = self.cursor_omega();
+        let grid_changed = next.settings.grid != self.setup.settings.grid;
+        self.setup = next;
+        if grid_changed {
+            self.cursor = nearest_index(&self.setup.settings.grid, omega);
+        }
+        if row.ignored(&self.setup) {
+            self.info(format!(
+                "{} = {}: the {} model ignores it, nothing to re-solve",
+                row.label(),
+                row.value(&self.setup),
+                self.setup.params.model.name()
+            ));
+        }
+        if row.resweeps(&self.setup) {
+            self.restart()
+        } else {
+            Vec::new()
+        }
+    }
+
+    fn move_cursor(&mut self, dir: i32) -> Vec<Effect> {
+        let last = self.grid_len().saturating_sub(1) as i64;
+        self.cursor = (self.cursor as i64 + dir as i64).clamp(0, last) as usize;
+        self.request_trace().into_iter().collect()
+    }
+
+    fn save(&mut self) {
+        let saved = files::save_preset(
+            &self.out_dir,
+            &self.preset_name,
+            &self.preset,
+            &self.setup,
+            self.show_ltv,
+        );
+        match saved {
+            Ok(path) => self.info(format!("saved {}", path.display())),
+            Err(e) => self.error(e),
+        }
+    }
+
+    fn export(&mut self) {
+        if self.main.is_empty() {
+            return self.error("nothing to export yet");
+        }
+        let points = self.main.points();
+        match files::export_csv(&self.out_dir, &self.preset_name, &points) {
+            Ok(path) => self.info(format!(
+                "exported {} points to {}",
+                points.len(),
+                path.display()
+            )),
+            Err(e) => self.error(e),
+        }
+    }
+}
+
+/// Grid index nearest to `omega`.
+fn nearest_index(grid: &Grid, omega: f64) -> usize {
+    let i = ((omega - grid.from) / grid.step).round();
+    (i.max(0.0) as usize).min(grid.len().saturating_sub(1))
+}

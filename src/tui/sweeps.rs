@@ -1,0 +1,146 @@
+//! The explorer's sweep storage: both sweeps of each curve as their points
+//! arrive, and each sweep's progress for the status line.
+
+use crate::worker::Curve;
+use hypoid_core::{Direction, SweepPoint};
+use std::time::Instant;
+
+/// Both directions, in the order the status line and the chart list them.
+pub const DIRECTIONS: [Direction; 2] = [Direction::Up, Direction::Down];
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunState {
+    Idle,
+    Running(Instant),
+    Done { elapsed_ms: u64 },
+    Failed(String),
+}
+
+/// One sweep's progress, as the status line shows it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Progress {
+    pub done: usize,
+    pub total: usize,
+    pub state: RunState,
+}
+
+impl Default for Progress {
+    fn default() -> Self {
+        Progress {
+            done: 0,
+            total: 0,
+            state: RunState::Idle,
+        }
+    }
+}
+
+impl Progress {
+    pub fn elapsed_ms(&self) -> Option<u64> {
+        match self.state {
+            RunState::Running(t) => Some(t.elapsed().as_millis() as u64),
+            RunState::Done { elapsed_ms } => Some(elapsed_ms),
+            _ => None,
+        }
+    }
+}
+
+/// Both sweeps of one curve, each in the order it was solved.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Sweeps {
+    pub up: Vec<SweepPoint>,
+    pub down: Vec<SweepPoint>,
+}
+
+impl Sweeps {
+    pub fn get(&self, dir: Direction) -> &[SweepPoint] {
+        match dir {
+            Direction::Up => &self.up,
+            Direction::Down => &self.down,
+        }
+    }
+
+    pub fn get_mut(&mut self, dir: Direction) -> &mut Vec<SweepPoint> {
+        match dir {
+            Direction::Up => &mut self.up,
+            Direction::Down => &mut self.down,
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.up.is_empty() && self.down.is_empty()
+    }
+
+    /// The point of a sweep at grid index `i` (counted upwards) of `n`.
+    pub fn at(&self, dir: Direction, i: usize, n: usize) -> Option<&SweepPoint> {
+        // the grid index is an involution between sweep order and grid order
+        self.get(dir).get(dir.grid_index(i, n)?)
+    }
+
+    /// Every point, the up sweep first.
+    pub fn points(&self) -> Vec<SweepPoint> {
+        self.up.iter().chain(&self.down).copied().collect()
+    }
+}
+
+fn curve_index(c: Curve) -> usize {
+    match c {
+        Curve::Main => 0,
+        Curve::Ltv => 1,
+    }
+}
+
+fn dir_index(d: Direction) -> usize {
+    match d {
+        Direction::Up => 0,
+        Direction::Down => 1,
+    }
+}
+
+/// The progress of every sweep of every curve.
+#[derive(Clone, Debug, Default)]
+pub struct Board([[Progress; 2]; 2]);
+
+impl Board {
+    pub fn get(&self, curve: Curve, dir: Direction) -> &Progress {
+        &self.0[curve_index(curve)][dir_index(dir)]
+    }
+
+    pub fn get_mut(&mut self, curve: Curve, dir: Direction) -> &mut Progress {
+        &mut self.0[curve_index(curve)][dir_index(dir)]
+    }
+
+    /// Both sweeps of a curve started afresh on `total` points.
+    pub fn start(&mut self, curve: Curve, total: usize) {
+        for d in DIRECTIONS {
+            *self.get_mut(curve, d) = Progress {
+                done: 0,
+                total,
+                state: RunState::Running(Instant::now()),
+            };
+        }
+    }
+
+    pub fn clear(&mut self, curve: Curve) {
+        self.0[curve_index(curve)] = Default::default();
+    }
+
+    pub fn is_solving(&self) -> bool {
+        self.0
+            .iter()
+            .flatten()
+            .any(|p| matches!(p.state, RunState::Running(_)))
+    }
+
+    pub fn complete(&self, curve: Curve) -> bool {
+        DIRECTIONS
+            .iter()
+            .all(|&d| matches!(self.get(curve, d).state, RunState::Done { .. }))
+    }
+
+    pub fn any_failed(&self) -> bool {
+        self.0
+            .iter()
+            .flatten()
+            .any(|p| matches!(p.state, RunState::Failed(_)))
+    }
+}
