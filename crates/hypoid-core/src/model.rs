@@ -244,10 +244,16 @@ impl Gear {
         self.mesh_force_at(self.phase(t), p, v, mode)
     }
 
+    /// F from the contact stiffness alone: measuring F needs neither L nor
+    /// the forcing, only the flank in contact.
     #[inline(always)]
     pub fn mesh_force_at(&self, ph: Phase, p: f64, v: f64, mode: Mode) -> f64 {
-        let c = self.coeffs_at(ph);
-        let (k, off) = self.contact(&c, mode);
+        let (s, c) = (ph.sin, ph.cos);
+        let (k, off) = match mode {
+            Mode::Drive => (1.0 + self.k1.at(s, c), self.d),
+            Mode::Free => return 0.0,
+            Mode::Coast => (self.rk * (1.0 + self.k2.at(s, c)), -self.d),
+        };
         k * (self.zeta2 * v + (p - off))
     }
 
@@ -290,6 +296,18 @@ mod tests {
         let g = Gear::new(&p, 1.0);
         let x = p.static_deflection();
         assert!(g.accel(0.3, x, 0.0, Mode::Drive).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mesh_force_agrees_with_the_contact_law_of_the_coefficients() {
+        let g = Gear::new(&Params::default(), 1.3);
+        for (t, p, v) in [(0.2, 1.4, 0.3), (1.1, -1.6, -0.2), (2.5, 0.3, 1.0)] {
+            let c = g.coeffs(t);
+            let mode = g.mode_of(p, v);
+            let (k, off) = g.contact(&c, mode);
+            let f = k * (g.zeta2() * v + p - off);
+            assert_eq!(g.mesh_force(t, p, v, mode), f);
+        }
     }
 
     #[test]

@@ -189,16 +189,17 @@ impl<const N: usize> Dense<N> {
     pub fn time(&self, th: f64) -> f64 {
         self.t0 + th * self.h
     }
-}
 
-/// Step-size factor from an error norm (elementary controller, safety 0.9,
-/// factor limited to [0.2, 5]).
-#[inline(always)]
-pub fn step_factor(err: f64) -> f64 {
-    if err <= 1e-10 {
-        return 5.0;
+    /// The dense output of a linear function of the state: each component
+    /// of the result is the same combination of the components here, so the
+    /// result interpolates `f(y(t))` exactly when `f` is linear.
+    pub fn map<const M: usize>(&self, f: impl Fn(&Vector<N>) -> Vector<M>) -> Dense<M> {
+        Dense {
+            t0: self.t0,
+            h: self.h,
+            r: self.r.map(|c| f(&c)),
+        }
     }
-    (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
 }
 
 #[cfg(test)]

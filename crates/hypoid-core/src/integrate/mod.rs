@@ -6,13 +6,15 @@
 //! dense output, and integration restarts there in the new mode.
 
 pub mod clock;
+pub mod control;
 pub mod dopri5;
 pub mod events;
 pub mod variational;
 
 use crate::model::{Gear, Mode, Phase};
 use clock::Clock;
-use dopri5::{Dense, Step, step, step_factor};
+use control::StepControl;
+use dopri5::{Dense, Step, step};
 
 /// Local error tolerances of the stepper.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -149,6 +151,7 @@ pub fn advance_system<const N: usize, S: System<N>>(
     let h_min = 1e-12 * (t_end - t).max(1.0);
     let mut on_surface: Option<f64> = None;
     let mut zero_events = 0u32;
+    let mut control = StepControl::default();
 
     let clock = Clock::new(gear.omega);
     let clock = &clock;
@@ -176,12 +179,12 @@ pub fn advance_system<const N: usize, S: System<N>>(
             if hh <= h_min || !y.iter().all(|x| x.is_finite()) {
                 return Err((Failure::Diverged, work));
             }
-            h = hh * 0.2;
+            h = control.blew_up(hh);
             work.rejected += 1;
             continue;
         }
         if err > 1.0 {
-            h = hh * step_factor(err);
+            h = control.rejected(hh, err);
             work.rejected += 1;
             if h < h_min {
                 return Err((Failure::StepCollapse, work));
@@ -195,7 +198,7 @@ pub fn advance_system<const N: usize, S: System<N>>(
         } else {
             None
         };
-        let h_next = hh * step_factor(err);
+        let h_next = control.accepted(hh, err);
         match exit {
             None => {
                 obs.piece(&dense, 1.0, mode);

@@ -108,9 +108,14 @@ impl<'a> Measure<'a> {
     }
 
     fn force<const N: usize>(&self, dense: &Dense<N>, th: f64, mode: Mode) -> f64 {
-        let y = dense.state(th);
-        self.gear
-            .mesh_force_at(self.clock.phase(dense.time(th)), y[0], y[1], mode)
+        self.force_of(dense, th, dense.state(th), mode)
+    }
+
+    /// F at θ where the state y is already known.
+    #[inline(always)]
+    fn force_of<const N: usize>(&self, dense: &Dense<N>, th: f64, y: [f64; 2], mode: Mode) -> f64 {
+        let ph = self.clock.phase(dense.time(th));
+        self.gear.mesh_force_at(ph, y[0], y[1], mode)
     }
 }
 
@@ -158,7 +163,7 @@ impl<const N: usize> Observer<N> for Measure<'_> {
             let th = x * th_end;
             ths[i + 1] = th;
             let y = dense.state(th);
-            let f = self.force(dense, th, mode) - self.f_ref;
+            let f = self.force_of(dense, th, y, mode) - self.f_ref;
             let p = y[0] - self.p_ref;
             self.f1 += h * GL_W[i] * f;
             self.f2 += h * GL_W[i] * f * f;
@@ -172,7 +177,7 @@ impl<const N: usize> Observer<N> for Measure<'_> {
             let y = dense.state(ths[j]);
             ps[j] = y[0];
             vs[j] = y[1];
-            fs[j] = self.force(dense, ths[j], mode);
+            fs[j] = self.force_of(dense, ths[j], y, mode);
         }
         // extrema of p: at the ends, or where the dense velocity changes sign
         for j in 0..7 {

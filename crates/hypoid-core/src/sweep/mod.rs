@@ -8,6 +8,7 @@
 //! Points are handed out one at a time through a callback, and a cancel check
 //! runs every period, so the CLI and the TUI drive the very same code.
 
+mod affine;
 pub mod grid;
 pub mod measure;
 mod point;

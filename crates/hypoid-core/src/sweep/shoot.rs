@@ -9,6 +9,7 @@
 //! Newton again from the marched state.
 
 use super::Metrics;
+use super::affine::Recorder;
 use super::measure::Measure;
 use super::point::{Outcome, PointSolver, Stop, initial_step};
 use super::settle::dist;
@@ -125,9 +126,13 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         // last: its trajectory is the orbit, measured on the way.
         let likely_last = it > 0 && last_residual < LIKELY_LAST * (1.0 + x[0].abs());
         let mut meas = (one_cycle && likely_last).then(|| Measure::new(&gear, ps.params));
-        let mapped = match meas.as_mut() {
-            Some(obs) => period_map(&gear, ps.settings.tol, (x, m), true, &mut ps.work, obs),
-            None => period_map(&gear, ps.settings.tol, (x, m), true, &mut ps.work, &mut ()),
+        // The first map is kept, to measure the orbit by superposition.
+        let mut record = (one_cycle && it == 0).then(Recorder::default);
+        let tol = ps.settings.tol;
+        let mapped = match (meas.as_mut(), record.as_mut()) {
+            (Some(obs), _) => period_map(&gear, tol, (x, m), true, &mut ps.work, obs),
+            (None, Some(obs)) => period_map(&gear, tol, (x, m), true, &mut ps.work, obs),
+            (None, None) => period_map(&gear, tol, (x, m), true, &mut ps.work, &mut ()),
         };
         let Ok(pm) = mapped else {
             return Ok(None);
@@ -165,6 +170,17 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
             -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
         ];
         x = [x[0] + d[0], x[1] + d[1]];
+        // Without a contact switch the map is affine: x is the orbit.
+        if let Some(metrics) = record.and_then(|r| r.shifted(&gear, ps.params, d)) {
+            return Ok(Some(Orbit {
+                x,
+                floquet: Floquet::from_monodromy(pm.phi),
+                phi: pm.phi,
+                iterations: 1,
+                first_image: first,
+                metrics: Some(metrics),
+            }));
+        }
     }
     Ok(None)
 }
