@@ -283,10 +283,17 @@ pub fn collect_both(
     params: &Params,
     settings: &SweepSettings,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
+    // Both on threads of their own while this one waits: a sweep on the
+    // calling thread made the scheduler start the spawned one on the same
+    // core, and the two shared it for milliseconds (whole `hypoid sweep`
+    // 30.0 ms ± 4.9 against 23.9 ms ± 1.7 with two spawned threads, hyperfine).
     std::thread::scope(|s| {
         let down = s.spawn(|| collect(params, settings, Direction::Down));
-        let up = collect(params, settings, Direction::Up);
-        (up, down.join().expect("down sweep panicked"))
+        let up = s.spawn(|| collect(params, settings, Direction::Up));
+        let join = |h: std::thread::ScopedJoinHandle<'_, Vec<SweepPoint>>| {
+            h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
+        };
+        (join(up), join(down))
     })
 }
 
