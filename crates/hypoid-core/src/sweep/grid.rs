@@ -67,20 +67,34 @@ impl Grid {
     /// means (0.21, not 0.21000000000000002), so that it prints cleanly and
     /// both directions visit bit-identical frequencies.
     pub fn omega(&self, i: usize) -> f64 {
+        self.omega_in(self.places(), i)
+    }
+
+    /// Decimal places the grid is written with; `None` past what a double holds.
+    fn places(&self) -> Option<i32> {
+        let p = decimals(self.from).max(decimals(self.step));
+        (p <= 15).then_some(p as i32)
+    }
+
+    fn omega_in(&self, places: Option<i32>, i: usize) -> f64 {
         let raw = self.from + i as f64 * self.step;
-        let places = decimals(self.from).max(decimals(self.step));
-        if places > 15 {
-            return raw;
+        match places {
+            // n / 10^p is one correctly rounded division of exact numbers:
+            // the double nearest the decimal n·10^−p
+            Some(p) if (raw * 10f64.powi(p)).abs() < 2f64.powi(52) => {
+                (raw * 10f64.powi(p)).round() / 10f64.powi(p)
+            }
+            _ => raw,
         }
-        format!("{raw:.places$}").parse().unwrap_or(raw)
     }
 
     /// The frequencies in sweep order.
     pub fn omegas(&self, dir: Direction) -> Vec<f64> {
-        let n = self.len();
+        let (n, places) = (self.len(), self.places());
+        let at = |i| self.omega_in(places, i);
         match dir {
-            Direction::Up => (0..n).map(|i| self.omega(i)).collect(),
-            Direction::Down => (0..n).rev().map(|i| self.omega(i)).collect(),
+            Direction::Up => (0..n).map(at).collect(),
+            Direction::Down => (0..n).rev().map(at).collect(),
         }
     }
 
@@ -193,5 +207,15 @@ mod tests {
             step: 0.005,
         };
         assert_eq!(fine.omega(7).to_string(), "0.235");
+        // the double the decimal text reads as, on a grid with many places
+        let odd = Grid {
+            from: 0.123,
+            to: 9.0,
+            step: 0.0007,
+        };
+        for i in (0..odd.len()).step_by(97) {
+            let text = format!("{:.4}", 0.123 + i as f64 * 0.0007);
+            assert_eq!(odd.omega(i), text.parse::<f64>().unwrap(), "i = {i}");
+        }
     }
 }
