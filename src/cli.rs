@@ -7,7 +7,7 @@ use hypoid_core::export;
 use hypoid_core::names::Named;
 use hypoid_core::preset::{self, Preset};
 use hypoid_core::{
-    self as core, Direction, Method, ParamId, Settle, Status, SweepPoint, SweepSettings,
+    self as core, Direction, Method, Metric, ParamId, Settle, Status, SweepPoint, SweepSettings,
     Tolerances, Violation,
 };
 use std::path::PathBuf;
@@ -121,7 +121,21 @@ pub enum Format {
     Table,
 }
 
+/// The columns of `sweep`'s CSV and JSON, from the metric registry.
+fn columns_help() -> String {
+    let mut out =
+        String::from("Columns: omega, direction, then the metrics of each steady state\n");
+    for m in Metric::ALL {
+        out += &format!("  {:<8} {} [{}]\n", m.name(), m.description(), m.unit());
+    }
+    out += "then impact, periods, period, rhs_evals, status, solved_by, newton_iterations,\n\
+            max_multiplier, stable. Units: F in k·b (mean mesh stiffness × backlash\n\
+            half-width), p in b.";
+    out
+}
+
 #[derive(Args, Debug)]
+#[command(after_long_help = columns_help())]
 pub struct SweepCmd {
     #[command(flatten)]
     pub case: CaseArgs,

@@ -214,3 +214,43 @@ fn a_trace_starts_on_the_branch_of_the_chosen_point() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_newer_trace_stops_a_running_one_mid_run() {
+    let worker = Worker::spawn();
+    let params = Params::default();
+    let s = settings(0.5, 0.6, 0.1);
+    let start = hypoid_core::static_state(&params, &hypoid_core::Gear::new(&params, 0.5));
+    let trace = |generation, periods| TraceJob {
+        generation,
+        params: params.clone(),
+        settings: s.clone(),
+        omega: 0.5,
+        direction: Direction::Up,
+        start,
+        periods,
+        per_period: 4,
+    };
+    // minutes of work if it ran to the end
+    worker.submit_trace(trace(1, 50_000_000));
+    std::thread::sleep(Duration::from_millis(50));
+    worker.submit_trace(trace(2, 2));
+    let deadline = Instant::now() + Duration::from_secs(60);
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match worker.reports().recv_timeout(left) {
+            Ok(Report::Trace { generation: 1, .. }) => panic!("the stale trace reported"),
+            Ok(Report::Trace {
+                generation: 2,
+                result,
+                ..
+            }) => {
+                // 4 samples a period over 2 periods, both ends included
+                assert_eq!(result.unwrap().t.len(), 2 * 4 + 1);
+                break;
+            }
+            Ok(_) => {}
+            Err(e) => panic!("the newer trace never came: {e}"),
+        }
+    }
+}

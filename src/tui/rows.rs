@@ -160,13 +160,13 @@ impl Row {
         matches!(self, Row::Param(p) if !p.used_by(s.params.model))
     }
 
-    /// What the row is, for the panel's border.
-    pub fn describe(self) -> String {
+    /// What the status line says after the row changed to its value in `s`:
+    /// the value, and for the plotted metric what it is.
+    pub fn message(self, s: &Setup) -> String {
+        let said = format!("{} = {}", self.label(), self.value(s));
         match self {
-            Row::Param(p) => format!("{}: {}", p.name(), p.spec().description),
-            Row::Model => format!("model: {}", Variant::choices()),
-            Row::Metric => "plot: the metric against ω".into(),
-            _ => self.label().into(),
+            Row::Metric => format!("{said} [{}]: {}", s.metric.unit(), s.metric.description()),
+            _ => said,
         }
     }
 

@@ -41,7 +41,7 @@ impl App {
                 match row.parse(&self.setup, &text) {
                     Ok(next) => {
                         self.editor = None;
-                        self.info(format!("{} = {}", row.label(), row.value(&next)));
+                        self.info(row.message(&next));
                         return self.apply(row, next);
                     }
                     // the editor stays open with the text, to fix or Esc

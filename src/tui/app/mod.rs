@@ -369,7 +369,7 @@ impl App {
         let row = self.row();
         match row.nudge(&self.setup, dir, self.step()) {
             Ok(next) => {
-                self.info(format!("{} = {}", row.label(), row.value(&next)));
+                self.info(row.message(&next));
                 self.apply(row, next)
             }
             Err(e) => {

@@ -212,7 +212,13 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         (inner.width / 9).max(2) as usize,
         theme.axis,
     );
-    let y_axis = axis::axis("", ylo, yhi, (inner.height / 3).max(2) as usize, theme.axis);
+    let y_axis = axis::axis(
+        metric.unit(),
+        ylo,
+        yhi,
+        (inner.height / 3).max(2) as usize,
+        theme.axis,
+    );
     let y_ticks = axis::ticks(ylo, yhi, (inner.height / 3).max(2) as usize);
     let cursor = [
         (omega, y_ticks[0]),
