@@ -75,7 +75,7 @@ impl Recorder {
 mod tests {
     use super::*;
     use crate::integrate::{Tolerances, Work};
-    use crate::sweep::shoot::period_map;
+    use crate::sweep::shoot::{newton_step, period_map};
 
     /// The orbit measured by superposition against the orbit integrated
     /// afresh from x0 + δ and measured on its own steps.
@@ -90,15 +90,7 @@ mod tests {
         let pm = period_map(&gear, tol, (x0, 1), true, &mut work, &mut rec).unwrap();
         // one Newton step on P(x) = x
         let r = [pm.end[0] - x0[0], pm.end[1] - x0[1]];
-        let a = [
-            [pm.phi[0][0] - 1.0, pm.phi[0][1]],
-            [pm.phi[1][0], pm.phi[1][1] - 1.0],
-        ];
-        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        let d = [
-            -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
-            -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
-        ];
+        let d = newton_step(&pm.phi, r).unwrap();
         let by_superposition = rec.shifted(&gear, &params, d).expect("no contact change");
         let x = [x0[0] + d[0], x0[1] + d[1]];
         let mut meas = Measure::new(&gear, &params);

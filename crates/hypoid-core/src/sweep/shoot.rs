@@ -108,6 +108,20 @@ fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).abs().max((a[1] - b[1]).abs())
 }
 
+/// The correction δ with (Φ − I)·δ = −r for the residual r = P(x) − x;
+/// `None` where Φ − I is singular (a multiplier at +1).
+pub(super) fn newton_step(phi: &[[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
+    let a = [[phi[0][0] - 1.0, phi[0][1]], [phi[1][0], phi[1][1] - 1.0]];
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if det.abs() < 1e-12 || !det.is_finite() {
+        return None;
+    }
+    Some([
+        -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
+        -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
+    ])
+}
+
 /// Newton on x = P^m(x) from x0. None if it does not converge.
 fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>, Stop> {
     let mut x = x0;
@@ -148,7 +162,6 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
                 metrics: meas.map(|m| m.metrics()),
             }));
         }
-        // (Φ − I)·δ = −(P(x) − x)
         let r = [pm.end[0] - x[0], pm.end[1] - x[1]];
         // Newton near its root shrinks the residual every step; growth after
         // the first steps means there is no orbit here to converge to.
@@ -157,18 +170,9 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
             return Ok(None);
         }
         last_residual = residual;
-        let a = [
-            [pm.phi[0][0] - 1.0, pm.phi[0][1]],
-            [pm.phi[1][0], pm.phi[1][1] - 1.0],
-        ];
-        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        if det.abs() < 1e-12 || !det.is_finite() {
+        let Some(d) = newton_step(&pm.phi, r) else {
             return Ok(None);
-        }
-        let d = [
-            -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
-            -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
-        ];
+        };
         x = [x[0] + d[0], x[1] + d[1]];
         // Without a contact switch the map is affine: x is the orbit.
         if let Some(metrics) = record.and_then(|r| r.shifted(&gear, ps.params, d)) {
