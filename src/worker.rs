@@ -8,7 +8,6 @@
 //! reported as [`Report::Failed`]: the threads survive them.
 
 use crate::lane::Lane;
-use crate::tui::sweeps::DIRECTIONS;
 use crossbeam_channel::{Receiver, Sender, unbounded};
 use hypoid_core::Params;
 use hypoid_core::State;
@@ -128,7 +127,7 @@ impl Worker {
     pub fn with_solver(solver: Arc<SolverFn>) -> Worker {
         let (report_tx, reports) = unbounded();
         let sweeps: [Arc<Lane<SweepJob>>; 2] = Default::default();
-        for (dir, lane) in DIRECTIONS.into_iter().zip(&sweeps) {
+        for (&dir, lane) in Direction::all().iter().zip(&sweeps) {
             let (lane, out, solver) = (lane.clone(), report_tx.clone(), solver.clone());
             spawn_thread(dir.name().into(), move || {
                 serve(&lane, |g, job, stale| {

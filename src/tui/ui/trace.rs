@@ -101,11 +101,6 @@ fn line_set(data: &[(f64, f64)], marker: ratatui::symbols::Marker, style: Style)
         .style(style)
 }
 
-/// The contact surfaces p = ±d (p = 0 once without backlash).
-fn surfaces(d: f64) -> Vec<f64> {
-    if d > 0.0 { vec![d, -d] } else { vec![0.0] }
-}
-
 fn render_time(
     frame: &mut Frame,
     area: Rect,
@@ -121,7 +116,7 @@ fn render_time(
             .map(|(t, p)| (t / period, *p))
             .collect();
     let t_end = pts.last().map_or(1.0, |p| p.0);
-    let (lo, hi) = axis::range(tr.p.iter().copied().chain([tr.d, -tr.d])).unwrap_or((-1.0, 1.0));
+    let (lo, hi) = axis::range(tr.p.iter().copied().chain(tr.surfaces())).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
     let y = axis::axis("p", lo, hi, (inner_h * 2 / 3).max(3) as usize, theme.axis);
     let x = axis::axis(
@@ -131,10 +126,7 @@ fn render_time(
         (area.width / 10).max(2) as usize,
         theme.axis,
     );
-    let walls: Vec<[(f64, f64); 2]> = surfaces(tr.d)
-        .into_iter()
-        .map(|p| [(0.0, p), (t_end, p)])
-        .collect();
+    let walls: Vec<[(f64, f64); 2]> = tr.surfaces().map(|p| [(0.0, p), (t_end, p)]).collect();
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(title.to_string(), theme.title))
@@ -170,7 +162,7 @@ fn render_phase(
     theme: &Theme,
 ) {
     let pts: Vec<(f64, f64)> = tr.p.iter().zip(&tr.v).map(|(p, v)| (*p, *v)).collect();
-    let (plo, phi) = axis::range(tr.p.iter().copied().chain([tr.d, -tr.d])).unwrap_or((-1.0, 1.0));
+    let (plo, phi) = axis::range(tr.p.iter().copied().chain(tr.surfaces())).unwrap_or((-1.0, 1.0));
     let (vlo, vhi) = axis::range(tr.v.iter().copied()).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
     let x = axis::axis("p", plo, phi, (area.width / 6).max(3) as usize, theme.axis);
@@ -178,10 +170,7 @@ fn render_phase(
     let y = axis::axis("p'", vlo, vhi, v_ticks_max, theme.axis);
     let v_ticks = axis::ticks(vlo, vhi, v_ticks_max);
     let (v0, v1) = (v_ticks[0], *v_ticks.last().unwrap_or(&1.0));
-    let walls: Vec<[(f64, f64); 2]> = surfaces(tr.d)
-        .into_iter()
-        .map(|p| [(p, v0), (p, v1)])
-        .collect();
+    let walls: Vec<[(f64, f64); 2]> = tr.surfaces().map(|p| [(p, v0), (p, v1)]).collect();
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(" p' vs p ", theme.title));
