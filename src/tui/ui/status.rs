@@ -46,12 +46,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         top.push(Span::styled("LTV ", theme.ltv));
         top.extend(progress_spans(app, Curve::Ltv, theme));
     }
-    let failed = DIRECTIONS.iter().any(|&d| {
-        [Curve::Main, Curve::Ltv]
-            .iter()
-            .any(|&c| matches!(app.progress(c, d).state, RunState::Failed(_)))
-    });
-    let (state, style) = if failed {
+    let (state, style) = if app.board().any_failed() {
         ("solver error", theme.error)
     } else if app.is_solving() {
         ("solving…", theme.changed)

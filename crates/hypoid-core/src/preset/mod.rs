@@ -101,12 +101,16 @@ impl Preset {
         })?;
         let mut problems = Vec::new();
         // at the value the violation is about, else at its section
-        let mut push = |section: &str, v: Violation| {
+        let mut push = |section: &[&str], v: Violation| {
+            let at = |field: Option<&str>| {
+                let path: Vec<&str> = section.iter().copied().chain(field).collect();
+                locate::value_position(text, &path)
+            };
             let (line, col) = v
                 .fields
                 .iter()
-                .find_map(|f| locate::value_position(text, &[section, f]))
-                .or_else(|| locate::value_position(text, &[section]))
+                .find_map(|f| at(Some(f)))
+                .or_else(|| at(None).filter(|_| !section.is_empty()))
                 .unwrap_or((0, 0));
             problems.push(Problem {
                 line,
@@ -115,15 +119,15 @@ impl Preset {
             });
         };
         for v in preset.params.validate().err().unwrap_or_default() {
-            push("params", v);
+            push(&["params"], v);
         }
         for v in preset.grid.validate().err().unwrap_or_default() {
-            push("grid", v);
+            push(&["grid"], v);
         }
         for w in &preset.trace_omegas {
             if !(w.is_finite() && *w > 0.0) {
                 let message = format!("trace_omegas: {w} is not a frequency > 0");
-                push("trace_omegas", Violation::new("", message));
+                push(&[], Violation::new("trace_omegas", message));
             }
         }
         if problems.is_empty() {
