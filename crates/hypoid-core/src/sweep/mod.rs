@@ -10,6 +10,7 @@
 
 mod affine;
 pub mod grid;
+mod least;
 pub mod measure;
 mod point;
 pub mod settle;

@@ -10,6 +10,7 @@
 
 use super::Metrics;
 use super::affine::Recorder;
+use super::least::least_period;
 use super::measure::Measure;
 use super::point::{Outcome, PointSolver, Stop, initial_step};
 use super::settle::dist;
@@ -22,6 +23,9 @@ use crate::model::{Gear, contact_surfaces};
 pub struct PeriodMap {
     pub end: [f64; 2],
     pub phi: [[f64; 2]; 2],
+    /// The state and the monodromy after each of the m periods (the last
+    /// are `end` and `phi`): where a shorter map closes already.
+    pub strobe: Vec<([f64; 2], [[f64; 2]; 2])>,
 }
 
 /// Integrates the state with its variational equations over `m` periods.
@@ -37,6 +41,7 @@ pub fn period_map(
     let sys = Variational { gear, saltation };
     let mut y = variational::start(x);
     let mut mode = gear.mode_of(x[0], x[1]);
+    let mut strobe = Vec::with_capacity(m);
     for _ in 0..m {
         let r = advance_system(
             &sys,
@@ -53,6 +58,7 @@ pub fn period_map(
                 *work += w;
                 y = ny;
                 mode = nm;
+                strobe.push(([y[0], y[1]], variational::matrix(&y)));
             }
             Err((f, w)) => {
                 *work += w;
@@ -63,6 +69,7 @@ pub fn period_map(
     Ok(PeriodMap {
         end: [y[0], y[1]],
         phi: variational::matrix(&y),
+        strobe,
     })
 }
 
@@ -94,6 +101,9 @@ const MAX_VALIDATE_CYCLES: u32 = 8;
 #[derive(Clone, Copy)]
 struct Orbit {
     x: [f64; 2],
+    /// Its least period: a divisor of the m Newton ran with.
+    period: usize,
+    /// Of the least period's map.
     floquet: Floquet,
     phi: [[f64; 2]; 2],
     iterations: u32,
@@ -152,10 +162,13 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
             return Ok(None);
         };
         let first = *first_image.get_or_insert(pm.end);
-        if dist(&pm.end, &x) <= ps.settings.settle_tol {
+        let tol = ps.settings.settle_tol;
+        if dist(&pm.end, &x) <= tol {
+            let (period, phi) = least_period(&pm, x, [0.0, 0.0], tol);
             return Ok(Some(Orbit {
                 x: pm.end,
-                floquet: Floquet::from_monodromy(pm.phi),
+                period,
+                floquet: Floquet::from_monodromy(phi),
                 phi: pm.phi,
                 iterations: it,
                 first_image: first,
@@ -176,9 +189,11 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         x = [x[0] + d[0], x[1] + d[1]];
         // Without a contact switch the map is affine: x is the orbit.
         if let Some(metrics) = record.and_then(|r| r.shifted(&gear, ps.params, d)) {
+            let (period, phi) = least_period(&pm, x0, d, tol);
             return Ok(Some(Orbit {
                 x,
-                floquet: Floquet::from_monodromy(pm.phi),
+                period,
+                floquet: Floquet::from_monodromy(phi),
                 phi: pm.phi,
                 iterations: 1,
                 first_image: first,
@@ -296,7 +311,9 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                         (k >= SLOW_CHECK * m as u32).then_some(e < e0)
                     }
                 };
-                let reached = if grazing || near_fold || jumping {
+                // (one steady state in a linear system: see solve_from_rest)
+                let unique = ps.gear.symmetric_without_backlash();
+                let reached = if !unique && (grazing || near_fold || jumping) {
                     let (ok, last, k) =
                         march_toward(ps, o.first_image, &o, (m, MAX_VALIDATE_CYCLES), &judge)?;
                     if !ok {
@@ -309,7 +326,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 if reached {
                     return Ok(Outcome {
                         metrics,
-                        period: Some(m),
+                        period: Some(o.period),
                         solved_by: if attempt == 0 {
                             SolvedBy::Newton
                         } else {
@@ -357,7 +374,11 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     if let Some(o) = newton(ps, x0, 1)?.filter(|o| o.floquet.stable()) {
         let e0 = max_norm(x0, o.x);
         let judge = |_, e: f64| (e <= FROM_REST_SETTLED * e0).then_some(true);
-        let (ok, _, _) = march_toward(ps, o.first_image, &o, (1, FROM_REST_CYCLES), &judge)?;
+        // A linear system has one periodic steady state, and every motion
+        // tends to it when it is stable: nothing to check by marching (near
+        // a parametric resonance it is approached too slowly to see).
+        let ok = ps.gear.symmetric_without_backlash()
+            || march_toward(ps, o.first_image, &o, (1, FROM_REST_CYCLES), &judge)?.0;
         if ok {
             let metrics = on_orbit(ps, &o, 1)?;
             return Ok(Outcome {
