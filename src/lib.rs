@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod cli;
+pub mod continuation;
 mod lane;
 pub mod tui;
 pub mod worker;

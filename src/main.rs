@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
 use hypoid::cli::{self, CliError, SweepCmd, TraceCmd};
+use hypoid::continuation::{self, ContinueCmd};
 use hypoid::tui::TuiOptions;
 
 #[derive(Parser, Debug)]
@@ -28,6 +29,9 @@ enum Command {
     Tui(TuiOptions),
     /// Solve up and down frequency sweeps and print every point's metrics.
     Sweep(SweepCmd),
+    /// Continue every branch of periodic orbits through a range of ω or a
+    /// parameter, stable or not, with its folds, period doublings and grazings.
+    Continue(ContinueCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
     Trace(TraceCmd),
     /// List the embedded presets, or print one (`presets show NAME`).
@@ -59,6 +63,7 @@ fn main() {
         Some(Command::Tui(t)) => explore(t),
         Some(Command::Sweep(c)) => cli::run_sweep(c),
         Some(Command::Trace(c)) => cli::run_trace(c),
+        Some(Command::Continue(c)) => continuation::run_continue(c),
         Some(Command::Presets { action }) => cli::run_presets(match action {
             Some(PresetsAction::Show { name }) => Some(name.as_str()),
             None => None,

@@ -203,3 +203,27 @@ fn a_parameter_the_model_ignores_is_set_with_a_warning() {
     assert_eq!(code, 0);
     assert!(!err.contains("warning"), "{err}");
 }
+
+#[test]
+fn continue_traces_the_s_curve_of_the_hysteresis_region() {
+    let (code, out, err) = hypoid(&["continue", "--preset", "fig03", "--to", "1.0"]);
+    assert_eq!(code, 0, "{err}");
+    let header = out.lines().next().unwrap();
+    assert_eq!(
+        header,
+        "branch,index,omega,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,period,max_multiplier,stable,event"
+    );
+    // an unstable middle branch between two folds
+    assert!(
+        out.lines().any(|l| l.contains(",false,")),
+        "no unstable point"
+    );
+    assert!(out.matches(",fold").count() >= 2, "{err}");
+    assert!(err.contains("fold at omega = 0.77"), "{err}");
+    let (code, _, err) = hypoid(&["continue", "--param", "rk"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--from"), "{err}");
+    let (code, _, err) = hypoid(&["continue", "--param", "rkk"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("omega or one of"), "{err}");
+}

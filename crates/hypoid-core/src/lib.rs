@@ -19,6 +19,7 @@
 //! assert!(Metric::FRms.of(&up[0].metrics) > 0.0);
 //! ```
 
+mod branch;
 mod integrate;
 mod metric;
 mod model;
@@ -30,6 +31,11 @@ mod violation;
 pub mod export;
 pub mod preset;
 
+/// Continuation of periodic orbits in ω or a parameter.
+pub use branch::{
+    Branch, BranchPoint, ContParam, ContinuationSettings, End, Event, EventAt, branches,
+    continue_from, stable_orbits_at,
+};
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, State, Tolerances, Work};
 /// The typed registry of what is measured of a steady state.

@@ -12,7 +12,7 @@ mod affine;
 pub mod grid;
 mod least;
 pub mod measure;
-mod point;
+pub(crate) mod point;
 pub mod settle;
 pub mod shoot;
 pub mod trace;

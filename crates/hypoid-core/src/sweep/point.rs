@@ -11,13 +11,13 @@ use crate::model::{Gear, Params};
 
 /// Initial step of every period: fixed per frequency so that the period map is
 /// a deterministic, smooth function of the state.
-pub(super) fn initial_step(gear: &Gear) -> f64 {
+pub(crate) fn initial_step(gear: &Gear) -> f64 {
     gear.period().min(2.0 * std::f64::consts::PI) / 64.0
 }
 
 /// One period from phase 0 to phase 0 (time restarts at 0 each period: every
 /// coefficient is T-periodic, and small t keeps full precision).
-pub(super) fn one_period(
+pub(crate) fn one_period(
     gear: &Gear,
     tol: integrate::Tolerances,
     x: State,

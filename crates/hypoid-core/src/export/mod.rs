@@ -1,5 +1,9 @@
 //! Writers for sweeps and traces (CSV, JSON, aligned table) and atomic file writes.
 
+mod branch;
+
+pub use branch::{branches_csv, branches_json, branches_table};
+
 use crate::metric::Metric;
 use crate::names::Named;
 use crate::sweep::trace::Trace;

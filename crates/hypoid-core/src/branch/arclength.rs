@@ -1,0 +1,343 @@
+//! Pseudo-arclength continuation: a tangent predictor, the bordered Newton
+//! corrector, and a step that grows where Newton converges at once and
+//! shrinks where it struggles or the branch turns. Folds are passed like any
+//! other point: the tangent turns back in μ there.
+
+use super::corrector::{Linear, Problem};
+use super::events::{Event, EventAt, between};
+use super::{Branch, BranchPoint, ContParam, End};
+use crate::integrate::{State, Tolerances, Work};
+use crate::model::Params;
+use crate::sweep::measure::Measure;
+use crate::sweep::point::one_period;
+use crate::sweep::{Direction, Floquet, Impact, Start, Status, SweepSettings, solve_point};
+
+/// The range and the steps of a continuation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContinuationSettings {
+    /// The parameter's range.
+    pub from: f64,
+    pub to: f64,
+    /// Arclength steps in (p, v, μ).
+    pub initial_step: f64,
+    pub max_step: f64,
+    pub min_step: f64,
+    pub max_points: usize,
+    pub tol: Tolerances,
+    pub settle_tol: f64,
+}
+
+impl Default for ContinuationSettings {
+    fn default() -> Self {
+        ContinuationSettings {
+            from: 0.2,
+            to: 2.0,
+            initial_step: 0.01,
+            max_step: 0.05,
+            min_step: 1e-6,
+            max_points: 5_000,
+            tol: Tolerances::default(),
+            settle_tol: 1e-8,
+        }
+    }
+}
+
+/// Newton converging this fast lets the step grow; this slow makes it shrink.
+const FAST: usize = 2;
+const SLOW: usize = 5;
+const GROW: f64 = 1.5;
+const SHRINK: f64 = 0.5;
+/// Successive tangents must agree this well (cosine), or the step was too
+/// long for the predictor and may have jumped to another branch.
+const TURN: f64 = 0.9;
+
+/// Measures the orbit at a converged u.
+fn measured(
+    problem: &Problem,
+    lin: &Linear,
+    work: &mut Work,
+) -> Result<BranchPoint, crate::integrate::Failure> {
+    let [p, v, mu] = lin.u;
+    let gear = problem.param.gear(problem.params, problem.omega, mu);
+    let mut params = problem.params.clone();
+    if let ContParam::Param(id) = problem.param {
+        params.set(id, mu);
+    }
+    let mut meas = Measure::new(&gear, &params);
+    let mut s = State {
+        p,
+        v,
+        mode: gear.mode_of(p, v),
+    };
+    for _ in 0..problem.m {
+        let (ns, w) = one_period(&gear, problem.tol, s, &mut meas).map_err(|(f, w)| {
+            *work += w;
+            f
+        })?;
+        *work += w;
+        s = ns;
+    }
+    let metrics = meas.metrics();
+    Ok(BranchPoint {
+        mu,
+        x: [p, v],
+        period: problem.m,
+        metrics,
+        impact: Impact::classify(metrics.p_min, gear.d),
+        floquet: Floquet::from_monodromy(lin.phi),
+        event: None,
+    })
+}
+
+/// Continues the orbit through `start` = (x, μ) of period `m`, first
+/// toward increasing μ if `direction` > 0, until it leaves the range or
+/// another end comes. `cancel` is asked at every point.
+#[allow(clippy::too_many_arguments)]
+pub fn continue_from(
+    params: &Params,
+    param: ContParam,
+    omega: f64,
+    (x, mu, m): ([f64; 2], f64, usize),
+    direction: f64,
+    s: &ContinuationSettings,
+    work: &mut Work,
+    cancel: &dyn Fn() -> bool,
+) -> Branch {
+    let problem = Problem {
+        params,
+        param,
+        omega,
+        m,
+        tol: s.tol,
+        settle_tol: s.settle_tol,
+    };
+    let mut branch = Branch {
+        param,
+        points: Vec::new(),
+        events: Vec::new(),
+        end: End::Range,
+    };
+    let gear = param.gear(params, omega, mu);
+    let surfaces = (!gear.symmetric_without_backlash()).then_some(gear.d);
+    // the start, corrected at its own μ
+    let first = match problem.correct([x[0], x[1], mu], [0.0, 0.0, 1.0], work) {
+        Ok(Some((lin, _))) => lin,
+        Ok(None) => {
+            return Branch {
+                end: End::NewtonFailed,
+                ..branch
+            };
+        }
+        Err(_) => {
+            return Branch {
+                end: End::Diverged,
+                ..branch
+            };
+        }
+    };
+    let mut t = first.tangent();
+    if t[2] * direction < 0.0 {
+        t = t.map(|c| -c);
+    }
+    let Ok(p0) = measured(&problem, &first, work) else {
+        return Branch {
+            end: End::Diverged,
+            ..branch
+        };
+    };
+    branch.points.push(p0);
+    let (mut here, mut h) = (first, s.initial_step);
+    let inside = |mu: f64| mu >= s.from.min(s.to) && mu <= s.from.max(s.to);
+    loop {
+        if cancel() {
+            branch.end = End::Cancelled;
+            break;
+        }
+        if branch.points.len() >= s.max_points {
+            branch.end = End::MaxPoints;
+            break;
+        }
+        let pred = [0, 1, 2].map(|i| here.u[i] + h * t[i]);
+        let next = match problem.correct(pred, t, work) {
+            Ok(r) => r,
+            Err(_) => {
+                branch.end = End::Diverged;
+                break;
+            }
+        };
+        // the new tangent, oriented along the old one; a sharp turn means
+        // the step was too long for the predictor
+        let accepted = next.and_then(|(lin, iterations)| {
+            let tn = lin.tangent();
+            let dot: f64 = (0..3).map(|i| tn[i] * t[i]).sum();
+            let tn = if dot < 0.0 { tn.map(|c| -c) } else { tn };
+            (dot.abs() >= TURN || h <= s.min_step).then_some((lin, iterations, tn))
+        });
+        let Some((lin, iterations, tn)) = accepted else {
+            h *= SHRINK;
+            if h < s.min_step {
+                branch.end = End::NewtonFailed;
+                break;
+            }
+            continue;
+        };
+        // past the range: the last point is the orbit at its end
+        let (lin, leaving) = if inside(lin.u[2]) {
+            (lin, false)
+        } else {
+            let bound = if lin.u[2] > s.from.max(s.to) {
+                s.from.max(s.to)
+            } else {
+                s.from.min(s.to)
+            };
+            let f = (bound - here.u[2]) / (lin.u[2] - here.u[2]);
+            let pred = [0, 1, 2].map(|i| here.u[i] + f * (lin.u[i] - here.u[i]));
+            match problem.correct([pred[0], pred[1], bound], [0.0, 0.0, 1.0], work) {
+                Ok(Some((at_end, _))) => (at_end, true),
+                _ => {
+                    branch.end = End::Range;
+                    break;
+                }
+            }
+        };
+        let Ok(mut point) = measured(&problem, &lin, work) else {
+            branch.end = End::Diverged;
+            break;
+        };
+        let index = branch.points.len();
+        let prev = branch.points[index - 1];
+        for (event, mu) in between((&prev, here.phi), (&point, lin.phi), surfaces) {
+            branch.events.push(EventAt { event, mu, index });
+            point.event.get_or_insert(event);
+        }
+        branch.points.push(point);
+        if leaving {
+            branch.end = End::Range;
+            break;
+        }
+        // back where it started: a closed curve
+        let start = &branch.points[0];
+        let gap = [
+            lin.u[0] - start.x[0],
+            lin.u[1] - start.x[1],
+            lin.u[2] - start.mu,
+        ]
+        .iter()
+        .fold(0.0f64, |g, c| g.max(c.abs()));
+        if index > 10 && gap < 0.5 * h {
+            branch.end = End::Closed;
+            break;
+        }
+        here = lin;
+        t = tn;
+        h = if iterations <= FAST {
+            (h * GROW).min(s.max_step)
+        } else if iterations >= SLOW {
+            h * SHRINK
+        } else {
+            h
+        };
+    }
+    if let Some(last) = branch.points.last_mut() {
+        last.event.get_or_insert(Event::End);
+    }
+    branch
+}
+
+/// Whether the start (x, μ) lies on `b`: between two of its points, within
+/// a small distance of the chord.
+fn passes_through(b: &Branch, x: [f64; 2], mu: f64) -> bool {
+    b.points.windows(2).any(|w| {
+        let (a, c) = (&w[0], &w[1]);
+        let (lo, hi) = (a.mu.min(c.mu), a.mu.max(c.mu));
+        if !(lo..=hi).contains(&mu) || hi == lo {
+            return false;
+        }
+        let f = (mu - a.mu) / (c.mu - a.mu);
+        let y = [0, 1].map(|i| a.x[i] + f * (c.x[i] - a.x[i]));
+        let scale = 1.0f64.max(x[0].abs()).max(x[1].abs());
+        (0..2).all(|i| (y[i] - x[i]).abs() < 1e-2 * scale)
+    })
+}
+
+/// Every branch through the range that the steady states at its two ends
+/// lie on: each end is solved as a sweep's first point, from rest, and
+/// continued inward; a branch already found is not traced again.
+pub fn branches(
+    params: &Params,
+    param: ContParam,
+    omega: f64,
+    s: &ContinuationSettings,
+    sweep: &SweepSettings,
+    cancel: &dyn Fn() -> bool,
+) -> (Vec<Branch>, Work) {
+    let mut work = Work::default();
+    let mut out: Vec<Branch> = Vec::new();
+    for (mu, direction) in [(s.from, 1.0), (s.to, -1.0)] {
+        let (gp, w) = match param {
+            ContParam::Omega => (params.clone(), mu),
+            ContParam::Param(id) => {
+                let mut p = params.clone();
+                p.set(id, mu);
+                (p, omega)
+            }
+        };
+        let point = solve_point(&gp, sweep, (0, Direction::Up, w), Start::Rest, cancel);
+        work += point.work;
+        let (Status::Ok, Some(m)) = (point.status, point.period) else {
+            continue;
+        };
+        let x = [point.end.p, point.end.v];
+        if out.iter().any(|b| passes_through(b, x, mu)) {
+            continue;
+        }
+        let b = continue_from(
+            params,
+            param,
+            omega,
+            (x, mu, m as usize),
+            direction,
+            s,
+            &mut work,
+            cancel,
+        );
+        out.push(b);
+    }
+    (out, work)
+}
+
+/// The orbits on the stable parts of `b` at parameter value `mu`: each
+/// stable segment that brackets `mu` is corrected there from the chord.
+pub fn stable_orbits_at(
+    b: &Branch,
+    params: &Params,
+    omega: f64,
+    mu: f64,
+    s: &ContinuationSettings,
+) -> Vec<BranchPoint> {
+    let mut work = Work::default();
+    let mut out = Vec::new();
+    for w in b.points.windows(2) {
+        let (a, c) = (&w[0], &w[1]);
+        let (lo, hi) = (a.mu.min(c.mu), a.mu.max(c.mu));
+        if !(a.stable() && c.stable() && lo <= mu && mu <= hi && lo < hi) {
+            continue;
+        }
+        let problem = Problem {
+            params,
+            param: b.param,
+            omega,
+            m: a.period,
+            tol: s.tol,
+            settle_tol: s.settle_tol,
+        };
+        let f = (mu - a.mu) / (c.mu - a.mu);
+        let x = [0, 1].map(|i| a.x[i] + f * (c.x[i] - a.x[i]));
+        if let Ok(Some((lin, _))) = problem.correct([x[0], x[1], mu], [0.0, 0.0, 1.0], &mut work)
+            && let Ok(p) = measured(&problem, &lin, &mut work)
+        {
+            out.push(p);
+        }
+    }
+    out
+}

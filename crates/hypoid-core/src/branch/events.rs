@@ -1,0 +1,111 @@
+//! Events between neighbouring points of a branch, from test functions that
+//! change sign there, located by linear interpolation of the test function:
+//! - fold: a real multiplier through +1, det(Φ − I) changes sign;
+//! - period doubling: a real multiplier through −1, det(Φ + I) changes sign;
+//! - Neimark–Sacker: a complex pair through |μ| = 1, det Φ − 1 changes sign
+//!   while the pair is complex (never here: damping keeps det Φ < 1);
+//! - grazing: the orbit's lowest p crosses a contact surface, so the impact
+//!   class and the contact sequence change.
+
+use super::BranchPoint;
+use crate::sweep::Impact;
+use serde::{Deserialize, Serialize};
+
+/// What happens on a branch between two of its points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, strum::VariantArray)]
+#[serde(rename_all = "snake_case")]
+pub enum Event {
+    Fold,
+    PeriodDoubling,
+    NeimarkSacker,
+    Grazing,
+    /// The branch's last point.
+    End,
+}
+
+/// An event, where the parameter has it, and the index of the branch point
+/// after it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventAt {
+    pub event: Event,
+    pub mu: f64,
+    pub index: usize,
+}
+
+/// The test functions of a point's period map: fold, period doubling,
+/// Neimark–Sacker (`None` while the multipliers are real).
+fn tests(phi: [[f64; 2]; 2]) -> (f64, f64, Option<f64>) {
+    let tr = phi[0][0] + phi[1][1];
+    let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+    let complex = tr * tr < 4.0 * det;
+    (1.0 - tr + det, 1.0 + tr + det, complex.then_some(det - 1.0))
+}
+
+/// Where a function of μ that is `fa` at `a` and `fb` at `b` crosses zero.
+fn cross(a: f64, fa: f64, b: f64, fb: f64) -> f64 {
+    a + (b - a) * fa / (fa - fb)
+}
+
+/// The surface between two impact classes: p_min = d or p_min = −d.
+fn surface(a: Impact, b: Impact, d: f64) -> f64 {
+    if matches!((a, b), (Impact::None, _) | (_, Impact::None)) && d > 0.0 {
+        d
+    } else {
+        -d
+    }
+}
+
+/// The events between `a` and `b` (the monodromies of their period maps).
+/// `surfaces`: the contact surfaces' half-spacing d, or `None` where the
+/// law does not switch (the linear model), so that no grazing is reported.
+pub(crate) fn between(
+    a: (&BranchPoint, [[f64; 2]; 2]),
+    b: (&BranchPoint, [[f64; 2]; 2]),
+    surfaces: Option<f64>,
+) -> Vec<(Event, f64)> {
+    let ((pa, phia), (pb, phib)) = (a, b);
+    let (fa, pda, nsa) = tests(phia);
+    let (fb, pdb, nsb) = tests(phib);
+    let mut out = Vec::new();
+    let at = |ta: f64, tb: f64| cross(pa.mu, ta, pb.mu, tb);
+    if fa * fb < 0.0 {
+        out.push((Event::Fold, at(fa, fb)));
+    }
+    if pda * pdb < 0.0 {
+        out.push((Event::PeriodDoubling, at(pda, pdb)));
+    }
+    if let (Some(x), Some(y)) = (nsa, nsb)
+        && x * y < 0.0
+    {
+        out.push((Event::NeimarkSacker, at(x, y)));
+    }
+    if let Some(d) = surfaces
+        && pa.impact != pb.impact
+    {
+        let s = surface(pa.impact, pb.impact, d);
+        out.push((
+            Event::Grazing,
+            at(pa.metrics.p_min - s, pb.metrics.p_min - s),
+        ));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn test_functions_vanish_at_their_multipliers() {
+        // diagonal maps with multipliers (1, 0.5), (−1, 0.5) and a rotation
+        // of modulus 1
+        let (f, _, _) = tests([[1.0, 0.0], [0.0, 0.5]]);
+        let (_, pd, _) = tests([[-1.0, 0.0], [0.0, 0.5]]);
+        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+        let (_, _, ns) = tests([[c, -s], [s, c]]);
+        assert!(f.abs() < 1e-15 && pd.abs() < 1e-15);
+        assert!(ns.unwrap().abs() < 1e-15);
+        assert_eq!(tests([[0.5, 0.0], [0.0, 0.2]]).2, None);
+        assert_eq!(cross(1.0, -1.0, 2.0, 3.0), 1.25);
+    }
+}

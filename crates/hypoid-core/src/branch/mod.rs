@@ -1,0 +1,113 @@
+//! Continuation of periodic orbits: every branch through a parameter range,
+//! stable or not, with its folds, period doublings, Neimark–Sacker points
+//! and grazings (AUTO, COCO and BifurcationKit separate the same three
+//! parts: the corrector, the predictor and the event tests).
+//!
+//! - `corrector.rs`: Newton on G(x, μ) = P^m(x; μ) − x with the
+//!   pseudo-arclength condition, from the variational equations (saltation
+//!   at every contact switch) and a difference quotient in μ;
+//! - `arclength.rs`: the tangent predictor and the step control;
+//! - `events.rs`: the test functions between neighbouring points.
+
+mod arclength;
+mod corrector;
+mod events;
+
+pub use arclength::{ContinuationSettings, branches, continue_from, stable_orbits_at};
+pub use events::{Event, EventAt};
+
+use crate::metric::Metrics;
+use crate::model::{Gear, Params};
+use crate::param::ParamId;
+use crate::sweep::{Floquet, Impact};
+use serde::{Deserialize, Serialize};
+
+/// The parameter a branch is continued in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ContParam {
+    /// The excitation frequency ω.
+    Omega,
+    /// A model parameter, at the fixed frequency of the case.
+    Param(ParamId),
+}
+
+impl ContParam {
+    /// `omega`, or the parameter's file name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ContParam::Omega => "omega",
+            ContParam::Param(p) => p.name(),
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<ContParam> {
+        match s {
+            "omega" => Some(ContParam::Omega),
+            _ => ParamId::parse(s).map(ContParam::Param),
+        }
+    }
+
+    /// The equation of motion at parameter value `mu` (`omega` fixed when
+    /// the parameter is not ω).
+    pub(crate) fn gear(self, params: &Params, omega: f64, mu: f64) -> Gear {
+        match self {
+            ContParam::Omega => Gear::new(params, mu),
+            ContParam::Param(id) => {
+                let mut p = params.clone();
+                p.set(id, mu);
+                Gear::new(&p, omega)
+            }
+        }
+    }
+}
+
+/// One periodic orbit on a branch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BranchPoint {
+    /// The parameter's value.
+    pub mu: f64,
+    /// The orbit's state at phase 0 of the excitation.
+    pub x: [f64; 2],
+    /// Its period, in excitation periods.
+    pub period: usize,
+    pub metrics: Metrics,
+    pub impact: Impact,
+    /// Of the period map.
+    pub floquet: Floquet,
+    /// The event located between this point and the one before.
+    pub event: Option<Event>,
+}
+
+impl BranchPoint {
+    pub fn stable(&self) -> bool {
+        self.floquet.stable()
+    }
+}
+
+/// Why a branch ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, strum::VariantArray)]
+#[serde(rename_all = "snake_case")]
+pub enum End {
+    /// It left the parameter range.
+    Range,
+    /// The corrector failed at the smallest step.
+    NewtonFailed,
+    /// The integration diverged or its step collapsed.
+    Diverged,
+    /// It reached the cap on points.
+    MaxPoints,
+    /// It came back to where it started: a closed curve.
+    Closed,
+    /// Cancelled by the caller.
+    Cancelled,
+}
+
+/// A continued branch: its points in arclength order, its events, and why
+/// it ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Branch {
+    pub param: ContParam,
+    pub points: Vec<BranchPoint>,
+    pub events: Vec<EventAt>,
+    pub end: End,
+}

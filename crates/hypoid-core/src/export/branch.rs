@@ -1,0 +1,96 @@
+//! Writers for continued branches: one row per branch point.
+
+use super::{csv_of, finite};
+use crate::branch::{Branch, BranchPoint, ContParam};
+use crate::metric::Metric;
+use serde::ser::{Serialize, SerializeStruct, Serializer};
+
+/// A branch point as a row: `branch`, `index`, the parameter (named as in
+/// files: `omega`, `rk`, …), the metric columns, `impact`, `period`,
+/// `max_multiplier`, `stable`, `event`.
+struct Row<'a> {
+    branch: usize,
+    index: usize,
+    param: ContParam,
+    point: &'a BranchPoint,
+}
+
+impl Serialize for Row<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let p = self.point;
+        let mut s = ser.serialize_struct("BranchRow", Metric::ALL.len() + 8)?;
+        s.serialize_field("branch", &self.branch)?;
+        s.serialize_field("index", &self.index)?;
+        s.serialize_field(self.param.name(), &p.mu)?;
+        for &m in Metric::ALL {
+            s.serialize_field(m.name(), &finite(m.of(&p.metrics)))?;
+        }
+        s.serialize_field("impact", &p.impact)?;
+        s.serialize_field("period", &p.period)?;
+        s.serialize_field("max_multiplier", &p.floquet.max_modulus())?;
+        s.serialize_field("stable", &p.stable())?;
+        s.serialize_field("event", &p.event)?;
+        s.end()
+    }
+}
+
+fn rows(branches: &[Branch]) -> impl Iterator<Item = Row<'_>> {
+    branches.iter().enumerate().flat_map(|(b, br)| {
+        br.points.iter().enumerate().map(move |(i, point)| Row {
+            branch: b,
+            index: i,
+            param: br.param,
+            point,
+        })
+    })
+}
+
+pub fn branches_csv(branches: &[Branch]) -> String {
+    csv_of(rows(branches))
+}
+
+pub fn branches_json(branches: &[Branch]) -> String {
+    let rows: Vec<_> = rows(branches).collect();
+    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
+    s.push('\n');
+    s
+}
+
+/// Aligned columns; unstable points and events stand out.
+pub fn branches_table(branches: &[Branch]) -> String {
+    use crate::names::Named;
+    let mut out = String::new();
+    for (b, br) in branches.iter().enumerate() {
+        out += &format!(
+            "branch {b}: {} points, ended: {}\n",
+            br.points.len(),
+            br.end.name()
+        );
+        out += &format!(
+            "{:>5} {:>9} {:>10} {:>10} {:<7} {:>2} {:>8} {:<8} {}\n",
+            "index",
+            br.param.name(),
+            Metric::FRms.label(),
+            Metric::PMin.label(),
+            "impact",
+            "m",
+            "max |μ|",
+            "",
+            "event"
+        );
+        for (i, p) in br.points.iter().enumerate() {
+            out += &format!(
+                "{i:>5} {:>9.5} {:>10.5} {:>10.5} {:<7} {:>2} {:>8.4} {:<8} {}\n",
+                p.mu,
+                p.metrics.f_rms,
+                p.metrics.p_min,
+                p.impact.name(),
+                p.period,
+                p.floquet.max_modulus(),
+                if p.stable() { "stable" } else { "UNSTABLE" },
+                p.event.map(|e| e.name()).unwrap_or("")
+            );
+        }
+    }
+    out
+}

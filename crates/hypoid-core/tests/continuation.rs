@@ -1,0 +1,183 @@
+//! Continued branches against sweeps, closed forms and the paper.
+
+use hypoid_core::{
+    Branch, ContParam, ContinuationSettings, Direction, Event, Grid, Params, Preset, Status,
+    SweepPoint, SweepSettings, Variant, branches, collect, stable_orbits_at,
+};
+
+fn continued(params: &Params, from: f64, to: f64) -> Vec<Branch> {
+    let s = ContinuationSettings {
+        from,
+        to,
+        ..ContinuationSettings::default()
+    };
+    branches(
+        params,
+        ContParam::Omega,
+        1.0,
+        &s,
+        &SweepSettings::default(),
+        &|| false,
+    )
+    .0
+}
+
+fn case(name: &str) -> Params {
+    Preset::load(name).unwrap().1.params
+}
+
+fn folds(bs: &[Branch]) -> Vec<f64> {
+    bs.iter()
+        .flat_map(|b| &b.events)
+        .filter(|e| e.event == Event::Fold)
+        .map(|e| e.mu)
+        .collect()
+}
+
+/// Every periodic steady state a sweep lands on lies on a stable part of a
+/// continued branch: corrected there at the sweep's ω, the same F RMS.
+fn sweeps_lie_on_the_branches(name: &str, grid: Grid) {
+    let params = case(name);
+    let bs = continued(&params, grid.from, grid.to);
+    let s = SweepSettings {
+        grid,
+        ..SweepSettings::default()
+    };
+    let cs = ContinuationSettings::default();
+    let mut checked = 0;
+    for dir in [Direction::Up, Direction::Down] {
+        for p in collect(&params, &s, dir) {
+            if p.status != Status::Ok || p.period != Some(1) {
+                continue;
+            }
+            let on: Vec<_> = bs
+                .iter()
+                .flat_map(|b| stable_orbits_at(b, &params, 1.0, p.omega, &cs))
+                .collect();
+            let close = |q: &hypoid_core::BranchPoint| {
+                (q.metrics.f_rms - p.metrics.f_rms).abs() <= 1e-6 * p.metrics.f_rms
+            };
+            assert!(
+                on.iter().any(close),
+                "{name}: ω = {} {:?}, F rms {}: branches give {:?}",
+                p.omega,
+                dir,
+                p.metrics.f_rms,
+                on.iter().map(|q| q.metrics.f_rms).collect::<Vec<_>>()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "{name}: only {checked} points checked");
+}
+
+#[test]
+fn the_heavy_load_sweeps_lie_on_the_stable_branches() {
+    let grid = Grid {
+        from: 0.2,
+        to: 2.0,
+        step: 0.05,
+    };
+    sweeps_lie_on_the_branches("table1-heavy", grid);
+}
+
+#[test]
+fn the_light_load_sweeps_lie_on_the_stable_branches() {
+    let grid = Grid {
+        from: 0.2,
+        to: 2.0,
+        step: 0.05,
+    };
+    sweeps_lie_on_the_branches("fig03", grid);
+}
+
+/// The paper: without backlash the response has no jump (Fig. 12a), and a
+/// linear system has no fold at all.
+#[test]
+fn no_folds_without_backlash() {
+    for (name, model) in [("fig12a", None), ("fig03", Some(Variant::Ltv))] {
+        let mut p = case(name);
+        if let Some(m) = model {
+            p.model = m;
+        }
+        let bs = continued(&p, 0.2, 2.0);
+        assert_eq!(bs.len(), 1, "{name}");
+        assert!(folds(&bs).is_empty(), "{name} {model:?}: {:?}", folds(&bs));
+        assert!(bs[0].points.iter().all(|q| q.stable()), "{name}");
+    }
+}
+
+/// p'' + 2ζp' + p = f(t): the period map's multipliers are
+/// e^{(−ζ ± i√(1−ζ²))T}, of modulus e^{−ζT}, T = 2π/ω.
+#[test]
+fn a_linear_oscillators_multipliers_are_exp_minus_zeta_t() {
+    let p = Params {
+        model: Variant::Ltv,
+        k1a: 0.0,
+        k2a: 0.0,
+        lambda_pa: 0.0,
+        lambda_ga: 0.0,
+        ..Params::default()
+    };
+    let bs = continued(&p, 0.3, 1.8);
+    let (mut n, mut worst) = (0, 0.0f64);
+    for q in bs.iter().flat_map(|b| &b.points) {
+        let t = 2.0 * std::f64::consts::PI / q.mu;
+        let want = (-p.zeta * t).exp();
+        let got = q.floquet.max_modulus();
+        worst = worst.max((got - want).abs() / want);
+        n += 1;
+    }
+    // Φ rides along the state's steps without error control of its own
+    // (rtol = atol = 1e-8 on p and v): measured 3.7e-5 at worst, at ω = 0.3
+    assert!(worst < 1e-4, "worst relative error {worst:e}");
+    assert!(n > 20);
+}
+
+/// Where fig03's up and down sweeps part or meet again (a jump), a fold or
+/// a grazing of the continued branch is at most two grid steps away.
+#[test]
+fn the_jumps_of_the_sweeps_are_at_folds_or_grazings() {
+    let params = case("fig03");
+    let step = 0.002;
+    let s = SweepSettings {
+        grid: Grid {
+            from: 0.6,
+            to: 1.0,
+            step,
+        },
+        ..SweepSettings::default()
+    };
+    let up = collect(&params, &s, Direction::Up);
+    let mut down: Vec<SweepPoint> = collect(&params, &s, Direction::Down);
+    down.reverse();
+    let differ: Vec<bool> = up
+        .iter()
+        .zip(&down)
+        .map(|(u, d)| (u.metrics.f_rms - d.metrics.f_rms).abs() > 1e-3 * u.metrics.f_rms)
+        .collect();
+    let edges: Vec<f64> = differ
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[0] != w[1])
+        .map(|(i, _)| 0.5 * (up[i].omega + up[i + 1].omega))
+        .collect();
+    assert!(edges.len() >= 2, "no hysteresis found: {edges:?}");
+    let bs = continued(&params, 0.2, 2.0);
+    let events: Vec<f64> = bs
+        .iter()
+        .flat_map(|b| &b.events)
+        .filter(|e| matches!(e.event, Event::Fold | Event::Grazing))
+        .map(|e| e.mu)
+        .collect();
+    for w in &edges {
+        let nearest = events
+            .iter()
+            .map(|e| (e - w).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest <= 2.0 * step,
+            "jump at ω ≈ {w}: nearest event {nearest} away ({events:?})"
+        );
+    }
+}

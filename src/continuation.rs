@@ -1,0 +1,112 @@
+//! `hypoid continue`: every branch of periodic orbits through a parameter
+//! range, stable or not, with its events.
+
+use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
+use clap::Args;
+use hypoid_core::names::Named;
+use hypoid_core::{ContParam, ContinuationSettings, SweepSettings, Tolerances, branches, export};
+use std::path::PathBuf;
+
+fn param(s: &str) -> Result<ContParam, String> {
+    ContParam::parse(s)
+        .ok_or_else(|| format!("expected omega or one of {}", hypoid_core::ParamId::names()))
+}
+
+#[derive(Args, Debug)]
+pub struct ContinueCmd {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The parameter to continue in: omega (ω) or a model parameter (rk, tp, k1a, …).
+    #[arg(long, default_value = "omega", value_parser = param)]
+    pub param: ContParam,
+    /// Start of the range (default for omega: the preset's grid).
+    #[arg(long)]
+    pub from: Option<f64>,
+    /// End of the range (default for omega: the preset's grid).
+    #[arg(long)]
+    pub to: Option<f64>,
+    /// The fixed frequency when continuing in a model parameter.
+    #[arg(long)]
+    pub omega: Option<f64>,
+    /// Largest arclength step in (p, v, parameter).
+    #[arg(long, default_value_t = ContinuationSettings::default().max_step)]
+    pub max_step: f64,
+    /// Most points per branch.
+    #[arg(long, default_value_t = ContinuationSettings::default().max_points)]
+    pub max_points: usize,
+    /// Relative and absolute local error tolerance of the integrator.
+    #[arg(long, default_value_t = Tolerances::default().rtol)]
+    pub rtol: f64,
+    /// One row per branch point (csv, json) or aligned columns (table).
+    #[arg(long, short = 'f', value_enum, default_value = "csv")]
+    pub format: Format,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
+    let (_, preset) = load_case(&cmd.case)?;
+    let bad = |m: String| Err(CliError::Input(m));
+    let (from, to) = match (cmd.param, cmd.from, cmd.to) {
+        (ContParam::Omega, f, t) => (f.unwrap_or(preset.grid.from), t.unwrap_or(preset.grid.to)),
+        (_, Some(f), Some(t)) => (f, t),
+        (p, _, _) => return bad(format!("--param {}: give --from and --to", p.name())),
+    };
+    if !(from.is_finite() && to.is_finite() && from < to) {
+        return bad(format!("--from {from} --to {to}: need from < to"));
+    }
+    if cmd.param == ContParam::Omega && from <= 0.0 {
+        return bad(format!("--from {from}: ω must be > 0"));
+    }
+    let omega = cmd.omega.unwrap_or(1.0);
+    if !(omega.is_finite() && omega > 0.0) {
+        return bad(format!("--omega {omega}: must be > 0"));
+    }
+    if !(cmd.max_step > 0.0 && cmd.max_step.is_finite()) || cmd.max_points < 2 {
+        return bad("--max-step must be > 0 and --max-points at least 2".into());
+    }
+    let tol = Tolerances {
+        rtol: cmd.rtol,
+        atol: cmd.rtol,
+    };
+    let s = ContinuationSettings {
+        from,
+        to,
+        max_step: cmd.max_step,
+        initial_step: cmd
+            .max_step
+            .min(ContinuationSettings::default().initial_step),
+        max_points: cmd.max_points,
+        tol,
+        ..ContinuationSettings::default()
+    };
+    let sweep = SweepSettings {
+        tol,
+        ..SweepSettings::default()
+    };
+    let (found, _) = branches(&preset.params, cmd.param, omega, &s, &sweep, &|| false);
+    for (i, b) in found.iter().enumerate() {
+        let events: Vec<String> = b
+            .events
+            .iter()
+            .map(|e| format!("{} at {} = {:.6}", e.event.name(), cmd.param.name(), e.mu))
+            .collect();
+        eprintln!(
+            "branch {i}: {} points, ended: {}; {}",
+            b.points.len(),
+            b.end.name(),
+            if events.is_empty() {
+                "no events".into()
+            } else {
+                events.join(", ")
+            }
+        );
+    }
+    let text = match cmd.format {
+        Format::Csv => export::branches_csv(&found),
+        Format::Json => export::branches_json(&found),
+        Format::Table => export::branches_table(&found),
+    };
+    emit(&cmd.output, &text)
+}
