@@ -6,17 +6,20 @@
 
 mod editor;
 mod jobs;
+mod loading;
+
+use loading::nearest_index;
 
 use super::files;
 use super::keys::{self, Action, Mode};
-use super::picker::{Picked, Picker};
+use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
 use crate::worker::{Curve, SweepJob, TraceJob};
 pub use editor::Editor;
 use hypoid_core::names::Named;
-use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings, Trace};
+use hypoid_core::{Direction, Preset, Trace};
 use ratatui::crossterm::event::{KeyEvent, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
 
@@ -85,69 +88,7 @@ pub struct App {
     pub marker: MarkerKind,
 }
 
-fn setup_of(preset: &Preset) -> Setup {
-    Setup {
-        params: preset.params.clone(),
-        settings: SweepSettings {
-            grid: preset.grid,
-            ..SweepSettings::default()
-        },
-        metric: Metric::FRms,
-    }
-}
-
 impl App {
-    /// An explorer on a preset (embedded name or RON path); call
-    /// [`App::restart`] to get its first sweep.
-    pub fn load(source: &str) -> Result<App, String> {
-        let (name, preset) = Preset::load(source).map_err(|e| e.to_string())?;
-        let rows = rows::all();
-        let steps = rows.iter().map(|r| r.default_step()).collect();
-        let mut app = App {
-            preset_name: String::new(),
-            original: setup_of(&preset),
-            setup: setup_of(&preset),
-            preset: preset.clone(),
-            rows,
-            steps,
-            selected: 0,
-            focus: Focus::Params,
-            cursor: 0,
-            branch: Direction::Up,
-            editor: None,
-            picker: None,
-            help: false,
-            generation: 0,
-            main: Sweeps::default(),
-            ltv: Sweeps::default(),
-            pinned: None,
-            show_ltv: false,
-            progress: Default::default(),
-            trace: TraceState::Empty,
-            trace_generation: 0,
-            trace_key: None,
-            message: None,
-            quit: false,
-            out_dir: PathBuf::from("."),
-            marker: MarkerKind::Braille,
-        };
-        app.adopt(name, preset);
-        Ok(app)
-    }
-
-    /// Takes a freshly loaded preset over (keeps steps, focus, pins).
-    fn adopt(&mut self, name: String, preset: Preset) {
-        self.preset_name = name;
-        self.original = setup_of(&preset);
-        self.setup = self.original.clone();
-        self.show_ltv = preset.compare_ltv;
-        let grid = self.setup.settings.grid;
-        let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
-        self.cursor = nearest_index(&grid, focus_omega);
-        self.preset = preset;
-        self.trace = TraceState::Empty;
-    }
-
     pub fn mode(&self) -> Mode {
         if self.help {
             Mode::Help
@@ -335,36 +276,6 @@ impl App {
         Vec::new()
     }
 
-    fn update_picker(&mut self, action: Action) -> Vec<Effect> {
-        let Some(p) = self.picker.as_mut() else {
-            return Vec::new();
-        };
-        match p.update(action) {
-            Picked::Stay => Vec::new(),
-            Picked::Close => {
-                self.picker = None;
-                Vec::new()
-            }
-            Picked::Load(source) => self.load_preset(&source),
-        }
-    }
-
-    /// Loads a preset and starts its sweep; on failure the picker stays open.
-    pub fn load_preset(&mut self, source: &str) -> Vec<Effect> {
-        match Preset::load(source) {
-            Ok((name, preset)) => {
-                self.picker = None;
-                self.adopt(name, preset);
-                self.info(format!("loaded {}", self.preset_name));
-                self.restart()
-            }
-            Err(e) => {
-                self.error(e.to_string());
-                Vec::new()
-            }
-        }
-    }
-
     fn nudge(&mut self, dir: i32) -> Vec<Effect> {
         let row = self.row();
         match row.nudge(&self.setup, dir, self.step()) {
@@ -439,10 +350,4 @@ impl App {
             Err(e) => self.error(e),
         }
     }
-}
-
-/// Grid index nearest to `omega`.
-fn nearest_index(grid: &Grid, omega: f64) -> usize {
-    let i = ((omega - grid.from) / grid.step).round();
-    (i.max(0.0) as usize).min(grid.len().saturating_sub(1))
 }
