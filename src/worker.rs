@@ -12,7 +12,10 @@ use crossbeam_channel::{Receiver, Sender, unbounded};
 use hypoid_core::Params;
 use hypoid_core::State;
 use hypoid_core::names::Named;
-use hypoid_core::{self as core, Direction, SweepPoint, SweepSettings};
+use hypoid_core::{
+    self as core, Branch, ContParam, ContinuationSettings, Direction, SweepPoint, SweepSettings,
+    branches,
+};
 use hypoid_core::{Trace, trace};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -68,6 +71,14 @@ pub struct TraceJob {
     pub per_period: usize,
 }
 
+/// Every branch of periodic orbits through the grid's range of ω.
+#[derive(Clone, Debug)]
+pub struct ContinuationJob {
+    pub generation: u64,
+    pub params: Params,
+    pub settings: SweepSettings,
+}
+
 /// What the worker sends back.
 #[derive(Clone, Debug)]
 pub enum Report {
@@ -95,6 +106,11 @@ pub enum Report {
         direction: Direction,
         result: Result<Trace, String>,
     },
+    Continuation {
+        generation: u64,
+        result: Result<Vec<Branch>, String>,
+        elapsed_ms: u64,
+    },
 }
 
 /// Handle to the solver threads. Dropping it stops them.
@@ -102,6 +118,7 @@ pub struct Worker {
     /// One lane per sweep direction: both get every sweep job.
     sweeps: [Arc<Lane<SweepJob>>; 2],
     traces: Arc<Lane<TraceJob>>,
+    continuations: Arc<Lane<ContinuationJob>>,
     reports: Receiver<Report>,
 }
 
@@ -136,13 +153,21 @@ impl Worker {
             });
         }
         let traces: Arc<Lane<TraceJob>> = Arc::default();
-        let lane = traces.clone();
+        let (lane, out) = (traces.clone(), report_tx.clone());
         spawn_thread("trace".into(), move || {
-            serve(&lane, |g, job, stale| trace_job(g, job, stale, &report_tx))
+            serve(&lane, |g, job, stale| trace_job(g, job, stale, &out))
+        });
+        let continuations: Arc<Lane<ContinuationJob>> = Arc::default();
+        let lane = continuations.clone();
+        spawn_thread("continuation".into(), move || {
+            serve(&lane, |g, job, stale| {
+                continuation_job(g, job, stale, &report_tx)
+            })
         });
         Worker {
             sweeps,
             traces,
+            continuations,
             reports,
         }
     }
@@ -158,6 +183,10 @@ impl Worker {
         self.traces.submit(job.generation, job);
     }
 
+    pub fn submit_continuation(&self, job: ContinuationJob) {
+        self.continuations.submit(job.generation, job);
+    }
+
     pub fn reports(&self) -> &Receiver<Report> {
         &self.reports
     }
@@ -169,6 +198,7 @@ impl Drop for Worker {
             lane.close();
         }
         self.traces.close();
+        self.continuations.close();
     }
 }
 
@@ -262,5 +292,32 @@ fn trace_job(g: u64, job: TraceJob, stale: &dyn Fn() -> bool, out: &Sender<Repor
         omega: job.omega,
         direction: job.direction,
         result,
+    });
+}
+
+fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out: &Sender<Report>) {
+    let started = Instant::now();
+    let grid = job.settings.grid;
+    let s = ContinuationSettings {
+        from: grid.from,
+        to: grid.to,
+        tol: job.settings.tol,
+        ..ContinuationSettings::default()
+    };
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        branches(&job.params, ContParam::Omega, 1.0, &s, &job.settings, stale).0
+    }));
+    let result = match run {
+        Ok(_) if stale() => return,
+        Ok(found) => Ok(found),
+        Err(payload) => Err(format!(
+            "continuation panicked: {}",
+            panic_message(&*payload)
+        )),
+    };
+    let _ = out.send(Report::Continuation {
+        generation: g,
+        result,
+        elapsed_ms: started.elapsed().as_millis() as u64,
     });
 }

@@ -333,3 +333,38 @@ fn a_parameter_the_model_ignores_changes_without_a_new_sweep() {
         [Effect::Sweep(_)]
     ));
 }
+
+#[test]
+fn c_continues_every_branch_and_keeps_it_current() {
+    let mut app = app();
+    let effects = press(&mut app, KeyCode::Char('C'));
+    let job = match effects.as_slice() {
+        [Effect::Continuation(job)] => job.clone(),
+        other => panic!("expected a continuation job, got {other:?}"),
+    };
+    assert_eq!(job.generation, app.generation);
+    // a change re-sweeps and re-continues, in one generation
+    select(&mut app, Row::Param(ParamId::Zeta));
+    let effects = press(&mut app, KeyCode::Right);
+    assert!(matches!(
+        effects.as_slice(),
+        [Effect::Sweep(s), Effect::Continuation(c)] if s.generation == c.generation
+    ));
+    // an old result is dropped, the current one shown
+    let stale = Report::Continuation {
+        generation: job.generation,
+        result: Ok(vec![]),
+        elapsed_ms: 1,
+    };
+    assert!(!app.on_report(stale).1);
+    let fresh = Report::Continuation {
+        generation: app.generation,
+        result: Err("boom".into()),
+        elapsed_ms: 1,
+    };
+    assert!(app.on_report(fresh).1);
+    assert!(app.branches().is_empty());
+    // C again hides them and asks for nothing
+    assert!(press(&mut app, KeyCode::Char('C')).is_empty());
+    assert_eq!(app.continuation, hypoid::tui::app::Continuation::Hidden);
+}

@@ -230,3 +230,48 @@ fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
     assert!(after >= 3, "near-bifurcation points not marked:\n{screen}");
     assert!(screen.contains("|μ| 0.980 near bifurcation"), "{screen}");
 }
+
+#[test]
+fn continued_branches_are_drawn_with_their_events() {
+    let mut app = App::load("fig03").unwrap();
+    app.restart();
+    app.update(hypoid::tui::keys::Action::Continuation);
+    let s = hypoid_core::ContinuationSettings {
+        from: 0.2,
+        to: 2.0,
+        ..Default::default()
+    };
+    let (branches, _) = hypoid_core::branches(
+        &app.setup.params,
+        hypoid_core::ContParam::Omega,
+        1.0,
+        &s,
+        &app.setup.settings,
+        &|| false,
+    );
+    assert!(!branches.is_empty());
+    let (_, changed) = app.on_report(Report::Continuation {
+        generation: app.generation,
+        result: Ok(branches),
+        elapsed_ms: 80,
+    });
+    assert!(changed);
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(
+        screen.contains("━branch") && screen.contains("╌unstable"),
+        "{screen}"
+    );
+    // inside the plot (below the title, above the axis): the event letters
+    let plot: String = screen
+        .lines()
+        .skip(1)
+        .take(18)
+        .map(|l| l.chars().skip(30).collect::<String>())
+        .collect();
+    // fig03's folds and grazings, and the readout names the nearest
+    assert!(plot.contains('F') && plot.contains('G'), "{screen}");
+    assert!(
+        screen.contains("fold ω 0.65") || screen.contains("grazing ω 0.65"),
+        "{screen}"
+    );
+}

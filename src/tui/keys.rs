@@ -28,6 +28,7 @@ pub enum Action {
     Export,
     Pin,
     Ltv,
+    Continuation,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -110,6 +111,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('e')], "e", Action::Export, "export the sweep as CSV", Some("csv")),
     b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin / unpin the curve", Some("pin")),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
+    b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),

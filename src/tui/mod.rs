@@ -131,6 +131,7 @@ fn dispatch(worker: &Worker, effects: Vec<Effect>) {
         match e {
             Effect::Sweep(job) => worker.submit(job),
             Effect::Trace(job) => worker.submit_trace(job),
+            Effect::Continuation(job) => worker.submit_continuation(job),
         }
     }
 }

@@ -27,6 +27,10 @@ pub struct Theme {
     pub key: Style,
     pub contact: Style,
     pub trace: Style,
+    /// Continued branches: stable parts, unstable parts, events.
+    pub branch: Style,
+    pub branch_unstable: Style,
+    pub event: Style,
     impact_up: [Style; 3],
     impact_down: [Style; 3],
 }
@@ -89,6 +93,9 @@ impl Theme {
             key: fg(Color::LightCyan).add_modifier(Modifier::BOLD),
             contact: fg(Color::Red),
             trace: fg(Color::LightGreen),
+            branch: fg(Color::White),
+            branch_unstable: fg(Color::Gray).add_modifier(Modifier::DIM),
+            event: fg(Color::LightYellow).add_modifier(Modifier::BOLD),
             impact_up: [fg(Color::Cyan), fg(Color::Green), fg(Color::LightRed)],
             impact_down: [fg(Color::Magenta), fg(Color::Yellow), fg(Color::Red)],
         }
@@ -115,6 +122,9 @@ impl Theme {
             key: m(Modifier::BOLD),
             contact: m(Modifier::DIM),
             trace: m(Modifier::BOLD),
+            branch: m(Modifier::BOLD),
+            branch_unstable: m(Modifier::DIM),
+            event: m(Modifier::BOLD | Modifier::REVERSED),
             // the glyphs differ per class and sweep; modifiers add emphasis
             impact_up: [
                 plain,

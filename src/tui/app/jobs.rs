@@ -37,11 +37,18 @@ impl App {
             self.ltv = Sweeps::default();
             self.progress.clear(Curve::Ltv);
         }
-        vec![Effect::Sweep(SweepJob {
+        let sweep = Effect::Sweep(SweepJob {
             generation: self.generation,
             settings: self.setup.settings.clone(),
             curves,
-        })]
+        });
+        // (the branches follow the main curve only)
+        let branches = if rerun_main {
+            self.continuation_job()
+        } else {
+            None
+        };
+        std::iter::once(sweep).chain(branches).collect()
     }
 
     /// A trace at the cursor on the chosen branch, once its point is solved.
@@ -74,6 +81,14 @@ impl App {
     /// screen changed (stale reports change nothing).
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
         match report {
+            Report::Continuation {
+                generation,
+                result,
+                elapsed_ms,
+            } => (
+                Vec::new(),
+                self.on_continuation(generation, result, elapsed_ms),
+            ),
             Report::Point {
                 generation,
                 curve,

@@ -4,6 +4,7 @@
 //! [`Effect`]s (jobs) for the worker; worker reports come back through
 //! `on_report`, which drops everything from an older generation.
 
+mod continuation;
 mod editor;
 mod jobs;
 mod loading;
@@ -16,7 +17,8 @@ use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
-use crate::worker::{Curve, SweepJob, TraceJob};
+use crate::worker::{ContinuationJob, Curve, SweepJob, TraceJob};
+pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
@@ -32,6 +34,7 @@ pub const TRACE_SAMPLES: usize = 96;
 pub enum Effect {
     Sweep(SweepJob),
     Trace(TraceJob),
+    Continuation(ContinuationJob),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,6 +80,8 @@ pub struct App {
     pub ltv: Sweeps,
     pub pinned: Option<Sweeps>,
     pub show_ltv: bool,
+    /// The continued branches over the chart.
+    pub continuation: Continuation,
     progress: Board,
     pub trace: TraceState,
     pub trace_generation: u64,
@@ -264,6 +269,7 @@ impl App {
                     self.info("curve pinned as an overlay (c again removes it)");
                 }
             }
+            Action::Continuation => return self.toggle_continuation(),
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };

@@ -7,7 +7,7 @@ use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
 use crate::worker::Curve;
 use hypoid_core::names::Named;
-use hypoid_core::{Direction, Impact, Metric, Status, SweepPoint};
+use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -120,7 +120,45 @@ fn value_span(
     }
 }
 
-fn legend(theme: &Theme, show_ltv: bool, pinned: bool) -> Line<'static> {
+/// The letter drawn at an event of a continued branch.
+pub fn event_glyph(e: Event) -> char {
+    match e {
+        Event::Fold => 'F',
+        Event::PeriodDoubling => 'D',
+        Event::NeimarkSacker => 'N',
+        Event::Grazing => 'G',
+        Event::End => '|',
+    }
+}
+
+/// A branch as polylines of one stability each (neighbours share their
+/// boundary point, so the curve stays connected), stable first.
+fn runs(b: &Branch, metric: Metric) -> Vec<(bool, Vec<(f64, f64)>)> {
+    let mut out: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+    for p in &b.points {
+        let xy = (p.mu, metric.of(&p.metrics));
+        match out.last_mut() {
+            Some((stable, run)) if *stable == p.stable() => run.push(xy),
+            Some((_, run)) => {
+                let last = *run.last().unwrap_or(&xy);
+                out.push((p.stable(), vec![last, xy]));
+            }
+            None => out.push((p.stable(), vec![xy])),
+        }
+    }
+    out
+}
+
+/// (ω, value) of a branch's events but its end, by kind.
+fn events(b: &Branch, metric: Metric) -> Vec<(Event, (f64, f64))> {
+    b.events
+        .iter()
+        .filter(|e| e.event != Event::End)
+        .filter_map(|e| Some((e.event, (e.mu, metric.of(&b.points.get(e.index)?.metrics)))))
+        .collect()
+}
+
+fn legend(theme: &Theme, show_ltv: bool, pinned: bool, branches: bool) -> Line<'static> {
     let mut spans = Vec::new();
     for dir in DIRECTIONS {
         let glyphs: String = CLASSES.iter().map(|c| impact_glyph(dir, *c)).collect();
@@ -132,6 +170,10 @@ fn legend(theme: &Theme, show_ltv: bool, pinned: bool) -> Line<'static> {
     }
     if pinned {
         spans.push(Span::styled(" ─pin", theme.pinned));
+    }
+    if branches {
+        spans.push(Span::styled(" ━branch", theme.branch));
+        spans.push(Span::styled(" ╌unstable", theme.branch_unstable));
     }
     spans.push(Span::raw(" "));
     Line::from(spans).right_aligned()
@@ -151,6 +193,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     for dir in DIRECTIONS {
         readout.extend(value_span(app, dir, theme, metric, with_multiplier));
     }
+    if let Some(e) = app.nearest_event() {
+        readout.push(Span::styled(
+            format!(" {} {} ω {:.4}", event_glyph(e.event), e.event.name(), e.mu),
+            theme.event,
+        ));
+    }
     readout.push(Span::raw(" "));
     let block = Block::bordered()
         .border_style(if focused {
@@ -159,7 +207,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             theme.dim
         })
         .title(Line::styled(format!(" {label} vs ω "), theme.title))
-        .title(legend(theme, app.show_ltv, app.pinned.is_some()))
+        .title(legend(
+            theme,
+            app.show_ltv,
+            app.pinned.is_some(),
+            !app.branches().is_empty(),
+        ))
         .title_bottom(Line::from(readout));
 
     let inner = block.inner(area);
@@ -197,11 +250,27 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         })
         .collect();
 
+    let branch_runs: Vec<_> = app
+        .branches()
+        .iter()
+        .flat_map(|b| runs(b, metric))
+        .collect();
+    let branch_events: Vec<_> = app
+        .branches()
+        .iter()
+        .flat_map(|b| events(b, metric))
+        .collect();
+    let unstable_dashes: Vec<_> = branch_runs
+        .iter()
+        .filter(|(stable, _)| !stable)
+        .flat_map(|(_, r)| dashes(r, 2))
+        .collect();
     let all_y = main
         .iter()
         .flat_map(|(_, l)| l)
         .chain(ltv.iter().flatten())
         .chain(pinned.iter().flatten())
+        .chain(branch_runs.iter().flat_map(|(_, r)| r))
         .map(|p| p.1);
     let (ylo, yhi) = axis::range(all_y).unwrap_or((0.0, 1.0));
     let grid = app.setup.settings.grid;
@@ -236,6 +305,17 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut sets = vec![line_set(&cursor[..], cursor_style)];
     sets.extend(pinned.iter().map(|l| line_set(l, theme.pinned)));
     sets.extend(ltv_dashes.iter().map(|l| line_set(l, theme.ltv)));
+    sets.extend(
+        unstable_dashes
+            .iter()
+            .map(|l| line_set(l, theme.branch_unstable)),
+    );
+    sets.extend(
+        branch_runs
+            .iter()
+            .filter(|(stable, _)| *stable)
+            .map(|(_, r)| line_set(r, theme.branch)),
+    );
     sets.extend(main.iter().map(|(d, l)| line_set(l, theme.sweep(*d))));
     sets.extend(markers.iter().map(|(d, c, pts)| {
         Dataset::default()
@@ -252,6 +332,15 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .style(theme.error)
     }));
 
+    let event_points: Vec<(Event, [(f64, f64); 1])> =
+        branch_events.iter().map(|(e, xy)| (*e, [*xy])).collect();
+    sets.extend(event_points.iter().map(|(e, xy)| {
+        Dataset::default()
+            .data(xy)
+            .graph_type(GraphType::Scatter)
+            .marker(Marker::Custom(event_glyph(*e)))
+            .style(theme.event)
+    }));
     let chart = Chart::new(sets)
         .block(block)
         .x_axis(x_axis)

@@ -1,0 +1,83 @@
+//! The continued branches over the chart (`C`): every branch through the
+//! grid's range, stable or not, with its events, recomputed by the worker on
+//! every change while shown.
+
+use super::{App, Effect};
+use crate::worker::ContinuationJob;
+use hypoid_core::{Branch, EventAt};
+
+/// The overlay's state.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Continuation {
+    Hidden,
+    Pending,
+    Ready {
+        branches: Vec<Branch>,
+        elapsed_ms: u64,
+    },
+    Failed(String),
+}
+
+impl App {
+    /// The job for the current setup, when the overlay is shown.
+    pub(super) fn continuation_job(&mut self) -> Option<Effect> {
+        if self.continuation == Continuation::Hidden {
+            return None;
+        }
+        self.continuation = Continuation::Pending;
+        Some(Effect::Continuation(ContinuationJob {
+            generation: self.generation,
+            params: self.setup.params.clone(),
+            settings: self.setup.settings.clone(),
+        }))
+    }
+
+    pub(super) fn toggle_continuation(&mut self) -> Vec<Effect> {
+        if self.continuation == Continuation::Hidden {
+            self.info("continuing every branch (C hides them)");
+            self.continuation = Continuation::Pending;
+            self.continuation_job().into_iter().collect()
+        } else {
+            self.info("continued branches hidden");
+            self.continuation = Continuation::Hidden;
+            Vec::new()
+        }
+    }
+
+    /// A worker's result; `false` if it was stale or not asked for.
+    pub(super) fn on_continuation(
+        &mut self,
+        generation: u64,
+        result: Result<Vec<Branch>, String>,
+        elapsed_ms: u64,
+    ) -> bool {
+        if generation != self.generation || self.continuation == Continuation::Hidden {
+            return false;
+        }
+        self.continuation = match result {
+            Ok(branches) => Continuation::Ready {
+                branches,
+                elapsed_ms,
+            },
+            Err(e) => Continuation::Failed(e),
+        };
+        true
+    }
+
+    /// The continued branches, once computed.
+    pub fn branches(&self) -> &[Branch] {
+        match &self.continuation {
+            Continuation::Ready { branches, .. } => branches,
+            _ => &[],
+        }
+    }
+
+    /// The event nearest to the cursor's frequency, if any.
+    pub fn nearest_event(&self) -> Option<EventAt> {
+        let w = self.cursor_omega();
+        self.branches()
+            .iter()
+            .flat_map(|b| b.events.iter().copied())
+            .min_by(|a, b| (a.mu - w).abs().total_cmp(&(b.mu - w).abs()))
+    }
+}

@@ -1,0 +1,111 @@
+//! Loading a preset into the explorer: at start-up and from the picker.
+
+use super::{App, Effect, Focus, TraceState};
+use crate::tui::keys::Action;
+use crate::tui::picker::Picked;
+use crate::tui::rows::{self, Setup};
+use crate::tui::sweeps::Sweeps;
+use crate::tui::theme::MarkerKind;
+use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings};
+use std::path::PathBuf;
+
+fn setup_of(preset: &Preset) -> Setup {
+    Setup {
+        params: preset.params.clone(),
+        settings: SweepSettings {
+            grid: preset.grid,
+            ..SweepSettings::default()
+        },
+        metric: Metric::FRms,
+    }
+}
+
+impl App {
+    /// An explorer on a preset (embedded name or RON path); call
+    /// [`App::restart`] to get its first sweep.
+    pub fn load(source: &str) -> Result<App, String> {
+        let (name, preset) = Preset::load(source).map_err(|e| e.to_string())?;
+        let rows = rows::all();
+        let steps = rows.iter().map(|r| r.default_step()).collect();
+        let mut app = App {
+            preset_name: String::new(),
+            original: setup_of(&preset),
+            setup: setup_of(&preset),
+            preset: preset.clone(),
+            rows,
+            steps,
+            selected: 0,
+            focus: Focus::Params,
+            cursor: 0,
+            branch: Direction::Up,
+            editor: None,
+            picker: None,
+            help: false,
+            generation: 0,
+            main: Sweeps::default(),
+            ltv: Sweeps::default(),
+            pinned: None,
+            show_ltv: false,
+            continuation: super::Continuation::Hidden,
+            progress: Default::default(),
+            trace: TraceState::Empty,
+            trace_generation: 0,
+            trace_key: None,
+            message: None,
+            quit: false,
+            out_dir: PathBuf::from("."),
+            marker: MarkerKind::Braille,
+        };
+        app.adopt(name, preset);
+        Ok(app)
+    }
+
+    /// Takes a freshly loaded preset over (keeps steps, focus, pins).
+    fn adopt(&mut self, name: String, preset: Preset) {
+        self.preset_name = name;
+        self.original = setup_of(&preset);
+        self.setup = self.original.clone();
+        self.show_ltv = preset.compare_ltv;
+        let grid = self.setup.settings.grid;
+        let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
+        self.cursor = nearest_index(&grid, focus_omega);
+        self.preset = preset;
+        self.trace = TraceState::Empty;
+    }
+
+    pub(super) fn update_picker(&mut self, action: Action) -> Vec<Effect> {
+        let Some(p) = self.picker.as_mut() else {
+            return Vec::new();
+        };
+        match p.update(action) {
+            Picked::Stay => Vec::new(),
+            Picked::Close => {
+                self.picker = None;
+                Vec::new()
+            }
+            Picked::Load(source) => self.load_preset(&source),
+        }
+    }
+
+    /// Loads a preset and starts its sweep; on failure the picker stays open.
+    pub fn load_preset(&mut self, source: &str) -> Vec<Effect> {
+        match Preset::load(source) {
+            Ok((name, preset)) => {
+                self.picker = None;
+                self.adopt(name, preset);
+                self.info(format!("loaded {}", self.preset_name));
+                self.restart()
+            }
+            Err(e) => {
+                self.error(e.to_string());
+                Vec::new()
+            }
+        }
+    }
+}
+
+/// Grid index nearest to `omega`.
+pub(super) fn nearest_index(grid: &Grid, omega: f64) -> usize {
+    let i = ((omega - grid.from) / grid.step).round();
+    (i.max(0.0) as usize).min(grid.len().saturating_sub(1))
+}
