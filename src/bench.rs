@@ -30,6 +30,10 @@ pub struct BenchCmd {
     /// curve has (as when a key is pressed).
     #[arg(long)]
     pub latency: bool,
+    /// Also time `hypoid continue` over the grid's range (every branch, its
+    /// events located), one thread.
+    #[arg(long = "continue")]
+    pub continuation: bool,
 }
 
 pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
@@ -72,6 +76,9 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         best * 2.0 * 1e9 / evals as f64
     );
     println!("failed points {failed}, no period found {unsettled}");
+    if cmd.continuation {
+        continuation(&preset.params, &s, cmd.repeat.max(1));
+    }
     if cmd.latency {
         latency(&preset.params, &s, cmd.repeat.max(1));
     }
@@ -156,4 +163,31 @@ fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usiz
         }
     }
     worst
+}
+
+/// Times every branch through the grid's range in ω, best of `repeat`.
+fn continuation(params: &Params, s: &SweepSettings, repeat: u32) {
+    use hypoid_core::{ContParam, ContinuationSettings, branches};
+    let cs = ContinuationSettings {
+        from: s.grid.from,
+        to: s.grid.to,
+        tol: s.tol,
+        ..ContinuationSettings::default()
+    };
+    let mut best = f64::INFINITY;
+    let mut found = (Vec::new(), Default::default());
+    for _ in 0..repeat {
+        let t0 = Instant::now();
+        found = branches(params, ContParam::Omega, 1.0, &cs, s, &|| false);
+        best = best.min(t0.elapsed().as_secs_f64());
+    }
+    let (bs, work) = found;
+    let points: usize = bs.iter().map(|b| b.points.len()).sum();
+    let events: usize = bs.iter().map(|b| b.events.len()).sum();
+    println!(
+        "continue      {:.1} ms best of {repeat}: {} branches, {points} points, {events} events, {} rhs evals",
+        best * 1e3,
+        bs.len(),
+        work.rhs_evals
+    );
 }

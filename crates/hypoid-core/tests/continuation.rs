@@ -181,3 +181,81 @@ fn the_jumps_of_the_sweeps_are_at_folds_or_grazings() {
         );
     }
 }
+
+fn events_of(params: &Params, max_step: f64) -> Vec<(Event, f64)> {
+    let s = ContinuationSettings {
+        max_step,
+        ..ContinuationSettings::default()
+    };
+    let (bs, _) = branches(
+        params,
+        ContParam::Omega,
+        1.0,
+        &s,
+        &SweepSettings::default(),
+        &|| false,
+    );
+    bs.iter()
+        .flat_map(|b| b.events.iter().map(|e| (e.event, e.mu)))
+        .collect()
+}
+
+/// Located on the branch, an event does not depend on the step that
+/// happened to bracket it.
+#[test]
+fn event_locations_do_not_depend_on_the_step() {
+    let params = case("fig03");
+    let (coarse, fine) = (events_of(&params, 0.2), events_of(&params, 0.03));
+    let kinds = |v: &[(Event, f64)]| {
+        let mut k: Vec<_> = v.iter().map(|e| format!("{:?}", e.0)).collect();
+        k.sort();
+        k
+    };
+    assert_eq!(kinds(&coarse), kinds(&fine));
+    for (e, mu) in &coarse {
+        let nearest = fine
+            .iter()
+            .filter(|f| f.0 == *e)
+            .map(|f| (f.1 - mu).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(nearest < 1e-5, "{e:?} at {mu}: {nearest} from the fine run");
+    }
+}
+
+/// The up sweep leaves the lower branch where it folds: marched at a step
+/// of 1e-4, its jump lies within a step of the located fold.
+#[test]
+fn the_up_sweeps_jump_is_at_the_fold_to_a_grid_step() {
+    let params = case("fig03");
+    let folds: Vec<f64> = events_of(&params, 0.2)
+        .into_iter()
+        .filter(|e| e.0 == Event::Fold)
+        .map(|e| e.1)
+        .collect();
+    let step = 1e-4;
+    let s = SweepSettings {
+        grid: Grid {
+            from: 0.6,
+            to: 0.78,
+            step,
+        },
+        ..SweepSettings::default()
+    };
+    let up = collect(&params, &s, Direction::Up);
+    let jump = up
+        .windows(2)
+        .find(|w| w[1].metrics.f_rms > 1.5 * w[0].metrics.f_rms)
+        .map(|w| (w[0].omega, w[1].omega))
+        .expect("no jump up");
+    let fold = folds
+        .iter()
+        .copied()
+        .min_by(|a, b| (a - jump.0).abs().total_cmp(&(b - jump.0).abs()))
+        .unwrap();
+    // the last point on the lower branch is before the fold, the first
+    // after the jump past it
+    assert!(
+        jump.0 <= fold + 1e-6 && fold <= jump.1 + step,
+        "jump between {jump:?}, fold at {fold}"
+    );
+}

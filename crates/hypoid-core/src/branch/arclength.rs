@@ -5,6 +5,7 @@
 
 use super::corrector::{Linear, Problem};
 use super::events::{Event, EventAt, between};
+use super::locate::locate;
 use super::{Branch, BranchPoint, ContParam, End};
 use crate::integrate::{State, Tolerances, Work};
 use crate::model::Params;
@@ -33,7 +34,7 @@ impl Default for ContinuationSettings {
             from: 0.2,
             to: 2.0,
             initial_step: 0.01,
-            max_step: 0.05,
+            max_step: 0.2,
             min_step: 1e-6,
             max_points: 5_000,
             tol: Tolerances::default(),
@@ -52,32 +53,33 @@ const SHRINK: f64 = 0.5;
 const TURN: f64 = 0.9;
 
 /// Measures the orbit at a converged u.
-fn measured(
+pub(crate) fn measured(
     problem: &Problem,
     lin: &Linear,
     work: &mut Work,
 ) -> Result<BranchPoint, crate::integrate::Failure> {
     let [p, v, mu] = lin.u;
     let gear = problem.param.gear(problem.params, problem.omega, mu);
-    let mut params = problem.params.clone();
-    if let ContParam::Param(id) = problem.param {
-        params.set(id, mu);
-    }
-    let mut meas = Measure::new(&gear, &params);
-    let mut s = State {
-        p,
-        v,
-        mode: gear.mode_of(p, v),
+    let metrics = match lin.metrics {
+        Some(m) => m,
+        None => {
+            let mut meas = Measure::new(&gear, &problem.params_at(mu));
+            let mut s = State {
+                p,
+                v,
+                mode: gear.mode_of(p, v),
+            };
+            for _ in 0..problem.m {
+                let (ns, w) = one_period(&gear, problem.tol, s, &mut meas).map_err(|(f, w)| {
+                    *work += w;
+                    f
+                })?;
+                *work += w;
+                s = ns;
+            }
+            meas.metrics()
+        }
     };
-    for _ in 0..problem.m {
-        let (ns, w) = one_period(&gear, problem.tol, s, &mut meas).map_err(|(f, w)| {
-            *work += w;
-            f
-        })?;
-        *work += w;
-        s = ns;
-    }
-    let metrics = meas.metrics();
     Ok(BranchPoint {
         mu,
         x: [p, v],
@@ -206,7 +208,8 @@ pub fn continue_from(
         };
         let index = branch.points.len();
         let prev = branch.points[index - 1];
-        for (event, mu) in between((&prev, here.phi), (&point, lin.phi), surfaces) {
+        for (event, guess) in between((&prev, here.phi), (&point, lin.phi), surfaces) {
+            let mu = locate(&problem, event, (&here, t), &lin, surfaces, guess, work);
             branch.events.push(EventAt { event, mu, index });
             point.event.get_or_insert(event);
         }

@@ -6,15 +6,22 @@
 
 use super::ContParam;
 use crate::integrate::{Failure, Tolerances, Work};
+use crate::metric::Metrics;
 use crate::model::Params;
+use crate::sweep::measure::Measure;
 use crate::sweep::point::one_period;
 use crate::sweep::shoot::period_map;
 
-/// Relative step of the difference quotient in μ. The maps are accurate to
-/// the integration tolerance (1e-8), so a smaller step amplifies that noise
-/// and a larger one the O(h²) truncation; the column only steers Newton and
-/// the tangent, the solution itself is G = 0 to full accuracy.
+/// Relative step of the difference quotient in μ, one-sided from the map the
+/// variational equations rode along (its state is the plain map's: the
+/// steps are controlled on the state alone). The maps are accurate to the
+/// integration tolerance (1e-8): the quotient is good to ~1e-4, which only
+/// steers Newton and the tangent; the solution itself is G = 0 to full
+/// accuracy.
 const DMU_STEP: f64 = 1e-4;
+/// A residual below this (relative) makes the next iteration likely the
+/// last: it is measured on the way, as shooting does.
+const LIKELY_LAST: f64 = 1e-4;
 /// Newton iterations per correction.
 const MAX_ITERATIONS: usize = 8;
 
@@ -39,6 +46,8 @@ pub(crate) struct Linear {
     pub phi: [[f64; 2]; 2],
     /// ∂P/∂μ.
     pub dmu: [f64; 2],
+    /// The orbit's metrics, when this map was measured.
+    pub metrics: Option<Metrics>,
 }
 
 impl Linear {
@@ -80,20 +89,43 @@ impl Problem<'_> {
         Ok([s.p, s.v])
     }
 
-    pub fn linearize(&self, u: [f64; 3], work: &mut Work) -> Result<Linear, Failure> {
+    /// The parameters at μ (for measuring).
+    pub fn params_at(&self, mu: f64) -> Params {
+        let mut p = self.params.clone();
+        if let ContParam::Param(id) = self.param {
+            p.set(id, mu);
+        }
+        p
+    }
+
+    /// G, Φ and ∂P/∂μ at u; the orbit measured along the way if `measure`.
+    pub fn linearize(
+        &self,
+        u: [f64; 3],
+        measure: bool,
+        work: &mut Work,
+    ) -> Result<Linear, Failure> {
         let (x, mu) = ([u[0], u[1]], u[2]);
         let gear = self.param.gear(self.params, self.omega, mu);
-        let pm = period_map(&gear, self.tol, (x, self.m), true, work, &mut ())?;
+        let (pm, metrics) = if measure {
+            let params = self.params_at(mu);
+            let mut meas = Measure::new(&gear, &params);
+            let pm = period_map(&gear, self.tol, (x, self.m), true, work, &mut meas)?;
+            (pm, Some(meas.metrics()))
+        } else {
+            (
+                period_map(&gear, self.tol, (x, self.m), true, work, &mut ())?,
+                None,
+            )
+        };
         let h = DMU_STEP * mu.abs().max(1.0);
-        let (hi, lo) = (
-            self.state_map(x, mu + h, work)?,
-            self.state_map(x, mu - h, work)?,
-        );
+        let hi = self.state_map(x, mu + h, work)?;
         Ok(Linear {
             u,
             g: [pm.end[0] - x[0], pm.end[1] - x[1]],
             phi: pm.phi,
-            dmu: [(hi[0] - lo[0]) / (2.0 * h), (hi[1] - lo[1]) / (2.0 * h)],
+            dmu: [(hi[0] - pm.end[0]) / h, (hi[1] - pm.end[1]) / h],
+            metrics,
         })
     }
 
@@ -108,7 +140,7 @@ impl Problem<'_> {
         let mut u = pred;
         let mut last = f64::INFINITY;
         for it in 0..MAX_ITERATIONS {
-            let lin = self.linearize(u, work)?;
+            let lin = self.linearize(u, last < LIKELY_LAST, work)?;
             let x = [u[0], u[1]];
             let residual = lin.g[0].abs().max(lin.g[1].abs()) / scale(x);
             if residual <= self.settle_tol {
@@ -181,6 +213,7 @@ mod tests {
             g: [0.0; 2],
             phi: [[0.3, 0.2], [-0.1, 0.5]],
             dmu: [1.5, -0.7],
+            metrics: None,
         };
         let t = lin.tangent();
         let r0 = [-0.7, 0.2, 1.5];

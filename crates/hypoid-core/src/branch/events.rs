@@ -55,6 +55,33 @@ fn surface(a: Impact, b: Impact, d: f64) -> f64 {
     }
 }
 
+/// The value of one event's test function: of the period map's monodromy,
+/// or for a grazing of the orbit's lowest p (between the classes it
+/// separates, from `surfaces`).
+pub(crate) fn test_value(
+    event: Event,
+    phi: [[f64; 2]; 2],
+    p_min: f64,
+    surfaces: Option<f64>,
+) -> Option<f64> {
+    let (fold, pd, ns) = tests(phi);
+    match event {
+        Event::Fold => Some(fold),
+        Event::PeriodDoubling => Some(pd),
+        Event::NeimarkSacker => ns,
+        // the surface nearest to p_min
+        Event::Grazing => surfaces.map(|d| {
+            let s = if (p_min - d).abs() < (p_min + d).abs() {
+                d
+            } else {
+                -d
+            };
+            p_min - s
+        }),
+        Event::End => None,
+    }
+}
+
 /// The events between `a` and `b` (the monodromies of their period maps).
 /// `surfaces`: the contact surfaces' half-spacing d, or `None` where the
 /// law does not switch (the linear model), so that no grazing is reported.

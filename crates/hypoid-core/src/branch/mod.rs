@@ -12,6 +12,7 @@
 mod arclength;
 mod corrector;
 mod events;
+mod locate;
 
 pub use arclength::{ContinuationSettings, branches, continue_from, stable_orbits_at};
 pub use events::{Event, EventAt};
