@@ -178,7 +178,7 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) {
     let mut found = (Vec::new(), Default::default());
     for _ in 0..repeat {
         let t0 = Instant::now();
-        found = branches(params, ContParam::Omega, 1.0, &cs, s, &|| false);
+        found = branches(params, ContParam::Omega, 1.0, &cs, s, &[], &|| false);
         best = best.min(t0.elapsed().as_secs_f64());
     }
     let (bs, work) = found;

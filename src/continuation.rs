@@ -4,7 +4,10 @@
 use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
 use clap::Args;
 use hypoid_core::names::Named;
-use hypoid_core::{ContParam, ContinuationSettings, SweepSettings, Tolerances, branches, export};
+use hypoid_core::{
+    ContParam, ContinuationSettings, Grid, Seed, Status, SweepSettings, Tolerances, branches,
+    collect_both, export,
+};
 use std::path::PathBuf;
 
 fn param(s: &str) -> Result<ContParam, String> {
@@ -31,6 +34,11 @@ pub struct ContinueCmd {
     /// Largest arclength step in (p, v, parameter).
     #[arg(long, default_value_t = ContinuationSettings::default().max_step)]
     pub max_step: f64,
+    /// Start only from the steady states at the range's ends, not also from
+    /// every periodic point of the up and down sweeps (which find the
+    /// isolated branches; omega only).
+    #[arg(long)]
+    pub ends_only: bool,
     /// Most points per branch.
     #[arg(long, default_value_t = ContinuationSettings::default().max_points)]
     pub max_points: usize,
@@ -83,9 +91,38 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     };
     let sweep = SweepSettings {
         tol,
+        grid: Grid {
+            from,
+            to,
+            step: preset.grid.step,
+        },
         ..SweepSettings::default()
     };
-    let (found, _) = branches(&preset.params, cmd.param, omega, &s, &sweep, &|| false);
+    let seeds: Vec<Seed> = if cmd.param == ContParam::Omega && !cmd.ends_only {
+        let (up, down) = collect_both(&preset.params, &sweep);
+        up.iter()
+            .chain(&down)
+            .filter(|p| p.status == Status::Ok)
+            .filter_map(|p| {
+                Some(Seed {
+                    x: [p.end.p, p.end.v],
+                    mu: p.omega,
+                    m: p.period? as usize,
+                })
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let (found, _) = branches(
+        &preset.params,
+        cmd.param,
+        omega,
+        &s,
+        &sweep,
+        &seeds,
+        &|| false,
+    );
     for (i, b) in found.iter().enumerate() {
         let events: Vec<String> = b
             .events

@@ -305,7 +305,16 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
         ..ContinuationSettings::default()
     };
     let run = catch_unwind(AssertUnwindSafe(|| {
-        branches(&job.params, ContParam::Omega, 1.0, &s, &job.settings, stale).0
+        branches(
+            &job.params,
+            ContParam::Omega,
+            1.0,
+            &s,
+            &job.settings,
+            &[],
+            stale,
+        )
+        .0
     }));
     let result = match run {
         Ok(_) if stale() => return,

@@ -247,6 +247,7 @@ fn continued_branches_are_drawn_with_their_events() {
         1.0,
         &s,
         &app.setup.settings,
+        &[],
         &|| false,
     );
     assert!(!branches.is_empty());

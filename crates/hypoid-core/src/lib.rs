@@ -33,7 +33,7 @@ pub mod preset;
 
 /// Continuation of periodic orbits in ω or a parameter.
 pub use branch::{
-    Branch, BranchPoint, ContParam, ContinuationSettings, End, Event, EventAt, branches,
+    Branch, BranchPoint, ContParam, ContinuationSettings, End, Event, EventAt, Seed, branches,
     continue_from, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.

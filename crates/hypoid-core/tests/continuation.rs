@@ -17,6 +17,7 @@ fn continued(params: &Params, from: f64, to: f64) -> Vec<Branch> {
         1.0,
         &s,
         &SweepSettings::default(),
+        &[],
         &|| false,
     )
     .0
@@ -193,6 +194,7 @@ fn events_of(params: &Params, max_step: f64) -> Vec<(Event, f64)> {
         1.0,
         &s,
         &SweepSettings::default(),
+        &[],
         &|| false,
     );
     bs.iter()
@@ -257,5 +259,74 @@ fn the_up_sweeps_jump_is_at_the_fold_to_a_grid_step() {
     assert!(
         jump.0 <= fold + 1e-6 && fold <= jump.1 + step,
         "jump between {jump:?}, fold at {fold}"
+    );
+}
+
+/// Started from the sweeps' periodic points too, continuation finds fig05d's
+/// period-2 branch: every period-2 sweep point lies on a stable part of it,
+/// and a period doubling of the period-1 branch lies in the band.
+#[test]
+fn the_period_two_band_of_fig05d_is_a_branch_born_at_a_period_doubling() {
+    let params = case("fig05d");
+    let grid = Grid {
+        from: 0.2,
+        to: 2.0,
+        step: 0.01,
+    };
+    let s = SweepSettings {
+        grid,
+        ..SweepSettings::default()
+    };
+    let (up, down) = hypoid_core::collect_both(&params, &s);
+    let seeds: Vec<hypoid_core::Seed> = up
+        .iter()
+        .chain(&down)
+        .filter(|p| p.status == Status::Ok)
+        .filter_map(|p| {
+            Some(hypoid_core::Seed {
+                x: [p.end.p, p.end.v],
+                mu: p.omega,
+                m: p.period? as usize,
+            })
+        })
+        .collect();
+    let cs = ContinuationSettings::default();
+    let (bs, _) = branches(&params, ContParam::Omega, 1.0, &cs, &s, &seeds, &|| false);
+    let p2: Vec<&SweepPoint> = up
+        .iter()
+        .chain(&down)
+        .filter(|p| p.period == Some(2) && (1.3..1.7).contains(&p.omega))
+        .collect();
+    assert!(p2.len() > 10, "{} period-2 points", p2.len());
+    for p in &p2 {
+        let on: Vec<_> = bs
+            .iter()
+            .filter(|b| b.points.iter().any(|q| q.period == 2))
+            .flat_map(|b| stable_orbits_at(b, &params, 1.0, p.omega, &cs))
+            .collect();
+        assert!(
+            on.iter()
+                .any(|q| (q.metrics.f_rms - p.metrics.f_rms).abs() <= 1e-6 * p.metrics.f_rms),
+            "ω = {} {:?}: F rms {} not on a period-2 branch ({:?})",
+            p.omega,
+            p.direction,
+            p.metrics.f_rms,
+            on.iter().map(|q| q.metrics.f_rms).collect::<Vec<_>>()
+        );
+    }
+    let (lo, hi) = p2.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.omega), b.max(p.omega))
+    });
+    let pd_on_p1 = bs
+        .iter()
+        .flat_map(|b| b.events.iter().map(move |e| (b, e)))
+        .any(|(b, e)| {
+            e.event == Event::PeriodDoubling
+                && b.points[e.index].period == 1
+                && (lo..=hi).contains(&e.mu)
+        });
+    assert!(
+        pd_on_p1,
+        "no period doubling of the period-1 branch in [{lo}, {hi}]"
     );
 }

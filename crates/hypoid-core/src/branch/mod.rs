@@ -14,7 +14,7 @@ mod corrector;
 mod events;
 mod locate;
 
-pub use arclength::{ContinuationSettings, branches, continue_from, stable_orbits_at};
+pub use arclength::{ContinuationSettings, Seed, branches, continue_from, stable_orbits_at};
 pub use events::{Event, EventAt};
 
 use crate::metric::Metrics;
@@ -97,6 +97,9 @@ pub enum End {
     Diverged,
     /// It reached the cap on points.
     MaxPoints,
+    /// The steps stayed tiny (at a grazing, where the period map is not
+    /// smooth, the corrector may creep).
+    Stalled,
     /// It came back to where it started: a closed curve.
     Closed,
     /// Cancelled by the caller.
