@@ -150,6 +150,11 @@ pub struct SweepCmd {
     /// sweeps side by side (table).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
+    /// Write the orbit diagram instead: the stroboscopic points p(kT),
+    /// v(kT) of every steady state, one row each (its m points for a
+    /// period-m orbit, N where no period was found; N ≤ 1000).
+    #[arg(long, value_name = "N")]
+    pub strobe: Option<usize>,
     /// Write to this file (atomically) instead of standard output.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
@@ -277,10 +282,45 @@ pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<Swe
     }
 }
 
+/// Most strobe points per steady state.
+const MAX_STROBE: usize = 1000;
+
 pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
     let (_, preset) = load_case(&cmd.case)?;
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    if let Some(n) = cmd.strobe
+        && !(1..=MAX_STROBE).contains(&n)
+    {
+        return Err(CliError::Input(format!(
+            "--strobe {n}: give 1 to {MAX_STROBE} points"
+        )));
+    }
+    if cmd.strobe.is_some() && cmd.format == Format::Table {
+        return Err(CliError::Input(
+            "--strobe writes csv or json, not a table".into(),
+        ));
+    }
     let points = solve_sweeps(&preset.params, &s, cmd.direction);
+    if let Some(n) = cmd.strobe {
+        let rows: Vec<export::StrobeRow> = points
+            .iter()
+            .flat_map(|p| {
+                let xs = core::strobe(&preset.params, &s, p, n).unwrap_or_default();
+                xs.into_iter().enumerate().map(|(k, x)| export::StrobeRow {
+                    omega: p.omega,
+                    direction: p.direction,
+                    k,
+                    p: x[0],
+                    v: x[1],
+                })
+            })
+            .collect();
+        let text = match cmd.format {
+            Format::Json => export::strobe_json(&rows),
+            _ => export::strobe_csv(&rows),
+        };
+        return emit(&cmd.output, &text);
+    }
     let text = match cmd.format {
         Format::Csv => export::csv(&points),
         Format::Json => export::json(&points),

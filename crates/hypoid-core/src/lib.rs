@@ -48,7 +48,7 @@ pub use preset::Preset;
 /// The m-period map with its monodromy matrix (Newton shooting's building block).
 pub use sweep::shoot::{PeriodMap, period_map};
 /// Time histories of a steady state.
-pub use sweep::trace::{Trace, trace};
+pub use sweep::trace::{Trace, strobe, trace};
 /// Sweeps and their points.
 pub use sweep::{
     Direction, Floquet, Grid, Impact, Method, Metrics, NEAR_BIFURCATION, Settle, SolvedBy, Start,

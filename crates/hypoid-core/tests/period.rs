@@ -76,3 +76,28 @@ fn shooting_reports_the_period_marching_sees() {
     // both sweeps cross the band at ω 1.45–1.55 (step 0.01)
     assert!(period_two >= 18, "{period_two} period-2 points");
 }
+
+/// The orbit diagram's points: m distinct states for a period-m orbit, the
+/// m-th back where the orbit started; a cloud where no period was found.
+#[test]
+fn strobe_points_show_the_period() {
+    let (params, s) = fig05d();
+    let [up, _] = sweeps(&params, &s);
+    for p in &up {
+        let Ok(xs) = hypoid_core::strobe(&params, &s, p, 64) else {
+            continue;
+        };
+        match p.period {
+            Some(m) => {
+                assert_eq!(xs.len(), m as usize, "ω = {}", p.omega);
+                let last = xs[xs.len() - 1];
+                let scale = last[0].abs().max(1.0);
+                assert!((last[0] - p.end.p).abs() < 1e-6 * scale, "ω = {}", p.omega);
+                if m == 2 {
+                    assert!((xs[0][0] - xs[1][0]).abs() > 1e-3, "ω = {}", p.omega);
+                }
+            }
+            None => assert_eq!(xs.len(), 64),
+        }
+    }
+}

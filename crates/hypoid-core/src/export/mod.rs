@@ -159,6 +159,28 @@ pub fn table(points: &[SweepPoint]) -> String {
     out
 }
 
+/// One stroboscopic point of a steady state: the orbit diagram's dot.
+#[derive(serde::Serialize)]
+pub struct StrobeRow {
+    pub omega: f64,
+    pub direction: Direction,
+    /// Which period after the point's end state.
+    pub k: usize,
+    pub p: f64,
+    pub v: f64,
+}
+
+/// The orbit diagram as CSV: omega, direction, k, p, v.
+pub fn strobe_csv(rows: &[StrobeRow]) -> String {
+    csv_of(rows)
+}
+
+pub fn strobe_json(rows: &[StrobeRow]) -> String {
+    let mut s = serde_json::to_string_pretty(rows).expect("rows serialize");
+    s.push('\n');
+    s
+}
+
 /// One sample of a trace.
 #[derive(serde::Serialize)]
 struct TraceRow {

@@ -109,3 +109,28 @@ pub fn trace(
     }
     Ok((point, s.out))
 }
+
+/// The stroboscopic points x(kT) of a solved point's steady state, for the
+/// orbit diagram: its m points for a period-m orbit (marched from its end
+/// state), `periods` of them where no period was found.
+pub fn strobe(
+    params: &Params,
+    settings: &SweepSettings,
+    point: &SweepPoint,
+    periods: usize,
+) -> Result<Vec<[f64; 2]>, Status> {
+    if point.status != Status::Ok {
+        return Err(point.status);
+    }
+    let gear = Gear::new(params, point.omega);
+    let n = point.period.map_or(periods, |m| m as usize).min(periods);
+    let mut x = point.end;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        x = one_period(&gear, settings.tol, x, &mut ())
+            .map_err(|(f, _)| Status::from(f))?
+            .0;
+        out.push([x.p, x.v]);
+    }
+    Ok(out)
+}
