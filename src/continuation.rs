@@ -23,10 +23,10 @@ pub struct ContinueCmd {
     #[arg(long, default_value = "omega", value_parser = param)]
     pub param: ContParam,
     /// Start of the range (default for omega: the preset's grid).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub from: Option<f64>,
     /// End of the range (default for omega: the preset's grid).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub to: Option<f64>,
     /// The fixed frequency when continuing in a model parameter.
     #[arg(long)]
@@ -66,6 +66,19 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     }
     if cmd.param == ContParam::Omega && from <= 0.0 {
         return bad(format!("--from {from}: ω must be > 0"));
+    }
+    // the whole range must be valid for the parameter
+    if let ContParam::Param(id) = cmd.param {
+        for (flag, v) in [("--from", from), ("--to", to)] {
+            let mut p = preset.params.clone();
+            p.set(id, v);
+            if let Err(e) = p.validate() {
+                return bad(format!(
+                    "{flag} {v}: {}",
+                    hypoid_core::Violation::joined(&e)
+                ));
+            }
+        }
     }
     let omega = cmd.omega.unwrap_or(1.0);
     if !(omega.is_finite() && omega > 0.0) {

@@ -227,3 +227,22 @@ fn continue_traces_the_s_curve_of_the_hysteresis_region() {
     assert_eq!(code, 2);
     assert!(err.contains("omega or one of"), "{err}");
 }
+
+#[test]
+fn continue_refuses_a_range_the_parameter_cannot_take() {
+    // negative numbers are values, and eta must stay > 0
+    let (code, _, err) = hypoid(&["continue", "--param", "eta", "--from", "-1", "--to", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--from -1") && err.contains("eta"), "{err}");
+    let (code, out, err) = hypoid(&[
+        "continue", "--preset", "fig03", "--param", "zeta", "--from", "0.02", "--to", "0.1",
+        "--omega", "0.8",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.lines()
+            .next()
+            .unwrap()
+            .starts_with("branch,index,zeta,")
+    );
+}

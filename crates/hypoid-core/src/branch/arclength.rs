@@ -51,6 +51,8 @@ const SHRINK: f64 = 0.5;
 /// Successive tangents must agree this well (cosine), or the step was too
 /// long for the predictor and may have jumped to another branch.
 const TURN: f64 = 0.9;
+/// Beyond this |p| (backlash half-widths) an orbit counts as unbounded.
+const UNBOUNDED: f64 = 100.0;
 /// Points over which a branch that hardly moves is given up.
 const STALL_POINTS: usize = 50;
 
@@ -209,6 +211,12 @@ pub fn continue_from(
             branch.end = End::Diverged;
             break;
         };
+        // a response growing without bound (toward a parametric resonance
+        // of the linear part) is not followed to the cap on points
+        if point.metrics.p_max.abs().max(point.metrics.p_min.abs()) > UNBOUNDED {
+            branch.end = End::Diverged;
+            break;
+        }
         let index = branch.points.len();
         let prev = branch.points[index - 1];
         for (event, guess) in between((&prev, here.phi), (&point, lin.phi), surfaces) {
