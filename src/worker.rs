@@ -16,7 +16,7 @@ use hypoid_core::{
     self as core, Branch, ContParam, ContinuationSettings, Direction, SweepPoint, SweepSettings,
     branches,
 };
-use hypoid_core::{Trace, trace};
+use hypoid_core::{Trace, strobe, trace};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
@@ -79,6 +79,21 @@ pub struct ContinuationJob {
     pub settings: SweepSettings,
 }
 
+/// The orbit diagram of solved points: their stroboscopic states.
+#[derive(Clone, Debug)]
+pub struct StrobeJob {
+    pub generation: u64,
+    pub params: Params,
+    pub settings: SweepSettings,
+    pub points: Vec<SweepPoint>,
+}
+
+/// Stroboscopic points at most per steady state in the orbit diagram.
+pub const STROBE_POINTS: usize = 64;
+
+/// One point's dots of the orbit diagram: its sweep, ω, the p(kT).
+pub type Strobe = (Direction, f64, Vec<f64>);
+
 /// What the worker sends back.
 #[derive(Clone, Debug)]
 pub enum Report {
@@ -111,6 +126,10 @@ pub enum Report {
         result: Result<Vec<Branch>, String>,
         elapsed_ms: u64,
     },
+    Strobe {
+        generation: u64,
+        result: Result<Vec<Strobe>, String>,
+    },
 }
 
 /// Handle to the solver threads. Dropping it stops them.
@@ -119,6 +138,7 @@ pub struct Worker {
     sweeps: [Arc<Lane<SweepJob>>; 2],
     traces: Arc<Lane<TraceJob>>,
     continuations: Arc<Lane<ContinuationJob>>,
+    strobes: Arc<Lane<StrobeJob>>,
     reports: Receiver<Report>,
 }
 
@@ -158,16 +178,20 @@ impl Worker {
             serve(&lane, |g, job, stale| trace_job(g, job, stale, &out))
         });
         let continuations: Arc<Lane<ContinuationJob>> = Arc::default();
-        let lane = continuations.clone();
+        let (lane, out) = (continuations.clone(), report_tx.clone());
         spawn_thread("continuation".into(), move || {
-            serve(&lane, |g, job, stale| {
-                continuation_job(g, job, stale, &report_tx)
-            })
+            serve(&lane, |g, job, stale| continuation_job(g, job, stale, &out))
+        });
+        let strobes: Arc<Lane<StrobeJob>> = Arc::default();
+        let lane = strobes.clone();
+        spawn_thread("strobe".into(), move || {
+            serve(&lane, |g, job, stale| strobe_job(g, job, stale, &report_tx))
         });
         Worker {
             sweeps,
             traces,
             continuations,
+            strobes,
             reports,
         }
     }
@@ -187,6 +211,10 @@ impl Worker {
         self.continuations.submit(job.generation, job);
     }
 
+    pub fn submit_strobe(&self, job: StrobeJob) {
+        self.strobes.submit(job.generation, job);
+    }
+
     pub fn reports(&self) -> &Receiver<Report> {
         &self.reports
     }
@@ -199,6 +227,7 @@ impl Drop for Worker {
         }
         self.traces.close();
         self.continuations.close();
+        self.strobes.close();
     }
 }
 
@@ -328,5 +357,32 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
         generation: g,
         result,
         elapsed_ms: started.elapsed().as_millis() as u64,
+    });
+}
+
+fn strobe_job(g: u64, job: StrobeJob, stale: &dyn Fn() -> bool, out: &Sender<Report>) {
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        let mut dots = Vec::with_capacity(job.points.len());
+        for p in &job.points {
+            if stale() {
+                break;
+            }
+            if let Ok(xs) = strobe(&job.params, &job.settings, p, STROBE_POINTS) {
+                dots.push((p.direction, p.omega, xs.iter().map(|x| x[0]).collect()));
+            }
+        }
+        dots
+    }));
+    let result = match run {
+        Ok(_) if stale() => return,
+        Ok(dots) => Ok(dots),
+        Err(payload) => Err(format!(
+            "orbit diagram panicked: {}",
+            panic_message(&*payload)
+        )),
+    };
+    let _ = out.send(Report::Strobe {
+        generation: g,
+        result,
     });
 }

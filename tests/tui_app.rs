@@ -368,3 +368,55 @@ fn c_continues_every_branch_and_keeps_it_current() {
     assert!(press(&mut app, KeyCode::Char('C')).is_empty());
     assert_eq!(app.continuation, hypoid::tui::app::Continuation::Hidden);
 }
+
+#[test]
+fn o_shows_the_orbit_diagram_once_both_sweeps_are_done() {
+    let mut app = app();
+    assert!(
+        press(&mut app, KeyCode::Char('O')).is_empty(),
+        "nothing solved yet"
+    );
+    assert!(app.orbits_shown());
+    let g = app.generation;
+    let n = app.grid_len();
+    let mut asked = Vec::new();
+    for dir in [Direction::Up, Direction::Down] {
+        for k in 0..n {
+            let w = app.setup.settings.grid.omega(dir.grid_index(k, n).unwrap());
+            app.on_report(Report::Point {
+                generation: g,
+                curve: Curve::Main,
+                point: point(dir, k, w),
+            });
+        }
+        let (effects, _) = app.on_report(Report::Finished {
+            generation: g,
+            curve: Curve::Main,
+            direction: dir,
+            points: n,
+            elapsed_ms: 1,
+        });
+        asked.push(effects);
+    }
+    assert!(
+        asked[0].is_empty(),
+        "asked before the second sweep was done"
+    );
+    match asked[1].as_slice() {
+        [Effect::Strobe(job)] => {
+            assert_eq!(job.generation, g);
+            assert_eq!(job.points.len(), 2 * n);
+        }
+        other => panic!("expected the orbit diagram's job, got {other:?}"),
+    }
+    assert!(
+        app.on_report(Report::Strobe {
+            generation: g,
+            result: Ok(vec![(Direction::Up, 1.0, vec![2.0, 3.0])]),
+        })
+        .1
+    );
+    assert!(matches!(app.orbits, hypoid::tui::app::Orbits::Ready(_)));
+    press(&mut app, KeyCode::Char('O'));
+    assert!(!app.orbits_shown());
+}

@@ -276,3 +276,30 @@ fn continued_branches_are_drawn_with_their_events() {
         "{screen}"
     );
 }
+
+#[test]
+fn the_orbit_diagram_replaces_the_response_chart() {
+    let mut app = solved_app();
+    app.update(hypoid::tui::keys::Action::Orbits);
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(
+        screen.contains("follows once both sweeps are done") || screen.contains("orbit diagram"),
+        "{screen}"
+    );
+    let omega = app.cursor_omega();
+    app.on_report(Report::Strobe {
+        generation: app.generation,
+        result: Ok(vec![
+            (Direction::Up, omega, vec![1.5, 2.5]),
+            (Direction::Down, omega, vec![1.5]),
+        ]),
+    });
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(screen.contains("p(kT) vs ω: orbit diagram"), "{screen}");
+    // the readout counts the dots at the cursor: the period
+    assert!(
+        screen.contains("↑2 points") && screen.contains("↓1 point"),
+        "{screen}"
+    );
+    assert!(!screen.contains("F rms vs ω"), "{screen}");
+}

@@ -29,6 +29,7 @@ pub enum Action {
     Pin,
     Ltv,
     Continuation,
+    Orbits,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -112,6 +113,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin / unpin the curve", Some("pin")),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
+    b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),

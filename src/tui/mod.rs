@@ -132,6 +132,7 @@ fn dispatch(worker: &Worker, effects: Vec<Effect>) {
             Effect::Sweep(job) => worker.submit(job),
             Effect::Trace(job) => worker.submit_trace(job),
             Effect::Continuation(job) => worker.submit_continuation(job),
+            Effect::Strobe(job) => worker.submit_strobe(job),
         }
     }
 }

@@ -42,8 +42,11 @@ impl App {
             settings: self.setup.settings.clone(),
             curves,
         });
-        // (the branches follow the main curve only)
+        // (the branches and the orbit diagram follow the main curve only)
         let branches = if rerun_main {
+            if self.orbits_shown() {
+                self.orbits = super::Orbits::Pending;
+            }
             self.continuation_job()
         } else {
             None
@@ -81,6 +84,9 @@ impl App {
     /// screen changed (stale reports change nothing).
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
         match report {
+            Report::Strobe { generation, result } => {
+                (Vec::new(), self.on_strobe(generation, result))
+            }
             Report::Continuation {
                 generation,
                 result,
@@ -113,7 +119,8 @@ impl App {
                     return (Vec::new(), false);
                 }
                 self.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
-                (Vec::new(), true)
+                // the orbit diagram waits for both sweeps
+                (self.strobe_job().into_iter().collect(), true)
             }
             Report::Failed {
                 generation,

@@ -47,6 +47,7 @@ impl App {
             pinned: None,
             show_ltv: false,
             continuation: super::Continuation::Hidden,
+            orbits: super::Orbits::Hidden,
             progress: Default::default(),
             trace: TraceState::Empty,
             trace_generation: 0,

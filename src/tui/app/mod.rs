@@ -8,6 +8,7 @@ mod continuation;
 mod editor;
 mod jobs;
 mod loading;
+mod orbits;
 
 use loading::nearest_index;
 
@@ -17,11 +18,12 @@ use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
-use crate::worker::{ContinuationJob, Curve, SweepJob, TraceJob};
+use crate::worker::{ContinuationJob, Curve, StrobeJob, SweepJob, TraceJob};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
+pub use orbits::Orbits;
 use ratatui::crossterm::event::{KeyEvent, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
 
@@ -35,6 +37,7 @@ pub enum Effect {
     Sweep(SweepJob),
     Trace(TraceJob),
     Continuation(ContinuationJob),
+    Strobe(StrobeJob),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,6 +85,8 @@ pub struct App {
     pub show_ltv: bool,
     /// The continued branches over the chart.
     pub continuation: Continuation,
+    /// The chart shows the orbit diagram instead of the response.
+    pub orbits: Orbits,
     progress: Board,
     pub trace: TraceState,
     pub trace_generation: u64,
@@ -270,6 +275,7 @@ impl App {
                 }
             }
             Action::Continuation => return self.toggle_continuation(),
+            Action::Orbits => return self.toggle_orbits(),
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };

@@ -12,6 +12,7 @@
 mod axis;
 mod chart;
 mod help;
+mod orbits;
 mod params;
 mod picker;
 mod status;
@@ -43,7 +44,11 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         let [chart_area, trace_area] =
             Layout::vertical([Constraint::Percentage(60), Constraint::Fill(1)]).areas(right);
         params::render(frame, params_area, app, theme);
-        chart::render(frame, chart_area, app, theme);
+        if app.orbits_shown() {
+            orbits::render(frame, chart_area, app, theme);
+        } else {
+            chart::render(frame, chart_area, app, theme);
+        }
         trace::render(frame, trace_area, app, theme);
         status::render(frame, status_area, app, theme);
         if app.picker.is_some() {
