@@ -80,7 +80,10 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         continuation(&preset.params, &s, cmd.repeat.max(1));
     }
     if cmd.latency {
-        latency(&preset.params, &s, cmd.repeat.max(1));
+        latency(&preset.params, &s, cmd.repeat.max(1), false);
+        if cmd.continuation {
+            latency(&preset.params, &s, cmd.repeat.max(1), true);
+        }
     }
     if cmd.check {
         let mut tight = s.clone();
@@ -98,10 +101,12 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
 
 /// Times jobs through the explorer's worker, each with rk nudged as an arrow
 /// key would, from submission to the first point and to the last.
-fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
-    use crate::worker::{Curve, Report, SweepJob, Worker};
+/// With `branches`, every job also asks for the continued branches, as the
+/// explorer does while `C` shows them, and their arrival is timed too.
+fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
+    use crate::worker::{ContinuationJob, Curve, Report, SweepJob, Worker};
     let worker = Worker::spawn();
-    let (mut first, mut whole) = (Vec::new(), Vec::new());
+    let (mut first, mut whole, mut continued) = (Vec::new(), Vec::new(), Vec::new());
     let n = s.grid.len();
     for g in 1..=u64::from(repeat) {
         let mut p = params.clone();
@@ -110,11 +115,22 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
         worker.submit(SweepJob {
             generation: g,
             settings: s.clone(),
-            curves: vec![(Curve::Main, p)],
+            curves: vec![(Curve::Main, p.clone())],
         });
-        let (mut got_first, mut finished) = (None, 0);
-        while finished < 2 {
+        if branches {
+            worker.submit_continuation(ContinuationJob {
+                generation: g,
+                params: p,
+                settings: s.clone(),
+            });
+        }
+        let (mut got_first, mut finished, mut got_branches) = (None, 0, !branches);
+        while finished < 2 || !got_branches {
             match worker.reports().recv() {
+                Ok(Report::Continuation { generation, .. }) if generation == g => {
+                    got_branches = true;
+                    continued.push(t0.elapsed().as_secs_f64() * 1e3);
+                }
                 Ok(Report::Point { generation, .. }) if generation == g => {
                     got_first.get_or_insert(t0.elapsed());
                 }
@@ -125,13 +141,22 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32) {
             }
         }
         first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
-        whole.push(t0.elapsed().as_secs_f64() * 1e3);
+        if !branches {
+            whole.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
     }
     let stats = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         (v[v.len() / 2], v[v.len() - 1])
     };
     let (f_med, f_max) = stats(&mut first);
+    if branches {
+        let (c_med, c_max) = stats(&mut continued);
+        println!(
+            "worker        with the branches: first point {f_med:.2} ms median, {f_max:.2} ms max; branches {c_med:.1} ms median, {c_max:.1} ms max, over {repeat} jobs"
+        );
+        return;
+    }
     let (w_med, w_max) = stats(&mut whole);
     println!(
         "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
