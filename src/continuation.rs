@@ -5,8 +5,8 @@ use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
-    ContParam, ContinuationSettings, Grid, Seed, Status, SweepSettings, Tolerances, branches,
-    collect_both, export,
+    ContParam, ContinuationSettings, Event, Grid, Seed, Status, SweepSettings, Tolerances,
+    branches, collect_both, export,
 };
 use std::path::PathBuf;
 
@@ -157,6 +157,130 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         Format::Csv => export::branches_csv(&found),
         Format::Json => export::branches_json(&found),
         Format::Table => export::branches_table(&found),
+    };
+    emit(&cmd.output, &text)
+}
+
+#[derive(Args, Debug)]
+pub struct BoundariesCmd {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The second parameter (rk, tp, k1a, …): the events of the ω-branches
+    /// at --from are continued in it up to --to.
+    #[arg(long, value_parser = param)]
+    pub param: ContParam,
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: f64,
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: f64,
+    /// Which events: fold, period_doubling, grazing (comma-separated).
+    #[arg(long, default_value = "fold,period_doubling,grazing", value_delimiter = ',', value_parser = crate::cli::named::<Event>)]
+    pub kinds: Vec<Event>,
+    /// Largest arclength step in (p, v, ω, parameter).
+    #[arg(long, default_value_t = ContinuationSettings::default().max_step)]
+    pub max_step: f64,
+    /// One row per curve point (csv, json).
+    #[arg(long, short = 'f', value_enum, default_value = "csv")]
+    pub format: Format,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
+    let (_, preset) = load_case(&cmd.case)?;
+    let bad = |m: String| Err(CliError::Input(m));
+    let Some(id) = cmd.param.param_id() else {
+        return bad("--param: a model parameter (rk, tp, …); ω is the curves' other axis".into());
+    };
+    if !(cmd.from.is_finite() && cmd.to.is_finite() && cmd.from != cmd.to) {
+        return bad(format!(
+            "--from {} --to {}: need two values",
+            cmd.from, cmd.to
+        ));
+    }
+    if cmd
+        .kinds
+        .iter()
+        .any(|k| matches!(k, Event::End | Event::NeimarkSacker))
+    {
+        return bad("--kinds: fold, period_doubling or grazing".into());
+    }
+    let mut params = preset.params.clone();
+    for (flag, v) in [("--from", cmd.from), ("--to", cmd.to)] {
+        let mut p = params.clone();
+        p.set(id, v);
+        if let Err(e) = p.validate() {
+            return bad(format!(
+                "{flag} {v}: {}",
+                hypoid_core::Violation::joined(&e)
+            ));
+        }
+    }
+    params.set(id, cmd.from);
+    let grid = preset.grid;
+    let s = ContinuationSettings {
+        from: grid.from,
+        to: grid.to,
+        max_step: cmd.max_step,
+        ..ContinuationSettings::default()
+    };
+    let (found, _) = branches(
+        &params,
+        ContParam::Omega,
+        1.0,
+        &s,
+        &SweepSettings::default(),
+        &[],
+        &|| false,
+    );
+    let along = ContinuationSettings {
+        from: cmd.from,
+        to: cmd.to,
+        initial_step: 0.02,
+        max_step: cmd.max_step,
+        ..ContinuationSettings::default()
+    };
+    let mut curves: Vec<hypoid_core::Boundary> = Vec::new();
+    let mut started: Vec<(Event, f64)> = Vec::new();
+    for b in &found {
+        for e in b.events.iter().filter(|e| cmd.kinds.contains(&e.event)) {
+            // a period-m branch passes its events once per phase copy
+            if started
+                .iter()
+                .any(|(k, w)| *k == e.event && (w - e.mu).abs() < 1e-6)
+            {
+                continue;
+            }
+            started.push((e.event, e.mu));
+            let q = &b.points[e.index];
+            let mut work = hypoid_core::Work::default();
+            let c = hypoid_core::boundary(
+                &params,
+                id,
+                e.event,
+                (q.x, e.mu, q.period),
+                (grid.from, grid.to),
+                &along,
+                &mut work,
+                &|| false,
+            );
+            eprintln!(
+                "curve {}: {} from ω = {:.6} at {} = {}: {} points, ended: {}",
+                curves.len(),
+                e.event.name(),
+                e.mu,
+                id.name(),
+                cmd.from,
+                c.points.len(),
+                c.end.name()
+            );
+            curves.push(c);
+        }
+    }
+    let text = match cmd.format {
+        Format::Json => export::boundaries_json(&curves),
+        _ => export::boundaries_csv(&curves),
     };
     emit(&cmd.output, &text)
 }

@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
 use hypoid::cli::{self, CliError, SweepCmd, TraceCmd};
-use hypoid::continuation::{self, ContinueCmd};
+use hypoid::continuation::{self, BoundariesCmd, ContinueCmd};
 use hypoid::tui::TuiOptions;
 
 #[derive(Parser, Debug)]
@@ -32,6 +32,9 @@ enum Command {
     /// Continue every branch of periodic orbits through a range of ω or a
     /// parameter, stable or not, with its folds, period doublings and grazings.
     Continue(ContinueCmd),
+    /// Continue the folds, period doublings and grazings of the ω-branches
+    /// in a second parameter: boundary curves in the (ω, parameter) plane.
+    Boundaries(BoundariesCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
     Trace(TraceCmd),
     /// List the embedded presets, or print one (`presets show NAME`).
@@ -64,6 +67,7 @@ fn main() {
         Some(Command::Sweep(c)) => cli::run_sweep(c),
         Some(Command::Trace(c)) => cli::run_trace(c),
         Some(Command::Continue(c)) => continuation::run_continue(c),
+        Some(Command::Boundaries(c)) => continuation::run_boundaries(c),
         Some(Command::Presets { action }) => cli::run_presets(match action {
             Some(PresetsAction::Show { name }) => Some(name.as_str()),
             None => None,

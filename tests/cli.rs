@@ -246,3 +246,50 @@ fn continue_refuses_a_range_the_parameter_cannot_take() {
             .starts_with("branch,index,zeta,")
     );
 }
+
+#[test]
+fn boundaries_continue_the_events_in_a_second_parameter() {
+    let (code, out, err) = hypoid(&[
+        "boundaries",
+        "--preset",
+        "fig02c",
+        "--param",
+        "rk",
+        "--from",
+        "0.25",
+        "--to",
+        "1",
+        "--kinds",
+        "fold",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        out.lines().next().unwrap(),
+        "curve,kind,omega,rk,p_min,other_multiplier,joins_stable"
+    );
+    assert!(out.lines().skip(1).all(|l| l.contains(",fold,")), "{out}");
+    assert!(err.contains("fold from ω = 0.77"), "{err}");
+    let (code, _, err) = hypoid(&[
+        "boundaries",
+        "--param",
+        "omega",
+        "--from",
+        "0.3",
+        "--to",
+        "1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("model parameter"), "{err}");
+    let (code, _, _) = hypoid(&[
+        "boundaries",
+        "--param",
+        "rk",
+        "--from",
+        "0.3",
+        "--to",
+        "1",
+        "--kinds",
+        "end",
+    ]);
+    assert_eq!(code, 2);
+}

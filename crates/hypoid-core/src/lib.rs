@@ -33,8 +33,8 @@ pub mod preset;
 
 /// Continuation of periodic orbits in ω or a parameter.
 pub use branch::{
-    Branch, BranchPoint, ContParam, ContinuationSettings, End, Event, EventAt, Seed, branches,
-    continue_from, stable_orbits_at,
+    Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, ContinuationSettings, End, Event,
+    EventAt, Seed, boundary, branches, continue_from, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, State, Tolerances, Work};

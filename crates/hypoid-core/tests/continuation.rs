@@ -330,3 +330,67 @@ fn the_period_two_band_of_fig05d_is_a_branch_born_at_a_period_doubling() {
         "no period doubling of the period-1 branch in [{lo}, {hi}]"
     );
 }
+
+/// A fold continued in rk (fig02's jump): each point of the curve, checked
+/// by continuing in ω alone at its rk, is a fold there to 1e-5.
+#[test]
+fn a_fold_curve_in_rk_is_made_of_folds() {
+    let mut params = case("fig02c");
+    params.rk = 0.25;
+    let s = ContinuationSettings::default();
+    let bs = branches(
+        &params,
+        ContParam::Omega,
+        1.0,
+        &s,
+        &SweepSettings::default(),
+        &[],
+        &|| false,
+    )
+    .0;
+    // the fold that rk moves: the lower end of the hysteresis
+    let (b, e) = bs
+        .iter()
+        .flat_map(|b| b.events.iter().map(move |e| (b, e)))
+        .filter(|(_, e)| e.event == Event::Fold)
+        .min_by(|x, y| x.1.mu.total_cmp(&y.1.mu))
+        .unwrap();
+    let q = &b.points[e.index];
+    let along = ContinuationSettings {
+        from: 0.25,
+        to: 2.0,
+        initial_step: 0.02,
+        ..ContinuationSettings::default()
+    };
+    let mut work = hypoid_core::Work::default();
+    let curve = hypoid_core::boundary(
+        &params,
+        hypoid_core::ParamId::Rk,
+        Event::Fold,
+        (q.x, e.mu, q.period),
+        (0.2, 2.0),
+        &along,
+        &mut work,
+        &|| false,
+    );
+    assert!(curve.points.len() >= 5, "{} points", curve.points.len());
+    let last = curve.points.last().unwrap();
+    assert!(last.mu > 1.5, "the curve stopped at rk = {}", last.mu);
+    // the fold moves with rk: it is in the double-impact region
+    assert!((last.omega - curve.points[0].omega).abs() > 1e-3);
+    for pt in [curve.points[0], curve.points[curve.points.len() / 2], *last] {
+        let mut p = params.clone();
+        p.rk = pt.mu;
+        let folds = folds(&continued(&p, 0.2, 2.0));
+        let nearest = folds
+            .iter()
+            .map(|f| (f - pt.omega).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest < 1e-5,
+            "rk = {}: curve at ω {}, folds {folds:?}",
+            pt.mu,
+            pt.omega
+        );
+    }
+}

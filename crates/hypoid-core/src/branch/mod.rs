@@ -13,9 +13,11 @@ mod arclength;
 mod corrector;
 mod events;
 mod locate;
+mod two;
 
 pub use arclength::{ContinuationSettings, Seed, branches, continue_from, stable_orbits_at};
 pub use events::{Event, EventAt};
+pub use two::{Boundary, BoundaryPoint, boundary};
 
 use crate::metric::Metrics;
 use crate::model::{Gear, Params};

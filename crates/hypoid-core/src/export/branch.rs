@@ -1,7 +1,7 @@
 //! Writers for continued branches: one row per branch point.
 
 use super::{csv_of, finite};
-use crate::branch::{Branch, BranchPoint, ContParam};
+use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam};
 use crate::metric::Metric;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
@@ -93,4 +93,46 @@ pub fn branches_table(branches: &[Branch]) -> String {
         }
     }
     out
+}
+
+/// A boundary point as a row: `curve`, `kind`, `omega`, the parameter,
+/// `p_min`, `other_multiplier`, `joins_stable`.
+struct BoundaryRow<'a> {
+    curve: usize,
+    b: &'a Boundary,
+    p: &'a BoundaryPoint,
+}
+
+impl Serialize for BoundaryRow<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let mut s = ser.serialize_struct("BoundaryRow", 7)?;
+        s.serialize_field("curve", &self.curve)?;
+        s.serialize_field("kind", &self.b.kind)?;
+        s.serialize_field("omega", &self.p.omega)?;
+        s.serialize_field(self.b.param.name(), &self.p.mu)?;
+        s.serialize_field("p_min", &self.p.p_min)?;
+        s.serialize_field("other_multiplier", &self.p.other_multiplier)?;
+        // the multiplier that does not cross is inside the unit circle: the
+        // event joins a stable orbit to an unstable one
+        s.serialize_field("joins_stable", &(self.p.other_multiplier.abs() < 1.0))?;
+        s.end()
+    }
+}
+
+fn boundary_rows(curves: &[Boundary]) -> impl Iterator<Item = BoundaryRow<'_>> {
+    curves
+        .iter()
+        .enumerate()
+        .flat_map(|(curve, b)| b.points.iter().map(move |p| BoundaryRow { curve, b, p }))
+}
+
+pub fn boundaries_csv(curves: &[Boundary]) -> String {
+    csv_of(boundary_rows(curves))
+}
+
+pub fn boundaries_json(curves: &[Boundary]) -> String {
+    let rows: Vec<_> = boundary_rows(curves).collect();
+    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
+    s.push('\n');
+    s
 }

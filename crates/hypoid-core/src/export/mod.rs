@@ -2,7 +2,7 @@
 
 mod branch;
 
-pub use branch::{branches_csv, branches_json, branches_table};
+pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
 
 use crate::metric::Metric;
 use crate::names::Named;

@@ -1,0 +1,339 @@
+//! Two-parameter boundaries: the folds, period doublings and grazings of
+//! the ω-branches continued in a second parameter μ. Unknowns
+//! z = (p, v, ω, μ); equations G(x, ω, μ) = P^m(x) − x = 0 and the event's
+//! test function τ(z) = 0, bordered by the arclength condition. The
+//! Jacobian is [Φ − I | ∂P/∂ω | ∂P/∂μ] over ∇τ, the last three columns and
+//! ∇τ by one-sided differences (the solution is G = 0, τ = 0 regardless).
+
+use super::events::Event;
+use super::{ContParam, ContinuationSettings, End};
+use crate::integrate::{Failure, State, Work};
+use crate::model::{Gear, Params};
+use crate::param::ParamId;
+use crate::sweep::measure::Measure;
+use crate::sweep::point::one_period;
+use crate::sweep::shoot::period_map;
+
+/// Difference step, relative.
+const H: f64 = 1e-5;
+const MAX_ITERATIONS: usize = 10;
+/// The test function counts as zero below this, or once Newton's
+/// corrections fall below `STEP_TOL`: Φ carries ~1e-5 of integration noise.
+const TAU_TOL: f64 = 1e-9;
+const STEP_TOL: f64 = 1e-8;
+
+/// One point of a boundary curve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundaryPoint {
+    pub omega: f64,
+    pub mu: f64,
+    pub x: [f64; 2],
+    pub p_min: f64,
+    /// The multiplier that does not cross: inside the unit circle, the
+    /// event joins a stable orbit to an unstable one.
+    pub other_multiplier: f64,
+}
+
+/// A boundary curve in the (ω, μ) plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Boundary {
+    pub kind: Event,
+    pub param: ParamId,
+    pub period: usize,
+    pub points: Vec<BoundaryPoint>,
+    pub end: End,
+}
+
+struct System<'a> {
+    params: &'a Params,
+    param: ParamId,
+    m: usize,
+    kind: Event,
+    /// The contact surface a grazing is on.
+    surface: f64,
+    s: &'a ContinuationSettings,
+}
+
+/// The Jacobian of (G, τ): three rows over (p, v, ω, μ).
+type Jacobian = [[f64; 4]; 3];
+
+struct Value {
+    g: [f64; 2],
+    phi: [[f64; 2]; 2],
+    tau: f64,
+    p_min: f64,
+}
+
+impl System<'_> {
+    fn gear(&self, z: &[f64; 4]) -> (Gear, Params) {
+        let mut p = self.params.clone();
+        p.set(self.param, z[3]);
+        (Gear::new(&p, z[2]), p)
+    }
+
+    fn value(&self, z: &[f64; 4], work: &mut Work) -> Result<Value, Failure> {
+        let (gear, params) = self.gear(z);
+        let mut meas = Measure::new(&gear, &params);
+        let x = [z[0], z[1]];
+        let pm = period_map(&gear, self.s.tol, (x, self.m), true, work, &mut meas)?;
+        let p_min = meas.metrics().p_min;
+        let (tr, det) = (
+            pm.phi[0][0] + pm.phi[1][1],
+            pm.phi[0][0] * pm.phi[1][1] - pm.phi[0][1] * pm.phi[1][0],
+        );
+        let tau = match self.kind {
+            Event::Fold => 1.0 - tr + det,
+            Event::PeriodDoubling => 1.0 + tr + det,
+            _ => p_min - self.surface,
+        };
+        Ok(Value {
+            g: [pm.end[0] - x[0], pm.end[1] - x[1]],
+            phi: pm.phi,
+            tau,
+            p_min,
+        })
+    }
+
+    fn state(&self, z: &[f64; 4], work: &mut Work) -> Result<[f64; 2], Failure> {
+        let (gear, _) = self.gear(z);
+        let mut s = State {
+            p: z[0],
+            v: z[1],
+            mode: gear.mode_of(z[0], z[1]),
+        };
+        for _ in 0..self.m {
+            let (ns, w) = one_period(&gear, self.s.tol, s, &mut ()).map_err(|(f, w)| {
+                *work += w;
+                f
+            })?;
+            *work += w;
+            s = ns;
+        }
+        Ok([s.p, s.v])
+    }
+
+    /// The 3×4 Jacobian of (G, τ) at z, whose value there is `v`.
+    fn jacobian(&self, z: &[f64; 4], v: &Value, work: &mut Work) -> Result<Jacobian, Failure> {
+        let end = [v.g[0] + z[0], v.g[1] + z[1]];
+        let mut j = [[0.0; 4]; 3];
+        j[0][0] = v.phi[0][0] - 1.0;
+        j[0][1] = v.phi[0][1];
+        j[1][0] = v.phi[1][0];
+        j[1][1] = v.phi[1][1] - 1.0;
+        for k in 2..4 {
+            let h = H * z[k].abs().max(1.0);
+            let mut zk = *z;
+            zk[k] += h;
+            let e = self.state(&zk, work)?;
+            j[0][k] = (e[0] - end[0]) / h;
+            j[1][k] = (e[1] - end[1]) / h;
+        }
+        for k in 0..4 {
+            let h = H * z[k].abs().max(1.0);
+            let mut zk = *z;
+            zk[k] += h;
+            j[2][k] = (self.value(&zk, work)?.tau - v.tau) / h;
+        }
+        Ok(j)
+    }
+
+    /// Newton on (G, τ) = 0 and t·(z − pred) = 0.
+    fn correct(
+        &self,
+        pred: [f64; 4],
+        t: [f64; 4],
+        work: &mut Work,
+    ) -> Result<Option<(BoundaryPoint, Jacobian)>, Failure> {
+        let mut z = pred;
+        for _ in 0..MAX_ITERATIONS {
+            let v = self.value(&z, work)?;
+            let j = self.jacobian(&z, &v, work)?;
+            let scale = 1.0f64.max(z[0].abs()).max(z[1].abs());
+            let along: f64 = (0..4).map(|i| t[i] * (z[i] - pred[i])).sum();
+            let a = [j[0], j[1], j[2], t];
+            let Some(d) = solve4(a, [-v.g[0], -v.g[1], -v.tau, -along]) else {
+                return Ok(None);
+            };
+            let small_g = v.g[0].abs().max(v.g[1].abs()) / scale <= self.s.settle_tol;
+            let step = d.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+            if small_g && (v.tau.abs() <= TAU_TOL || step <= STEP_TOL) {
+                let (tr, det) = (
+                    v.phi[0][0] + v.phi[1][1],
+                    v.phi[0][0] * v.phi[1][1] - v.phi[0][1] * v.phi[1][0],
+                );
+                // the multiplier that does not cross: the product over the crossing one
+                let crossing = if self.kind == Event::PeriodDoubling {
+                    -1.0
+                } else {
+                    1.0
+                };
+                let other = match self.kind {
+                    Event::Fold | Event::PeriodDoubling => det / crossing,
+                    _ => ((tr * tr - 4.0 * det).max(0.0).sqrt() + tr.abs()) / 2.0,
+                };
+                let point = BoundaryPoint {
+                    omega: z[2],
+                    mu: z[3],
+                    x: [z[0], z[1]],
+                    p_min: v.p_min,
+                    other_multiplier: other,
+                };
+                return Ok(Some((point, j)));
+            }
+            z = [0, 1, 2, 3].map(|i| z[i] + d[i]);
+        }
+        Ok(None)
+    }
+}
+
+/// The unit null vector of a 3×4 matrix (signed 3×3 minors).
+fn null4(j: &Jacobian) -> [f64; 4] {
+    let minor = |skip: usize| {
+        let c: Vec<usize> = (0..4).filter(|&k| k != skip).collect();
+        let m = |r: usize, k: usize| j[r][c[k]];
+        m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1))
+            - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0))
+            + m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0))
+    };
+    let t = [minor(0), -minor(1), minor(2), -minor(3)];
+    let n = t.iter().map(|c| c * c).sum::<f64>().sqrt();
+    t.map(|c| c / n)
+}
+
+/// a·x = b by Gaussian elimination with partial pivoting.
+fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
+    for c in 0..4 {
+        let p = (c..4).max_by(|&i, &k| a[i][c].abs().total_cmp(&a[k][c].abs()))?;
+        // (NaN counts as singular)
+        if a[p][c].abs().is_nan() || a[p][c].abs() <= 1e-14 {
+            return None;
+        }
+        a.swap(c, p);
+        b.swap(c, p);
+        for r in c + 1..4 {
+            let f = a[r][c] / a[c][c];
+            let pivot = a[c];
+            for (x, y) in a[r].iter_mut().zip(pivot).skip(c) {
+                *x -= f * y;
+            }
+            b[r] -= f * b[c];
+        }
+    }
+    let mut x = [0.0; 4];
+    for r in (0..4).rev() {
+        let s: f64 = (r + 1..4).map(|k| a[r][k] * x[k]).sum();
+        x[r] = (b[r] - s) / a[r][r];
+    }
+    Some(x)
+}
+
+/// Continues the event `kind` found on an ω-branch at (x, ω) of period m,
+/// at μ = `s.from` of `param`, through μ up to `s.to` (and ω within
+/// `omega_range`).
+#[allow(clippy::too_many_arguments)]
+pub fn boundary(
+    params: &Params,
+    param: ParamId,
+    kind: Event,
+    (x, omega, m): ([f64; 2], f64, usize),
+    omega_range: (f64, f64),
+    s: &ContinuationSettings,
+    work: &mut Work,
+    cancel: &dyn Fn() -> bool,
+) -> Boundary {
+    let mut out = Boundary {
+        kind,
+        param,
+        period: m,
+        points: Vec::new(),
+        end: End::Range,
+    };
+    let mu0 = params.get(param);
+    // the grazing's surface: the one nearest the orbit's lowest p
+    let d = Gear::new(params, omega).d;
+    let sys0 = System {
+        params,
+        param,
+        m,
+        kind,
+        surface: 0.0,
+        s,
+    };
+    let surface = match sys0.value(&[x[0], x[1], omega, mu0], work) {
+        Ok(v) if (v.p_min - d).abs() < (v.p_min + d).abs() => d,
+        Ok(_) => -d,
+        Err(_) => {
+            return Boundary {
+                end: End::Diverged,
+                ..out
+            };
+        }
+    };
+    let sys = System { surface, ..sys0 };
+    let first = match sys.correct([x[0], x[1], omega, mu0], [0.0, 0.0, 0.0, 1.0], work) {
+        Ok(Some(r)) => r,
+        Ok(None) => {
+            return Boundary {
+                end: End::NewtonFailed,
+                ..out
+            };
+        }
+        Err(_) => {
+            return Boundary {
+                end: End::Diverged,
+                ..out
+            };
+        }
+    };
+    let mut t = null4(&first.1);
+    if t[3] < 0.0 {
+        t = t.map(|c| -c);
+    }
+    let mut z = [first.0.x[0], first.0.x[1], first.0.omega, first.0.mu];
+    out.points.push(first.0);
+    let mut h = s.initial_step;
+    let (lo, hi) = (s.from.min(s.to), s.from.max(s.to));
+    while out.points.len() < s.max_points {
+        if cancel() {
+            out.end = End::Cancelled;
+            break;
+        }
+        let pred = [0, 1, 2, 3].map(|i| z[i] + h * t[i]);
+        let next = match sys.correct(pred, t, work) {
+            Ok(n) => n,
+            Err(_) => {
+                out.end = End::Diverged;
+                break;
+            }
+        };
+        let Some((p, j)) = next else {
+            h *= 0.5;
+            if h < s.min_step {
+                out.end = End::NewtonFailed;
+                break;
+            }
+            continue;
+        };
+        if !(lo..=hi).contains(&p.mu) || !(omega_range.0..=omega_range.1).contains(&p.omega) {
+            out.end = End::Range;
+            break;
+        }
+        let tn = null4(&j);
+        let dot: f64 = (0..4).map(|i| tn[i] * t[i]).sum();
+        t = if dot < 0.0 { tn.map(|c| -c) } else { tn };
+        z = [p.x[0], p.x[1], p.omega, p.mu];
+        out.points.push(p);
+        h = (h * 1.5).min(s.max_step);
+    }
+    out
+}
+
+impl ContParam {
+    /// The model parameter, if this is one.
+    pub fn param_id(self) -> Option<ParamId> {
+        match self {
+            ContParam::Param(id) => Some(id),
+            ContParam::Omega => None,
+        }
+    }
+}
