@@ -13,10 +13,12 @@ mod arclength;
 mod corrector;
 mod events;
 mod locate;
+mod starts;
 mod two;
 
-pub use arclength::{ContinuationSettings, Seed, branches, continue_from, stable_orbits_at};
+pub use arclength::{ContinuationSettings, continue_from, stable_orbits_at};
 pub use events::{Event, EventAt};
+pub use starts::{Seed, branches};
 pub use two::{Boundary, BoundaryPoint, boundary};
 
 use crate::metric::Metrics;

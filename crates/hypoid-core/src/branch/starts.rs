@@ -1,0 +1,194 @@
+//! Where branches start: the steady states at the range's ends and the
+//! periodic points of the sweeps, each continued unless a branch already
+//! traced passes through it.
+
+use super::arclength::{ContinuationSettings, continue_from};
+use super::corrector::Problem;
+use super::events::{Event, EventAt};
+use super::{Branch, BranchPoint, ContParam};
+use crate::integrate::{State, Work};
+use crate::model::Params;
+use crate::sweep::point::one_period;
+use crate::sweep::{Direction, Start, Status, SweepSettings, solve_point};
+
+/// A point lies on the arc between two neighbouring branch points when its
+/// distances to them add up to at most this much more than theirs: on an
+/// arc that turns by the largest angle the step control allows (cos⁻¹ 0.9)
+/// the sum exceeds the chord by 2.6 %; a different orbit is far off.
+const ON_ARC: f64 = 1.05;
+
+/// Distance in (p, v, μ).
+fn apart(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()
+}
+
+/// Whether the orbit (x, μ) of period m lies on `b`.
+fn lies_on(b: &Branch, m: usize, (x, mu): ([f64; 2], f64)) -> bool {
+    let u = [x[0], x[1], mu];
+    let at = |p: &BranchPoint| [p.x[0], p.x[1], p.mu];
+    b.points.windows(2).any(|w| {
+        let (a, c) = (at(&w[0]), at(&w[1]));
+        w[0].period == m && apart(a, u) + apart(c, u) <= ON_ARC * apart(a, c)
+    })
+}
+
+/// The m states a period-m orbit passes at phase 0: x, P(x), …, P^{m−1}(x).
+fn phase_copies(problem: &Problem, seed: Seed, work: &mut Work) -> Vec<[f64; 2]> {
+    let gear = problem.param.gear(problem.params, problem.omega, seed.mu);
+    let mut out = vec![seed.x];
+    let mut s = State {
+        p: seed.x[0],
+        v: seed.x[1],
+        mode: gear.mode_of(seed.x[0], seed.x[1]),
+    };
+    for _ in 1..seed.m {
+        match one_period(&gear, problem.tol, s, &mut ()) {
+            Ok((ns, w)) => {
+                *work += w;
+                s = ns;
+                out.push([s.p, s.v]);
+            }
+            Err((_, w)) => {
+                *work += w;
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// A known periodic orbit to continue from: state, parameter, period.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seed {
+    pub x: [f64; 2],
+    pub mu: f64,
+    pub m: usize,
+}
+
+/// Both ways from a seed inside the range, joined into one branch.
+#[allow(clippy::too_many_arguments)]
+fn both_ways(
+    params: &Params,
+    param: ContParam,
+    omega: f64,
+    seed: Seed,
+    s: &ContinuationSettings,
+    work: &mut Work,
+    cancel: &dyn Fn() -> bool,
+) -> Branch {
+    let start = (seed.x, seed.mu, seed.m);
+    let up = continue_from(params, param, omega, start, 1.0, s, work, cancel);
+    let down = continue_from(params, param, omega, start, -1.0, s, work, cancel);
+    if down.points.len() < 2 {
+        return up;
+    }
+    // down's points reversed, then up's after their shared start
+    let back = down.points.len() - 1;
+    let mut points: Vec<BranchPoint> = down.points.iter().rev().copied().collect();
+    for p in &mut points {
+        p.event = None;
+    }
+    // an event found going down lay between points k−1 and k of down, that
+    // is between back − k and back − k + 1 here
+    let mut events: Vec<EventAt> = down
+        .events
+        .iter()
+        .map(|e| EventAt {
+            index: back + 1 - e.index,
+            ..*e
+        })
+        .collect();
+    for e in &events {
+        points[e.index].event.get_or_insert(e.event);
+    }
+    points[0].event = Some(Event::End);
+    let offset = back;
+    points.extend(up.points.iter().skip(1).copied());
+    events.extend(up.events.iter().map(|e| EventAt {
+        index: e.index + offset,
+        ..*e
+    }));
+    events.sort_by_key(|e| e.index);
+    Branch {
+        param,
+        points,
+        events,
+        end: up.end,
+    }
+}
+
+/// Every branch through the range that the steady states at its two ends
+/// lie on (each solved as a sweep's first point, from rest, and continued
+/// inward), then through every `seed` not on a branch already found
+/// (continued both ways): the periodic points of the two sweeps find the
+/// isolated branches of a hysteresis region.
+#[allow(clippy::too_many_arguments)]
+pub fn branches(
+    params: &Params,
+    param: ContParam,
+    omega: f64,
+    s: &ContinuationSettings,
+    sweep: &SweepSettings,
+    seeds: &[Seed],
+    cancel: &dyn Fn() -> bool,
+) -> (Vec<Branch>, Work) {
+    let mut work = Work::default();
+    let mut out: Vec<Branch> = Vec::new();
+    let problem = |m| Problem {
+        params,
+        param,
+        omega,
+        m,
+        tol: s.tol,
+        settle_tol: s.settle_tol,
+    };
+    for (mu, direction) in [(s.from, 1.0), (s.to, -1.0)] {
+        if cancel() {
+            break;
+        }
+        let (gp, w) = match param {
+            ContParam::Omega => (params.clone(), mu),
+            ContParam::Param(id) => {
+                let mut p = params.clone();
+                p.set(id, mu);
+                (p, omega)
+            }
+        };
+        let point = solve_point(&gp, sweep, (0, Direction::Up, w), Start::Rest, cancel);
+        work += point.work;
+        let (Status::Ok, Some(m)) = (point.status, point.period) else {
+            continue;
+        };
+        let x = [point.end.p, point.end.v];
+        if out.iter().any(|b| lies_on(b, m as usize, (x, mu))) {
+            continue;
+        }
+        let b = continue_from(
+            params,
+            param,
+            omega,
+            (x, mu, m as usize),
+            direction,
+            s,
+            &mut work,
+            cancel,
+        );
+        out.push(b);
+    }
+    for seed in seeds {
+        if cancel() {
+            break;
+        }
+        let pr = problem(seed.m);
+        // a period-m orbit is m fixed points of P^m: any of them may be on a branch
+        let copies = phase_copies(&pr, *seed, &mut work);
+        if copies
+            .iter()
+            .any(|x| out.iter().any(|b| lies_on(b, seed.m, (*x, seed.mu))))
+        {
+            continue;
+        }
+        out.push(both_ways(params, param, omega, *seed, s, &mut work, cancel));
+    }
+    (out, work)
+}
