@@ -34,7 +34,7 @@ impl Default for ContinuationSettings {
             from: 0.2,
             to: 2.0,
             initial_step: 0.01,
-            max_step: 0.2,
+            max_step: 0.5,
             min_step: 1e-6,
             max_points: 5_000,
             tol: Tolerances::default(),
