@@ -394,3 +394,38 @@ fn a_fold_curve_in_rk_is_made_of_folds() {
         );
     }
 }
+
+/// Branch switching: at a period doubling of a period-m branch a branch of
+/// period 2m starts, whose orbits are not fixed points of the m-map.
+#[test]
+fn a_period_doubling_starts_the_doubled_branch() {
+    let params = case("fig05d");
+    let bs = continued(&params, 0.2, 2.0);
+    let doubled: Vec<&Branch> = bs
+        .iter()
+        .filter(|b| b.points.first().is_some_and(|p| p.period == 4))
+        .collect();
+    assert!(
+        !doubled.is_empty(),
+        "periods: {:?}",
+        bs.iter().map(|b| b.points[0].period).collect::<Vec<_>>()
+    );
+    for b in doubled {
+        let q = b.points[b.points.len() / 2];
+        let gear = hypoid_core::Gear::new(&params, q.mu);
+        let mut w = hypoid_core::Work::default();
+        let two =
+            hypoid_core::period_map(&gear, Default::default(), (q.x, 2), true, &mut w, &mut ())
+                .unwrap();
+        let four =
+            hypoid_core::period_map(&gear, Default::default(), (q.x, 4), true, &mut w, &mut ())
+                .unwrap();
+        let back = |e: [f64; 2]| (e[0] - q.x[0]).abs().max((e[1] - q.x[1]).abs());
+        assert!(
+            back(four.end) < 1e-6,
+            "not a period-4 orbit: {}",
+            back(four.end)
+        );
+        assert!(back(two.end) > 1e-4, "a period-2 orbit: {}", back(two.end));
+    }
+}

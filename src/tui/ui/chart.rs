@@ -127,6 +127,7 @@ pub fn event_glyph(e: Event) -> char {
         Event::PeriodDoubling => 'D',
         Event::NeimarkSacker => 'N',
         Event::Grazing => 'G',
+        Event::BranchPoint => 'B',
         Event::End => '|',
     }
 }

@@ -211,6 +211,18 @@ pub fn continue_from(
             branch.end = End::Diverged;
             break;
         };
+        // back on the branch of a shorter period: a branch point, and the end
+        if lin.least < problem.m {
+            point.event = Some(Event::BranchPoint);
+            branch.events.push(EventAt {
+                event: Event::BranchPoint,
+                mu: lin.u[2],
+                index: branch.points.len(),
+            });
+            branch.points.push(point);
+            branch.end = End::Rejoined;
+            break;
+        }
         // a response growing without bound (toward a parametric resonance
         // of the linear part) is not followed to the cap on points
         if point.metrics.p_max.abs().max(point.metrics.p_min.abs()) > UNBOUNDED {

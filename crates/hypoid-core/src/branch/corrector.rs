@@ -22,10 +22,14 @@ const DMU_STEP: f64 = 1e-4;
 /// A residual below this (relative) makes the next iteration likely the
 /// last: it is measured on the way, as shooting does.
 const LIKELY_LAST: f64 = 1e-4;
+/// A shorter period is seen when its map closes this much more loosely than
+/// the convergence tolerance (as the sweeps' least period).
+const LEAST_SLACK: f64 = 1e3;
 /// Newton iterations per correction.
 const MAX_ITERATIONS: usize = 8;
 
 /// The orbit problem: the case, the parameter, the period.
+#[derive(Clone, Copy)]
 pub(crate) struct Problem<'a> {
     pub params: &'a Params,
     pub param: ContParam,
@@ -48,6 +52,9 @@ pub(crate) struct Linear {
     pub dmu: [f64; 2],
     /// The orbit's metrics, when this map was measured.
     pub metrics: Option<Metrics>,
+    /// The least d | m after which the trajectory is back at x: below m, a
+    /// branch of period m has met the branch of period d.
+    pub least: usize,
 }
 
 impl Linear {
@@ -120,12 +127,18 @@ impl Problem<'_> {
         };
         let h = DMU_STEP * mu.abs().max(1.0);
         let hi = self.state_map(x, mu + h, work)?;
+        let back = |e: &[f64; 2]| (e[0] - x[0]).abs().max((e[1] - x[1]).abs()) / scale(x);
+        let least = (1..self.m)
+            .filter(|d| self.m.is_multiple_of(*d))
+            .find(|d| back(&pm.strobe[d - 1].0) <= LEAST_SLACK * self.settle_tol.max(1e-10))
+            .unwrap_or(self.m);
         Ok(Linear {
             u,
             g: [pm.end[0] - x[0], pm.end[1] - x[1]],
             phi: pm.phi,
             dmu: [(hi[0] - pm.end[0]) / h, (hi[1] - pm.end[1]) / h],
             metrics,
+            least,
         })
     }
 
@@ -214,6 +227,7 @@ mod tests {
             phi: [[0.3, 0.2], [-0.1, 0.5]],
             dmu: [1.5, -0.7],
             metrics: None,
+            least: 1,
         };
         let t = lin.tangent();
         let r0 = [-0.7, 0.2, 1.5];

@@ -19,6 +19,8 @@ pub enum Event {
     PeriodDoubling,
     NeimarkSacker,
     Grazing,
+    /// A branch of period 2m meets the branch of period m it doubled from.
+    BranchPoint,
     /// The branch's last point.
     End,
 }
@@ -78,7 +80,7 @@ pub(crate) fn test_value(
             };
             p_min - s
         }),
-        Event::End => None,
+        Event::BranchPoint | Event::End => None,
     }
 }
 

@@ -106,6 +106,8 @@ pub enum End {
     Stalled,
     /// It came back to where it started: a closed curve.
     Closed,
+    /// A doubled branch met the branch of the half period.
+    Rejoined,
     /// Cancelled by the caller.
     Cancelled,
 }

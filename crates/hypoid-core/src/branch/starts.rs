@@ -175,20 +175,91 @@ pub fn branches(
         );
         out.push(b);
     }
-    for seed in seeds {
+    // the sweeps' orbits, then the doubled branches born at period doublings
+    let mut queue: Vec<Seed> = seeds.to_vec();
+    let mut doubled = 0;
+    let mut next = 0;
+    while next < queue.len() || doubled < out.len() {
         if cancel() {
             break;
         }
+        if next == queue.len() {
+            let b = &out[doubled];
+            doubled += 1;
+            queue.extend(
+                b.events
+                    .iter()
+                    .filter(|e| {
+                        e.event == Event::PeriodDoubling
+                            && 2 * b.points[e.index].period <= MAX_PERIOD
+                    })
+                    .filter_map(|e| switch(&problem(b.points[e.index].period), b, e, &mut work)),
+            );
+            continue;
+        }
+        let seed = queue[next];
+        next += 1;
         let pr = problem(seed.m);
         // a period-m orbit is m fixed points of P^m: any of them may be on a branch
-        let copies = phase_copies(&pr, *seed, &mut work);
+        let copies = phase_copies(&pr, seed, &mut work);
         if copies
             .iter()
             .any(|x| out.iter().any(|b| lies_on(b, seed.m, (*x, seed.mu))))
         {
             continue;
         }
-        out.push(both_ways(params, param, omega, *seed, s, &mut work, cancel));
+        out.push(both_ways(params, param, omega, seed, s, &mut work, cancel));
     }
     (out, work)
 }
+
+/// Periods the cascade of period doublings is followed to.
+pub const MAX_PERIOD: usize = 16;
+
+/// A first orbit of the doubled branch born at a period doubling of `b`:
+/// a step from the event along the eigenvector of the −1 multiplier,
+/// corrected on the 2m-period map with the arclength condition across it.
+fn switch(problem: &Problem, b: &Branch, e: &EventAt, work: &mut Work) -> Option<Seed> {
+    let (a, c) = (
+        b.points.get(e.index.checked_sub(1)?)?,
+        b.points.get(e.index)?,
+    );
+    let f = (e.mu - a.mu) / (c.mu - a.mu);
+    let x = [0, 1].map(|i| a.x[i] + f * (c.x[i] - a.x[i]));
+    let (at, _) = problem
+        .correct([x[0], x[1], e.mu], [0.0, 0.0, 1.0], work)
+        .ok()??;
+    let phi = at.phi;
+    // (Φ + I)·v = 0, from the larger of its two rows
+    let (r0, r1) = ([phi[0][0] + 1.0, phi[0][1]], [phi[1][0], phi[1][1] + 1.0]);
+    let r = if r0[0].hypot(r0[1]) >= r1[0].hypot(r1[1]) {
+        r0
+    } else {
+        r1
+    };
+    let n = r[0].hypot(r[1]);
+    if n == 0.0 {
+        return None;
+    }
+    let v = [-r[1] / n, r[0] / n];
+    let scale = 1.0f64.max(at.u[0].abs()).max(at.u[1].abs());
+    let eps = SWITCH_STEP * scale;
+    let doubled = Problem {
+        m: 2 * problem.m,
+        ..*problem
+    };
+    let t = [v[0], v[1], 0.0];
+    let pred = [at.u[0] + eps * v[0], at.u[1] + eps * v[1], at.u[2]];
+    let (lin, _) = doubled.correct(pred, t, work).ok()??;
+    // landed on the doubled branch, not back on the period-m orbit
+    let off = (lin.u[0] - at.u[0]).hypot(lin.u[1] - at.u[1]);
+    (off > 0.5 * eps).then_some(Seed {
+        x: [lin.u[0], lin.u[1]],
+        mu: lin.u[2],
+        m: doubled.m,
+    })
+}
+
+/// How far from a period doubling the doubled branch is started, relative
+/// to the state.
+const SWITCH_STEP: f64 = 1e-2;
