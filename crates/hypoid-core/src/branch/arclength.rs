@@ -7,10 +7,10 @@ use super::corrector::{Linear, Problem};
 use super::events::{Event, EventAt, between};
 use super::locate::locate;
 use super::{Branch, BranchPoint, ContParam, End};
-use crate::integrate::{State, Tolerances, Work};
+use crate::integrate::{Tolerances, Work};
 use crate::model::Params;
 use crate::sweep::measure::Measure;
-use crate::sweep::point::one_period;
+use crate::sweep::point::march_periods;
 use crate::sweep::{Floquet, Impact};
 
 /// The range and the steps of a continuation.
@@ -68,19 +68,7 @@ pub(crate) fn measured(
         Some(m) => m,
         None => {
             let mut meas = Measure::new(&gear, &problem.params_at(mu));
-            let mut s = State {
-                p,
-                v,
-                mode: gear.mode_of(p, v),
-            };
-            for _ in 0..problem.m {
-                let (ns, w) = one_period(&gear, problem.tol, s, &mut meas).map_err(|(f, w)| {
-                    *work += w;
-                    f
-                })?;
-                *work += w;
-                s = ns;
-            }
+            march_periods(&gear, problem.tol, ([p, v], problem.m), &mut meas, work)?;
             meas.metrics()
         }
     };

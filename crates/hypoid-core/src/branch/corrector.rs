@@ -9,7 +9,7 @@ use crate::integrate::{Failure, Tolerances, Work};
 use crate::metric::Metrics;
 use crate::model::Params;
 use crate::sweep::measure::Measure;
-use crate::sweep::point::one_period;
+use crate::sweep::point::march_periods;
 use crate::sweep::shoot::period_map;
 
 /// Relative step of the difference quotient in μ, one-sided from the map the
@@ -80,20 +80,7 @@ impl Problem<'_> {
     /// The plain m-period map, for the difference quotient.
     fn state_map(&self, x: [f64; 2], mu: f64, work: &mut Work) -> Result<[f64; 2], Failure> {
         let gear = self.param.gear(self.params, self.omega, mu);
-        let mut s = crate::integrate::State {
-            p: x[0],
-            v: x[1],
-            mode: gear.mode_of(x[0], x[1]),
-        };
-        for _ in 0..self.m {
-            let (ns, w) = one_period(&gear, self.tol, s, &mut ()).map_err(|(f, w)| {
-                *work += w;
-                f
-            })?;
-            *work += w;
-            s = ns;
-        }
-        Ok([s.p, s.v])
+        march_periods(&gear, self.tol, (x, self.m), &mut (), work)
     }
 
     /// The parameters at μ (for measuring).

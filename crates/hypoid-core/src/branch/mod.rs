@@ -52,6 +52,14 @@ impl ContParam {
         }
     }
 
+    /// The model parameter, if this is one.
+    pub fn param_id(self) -> Option<ParamId> {
+        match self {
+            ContParam::Param(id) => Some(id),
+            ContParam::Omega => None,
+        }
+    }
+
     /// The equation of motion at parameter value `mu` (`omega` fixed when
     /// the parameter is not ω).
     pub(crate) fn gear(self, params: &Params, omega: f64, mu: f64) -> Gear {

@@ -6,9 +6,9 @@ use super::arclength::{ContinuationSettings, continue_from};
 use super::corrector::Problem;
 use super::events::{Event, EventAt};
 use super::{Branch, BranchPoint, ContParam};
-use crate::integrate::{State, Work};
+use crate::integrate::Work;
 use crate::model::Params;
-use crate::sweep::point::one_period;
+use crate::sweep::point::march_periods;
 use crate::sweep::{Direction, Start, Status, SweepSettings, solve_point};
 
 /// A point lies on the arc between two neighbouring branch points when its
@@ -36,22 +36,11 @@ fn lies_on(b: &Branch, m: usize, (x, mu): ([f64; 2], f64)) -> bool {
 fn phase_copies(problem: &Problem, seed: Seed, work: &mut Work) -> Vec<[f64; 2]> {
     let gear = problem.param.gear(problem.params, problem.omega, seed.mu);
     let mut out = vec![seed.x];
-    let mut s = State {
-        p: seed.x[0],
-        v: seed.x[1],
-        mode: gear.mode_of(seed.x[0], seed.x[1]),
-    };
     for _ in 1..seed.m {
-        match one_period(&gear, problem.tol, s, &mut ()) {
-            Ok((ns, w)) => {
-                *work += w;
-                s = ns;
-                out.push([s.p, s.v]);
-            }
-            Err((_, w)) => {
-                *work += w;
-                break;
-            }
+        let last = out[out.len() - 1];
+        match march_periods(&gear, problem.tol, (last, 1), &mut (), work) {
+            Ok(x) => out.push(x),
+            Err(_) => break,
         }
     }
     out

@@ -6,12 +6,12 @@
 //! ∇τ by one-sided differences (the solution is G = 0, τ = 0 regardless).
 
 use super::events::Event;
-use super::{ContParam, ContinuationSettings, End};
-use crate::integrate::{Failure, State, Work};
+use super::{ContinuationSettings, End};
+use crate::integrate::{Failure, Work};
 use crate::model::{Gear, Params};
 use crate::param::ParamId;
 use crate::sweep::measure::Measure;
-use crate::sweep::point::one_period;
+use crate::sweep::point::march_periods;
 use crate::sweep::shoot::period_map;
 
 /// Difference step, relative.
@@ -96,20 +96,7 @@ impl System<'_> {
 
     fn state(&self, z: &[f64; 4], work: &mut Work) -> Result<[f64; 2], Failure> {
         let (gear, _) = self.gear(z);
-        let mut s = State {
-            p: z[0],
-            v: z[1],
-            mode: gear.mode_of(z[0], z[1]),
-        };
-        for _ in 0..self.m {
-            let (ns, w) = one_period(&gear, self.s.tol, s, &mut ()).map_err(|(f, w)| {
-                *work += w;
-                f
-            })?;
-            *work += w;
-            s = ns;
-        }
-        Ok([s.p, s.v])
+        march_periods(&gear, self.s.tol, ([z[0], z[1]], self.m), &mut (), work)
     }
 
     /// The 3×4 Jacobian of (G, τ) at z, whose value there is `v`.
@@ -326,14 +313,4 @@ pub fn boundary(
         h = (h * 1.5).min(s.max_step);
     }
     out
-}
-
-impl ContParam {
-    /// The model parameter, if this is one.
-    pub fn param_id(self) -> Option<ParamId> {
-        match self {
-            ContParam::Param(id) => Some(id),
-            ContParam::Omega => None,
-        }
-    }
 }

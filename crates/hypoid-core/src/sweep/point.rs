@@ -26,6 +26,31 @@ pub(crate) fn one_period(
     integrate::advance(gear, tol, 0.0, gear.period(), x, initial_step(gear), obs)
 }
 
+/// `m` periods from the state x, the work added to `work`: the plain
+/// m-period map, with `obs` watching.
+pub(crate) fn march_periods(
+    gear: &Gear,
+    tol: integrate::Tolerances,
+    (x, m): ([f64; 2], usize),
+    obs: &mut impl Observer,
+    work: &mut Work,
+) -> Result<[f64; 2], Failure> {
+    let mut s = State {
+        p: x[0],
+        v: x[1],
+        mode: gear.mode_of(x[0], x[1]),
+    };
+    for _ in 0..m {
+        let (ns, w) = one_period(gear, tol, s, obs).map_err(|(f, w)| {
+            *work += w;
+            f
+        })?;
+        *work += w;
+        s = ns;
+    }
+    Ok([s.p, s.v])
+}
+
 /// Why a point stopped before it was measured.
 pub(super) enum Stop {
     Failed(Failure),
