@@ -429,3 +429,38 @@ fn a_period_doubling_starts_the_doubled_branch() {
         assert!(back(two.end) > 1e-4, "a period-2 orbit: {}", back(two.end));
     }
 }
+
+#[test]
+fn the_fig05d_sweeps_lie_on_the_stable_branches() {
+    let grid = Grid {
+        from: 0.2,
+        to: 2.0,
+        step: 0.05,
+    };
+    sweeps_lie_on_the_branches("fig05d", grid);
+}
+
+/// Fold locations converge as the integration tolerances tighten: ten times
+/// tighter moves none of fig03's folds by more than 1e-6.
+#[test]
+fn fold_locations_converge_with_the_tolerances() {
+    let params = case("fig03");
+    let at = |rtol: f64| {
+        let tol = hypoid_core::Tolerances { rtol, atol: rtol };
+        let s = ContinuationSettings {
+            tol,
+            settle_tol: rtol,
+            ..ContinuationSettings::default()
+        };
+        let sweep = SweepSettings {
+            tol,
+            ..SweepSettings::default()
+        };
+        folds(&branches(&params, ContParam::Omega, 1.0, &s, &sweep, &[], &|| false).0)
+    };
+    let (coarse, fine) = (at(1e-8), at(1e-9));
+    assert_eq!(coarse.len(), fine.len(), "{coarse:?} {fine:?}");
+    for (a, b) in coarse.iter().zip(&fine) {
+        assert!((a - b).abs() < 1e-6, "fold at {a} moves to {b}");
+    }
+}
