@@ -464,3 +464,64 @@ fn fold_locations_converge_with_the_tolerances() {
         assert!((a - b).abs() < 1e-6, "fold at {a} moves to {b}");
     }
 }
+
+/// The other way round: every fold where a stable part of a branch ends
+/// is where one of the sweeps jumps (a jump of F RMS between neighbouring
+/// grid points, step 0.002), and every such jump is at a fold or a grazing.
+#[test]
+fn every_fold_that_ends_a_stable_part_is_a_jump_of_a_sweep() {
+    let params = case("fig03");
+    let step = 0.002;
+    let s = SweepSettings {
+        grid: Grid {
+            from: 0.6,
+            to: 1.0,
+            step,
+        },
+        ..SweepSettings::default()
+    };
+    let mut jumps = Vec::new();
+    for dir in [Direction::Up, Direction::Down] {
+        let pts = collect(&params, &s, dir);
+        for w in pts.windows(2) {
+            let (a, b) = (w[0].metrics.f_rms, w[1].metrics.f_rms);
+            if (a - b).abs() > 0.05 * a.max(b) {
+                jumps.push(0.5 * (w[0].omega + w[1].omega));
+            }
+        }
+    }
+    let bs = continued(&params, 0.2, 2.0);
+    let mut bounding = Vec::new();
+    for b in &bs {
+        for e in b.events.iter().filter(|e| e.event == Event::Fold) {
+            let (before, after) = (&b.points[e.index - 1], &b.points[e.index]);
+            if before.stable() != after.stable() && (0.6..1.0).contains(&e.mu) {
+                bounding.push(e.mu);
+            }
+        }
+    }
+    assert!(bounding.len() >= 2, "{bounding:?}");
+    let near = |w: f64, set: &[f64]| {
+        set.iter()
+            .map(|x| (x - w).abs())
+            .fold(f64::INFINITY, f64::min)
+    };
+    for f in &bounding {
+        assert!(
+            near(*f, &jumps) <= 2.0 * step,
+            "fold at {f}: jumps {jumps:?}"
+        );
+    }
+    let events: Vec<f64> = bs
+        .iter()
+        .flat_map(|b| &b.events)
+        .filter(|e| matches!(e.event, Event::Fold | Event::Grazing))
+        .map(|e| e.mu)
+        .collect();
+    for j in &jumps {
+        assert!(
+            near(*j, &events) <= 2.0 * step,
+            "jump at {j}: events {events:?}"
+        );
+    }
+}

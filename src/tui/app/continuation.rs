@@ -72,12 +72,16 @@ impl App {
         }
     }
 
-    /// The event nearest to the cursor's frequency, if any.
-    pub fn nearest_event(&self) -> Option<EventAt> {
+    /// The `n` events nearest to the cursor's frequency, nearest first.
+    pub fn nearest_events(&self, n: usize) -> Vec<EventAt> {
         let w = self.cursor_omega();
-        self.branches()
+        let mut all: Vec<EventAt> = self
+            .branches()
             .iter()
             .flat_map(|b| b.events.iter().copied())
-            .min_by(|a, b| (a.mu - w).abs().total_cmp(&(b.mu - w).abs()))
+            .collect();
+        all.sort_by(|a, b| (a.mu - w).abs().total_cmp(&(b.mu - w).abs()));
+        all.truncate(n);
+        all
     }
 }

@@ -194,7 +194,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     for dir in DIRECTIONS {
         readout.extend(value_span(app, dir, theme, metric, with_multiplier));
     }
-    if let Some(e) = app.nearest_event() {
+    // the events nearest the cursor: two on a wide chart, one otherwise
+    for e in app.nearest_events(if area.width >= 110 { 2 } else { 1 }) {
         readout.push(Span::styled(
             format!(" {} {} ω {:.4}", event_glyph(e.event), e.event.name(), e.mu),
             theme.event,
