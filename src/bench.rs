@@ -10,6 +10,11 @@ use std::time::Instant;
 
 type Result<T> = std::result::Result<T, CliError>;
 
+/// A line of the report; a reader that went away ends it quietly.
+fn say(line: String) {
+    let _ = crate::out::stdout(&(line + "\n"));
+}
+
 #[derive(Args, Debug)]
 pub struct BenchCmd {
     #[command(flatten)]
@@ -18,8 +23,8 @@ pub struct BenchCmd {
     pub solve: SolveArgs,
     #[command(flatten)]
     pub grid: GridArgs,
-    /// Runs to time; the fastest is reported.
-    #[arg(long, default_value_t = 5)]
+    /// Runs to time, 1 to 1000; the fastest is reported.
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub repeat: u32,
     /// Also solve at a 100× tighter tolerance and report the F RMS deviation
     /// where the up and down sweeps agree.
@@ -50,32 +55,34 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
     let periods: u64 = points.iter().map(|p| p.periods as u64).sum();
     let failed = points.iter().filter(|p| p.status != Status::Ok).count();
     let unsettled = points.iter().filter(|p| p.period.is_none()).count();
-    println!("case          {name} ({})", preset.title);
-    println!(
+    say(format!("case          {name} ({})", preset.title));
+    say(format!(
         "grid          ω {}..{} step {}, both directions: {} points",
         s.grid.from,
         s.grid.to,
         s.grid.step,
         points.len()
-    );
-    println!(
+    ));
+    say(format!(
         "wall (best of {}) {:.3} s on 2 threads",
         cmd.repeat.max(1),
         best
-    );
-    println!(
+    ));
+    say(format!(
         "rhs evals     {evals} ({:.0} per point)",
         evals as f64 / points.len() as f64
-    );
-    println!(
+    ));
+    say(format!(
         "periods       {periods} ({:.1} per point)",
         periods as f64 / points.len() as f64
-    );
-    println!(
+    ));
+    say(format!(
         "cpu per eval  {:.1} ns (wall × 2 threads / evals, upper bound)",
         best * 2.0 * 1e9 / evals as f64
-    );
-    println!("failed points {failed}, no period found {unsettled}");
+    ));
+    say(format!(
+        "failed points {failed}, no period found {unsettled}"
+    ));
     if cmd.continuation {
         continuation(&preset.params, &s, cmd.repeat.max(1));
     }
@@ -92,9 +99,9 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         tight.settle_tol /= 100.0;
         let reference = solve_sweeps(&preset.params, &tight, Which::Both);
         let (dev, at, compared) = agreement(&points, &reference);
-        println!(
+        say(format!(
             "accuracy      max |ΔF rms|/F rms = {dev:.2e} at ω = {at} over {compared} points where up and down agree (reference: 100× tighter tolerances)"
-        );
+        ));
     }
     Ok(())
 }
@@ -152,15 +159,15 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
     let (f_med, f_max) = stats(&mut first);
     if branches {
         let (c_med, c_max) = stats(&mut continued);
-        println!(
+        say(format!(
             "worker        with the branches: first point {f_med:.2} ms median, {f_max:.2} ms max; branches {c_med:.1} ms median, {c_max:.1} ms max, over {repeat} jobs"
-        );
+        ));
         return;
     }
     let (w_med, w_max) = stats(&mut whole);
-    println!(
+    say(format!(
         "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
-    );
+    ));
 }
 
 /// Largest relative F RMS deviation from a reference sweep, over the points
@@ -209,10 +216,10 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) {
     let (bs, work) = found;
     let points: usize = bs.iter().map(|b| b.points.len()).sum();
     let events: usize = bs.iter().map(|b| b.events.len()).sum();
-    println!(
+    say(format!(
         "continue      {:.1} ms best of {repeat}: {} branches, {points} points, {events} events, {} rhs evals",
         best * 1e3,
         bs.len(),
         work.rhs_evals
-    );
+    ));
 }

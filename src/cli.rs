@@ -67,15 +67,16 @@ pub struct SolveArgs {
     /// was found (chaotic bands).
     #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods)]
     pub shoot_max_periods: u32,
-    /// Periods measured (rounded up to a multiple of the detected period).
-    #[arg(long, default_value_t = SweepSettings::default().measure)]
+    /// Periods measured, 1 to 10000 (rounded up to a multiple of the detected period).
+    #[arg(long, default_value_t = SweepSettings::default().measure, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub measure: u32,
     /// How each point reaches its steady state: `shoot` (Newton on the period
     /// map, checked against marching; reports Floquet stability) or `march`
     /// (time-marching only). `--settle N` always marches.
     #[arg(long, default_value = "shoot", value_parser = named::<Method>)]
     pub method: Method,
-    /// Relative and absolute local error tolerance of the integrator.
+    /// Relative and absolute local error tolerance of the integrator
+    /// (1e-14 to 1e-3).
     #[arg(long, default_value_t = SweepSettings::default().tol.rtol)]
     pub rtol: f64,
 }
@@ -97,13 +98,13 @@ fn parse_settle(s: &str) -> std::result::Result<Settle, String> {
 #[derive(Args, Debug, Clone)]
 pub struct GridArgs {
     /// Lowest ω of the grid (default: the preset's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub from: Option<f64>,
     /// Highest ω of the grid (default: the preset's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub to: Option<f64>,
     /// Grid step in ω (default: the preset's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
 }
 
@@ -167,14 +168,15 @@ pub struct TraceCmd {
     #[command(flatten)]
     pub solve: SolveArgs,
     /// Excitation frequency ω (dimensionless).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub omega: f64,
-    /// Periods to record after settling.
-    #[arg(long, default_value_t = 3)]
+    /// Periods to record after settling (1 to 100000).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub periods: u32,
-    /// Samples per period (switching points are added).
-    #[arg(long, default_value_t = 200)]
-    pub samples: usize,
+    /// Samples per period, 1 to 100000 (switching points are added); at most
+    /// 10 million samples in all.
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub samples: u32,
     /// Reach ω along a sweep (`up` from the grid's lowest ω, `down` from its
     /// highest) instead of settling from rest: picks a branch where the
     /// response is multi-valued.
@@ -218,11 +220,11 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
     // (after every --set: a later `model=` decides)
     let model = preset.params.model;
     for id in given.iter().filter(|id| !id.used_by(model)) {
-        eprintln!(
+        crate::out::stderr(&format!(
             "warning: --set {}: the {} model ignores this parameter",
             id.name(),
             model.name()
-        );
+        ));
     }
     Ok((name, preset))
 }
@@ -256,17 +258,7 @@ pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
     match output {
         Some(path) => export::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),
-        None => {
-            use std::io::Write;
-            let mut out = std::io::stdout().lock();
-            match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-                // a closed pipe (`| head`) is not an error worth a message
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Other(
-                    format!("cannot write to standard output: {e}"),
-                )),
-                _ => Ok(()),
-            }
-        }
+        None => crate::out::stdout(text),
     }
 }
 
@@ -281,6 +273,9 @@ pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<Swe
         }
     }
 }
+
+/// Most samples one trace may hold (about 320 MB of t, p, v, F).
+const MAX_TRACE_SAMPLES: u64 = 10_000_000;
 
 /// Most strobe points per steady state.
 const MAX_STROBE: usize = 1000;
@@ -329,9 +324,9 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
     emit(&cmd.output, &text)?;
     let failed = points.iter().filter(|p| p.status != Status::Ok).count();
     if failed > 0 {
-        eprintln!(
+        crate::out::stderr(&format!(
             "warning: {failed} point(s) failed to solve (status column); the sweep restarted from rest after each"
-        );
+        ));
     }
     Ok(())
 }
@@ -345,6 +340,14 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         )));
     }
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    // the samples are held in memory before they are written
+    let total = u64::from(cmd.periods) * u64::from(cmd.samples);
+    if total > MAX_TRACE_SAMPLES {
+        return Err(CliError::Input(format!(
+            "--periods {} × --samples {} = {total} samples, more than the limit of {MAX_TRACE_SAMPLES}",
+            cmd.periods, cmd.samples
+        )));
+    }
     let start = match cmd.branch {
         None => None,
         Some(dir) => {
@@ -372,7 +375,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         cmd.omega,
         start,
         cmd.periods,
-        cmd.samples,
+        cmd.samples as usize,
         &|| false,
     )
     .map_err(|st| {
@@ -382,7 +385,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
             st.name()
         ))
     })?;
-    eprintln!(
+    crate::out::stderr(&format!(
         "ω = {}: impact {}, period {}, F rms {:.6}, p min {:.6}",
         cmd.omega,
         point.impact.name(),
@@ -392,7 +395,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
             .unwrap_or_else(|| "none found".into()),
         point.metrics.f_rms,
         point.metrics.p_min
-    );
+    ));
     let text = match cmd.format {
         TraceFormat::Csv => export::trace_csv(&tr),
         TraceFormat::Json => export::trace_json(&tr),

@@ -29,7 +29,7 @@ pub struct ContinueCmd {
     #[arg(long, allow_hyphen_values = true)]
     pub to: Option<f64>,
     /// The fixed frequency when continuing in a model parameter.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub omega: Option<f64>,
     /// Largest arclength step in (p, v, parameter).
     #[arg(long, default_value_t = ContinuationSettings::default().max_step)]
@@ -142,7 +142,7 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
             .iter()
             .map(|e| format!("{} at {} = {:.6}", e.event.name(), cmd.param.name(), e.mu))
             .collect();
-        eprintln!(
+        crate::out::stderr(&format!(
             "branch {i}: {} points, ended: {}; {}",
             b.points.len(),
             b.end.name(),
@@ -151,7 +151,7 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
             } else {
                 events.join(", ")
             }
-        );
+        ));
     }
     let text = match cmd.format {
         Format::Csv => export::branches_csv(&found),
@@ -265,7 +265,7 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
                 &mut work,
                 &|| false,
             );
-            eprintln!(
+            crate::out::stderr(&format!(
                 "curve {}: {} from ω = {:.6} at {} = {}: {} points, ended: {}",
                 curves.len(),
                 e.event.name(),
@@ -274,7 +274,7 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
                 cmd.from,
                 c.points.len(),
                 c.end.name()
-            );
+            ));
             curves.push(c);
         }
     }

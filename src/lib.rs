@@ -5,5 +5,6 @@ pub mod bench;
 pub mod cli;
 pub mod continuation;
 mod lane;
+pub mod out;
 pub mod tui;
 pub mod worker;

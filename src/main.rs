@@ -75,7 +75,7 @@ fn main() {
         Some(Command::Bench(c)) => bench::run_bench(c),
     };
     if let Err(e) = result {
-        eprintln!("hypoid: {}", e.message());
+        hypoid::out::stderr(&format!("hypoid: {}", e.message()));
         std::process::exit(e.code());
     }
 }

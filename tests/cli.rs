@@ -293,3 +293,90 @@ fn boundaries_continue_the_events_in_a_second_parameter() {
     ]);
     assert_eq!(code, 2);
 }
+
+/// Output that cannot be written never panics (exit 101): a reader that
+/// goes away ends the program quietly, a full disk is exit 1 with a message,
+/// and a message that cannot be written is dropped.
+#[test]
+fn output_errors_do_not_panic() {
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    // `| head -1`
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+        .args(["bench", "--repeat", "1", "--step", "0.05"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("case"), "{first}");
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0));
+    // standard output on a full disk
+    let full = || {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap()
+    };
+    let out = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+        .args(["sweep", "--from", "0.5", "--to", "0.6", "--step", "0.1"])
+        .stdout(full())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot write to standard output"));
+    // standard error on a full disk: the exit code still tells
+    let out = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+        .args(["sweep", "--set", "rk=-1"])
+        .stderr(full())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// Negative numbers are values (refused by their own checks), and every
+/// size a user sets is bounded with a message naming the limit.
+#[test]
+fn every_number_a_user_gives_is_checked() {
+    for (args, says) in [
+        (&["sweep", "--step", "-0.1"][..], "step = -0.1"),
+        (&["trace", "--omega", "-1"][..], "--omega -1"),
+        (&["sweep", "--rtol", "1"][..], "from 1e-14 to 1e-3"),
+        (&["sweep", "--rtol", "inf"][..], "from 1e-14 to 1e-3"),
+        (
+            &[
+                "trace",
+                "--omega",
+                "0.8",
+                "--periods",
+                "100000",
+                "--samples",
+                "1000",
+            ][..],
+            "limit of 10000000",
+        ),
+        (
+            &["trace", "--omega", "0.8", "--samples", "0"][..],
+            "not in 1..=100000",
+        ),
+        (
+            &["trace", "--omega", "0.8", "--periods", "0"][..],
+            "not in 1..=100000",
+        ),
+        (&["bench", "--repeat", "0"][..], "not in 1..=1000"),
+        (
+            &["sweep", "--measure", "4294967295"][..],
+            "not in 1..=10000",
+        ),
+    ] {
+        let (code, _, err) = hypoid(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}

@@ -108,6 +108,10 @@ impl Floquet {
     }
 }
 
+/// The integration tolerances a sweep accepts.
+pub const MIN_TOL: f64 = 1e-14;
+pub const MAX_TOL: f64 = 1e-3;
+
 /// Everything about a sweep but the model parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepSettings {
@@ -168,11 +172,15 @@ impl SweepSettings {
                 format!("settle tolerance = {}: must be > 0", self.settle_tol),
             ));
         }
-        let tol_ok = |x: f64| x > 0.0 && x.is_finite();
+        // beyond these the double's precision, or the step control, fails
+        let tol_ok = |x: f64| (MIN_TOL..=MAX_TOL).contains(&x);
         if !(tol_ok(self.tol.rtol) && tol_ok(self.tol.atol)) {
             errs.push(Violation::new(
                 "rtol",
-                "integration tolerances must be finite and > 0",
+                format!(
+                    "integration tolerance rtol = {}, atol = {}: each must be from {MIN_TOL:e} to {MAX_TOL:e}",
+                    self.tol.rtol, self.tol.atol
+                ),
             ));
         }
         violation::result(errs)

@@ -1,0 +1,24 @@
+//! Writing to standard output and standard error without panicking: a
+//! closed pipe (`| head`) ends the output quietly, a full disk is an error
+//! with a message, and a message that cannot be written is dropped (there is
+//! nowhere left to report it).
+
+use crate::cli::CliError;
+use std::io::{ErrorKind, Write};
+
+/// Writes `text` to standard output. `Ok` also when the reader has gone.
+pub fn stdout(text: &str) -> Result<(), CliError> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Other(format!(
+            "cannot write to standard output: {e}"
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// One line to standard error, if it can be written.
+pub fn stderr(line: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{line}");
+}
