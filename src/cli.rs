@@ -156,7 +156,8 @@ pub struct SweepCmd {
     /// period-m orbit, N where no period was found; N ≤ 1000).
     #[arg(long, value_name = "N")]
     pub strobe: Option<usize>,
-    /// Write to this file (atomically) instead of standard output.
+    /// Write to this file instead of standard output (`-`: standard output);
+    /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
 }
@@ -187,7 +188,8 @@ pub struct TraceCmd {
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: TraceFormat,
-    /// Write to this file (atomically) instead of standard output.
+    /// Write to this file instead of standard output (`-`: standard output);
+    /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
 }
@@ -254,7 +256,10 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
     Ok(s)
 }
 
+/// Writes the output to `-o FILE` (`-` is standard output) or to standard
+/// output; a file only ever whole (see `export::atomic_write`).
 pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
+    let output = output.as_ref().filter(|p| p.as_os_str() != "-");
     match output {
         Some(path) => export::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),

@@ -48,7 +48,8 @@ pub struct ContinueCmd {
     /// One row per branch point (csv, json) or aligned columns (table).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
-    /// Write to this file (atomically) instead of standard output.
+    /// Write to this file instead of standard output (`-`: standard output);
+    /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
 }
@@ -182,7 +183,8 @@ pub struct BoundariesCmd {
     /// One row per curve point (csv, json).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
-    /// Write to this file (atomically) instead of standard output.
+    /// Write to this file instead of standard output (`-`: standard output);
+    /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
 }

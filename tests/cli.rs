@@ -380,3 +380,21 @@ fn every_number_a_user_gives_is_checked() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+/// `-o` on a device writes it in place (it stays a device), `-o -` is
+/// standard output.
+#[test]
+fn output_to_a_device_or_a_dash() {
+    let grid = ["--from", "0.5", "--to", "0.6", "--step", "0.1"];
+    let mut args = vec!["sweep", "-o", "/dev/null"];
+    args.extend(grid);
+    let (code, out, err) = hypoid(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.is_empty());
+    assert!(!std::fs::metadata("/dev/null").unwrap().is_file());
+    let mut args = vec!["sweep", "-o", "-"];
+    args.extend(grid);
+    let (code, out, _) = hypoid(&args);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("omega,direction,"), "{out}");
+}

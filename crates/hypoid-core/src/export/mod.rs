@@ -9,35 +9,10 @@ use crate::names::Named;
 use crate::sweep::trace::Trace;
 use crate::sweep::{Direction, Status, SweepPoint};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
-use std::io::{self, Write};
-use std::path::Path;
 
-/// Writes a file so that readers see either the old content or the whole new
-/// one: a temporary file beside it, flushed to disk, then renamed over it.
-pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let name = path
-        .file_name()
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "not a file path"))?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
-}
+mod write;
+
+pub use write::atomic_write;
 
 /// One output row: a point of one sweep direction. The header is this row's
 /// serialized field names, one column per [`Metric`] among them, so a new
