@@ -11,7 +11,8 @@ fn every_malformed_fixture_fails_at_its_stated_place() {
     let mut n = 0;
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
+        // (lossy: a fixture may hold bytes that are not UTF-8 on purpose)
+        let text = String::from_utf8_lossy(&std::fs::read(&path).unwrap()).into_owned();
         let expect = text
             .lines()
             .next()
@@ -107,4 +108,25 @@ fn presets_carry_the_papers_parameters() {
     );
     let g = get("fig07c").grid;
     assert_eq!((g.from, g.to, g.step), (0.2, 2.0, 0.01));
+}
+
+/// A byte-order mark is skipped; a device, a FIFO or a huge file is refused
+/// without reading it.
+#[test]
+fn preset_files_are_read_only_when_sane() {
+    let dir = std::env::temp_dir().join(format!("hypoid-preset-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bom = dir.join("bom.ron");
+    std::fs::write(&bom, b"\xEF\xBB\xBF(title: \"with a BOM\")\n").unwrap();
+    assert_eq!(
+        Preset::load(bom.to_str().unwrap()).unwrap().1.title,
+        "with a BOM"
+    );
+    let e = Preset::load("/dev/zero").unwrap_err().to_string();
+    assert!(e.contains("not a regular file"), "{e}");
+    let big = dir.join("big.ron");
+    std::fs::write(&big, vec![b' '; 2 << 20]).unwrap();
+    let e = Preset::load(big.to_str().unwrap()).unwrap_err().to_string();
+    assert!(e.contains("limit of 1048576"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -2,6 +2,9 @@
 //! RON file works too. Every error names its place as `file:line:col`.
 
 mod locate;
+mod read;
+
+pub use read::MAX_PRESET_BYTES;
 
 use crate::model::Params;
 use crate::sweep::Grid;
@@ -162,7 +165,7 @@ impl Preset {
                     .to_string(),
             ));
         }
-        let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+        let text = read::read_text(path, name_or_path)?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -201,16 +204,7 @@ pub fn files_in(dir: &Path) -> Vec<(String, Result<Preset, PresetError>)> {
             let origin = p.display().to_string();
             Some((
                 p.file_stem()?.to_string_lossy().into_owned(),
-                std::fs::read_to_string(&p)
-                    .map_err(|e| PresetError {
-                        origin: origin.clone(),
-                        problems: vec![Problem {
-                            line: 0,
-                            col: 0,
-                            message: format!("cannot read: {e}"),
-                        }],
-                    })
-                    .and_then(|t| Preset::parse(&t, &origin)),
+                read::read_text(&p, &origin).and_then(|t| Preset::parse(&t, &origin)),
             ))
         })
         .collect();
