@@ -56,7 +56,11 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     // Check the preset before the terminal is taken over, so that a bad one
     // is reported like everywhere else: file:line:col, exit code 2.
     hypoid_core::Preset::load(&t.preset).map_err(|e| CliError::Input(e.to_string()))?;
-    hypoid::tui::run(t.clone()).map_err(CliError::Other)
+    match hypoid::tui::run(t.clone()).map_err(CliError::Other)? {
+        // ended by a signal, the terminal restored and the workers stopped
+        Some(signal) => std::process::exit(128 + signal),
+        None => Ok(()),
+    }
 }
 
 fn main() {

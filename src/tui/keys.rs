@@ -30,6 +30,8 @@ pub enum Action {
     Ltv,
     Continuation,
     Orbits,
+    /// Ctrl-Z: give the terminal back and stop until `fg`.
+    Suspend,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -126,6 +128,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Picker, &[Code(KeyCode::Esc), Char('q'), Char('p')], "Esc", Action::Close, "close the picker", Some("close")),
     // help
     b(Mode::Help, &[Code(KeyCode::Esc), Char('?'), Char('q')], "Esc ?", Action::Close, "close the help", Some("close")),
+    b(Mode::Normal, &[Ctrl('z')], "Ctrl-Z", Action::Suspend, "suspend (fg resumes)", None),
     // Ctrl-C quits from anywhere
     b(Mode::Edit, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Picker, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),

@@ -8,6 +8,7 @@ pub mod files;
 pub mod keys;
 pub mod picker;
 pub mod rows;
+pub mod signals;
 pub mod sweeps;
 pub mod theme;
 pub mod ui;
@@ -137,12 +138,30 @@ fn dispatch(worker: &Worker, effects: Vec<Effect>) {
     }
 }
 
-/// Opens the explorer full-screen until `q` or Ctrl-C. `Err` is a message for stderr.
-pub fn run(opts: TuiOptions) -> Result<(), String> {
+/// Takes the terminal back after a suspension: raw mode, the alternate
+/// screen, the mouse if it was captured, and a whole redraw.
+fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Result<(), String> {
+    let fail = |e: io::Error| format!("cannot take the terminal back: {e}");
+    enable_raw_mode().map_err(fail)?;
+    execute!(io::stdout(), EnterAlternateScreen, Clear(ClearType::All)).map_err(fail)?;
+    if mouse {
+        execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
+        MOUSE_CAPTURED.store(true, Ordering::SeqCst);
+    }
+    // a new terminal forgets what it drew: the next frame is whole
+    *terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
+    Ok(())
+}
+
+/// Opens the explorer full-screen until `q`, Ctrl-C or a signal that ends
+/// it. `Ok(Some(signal))`: ended by that signal, the terminal restored.
+/// `Err` is a message for stderr.
+pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
     let mut app = App::load(&opts.preset)?;
     app.marker = opts.marker;
     let theme = Theme::from_env();
     install_panic_hook();
+    let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;
     let (_guard, mut terminal) = setup_terminal(opts.mouse)?;
     let worker = Worker::spawn();
     let input = spawn_input();
@@ -153,7 +172,16 @@ pub fn run(opts: TuiOptions) -> Result<(), String> {
     while !app.quit {
         select! {
             recv(input) -> ev => match ev {
-                Ok(Ok(Event::Key(k))) => { dispatch(&worker, app.on_key(&k)); dirty = true; }
+                Ok(Ok(Event::Key(k))) => {
+                    dispatch(&worker, app.on_key(&k));
+                    dirty = true;
+                    // raw mode turns Ctrl-Z into a key: suspend as the signal would
+                    if std::mem::take(&mut app.suspend) {
+                        restore_terminal();
+                        signals::stop_here();
+                        resume(opts.mouse, &mut terminal)?;
+                    }
+                }
                 Ok(Ok(Event::Mouse(m))) => { dispatch(&worker, app.on_mouse(&m)); dirty = true; }
                 Ok(Ok(Event::Resize(..))) => dirty = true,
                 Ok(Ok(_)) => {}
@@ -168,6 +196,20 @@ pub fn run(opts: TuiOptions) -> Result<(), String> {
                     dirty |= changed;
                 }
             },
+            recv(signals) -> sig => match sig {
+                Ok(signals::Signal::End(n)) => return Ok(Some(n)),
+                Ok(signals::Signal::Suspend) => {
+                    restore_terminal();
+                    signals::stop_here();
+                    resume(opts.mouse, &mut terminal)?;
+                    dirty = true;
+                }
+                Ok(signals::Signal::Resume) => {
+                    resume(opts.mouse, &mut terminal)?;
+                    dirty = true;
+                }
+                Err(_) => {}
+            },
             recv(frame_tick) -> _ => {
                 // the elapsed times in the status line advance while solving
                 if dirty || app.is_solving() {
@@ -177,5 +219,5 @@ pub fn run(opts: TuiOptions) -> Result<(), String> {
             },
         }
     }
-    Ok(())
+    Ok(None)
 }

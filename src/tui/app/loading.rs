@@ -54,6 +54,7 @@ impl App {
             trace_key: None,
             message: None,
             quit: false,
+            suspend: false,
             out_dir: PathBuf::from("."),
             marker: MarkerKind::Braille,
         };

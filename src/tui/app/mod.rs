@@ -93,6 +93,8 @@ pub struct App {
     trace_key: Option<(u64, Direction, usize)>,
     pub message: Option<Message>,
     pub quit: bool,
+    /// Ctrl-Z was pressed: the event loop suspends the explorer.
+    pub suspend: bool,
     /// Where `s` and `e` write.
     pub out_dir: PathBuf,
     pub marker: MarkerKind,
@@ -276,6 +278,7 @@ impl App {
             }
             Action::Continuation => return self.toggle_continuation(),
             Action::Orbits => return self.toggle_orbits(),
+            Action::Suspend => self.suspend = true,
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };

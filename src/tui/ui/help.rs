@@ -15,7 +15,12 @@ use ratatui::widgets::{Block, Clear, Paragraph};
 fn section(mode: Mode, theme: &Theme) -> Vec<Line<'static>> {
     let mut lines = vec![Line::styled(mode.title(), theme.title)];
     // the overlays' own Ctrl-C bindings are one footer line
-    let shown = |b: &&Binding| b.mode == mode && (mode == Mode::Normal || b.action != Action::Quit);
+    // the overlays' Ctrl-C and the Ctrl-Z binding are footer lines
+    let shown = |b: &&Binding| {
+        b.mode == mode
+            && (mode == Mode::Normal || b.action != Action::Quit)
+            && b.action != Action::Suspend
+    };
     for b in BINDINGS.iter().filter(shown) {
         lines.push(Line::from(vec![
             Span::styled(format!(" {:<9} ", b.label), theme.key),
@@ -50,12 +55,20 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
 pub fn render(frame: &mut Frame, area: Rect, _app: &App, theme: &Theme) {
     let left = section(Mode::Normal, theme);
     let mut right = Vec::new();
-    for mode in [Mode::Edit, Mode::Picker, Mode::Help] {
+    for mode in [Mode::Edit, Mode::Picker] {
         right.extend(section(mode, theme));
         right.push(Line::raw(""));
     }
+    // (no blank line before the symbols: the help fits 80×24)
+    right.extend(section(Mode::Help, theme));
     right.extend(symbols(theme));
     right.push(Line::styled("Ctrl-C quits from anywhere", theme.dim));
+    for b in BINDINGS.iter().filter(|b| b.action == Action::Suspend) {
+        right.push(Line::from(vec![
+            Span::styled(format!(" {:<9} ", b.label), theme.key),
+            Span::raw(b.what),
+        ]));
+    }
     let height = left.len().max(right.len()) as u16 + 2;
     let rect = centered(area, 78, height);
     let block = Block::bordered()
