@@ -209,7 +209,7 @@ impl Params {
             if let Some(why) = why {
                 out.push(Violation::new(
                     id.name(),
-                    format!("{} = {v}: {why}", id.name()),
+                    format!("{} = {}: {why}", id.name(), violation::short(v)),
                 ));
             }
         }

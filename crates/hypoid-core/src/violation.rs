@@ -55,3 +55,28 @@ impl Violation {
         v.join("; ")
     }
 }
+
+/// A number as a message shows it: as written for ordinary sizes, in short
+/// scientific form beyond (1e300, not 301 digits).
+pub fn short(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        assert_eq!(short(1e300), "1e300");
+        assert_eq!(short(-2.5e-9), "-2.5e-9");
+        assert_eq!(short(0.57), "0.57");
+        assert_eq!(short(-1.0), "-1");
+        assert_eq!(short(f64::NAN), "NaN");
+    }
+}

@@ -105,7 +105,10 @@ impl Grid {
             if !v.is_finite() {
                 errs.push(Violation::new(
                     name,
-                    format!("grid {name} = {v}: must be a finite number"),
+                    format!(
+                        "grid {name} = {}: must be a finite number",
+                        violation::short(v)
+                    ),
                 ));
             }
         }
@@ -115,19 +118,23 @@ impl Grid {
         if self.from <= 0.0 {
             errs.push(Violation::new(
                 "from",
-                format!("grid from = {}: ω must be > 0", self.from),
+                format!("grid from = {}: ω must be > 0", violation::short(self.from)),
             ));
         }
         if self.from >= self.to {
             errs.push(Violation::between(
                 &["from", "to"],
-                format!("grid from = {} must be below to = {}", self.from, self.to),
+                format!(
+                    "grid from = {} must be below to = {}",
+                    violation::short(self.from),
+                    violation::short(self.to)
+                ),
             ));
         }
         if self.step <= 0.0 {
             errs.push(Violation::new(
                 "step",
-                format!("grid step = {}: must be > 0", self.step),
+                format!("grid step = {}: must be > 0", violation::short(self.step)),
             ));
         } else if self.from < self.to {
             let n = (self.to - self.from) / self.step;

@@ -179,7 +179,8 @@ impl SweepSettings {
                 "rtol",
                 format!(
                     "integration tolerance rtol = {}, atol = {}: each must be from {MIN_TOL:e} to {MAX_TOL:e}",
-                    self.tol.rtol, self.tol.atol
+                    violation::short(self.tol.rtol),
+                    violation::short(self.tol.atol)
                 ),
             ));
         }
