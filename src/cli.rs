@@ -75,6 +75,10 @@ pub struct SolveArgs {
     /// (time-marching only). `--settle N` always marches.
     #[arg(long, default_value = "shoot", value_parser = named::<Method>)]
     pub method: Method,
+    /// Most right-hand-side evaluations per point (about a second of work);
+    /// a point that needs more is flagged `over_budget` in `status`.
+    #[arg(long, default_value_t = SweepSettings::default().max_evals, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_evals: u64,
     /// Relative and absolute local error tolerance of the integrator
     /// (1e-14 to 1e-3).
     #[arg(long, default_value_t = SweepSettings::default().tol.rtol)]
@@ -245,6 +249,7 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         shoot_max_periods: solve.shoot_max_periods,
         measure: solve.measure,
         method: solve.method,
+        max_evals: solve.max_evals,
         tol: Tolerances {
             rtol: solve.rtol,
             atol: solve.rtol,

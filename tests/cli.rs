@@ -398,3 +398,32 @@ fn output_to_a_device_or_a_dash() {
     assert_eq!(code, 0);
     assert!(out.starts_with("omega,direction,"), "{out}");
 }
+
+/// A point that would take minutes (far below the natural frequency) is cut
+/// at its budget, flagged, and the sweep goes on.
+#[test]
+fn a_point_over_its_budget_is_flagged_not_waited_for() {
+    let (code, out, err) = hypoid(&[
+        "sweep",
+        "--from",
+        "0.0002",
+        "--to",
+        "0.0003",
+        "--step",
+        "0.0001",
+        "--direction",
+        "up",
+        "--max-evals",
+        "100000",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2);
+    for r in rows {
+        assert!(r.contains(",over_budget,"), "{r}");
+        let evals: u64 = r.split(',').nth(13).unwrap().parse().unwrap();
+        // one period past the budget at most
+        assert!(evals < 1_000_000, "{evals}");
+    }
+    assert!(err.contains("failed to solve"), "{err}");
+}

@@ -132,6 +132,9 @@ pub struct SweepSettings {
     pub measure_unsettled: u32,
     pub tol: Tolerances,
     pub method: Method,
+    /// Most right-hand-side evaluations one point may take (about a second):
+    /// no point stalls a sweep or the explorer.
+    pub max_evals: u64,
 }
 
 impl Default for SweepSettings {
@@ -147,6 +150,7 @@ impl Default for SweepSettings {
             measure_unsettled: 32,
             tol: Tolerances::default(),
             method: Method::default(),
+            max_evals: 20_000_000,
         }
     }
 }
@@ -199,6 +203,9 @@ pub enum Status {
     StepCollapse,
     /// The job was cancelled while this point was being solved.
     Cancelled,
+    /// The point needed more evaluations than `max_evals` (a frequency far
+    /// below the natural one, or a stiff damping); the sweep restarts from rest.
+    OverBudget,
 }
 
 impl From<Failure> for Status {

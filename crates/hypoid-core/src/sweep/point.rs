@@ -55,6 +55,8 @@ pub(crate) fn march_periods(
 pub(super) enum Stop {
     Failed(Failure),
     Cancelled,
+    /// The point used up its budget of evaluations.
+    OverBudget,
 }
 
 /// The running state of one point's solution: where it is and what it cost.
@@ -102,9 +104,7 @@ impl<'a> PointSolver<'a> {
     /// One period from any state, counted in this point's cost; the point's
     /// own state is left as it is.
     pub fn period_from(&mut self, x: State, obs: &mut impl Observer) -> Result<State, Stop> {
-        if (self.cancel)() {
-            return Err(Stop::Cancelled);
-        }
+        self.go_on()?;
         let r = one_period(&self.gear, self.settings.tol, x, obs);
         self.periods += 1;
         match r {
@@ -116,6 +116,17 @@ impl<'a> PointSolver<'a> {
                 self.work += w;
                 Err(Stop::Failed(f))
             }
+        }
+    }
+
+    /// Whether the point may go on: not cancelled, not over its budget.
+    pub fn go_on(&self) -> Result<(), Stop> {
+        if (self.cancel)() {
+            Err(Stop::Cancelled)
+        } else if self.work.rhs_evals > self.settings.max_evals {
+            Err(Stop::OverBudget)
+        } else {
+            Ok(())
         }
     }
 
@@ -228,6 +239,7 @@ pub fn solve_point(
     let (metrics, status, o) = match result {
         Ok(o) => (o.metrics, Status::Ok, Some(o)),
         Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),
+        Err(Stop::OverBudget) => (Metrics::NAN, Status::OverBudget, None),
         Err(Stop::Failed(f)) => (Metrics::NAN, f.into(), None),
     };
     SweepPoint {

@@ -141,9 +141,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
     // (not where the branch came out of chaos: Newton rarely converges there)
     let one_cycle = ps.window(Some(m)) == m as u32 && ps.period_hint.is_some();
     for it in 0..=MAX_NEWTON {
-        if (ps.cancel)() {
-            return Err(Stop::Cancelled);
-        }
+        ps.go_on()?;
         ps.periods += m as u32;
         // After one correction the map is nearly linear (the next residual
         // ~1e-10 after a first of ~1e-2), so this iteration is likely the
