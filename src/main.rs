@@ -63,8 +63,30 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     }
 }
 
+/// The headless commands end on SIGTERM, SIGINT, SIGHUP or SIGQUIT with
+/// 128 + the signal, and leave no temporary file of a write in progress.
+fn end_cleanly_on_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGTERM, SIGINT, SIGHUP, SIGQUIT])
+    else {
+        return;
+    };
+    let _ = std::thread::Builder::new()
+        .name("hypoid-signals".into())
+        .spawn(move || {
+            if let Some(s) = signals.forever().next() {
+                hypoid_core::export::remove_current_temporary();
+                std::process::exit(128 + s);
+            }
+        });
+}
+
 fn main() {
     let cli = Cli::parse();
+    // (the explorer handles its own signals: it must restore the terminal)
+    if !matches!(cli.command, None | Some(Command::Tui(_))) {
+        end_cleanly_on_signals();
+    }
     let result: Result<(), CliError> = match &cli.command {
         None => explore(&cli.tui),
         Some(Command::Tui(t)) => explore(t),

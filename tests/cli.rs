@@ -427,3 +427,54 @@ fn a_point_over_its_budget_is_flagged_not_waited_for() {
     }
     assert!(err.contains("failed to solve"), "{err}");
 }
+
+/// SIGTERM or SIGINT in the middle of writing `-o FILE`: exit 128 + the
+/// signal, the old file (here: none) intact, and no temporary left behind.
+#[test]
+fn a_signal_during_a_write_leaves_no_temporary() {
+    let dir = scratch("signal");
+    for signal in ["TERM", "INT"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+            .args([
+                "trace",
+                "--omega",
+                "0.8",
+                "--periods",
+                "2000",
+                "--samples",
+                "400",
+                "-o",
+                "out.csv",
+            ])
+            .current_dir(&dir)
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let temporary = || {
+            std::fs::read_dir(&dir)
+                .unwrap()
+                .filter_map(|e| e.ok())
+                .any(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        };
+        // wait until the write has begun
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        while !temporary() && child.try_wait().unwrap().is_none() {
+            assert!(std::time::Instant::now() < deadline, "no write began");
+            std::thread::sleep(std::time::Duration::from_micros(500));
+        }
+        let killed = Command::new("kill")
+            .args([format!("-{signal}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let status = child.wait().unwrap();
+        // (the write may have finished just before the signal came)
+        if !dir.join("out.csv").exists() {
+            let code = if signal == "TERM" { 143 } else { 130 };
+            assert_eq!(status.code(), Some(code), "SIG{signal}");
+        }
+        assert!(!temporary(), "SIG{signal}: a temporary file was left");
+        let _ = std::fs::remove_file(dir.join("out.csv"));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -12,7 +12,7 @@ use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 mod write;
 
-pub use write::atomic_write;
+pub use write::{atomic_write, remove_current_temporary};
 
 /// One output row: a point of one sweep direction. The header is this row's
 /// serialized field names, one column per [`Metric`] among them, so a new

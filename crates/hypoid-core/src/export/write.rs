@@ -11,6 +11,24 @@
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The temporary being written, for a signal handler to remove (the one
+/// piece of process-wide state here: a process writes one file at a time).
+static WRITING: Mutex<Option<PathBuf>> = Mutex::new(None);
+
+/// Removes the temporary file a write in progress has made, if any: what a
+/// handler of SIGTERM or SIGINT calls before the process exits.
+pub fn remove_current_temporary() {
+    let mut w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(tmp) = w.take() {
+        let _ = fs::remove_file(tmp);
+    }
+}
+
+fn writing(tmp: Option<&Path>) {
+    *WRITING.lock().unwrap_or_else(|e| e.into_inner()) = tmp.map(Path::to_path_buf);
+}
 
 /// `.<name>.<pid>.tmp` beside the target.
 fn temporary(dir: &Path, name: &str, pid: u32) -> PathBuf {
@@ -68,6 +86,7 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
         .into_owned();
     remove_stale(&dir, &name);
     let tmp = temporary(&dir, &name, std::process::id());
+    writing(Some(&tmp));
     let result = (|| {
         let mut f = fs::File::create(&tmp)?;
         f.write_all(bytes)?;
@@ -77,6 +96,7 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
         f.sync_all()?;
         fs::rename(&tmp, &target)
     })();
+    writing(None);
     if result.is_err() {
         let _ = fs::remove_file(&tmp);
     }
