@@ -20,7 +20,10 @@ use app::{App, Effect};
 use crossbeam_channel::{Receiver, select, tick, unbounded};
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
-use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event};
+use ratatui::crossterm::event::{
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
+    Event,
+};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{
     Clear, ClearType, EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
@@ -60,6 +63,7 @@ fn restore_terminal() {
     // the explorer on the main screen.
     let _ = execute!(
         out,
+        DisableBracketedPaste,
         Clear(ClearType::All),
         LeaveAlternateScreen,
         ratatui::crossterm::cursor::Show
@@ -100,7 +104,14 @@ fn setup_terminal(
     let guard = TerminalGuard;
     // Cleared by hand: `Terminal::clear` asks for the cursor position, a
     // round trip that a slow link or a bare pty may not answer in time.
-    execute!(io::stdout(), EnterAlternateScreen, Clear(ClearType::All)).map_err(fail)?;
+    // a paste arrives as one event, not as keys
+    execute!(
+        io::stdout(),
+        EnterAlternateScreen,
+        EnableBracketedPaste,
+        Clear(ClearType::All)
+    )
+    .map_err(fail)?;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
         MOUSE_CAPTURED.store(true, Ordering::SeqCst);
@@ -143,7 +154,13 @@ fn dispatch(worker: &Worker, effects: Vec<Effect>) {
 fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Result<(), String> {
     let fail = |e: io::Error| format!("cannot take the terminal back: {e}");
     enable_raw_mode().map_err(fail)?;
-    execute!(io::stdout(), EnterAlternateScreen, Clear(ClearType::All)).map_err(fail)?;
+    execute!(
+        io::stdout(),
+        EnterAlternateScreen,
+        EnableBracketedPaste,
+        Clear(ClearType::All)
+    )
+    .map_err(fail)?;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
         MOUSE_CAPTURED.store(true, Ordering::SeqCst);
@@ -184,6 +201,7 @@ pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
                 }
                 Ok(Ok(Event::Mouse(m))) => { dispatch(&worker, app.on_mouse(&m)); dirty = true; }
                 Ok(Ok(Event::Resize(..))) => dirty = true,
+                Ok(Ok(Event::Paste(text))) => { app.on_paste(&text); dirty = true; }
                 Ok(Ok(_)) => {}
                 Ok(Err(e)) => return Err(format!("cannot read the terminal: {e}")),
                 Err(_) => return Err("input thread ended".into()),

@@ -10,10 +10,24 @@ pub struct Editor {
     fresh: bool,
 }
 
+/// Longest value the editor holds: a number with room to spare.
+pub const MAX_TEXT: usize = 64;
+
 impl Editor {
     /// An editor proposing `text`, which the first key typed replaces.
     pub fn new(text: String) -> Editor {
         Editor { text, fresh: true }
+    }
+
+    /// Adds pasted text as if typed, up to `MAX_TEXT`; true if it was cut.
+    pub fn paste(&mut self, text: &str) -> bool {
+        if self.fresh {
+            self.text.clear();
+        }
+        self.fresh = false;
+        let room = MAX_TEXT.saturating_sub(self.text.chars().count());
+        self.text.extend(text.chars().take(room));
+        text.chars().count() > room
     }
 }
 
@@ -24,11 +38,7 @@ impl App {
         };
         match action {
             Action::Type(c) => {
-                if ed.fresh {
-                    ed.text.clear();
-                }
-                ed.fresh = false;
-                ed.text.push(c);
+                ed.paste(&c.to_string());
             }
             Action::Backspace => {
                 ed.fresh = false;

@@ -24,7 +24,7 @@ pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
 pub use orbits::Orbits;
-use ratatui::crossterm::event::{KeyEvent, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{KeyEvent, KeyModifiers, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
 
 /// Periods and samples per period of the trace panel.
@@ -176,9 +176,31 @@ impl App {
     }
 
     pub fn on_key(&mut self, ev: &KeyEvent) -> Vec<Effect> {
+        // Esc then a key, sent fast (as SSH does), reads as Alt+key: in the
+        // editor that is Esc, then the key on its own, never a typed letter
+        if self.mode() == Mode::Edit && ev.modifiers.contains(KeyModifiers::ALT) {
+            self.update(Action::Close);
+            let plain = KeyEvent::new(ev.code, ev.modifiers - KeyModifiers::ALT);
+            return self.on_key(&plain);
+        }
         match keys::action_for(self.mode(), ev) {
             Some(a) => self.update(a),
             None => Vec::new(),
+        }
+    }
+
+    /// Pasted text (bracketed paste): into the value being typed, capped; in
+    /// any other mode it is ignored, with a hint, so that a stray paste does
+    /// not run as keys.
+    pub fn on_paste(&mut self, text: &str) {
+        let Some(ed) = self.editor.as_mut() else {
+            self.info("paste ignored: press Enter on a row to type a value");
+            return;
+        };
+        let clean: String = text.chars().filter(|c| !c.is_control()).collect();
+        let cut = ed.paste(&clean);
+        if cut {
+            self.error(format!("paste cut to {} characters", editor::MAX_TEXT));
         }
     }
 
