@@ -144,19 +144,17 @@ impl System<'_> {
             let small_g = v.g[0].abs().max(v.g[1].abs()) / scale <= self.s.settle_tol;
             let step = d.iter().fold(0.0f64, |m, c| m.max(c.abs()));
             if small_g && (v.tau.abs() <= TAU_TOL || step <= STEP_TOL) {
-                let (tr, det) = (
-                    v.phi[0][0] + v.phi[1][1],
-                    v.phi[0][0] * v.phi[1][1] - v.phi[0][1] * v.phi[1][0],
-                );
+                let det = v.phi[0][0] * v.phi[1][1] - v.phi[0][1] * v.phi[1][0];
                 // the multiplier that does not cross: the product over the crossing one
                 let crossing = if self.kind == Event::PeriodDoubling {
                     -1.0
                 } else {
                     1.0
                 };
+                // (a grazing crosses no multiplier: its largest modulus)
                 let other = match self.kind {
                     Event::Fold | Event::PeriodDoubling => det / crossing,
-                    _ => ((tr * tr - 4.0 * det).max(0.0).sqrt() + tr.abs()) / 2.0,
+                    _ => crate::sweep::Floquet::from_monodromy(v.phi).max_modulus(),
                 };
                 let point = BoundaryPoint {
                     omega: z[2],
