@@ -239,6 +239,20 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
+/// Runs `f` with its panic caught: `None` when a newer job made it stale
+/// (nothing is reported then), else its value or the panic's message.
+fn caught<T>(
+    what: &str,
+    stale: &dyn Fn() -> bool,
+    f: impl FnOnce() -> T,
+) -> Option<Result<T, String>> {
+    let run = catch_unwind(AssertUnwindSafe(f));
+    if stale() {
+        return None;
+    }
+    Some(run.map_err(|payload| format!("{what} panicked: {}", panic_message(&*payload))))
+}
+
 /// Runs every job the lane hands out until it closes; a job gets a check
 /// that says when a newer one has come. Panics are caught by the jobs.
 fn serve<J>(lane: &Lane<J>, mut run: impl FnMut(u64, J, &dyn Fn() -> bool)) {
@@ -299,7 +313,7 @@ fn sweep_job(
 }
 
 fn trace_job(g: u64, job: TraceJob, stale: &dyn Fn() -> bool, out: &Sender<Report>) {
-    let run = catch_unwind(AssertUnwindSafe(|| {
+    let Some(run) = caught("trace", stale, || {
         trace(
             &job.params,
             &job.settings,
@@ -309,13 +323,13 @@ fn trace_job(g: u64, job: TraceJob, stale: &dyn Fn() -> bool, out: &Sender<Repor
             job.per_period,
             stale,
         )
-    }));
-    let result = match run {
-        Ok(_) if stale() => return,
-        Ok(Ok((_, tr))) => Ok(tr),
-        Ok(Err(status)) => Err(format!("trace {}", status.name())),
-        Err(payload) => Err(format!("trace panicked: {}", panic_message(&*payload))),
+    }) else {
+        return;
     };
+    let result = run.and_then(|r| {
+        r.map(|(_, tr)| tr)
+            .map_err(|status| format!("trace {}", status.name()))
+    });
     let _ = out.send(Report::Trace {
         generation: g,
         omega: job.omega,
@@ -333,7 +347,7 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
         tol: job.settings.tol,
         ..ContinuationSettings::default()
     };
-    let run = catch_unwind(AssertUnwindSafe(|| {
+    let Some(run) = caught("continuation", stale, || {
         branches(
             &job.params,
             ContParam::Omega,
@@ -344,15 +358,10 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
             stale,
         )
         .0
-    }));
-    let result = match run {
-        Ok(_) if stale() => return,
-        Ok(found) => Ok(found),
-        Err(payload) => Err(format!(
-            "continuation panicked: {}",
-            panic_message(&*payload)
-        )),
+    }) else {
+        return;
     };
+    let result = run;
     let _ = out.send(Report::Continuation {
         generation: g,
         result,
@@ -361,7 +370,7 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
 }
 
 fn strobe_job(g: u64, job: StrobeJob, stale: &dyn Fn() -> bool, out: &Sender<Report>) {
-    let run = catch_unwind(AssertUnwindSafe(|| {
+    let Some(run) = caught("orbit diagram", stale, || {
         let mut dots = Vec::with_capacity(job.points.len());
         for p in &job.points {
             if stale() {
@@ -372,15 +381,10 @@ fn strobe_job(g: u64, job: StrobeJob, stale: &dyn Fn() -> bool, out: &Sender<Rep
             }
         }
         dots
-    }));
-    let result = match run {
-        Ok(_) if stale() => return,
-        Ok(dots) => Ok(dots),
-        Err(payload) => Err(format!(
-            "orbit diagram panicked: {}",
-            panic_message(&*payload)
-        )),
+    }) else {
+        return;
     };
+    let result = run;
     let _ = out.send(Report::Strobe {
         generation: g,
         result,

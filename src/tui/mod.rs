@@ -96,27 +96,32 @@ impl Drop for TerminalGuard {
     }
 }
 
-fn setup_terminal(
-    mouse: bool,
-) -> Result<(TerminalGuard, Terminal<CrosstermBackend<Stdout>>), String> {
-    let fail = |e: io::Error| format!("cannot set up the terminal: {e}");
-    enable_raw_mode().map_err(fail)?;
-    let guard = TerminalGuard;
-    // Cleared by hand: `Terminal::clear` asks for the cursor position, a
-    // round trip that a slow link or a bare pty may not answer in time.
-    // a paste arrives as one event, not as keys
+/// Takes the terminal over: raw mode, the alternate screen (cleared by
+/// hand: `Terminal::clear` asks for the cursor position, a round trip that a
+/// slow link or a bare pty may not answer in time), bracketed paste (a paste
+/// arrives as one event, not as keys), the mouse if asked; and a terminal
+/// that has drawn nothing yet, so the next frame is whole.
+fn take_terminal(mouse: bool) -> io::Result<Terminal<CrosstermBackend<Stdout>>> {
+    enable_raw_mode()?;
     execute!(
         io::stdout(),
         EnterAlternateScreen,
         EnableBracketedPaste,
         Clear(ClearType::All)
-    )
-    .map_err(fail)?;
+    )?;
     if mouse {
-        execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
+        execute!(io::stdout(), EnableMouseCapture)?;
         MOUSE_CAPTURED.store(true, Ordering::SeqCst);
     }
-    let terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
+    Terminal::new(CrosstermBackend::new(io::stdout()))
+}
+
+fn setup_terminal(
+    mouse: bool,
+) -> Result<(TerminalGuard, Terminal<CrosstermBackend<Stdout>>), String> {
+    // (the guard first: a failure half-way is undone too)
+    let guard = TerminalGuard;
+    let terminal = take_terminal(mouse).map_err(|e| format!("cannot set up the terminal: {e}"))?;
     Ok((guard, terminal))
 }
 
@@ -149,24 +154,9 @@ fn dispatch(worker: &Worker, effects: Vec<Effect>) {
     }
 }
 
-/// Takes the terminal back after a suspension: raw mode, the alternate
-/// screen, the mouse if it was captured, and a whole redraw.
+/// Takes the terminal back after a suspension, with a whole redraw.
 fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Result<(), String> {
-    let fail = |e: io::Error| format!("cannot take the terminal back: {e}");
-    enable_raw_mode().map_err(fail)?;
-    execute!(
-        io::stdout(),
-        EnterAlternateScreen,
-        EnableBracketedPaste,
-        Clear(ClearType::All)
-    )
-    .map_err(fail)?;
-    if mouse {
-        execute!(io::stdout(), EnableMouseCapture).map_err(fail)?;
-        MOUSE_CAPTURED.store(true, Ordering::SeqCst);
-    }
-    // a new terminal forgets what it drew: the next frame is whole
-    *terminal = Terminal::new(CrosstermBackend::new(io::stdout())).map_err(fail)?;
+    *terminal = take_terminal(mouse).map_err(|e| format!("cannot take the terminal back: {e}"))?;
     Ok(())
 }
 
