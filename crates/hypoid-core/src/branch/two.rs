@@ -5,7 +5,7 @@
 //! Jacobian is [Φ − I | ∂P/∂ω | ∂P/∂μ] over ∇τ, the last three columns and
 //! ∇τ by one-sided differences (the solution is G = 0, τ = 0 regardless).
 
-use super::events::Event;
+use super::events::{Event, test_value};
 use super::{ContinuationSettings, End};
 use crate::integrate::{Failure, Work};
 use crate::model::{Gear, Params};
@@ -77,14 +77,10 @@ impl System<'_> {
         let x = [z[0], z[1]];
         let pm = period_map(&gear, self.s.tol, (x, self.m), true, work, &mut meas)?;
         let p_min = meas.metrics().p_min;
-        let (tr, det) = (
-            pm.phi[0][0] + pm.phi[1][1],
-            pm.phi[0][0] * pm.phi[1][1] - pm.phi[0][1] * pm.phi[1][0],
-        );
+        // the ω-branches' test functions; a grazing stays on its surface
         let tau = match self.kind {
-            Event::Fold => 1.0 - tr + det,
-            Event::PeriodDoubling => 1.0 + tr + det,
-            _ => p_min - self.surface,
+            Event::Grazing => p_min - self.surface,
+            kind => test_value(kind, pm.phi, p_min, None).unwrap_or(f64::NAN),
         };
         Ok(Value {
             g: [pm.end[0] - x[0], pm.end[1] - x[1]],
