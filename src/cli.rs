@@ -264,13 +264,10 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
 /// Writes the output to `-o FILE` (`-` is standard output) or to standard
 /// output; a file only ever whole (see `export::atomic_write`).
 pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<()> {
-    let output = output.as_ref().filter(|p| p.as_os_str() != "-");
-    match output {
-        Some(path) => export::atomic_write(path, text.as_bytes())
-            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),
-        None => crate::out::stdout(text),
-    }
+    crate::out::emit_with(output, |w| w.write_all(text.as_bytes()))
 }
+
+pub use crate::out::emit_with;
 
 pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<SweepPoint> {
     match which {

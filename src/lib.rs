@@ -5,6 +5,7 @@ pub mod bench;
 pub mod cli;
 pub mod continuation;
 mod lane;
+pub mod map;
 pub mod out;
 pub mod tui;
 pub mod worker;

@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
 use hypoid::cli::{self, CliError, SweepCmd, TraceCmd};
 use hypoid::continuation::{self, BoundariesCmd, ContinueCmd};
+use hypoid::map::{self, MapCmd, MergeCmd};
 use hypoid::tui::TuiOptions;
 
 #[derive(Parser, Debug)]
@@ -35,6 +36,12 @@ enum Command {
     /// Continue the folds, period doublings and grazings of the ω-branches
     /// in a second parameter: boundary curves in the (ω, parameter) plane.
     Boundaries(BoundariesCmd),
+    /// Map over ω and a second parameter: up and down sweeps at every value
+    /// of it, over every core, or in shards for a cluster.
+    Map(MapCmd),
+    /// Join the shards of a map into the map one run writes, checking that
+    /// they are of one map and hold every row once.
+    Merge(MergeCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
     Trace(TraceCmd),
     /// List the embedded presets, or print one (`presets show NAME`).
@@ -92,6 +99,8 @@ fn main() {
         Some(Command::Tui(t)) => explore(t),
         Some(Command::Sweep(c)) => cli::run_sweep(c),
         Some(Command::Trace(c)) => cli::run_trace(c),
+        Some(Command::Map(c)) => map::run_map(c),
+        Some(Command::Merge(c)) => map::run_merge(c),
         Some(Command::Continue(c)) => continuation::run_continue(c),
         Some(Command::Boundaries(c)) => continuation::run_boundaries(c),
         Some(Command::Presets { action }) => cli::run_presets(match action {

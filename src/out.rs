@@ -5,6 +5,7 @@
 
 use crate::cli::CliError;
 use std::io::{ErrorKind, Write};
+use std::path::PathBuf;
 
 /// Writes `text` to standard output. `Ok` also when the reader has gone.
 pub fn stdout(text: &str) -> Result<(), CliError> {
@@ -21,4 +22,25 @@ pub fn stdout(text: &str) -> Result<(), CliError> {
 pub fn stderr(line: &str) {
     let mut err = std::io::stderr().lock();
     let _ = writeln!(err, "{line}");
+}
+
+/// Streams the output to `-o FILE` (`-` is standard output) or to standard
+/// output; a file only ever whole (see `export::atomic_write_with`).
+pub fn emit_with(
+    output: &Option<PathBuf>,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    match output.as_ref().filter(|p| p.as_os_str() != "-") {
+        Some(path) => hypoid_core::export::atomic_write_with(path, fill)
+            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),
+        None => {
+            let mut out = std::io::stdout().lock();
+            match fill(&mut out).and_then(|_| out.flush()) {
+                Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Other(format!(
+                    "cannot write to standard output: {e}"
+                ))),
+                _ => Ok(()),
+            }
+        }
+    }
 }

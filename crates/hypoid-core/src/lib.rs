@@ -29,6 +29,7 @@ mod sweep;
 mod violation;
 
 pub mod export;
+pub mod map;
 pub mod preset;
 
 /// Continuation of periodic orbits in ω or a parameter.

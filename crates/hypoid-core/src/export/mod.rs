@@ -10,9 +10,12 @@ use crate::sweep::trace::Trace;
 use crate::sweep::{Direction, Status, SweepPoint};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
+mod partial;
 mod write;
 
-pub use write::{atomic_write, remove_current_temporary};
+pub use partial::{PartialFile, partial_paths};
+
+pub use write::{atomic_write, atomic_write_with, remove_current_temporary};
 
 /// One output row: a point of one sweep direction. The header is this row's
 /// serialized field names, one column per [`Metric`] among them, so a new
@@ -27,29 +30,38 @@ fn finite(x: f64) -> Option<f64> {
 
 impl Serialize for Row<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        let p = self.0;
-        let ok = p.status == Status::Ok;
-        let mut s = ser.serialize_struct("Row", Metric::ALL.len() + 11)?;
-        s.serialize_field("omega", &p.omega)?;
-        s.serialize_field("direction", &p.direction)?;
-        for &m in Metric::ALL {
-            s.serialize_field(m.name(), &finite(m.of(&p.metrics)))?;
-        }
-        s.serialize_field("impact", &ok.then_some(p.impact))?;
-        s.serialize_field("periods", &p.periods)?;
-        s.serialize_field("period", &p.period)?;
-        s.serialize_field("rhs_evals", &p.work.rhs_evals)?;
-        s.serialize_field("status", &p.status)?;
-        s.serialize_field("solved_by", &p.solved_by)?;
-        s.serialize_field("newton_iterations", &p.newton_iterations)?;
-        s.serialize_field("max_multiplier", &p.floquet.map(|f| f.max_modulus()))?;
-        s.serialize_field("stable", &p.floquet.map(|f| f.stable()))?;
+        let mut s = ser.serialize_struct("Row", POINT_FIELDS)?;
+        point_fields(&mut s, self.0)?;
         s.end()
     }
 }
 
+/// How many fields [`point_fields`] serializes.
+pub(crate) const POINT_FIELDS: usize = Metric::ALL.len() + 11;
+
+/// A point's columns, in the order of `sweep`'s CSV: also the middle of a
+/// map's row.
+pub(crate) fn point_fields<S: SerializeStruct>(s: &mut S, p: &SweepPoint) -> Result<(), S::Error> {
+    let ok = p.status == Status::Ok;
+    s.serialize_field("omega", &p.omega)?;
+    s.serialize_field("direction", &p.direction)?;
+    for &m in Metric::ALL {
+        s.serialize_field(m.name(), &finite(m.of(&p.metrics)))?;
+    }
+    s.serialize_field("impact", &ok.then_some(p.impact))?;
+    s.serialize_field("periods", &p.periods)?;
+    s.serialize_field("period", &p.period)?;
+    s.serialize_field("rhs_evals", &p.work.rhs_evals)?;
+    s.serialize_field("status", &p.status)?;
+    s.serialize_field("solved_by", &p.solved_by)?;
+    s.serialize_field("newton_iterations", &p.newton_iterations)?;
+    s.serialize_field("max_multiplier", &p.floquet.map(|f| f.max_modulus()))?;
+    s.serialize_field("stable", &p.floquet.map(|f| f.stable()))?;
+    Ok(())
+}
+
 /// Rows as CSV text, the header first.
-fn csv_of<T: Serialize>(rows: impl IntoIterator<Item = T>) -> String {
+pub(crate) fn csv_of<T: Serialize>(rows: impl IntoIterator<Item = T>) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
         // Only I/O can fail, and a Vec does not.
@@ -117,8 +129,7 @@ pub fn table(points: &[SweepPoint]) -> String {
         );
         out += &format!("{:>7}  {head}  {head}\n", "ω");
         for (u, d) in up.iter().zip(&down) {
-            let rel = (u.metrics.f_rms - d.metrics.f_rms).abs() / u.metrics.f_rms.abs().max(1e-12);
-            let mark = if rel > 1e-3 || u.impact != d.impact {
+            let mark = if crate::map::differ(u, d) == Some(true) {
                 "<>"
             } else {
                 ""

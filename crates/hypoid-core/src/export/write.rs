@@ -59,6 +59,14 @@ fn remove_stale(dir: &Path, name: &str) {
 }
 
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    atomic_write_with(path, |w| w.write_all(bytes))
+}
+
+/// The same, with the content streamed by `fill`: nothing need be held.
+pub fn atomic_write_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> io::Result<()> {
     // a link is followed: its target is the file replaced
     let target = match fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_symlink() => fs::canonicalize(path)?,
@@ -72,8 +80,8 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
             return Err(io::Error::new(io::ErrorKind::InvalidInput, "is a folder"));
         }
         // a device or a FIFO: written in place, never replaced
-        let mut f = fs::OpenOptions::new().write(true).open(&target)?;
-        return f.write_all(bytes).and_then(|_| f.flush());
+        let mut f = io::BufWriter::new(fs::OpenOptions::new().write(true).open(&target)?);
+        return fill(&mut f).and_then(|_| f.flush());
     }
     let dir = match target.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -88,8 +96,9 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
     let tmp = temporary(&dir, &name, std::process::id());
     writing(Some(&tmp));
     let result = (|| {
-        let mut f = fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
+        let mut w = io::BufWriter::new(fs::File::create(&tmp)?);
+        fill(&mut w)?;
+        let f = w.into_inner().map_err(|e| e.into_error())?;
         if let Some(m) = &existing {
             f.set_permissions(m.permissions())?;
         }

@@ -17,7 +17,7 @@ use control::StepControl;
 use dopri5::{Dense, Step, step};
 
 /// Local error tolerances of the stepper.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Tolerances {
     pub rtol: f64,
     pub atol: f64,

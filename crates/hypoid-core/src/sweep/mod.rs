@@ -113,7 +113,7 @@ pub const MIN_TOL: f64 = 1e-14;
 pub const MAX_TOL: f64 = 1e-3;
 
 /// Everything about a sweep but the model parameters.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SweepSettings {
     pub grid: Grid,
     pub settle: Settle,

@@ -1,0 +1,293 @@
+//! A map's CSV: the text of a row, and reading back which rows a file holds.
+
+use super::{Axis, Map, parse_range};
+use crate::export::{POINT_FIELDS, point_fields};
+use crate::integrate::{State, Work};
+use crate::model::Mode;
+use crate::param::ParamId;
+use crate::sweep::{
+    Direction, Grid, Impact, Metrics, SolvedBy, Status, SweepPoint, grid::MAX_POINTS,
+};
+use serde::ser::{Serialize, SerializeStruct, Serializer};
+use std::io::BufRead;
+
+/// One line of a map: the y value, a point's `sweep` columns, and whether
+/// the two sweeps differ at its ω.
+struct MapLine<'a> {
+    y: ParamId,
+    value: f64,
+    point: &'a SweepPoint,
+    hysteresis: Option<bool>,
+}
+
+impl Serialize for MapLine<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let mut s = ser.serialize_struct("MapLine", POINT_FIELDS + 2)?;
+        s.serialize_field(self.y.name(), &self.value)?;
+        point_fields(&mut s, self.point)?;
+        s.serialize_field("hysteresis", &self.hysteresis)?;
+        s.end()
+    }
+}
+
+fn csv_lines<'a>(lines: impl IntoIterator<Item = MapLine<'a>>, headers: bool) -> String {
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(headers)
+        .from_writer(Vec::new());
+    for l in lines {
+        w.serialize(l).expect("map lines serialize to memory");
+    }
+    let bytes = w.into_inner().expect("an in-memory writer flushes");
+    String::from_utf8(bytes).expect("CSV of numbers and names is UTF-8")
+}
+
+/// The column names of a map over `y`, with the line end.
+pub fn header(y: ParamId) -> String {
+    // the names come from the serializer, so they cannot drift from the rows
+    let placeholder = SweepPoint {
+        index: 0,
+        omega: 1.0,
+        direction: Direction::Up,
+        metrics: Metrics::NAN,
+        impact: Impact::None,
+        periods: 0,
+        period: None,
+        work: Work::default(),
+        status: Status::Ok,
+        end: State {
+            p: 0.0,
+            v: 0.0,
+            mode: Mode::Drive,
+        },
+        solved_by: SolvedBy::March,
+        newton_iterations: 0,
+        floquet: None,
+    };
+    let line = MapLine {
+        y,
+        value: 0.0,
+        point: &placeholder,
+        hysteresis: None,
+    };
+    let text = csv_lines([line], true);
+    let end = text.find('\n').map_or(text.len(), |i| i + 1);
+    text[..end].to_string()
+}
+
+/// The lines of row `r`: the up sweep, then the down sweep, each in its
+/// own order, exactly as `sweep` writes them, between the y value and the
+/// hysteresis flag of the cell.
+fn row_lines<'a>(
+    map: &Map,
+    r: usize,
+    up: &'a [SweepPoint],
+    down: &'a [SweepPoint],
+) -> Vec<MapLine<'a>> {
+    let n = up.len();
+    debug_assert_eq!(n, down.len());
+    let value = map.y.value(r);
+    // up[i] and down[n - 1 - i] are at the same ω
+    let ups = (0..n).map(|i| (&up[i], super::differ(&up[i], &down[n - 1 - i])));
+    let downs = (0..n).map(|j| (&down[j], super::differ(&up[n - 1 - j], &down[j])));
+    ups.chain(downs)
+        .map(|(point, hysteresis)| MapLine {
+            y: map.y.param,
+            value,
+            point,
+            hysteresis,
+        })
+        .collect()
+}
+
+/// Row `r` as CSV lines.
+pub fn row_csv(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> String {
+    csv_lines(row_lines(map, r, up, down), false)
+}
+
+/// Row `r` as JSON objects, each on a line of its own, separated by commas
+/// (the caller puts the comma between rows).
+pub fn row_json(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> String {
+    let objects: Vec<String> = row_lines(map, r, up, down)
+        .iter()
+        .map(|l| serde_json::to_string(l).expect("map lines serialize"))
+        .collect();
+    objects.join(",\n")
+}
+
+/// The JSON document up to its cells: the axes with every value, the
+/// parameters and the settings. The cells and `]}` follow.
+pub fn json_head(map: &Map) -> String {
+    let g = map.settings.grid;
+    let head = serde_json::json!({
+        "program": format!("hypoid {}", env!("CARGO_PKG_VERSION")),
+        "title": map.title,
+        "y": {
+            "name": map.y.param.name(), "from": map.y.from, "to": map.y.to, "step": map.y.step,
+            "values": (0..map.y.len()).map(|i| map.y.value(i)).collect::<Vec<_>>(),
+        },
+        "omega": {
+            "from": g.from, "to": g.to, "step": g.step,
+            "values": g.omegas(Direction::Up),
+        },
+        "params": map.params,
+        "settings": map.settings,
+    });
+    let mut text = serde_json::to_string(&head).expect("the head serializes");
+    text.pop(); // the closing brace: the cells follow
+    text + ",\"cells\":[\n"
+}
+
+/// Lines `start..end` (bytes) of a file that are one row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub y: f64,
+    pub start: u64,
+    pub end: u64,
+    pub lines: usize,
+}
+
+/// What a map file holds, as far as it is whole.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// The `#` lines, without line ends.
+    pub meta: Vec<String>,
+    /// The column names, with the line end.
+    pub header: String,
+    pub axis: Axis,
+    pub grid: Grid,
+    /// The rows whose lines are all there, in file order.
+    pub rows: Vec<Span>,
+    /// Where the whole part ends (bytes).
+    pub complete: u64,
+    /// The row the file ends in the middle of: an interrupted write.
+    pub partial: Option<Span>,
+}
+
+/// The y axis and ω grid a map's `#` lines give.
+fn axes(meta: &[String]) -> Result<(Axis, Grid), String> {
+    let find = |prefix: &str| {
+        meta.iter()
+            .find_map(|l| l.strip_prefix(prefix))
+            .and_then(|rest| rest.split(" (").next())
+            .ok_or_else(|| format!("no `{prefix}` line"))
+    };
+    let axis = Axis::parse(find("# y: ")?)?;
+    let (name, from, to, step) = parse_range(find("# x: ")?)?;
+    let grid = Grid { from, to, step };
+    if name != "omega" || grid.validate().is_err() || axis.from >= axis.to || axis.step <= 0.0 {
+        return Err("the axes in its `#` lines are not valid".into());
+    }
+    if axis.len() > super::MAX_ROWS || grid.len() > MAX_POINTS {
+        return Err("its axes are larger than a map may be".into());
+    }
+    Ok((axis, grid))
+}
+
+/// Reads a map file: its `#` lines, its header and the byte span of every
+/// whole row; a row cut short at the end (a killed writer) is `partial`.
+/// A file that is not a map, or a row short of lines in the middle, is an
+/// error naming the line.
+pub fn read_layout(mut r: impl BufRead) -> Result<Layout, String> {
+    let mut buf = Vec::new();
+    let mut at = 0u64;
+    let mut line_no = 0usize;
+    let mut meta = Vec::new();
+    // the `#` lines and the header: whole lines only
+    let header = loop {
+        buf.clear();
+        let n = r.read_until(b'\n', &mut buf).map_err(|e| e.to_string())?;
+        line_no += 1;
+        if n == 0 || buf.last() != Some(&b'\n') {
+            return Err(format!("line {line_no}: ends before the column names"));
+        }
+        at += n as u64;
+        let text = std::str::from_utf8(&buf)
+            .map_err(|_| format!("line {line_no}: not UTF-8 text"))?
+            .to_string();
+        match text.strip_suffix('\n') {
+            Some(l) if l.starts_with('#') => meta.push(l.to_string()),
+            _ => break text,
+        }
+    };
+    // any version: whether the versions agree is for the reader to judge
+    if !meta
+        .first()
+        .is_some_and(|l| l.starts_with("# hypoid ") && l.ends_with(" map"))
+    {
+        return Err("line 1: not a hypoid map (no `# hypoid … map` line)".into());
+    }
+    let (axis, grid) = axes(&meta).map_err(|e| format!("not a readable map: {e}"))?;
+    let per_row = 2 * grid.len();
+    let mut rows = Vec::new();
+    let mut open: Option<(String, Span)> = None;
+    let mut complete = at;
+    let mut last_whole = true;
+    loop {
+        buf.clear();
+        let n = r.read_until(b'\n', &mut buf).map_err(|e| e.to_string())?;
+        if n == 0 {
+            break;
+        }
+        line_no += 1;
+        let whole = buf.last() == Some(&b'\n');
+        last_whole = whole;
+        let first = buf.split(|&b| b == b',').next().unwrap_or(&[]);
+        let key = String::from_utf8_lossy(first).into_owned();
+        let y = key.parse::<f64>().map_err(|_| {
+            format!(
+                "line {line_no}: `{key}` is not a value of {}",
+                axis.param.name()
+            )
+        })?;
+        let same = matches!(&open, Some((k, s)) if *k == key && s.lines < per_row);
+        if !same {
+            if let Some((k, s)) = open.take() {
+                if s.lines < per_row {
+                    return Err(format!(
+                        "line {}: the row {} = {k} has {} of its {per_row} lines",
+                        line_no - 1,
+                        axis.param.name(),
+                        s.lines
+                    ));
+                }
+                rows.push(s);
+                complete = s.end;
+            }
+            open = Some((
+                key,
+                Span {
+                    y,
+                    start: at,
+                    end: at,
+                    lines: 0,
+                },
+            ));
+        }
+        at += n as u64;
+        if let Some((_, s)) = &mut open {
+            s.end = at;
+            s.lines += 1;
+        }
+        if !whole {
+            break;
+        }
+    }
+    let mut partial = None;
+    if let Some((_, s)) = open {
+        if s.lines == per_row && last_whole {
+            rows.push(s);
+            complete = s.end;
+        } else {
+            partial = Some(s);
+        }
+    }
+    Ok(Layout {
+        meta,
+        header,
+        axis,
+        grid,
+        rows,
+        complete,
+        partial,
+    })
+}

@@ -1,0 +1,60 @@
+//! `hypoid merge`: the shards of one map, checked and joined into the map
+//! one run would have written, byte for byte.
+
+use crate::cli::{CliError, emit_with};
+use clap::Args;
+use hypoid_core::map::{Layout, SHARD_LINE, plan_merge, read_layout};
+use std::fs::File;
+use std::io::{self, BufReader, Read, Seek, SeekFrom, Write};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct MergeCmd {
+    /// The shard files (`hypoid map --shard K/N -o FILE`), in any order.
+    #[arg(required = true, value_name = "SHARD")]
+    pub shards: Vec<PathBuf>,
+    /// Write the map to this file (`-`: standard output); a regular file is
+    /// replaced atomically.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+pub fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
+    let names: Vec<String> = cmd.shards.iter().map(|p| p.display().to_string()).collect();
+    let mut layouts: Vec<Layout> = Vec::new();
+    for (p, name) in cmd.shards.iter().zip(&names) {
+        let f = File::open(p).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
+        let l =
+            read_layout(BufReader::new(f)).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
+        layouts.push(l);
+    }
+    let pieces = plan_merge(&names, &layouts).map_err(CliError::Input)?;
+    let first = &layouts[0];
+    let head: String = first
+        .meta
+        .iter()
+        .filter(|l| !l.starts_with(SHARD_LINE))
+        .map(|l| format!("{l}\n"))
+        .collect::<String>()
+        + &first.header;
+    let copy = |w: &mut dyn Write| -> io::Result<()> {
+        w.write_all(head.as_bytes())?;
+        let mut files = Vec::new();
+        for p in &cmd.shards {
+            files.push(File::open(p)?);
+        }
+        for piece in &pieces {
+            let f = &mut files[piece.file];
+            f.seek(SeekFrom::Start(piece.start))?;
+            let n = io::copy(&mut f.take(piece.end - piece.start), w)?;
+            if n != piece.end - piece.start {
+                return Err(io::Error::new(
+                    io::ErrorKind::UnexpectedEof,
+                    format!("{} changed while it was merged", names[piece.file]),
+                ));
+            }
+        }
+        Ok(())
+    };
+    emit_with(&cmd.output, copy)
+}
