@@ -208,7 +208,7 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     {
         return bad("--kinds: fold, period_doubling or grazing".into());
     }
-    let mut params = preset.params.clone();
+    let params = preset.params.clone();
     for (flag, v) in [("--from", cmd.from), ("--to", cmd.to)] {
         let mut p = params.clone();
         p.set(id, v);
@@ -219,66 +219,26 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
             ));
         }
     }
-    params.set(id, cmd.from);
     let grid = preset.grid;
-    let s = ContinuationSettings {
-        from: grid.from,
-        to: grid.to,
-        max_step: cmd.max_step,
-        ..ContinuationSettings::default()
-    };
-    let (found, _) = branches(
+    let curves = hypoid_core::boundaries(
         &params,
-        ContParam::Omega,
-        1.0,
-        &s,
-        &SweepSettings::default(),
-        &[],
+        id,
+        &cmd.kinds,
+        (cmd.from, cmd.to),
+        (grid.from, grid.to),
+        cmd.max_step,
         &|| false,
     );
-    let along = ContinuationSettings {
-        from: cmd.from,
-        to: cmd.to,
-        initial_step: 0.02,
-        max_step: cmd.max_step,
-        ..ContinuationSettings::default()
-    };
-    let mut curves: Vec<hypoid_core::Boundary> = Vec::new();
-    let mut started: Vec<(Event, f64)> = Vec::new();
-    for b in &found {
-        for e in b.events.iter().filter(|e| cmd.kinds.contains(&e.event)) {
-            // a period-m branch passes its events once per phase copy
-            if started
-                .iter()
-                .any(|(k, w)| *k == e.event && (w - e.mu).abs() < 1e-6)
-            {
-                continue;
-            }
-            started.push((e.event, e.mu));
-            let q = &b.points[e.index];
-            let mut work = hypoid_core::Work::default();
-            let c = hypoid_core::boundary(
-                &params,
-                id,
-                e.event,
-                (q.x, e.mu, q.period),
-                (grid.from, grid.to),
-                &along,
-                &mut work,
-                &|| false,
-            );
-            crate::out::stderr(&format!(
-                "curve {}: {} from ω = {:.6} at {} = {}: {} points, ended: {}",
-                curves.len(),
-                e.event.name(),
-                e.mu,
-                id.name(),
-                cmd.from,
-                c.points.len(),
-                c.end.name()
-            ));
-            curves.push(c);
-        }
+    for (i, c) in curves.iter().enumerate() {
+        let start = c.points.first().map_or(f64::NAN, |p| p.omega);
+        crate::out::stderr(&format!(
+            "curve {i}: {} from ω = {start:.6} at {} = {}: {} points, ended: {}",
+            c.kind.name(),
+            id.name(),
+            cmd.from,
+            c.points.len(),
+            c.end.name()
+        ));
     }
     let text = match cmd.format {
         Format::Json => export::boundaries_json(&curves),

@@ -10,6 +10,7 @@
 //! - `events.rs`: the test functions between neighbouring points.
 
 mod arclength;
+mod boundaries;
 mod corrector;
 mod events;
 mod locate;
@@ -19,6 +20,7 @@ mod two;
 pub use arclength::{ContinuationSettings, continue_from, stable_orbits_at};
 pub use events::{Event, EventAt};
 pub use starts::{Seed, branches};
+pub use boundaries::boundaries;
 pub use two::{Boundary, BoundaryPoint, boundary};
 
 use crate::metric::Metrics;
