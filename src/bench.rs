@@ -39,6 +39,11 @@ pub struct BenchCmd {
     /// events located), one thread.
     #[arg(long = "continue")]
     pub continuation: bool,
+    /// Also time the explorer's map of rk (`M`): a key that changes ζ, as
+    /// the explorer sends it to its worker, until the map's coarse pass,
+    /// its last row and its boundary curves arrive.
+    #[arg(long)]
+    pub map: bool,
 }
 
 pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
@@ -91,6 +96,9 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         if cmd.continuation {
             latency(&preset.params, &s, cmd.repeat.max(1), true);
         }
+    }
+    if cmd.map {
+        map_latency(&cmd.case.preset, cmd.repeat.max(1));
     }
     if cmd.check {
         let mut tight = s.clone();
@@ -167,6 +175,72 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
     let (w_med, w_max) = stats(&mut whole);
     say(format!(
         "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
+    ));
+}
+
+/// The explorer's map: each job a ζ nudge with the rk map shown, its
+/// effects dispatched as the event loop does.
+fn map_latency(preset: &str, repeat: u32) {
+    use crate::tui::app::App;
+    use crate::tui::keys::Action;
+    use crate::tui::rows::Row;
+    use crate::worker::{Report, Worker};
+    let Ok(mut app) = App::load(preset) else {
+        return;
+    };
+    let worker = Worker::spawn();
+    crate::tui::dispatch(&worker, app.restart());
+    let select = |app: &mut App, row: Row| {
+        while app.row() != row {
+            app.update(Action::Down);
+        }
+    };
+    select(&mut app, Row::Param(hypoid_core::ParamId::Rk));
+    crate::tui::dispatch(&worker, app.update(Action::Map));
+    select(&mut app, Row::Param(hypoid_core::ParamId::Zeta));
+    let (mut coarse, mut whole, mut curves) = (Vec::new(), Vec::new(), Vec::new());
+    let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
+    for k in 0..repeat {
+        let key = if k % 2 == 0 {
+            Action::Right
+        } else {
+            Action::Left
+        };
+        let effects = app.update(key);
+        let t0 = Instant::now();
+        crate::tui::dispatch(&worker, effects);
+        let g = app.map_generation;
+        let want = crate::tui::app::fill_order(crate::tui::rows::MAP_ROWS).1;
+        let mut rows = 0;
+        loop {
+            match worker.reports().recv() {
+                Ok(Report::MapRow { generation, .. }) if generation == g => {
+                    rows += 1;
+                    if rows == want {
+                        coarse.push(ms(t0));
+                    }
+                }
+                Ok(Report::MapDone { generation, .. }) if generation == g => whole.push(ms(t0)),
+                Ok(Report::MapBoundaries { generation, .. }) if generation == g => {
+                    curves.push(ms(t0));
+                    break;
+                }
+                Ok(r) => {
+                    app.on_report(r);
+                }
+                Err(_) => return,
+            }
+        }
+    }
+    let med = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v[v.len() / 2], v[v.len() - 1])
+    };
+    let ((c, c_max), (w, w_max), (b, b_max)) =
+        (med(&mut coarse), med(&mut whole), med(&mut curves));
+    say(format!(
+        "map           rk × ω, {} rows: coarse pass {c:.0} ms median, {c_max:.0} ms max; whole map {w:.0} ms median ({w_max:.0} max); with boundary curves {b:.0} ms median ({b_max:.0} max), over {repeat} keys",
+        crate::tui::rows::MAP_ROWS
     ));
 }
 

@@ -2,7 +2,7 @@
 //! the cores of one machine or in shards across a cluster.
 
 mod merge;
-mod pool;
+pub(crate) mod pool;
 mod sink;
 
 pub use merge::{MergeCmd, run_merge};
@@ -106,6 +106,9 @@ pub fn build(cmd: &MapCmd) -> Result<Map, CliError> {
         settings,
         y: cmd.y,
     };
+    map.y
+        .validate(&map.params)
+        .map_err(|e| CliError::Input(format!("--y {e}")))?;
     map.validate().map_err(CliError::Input)?;
     Ok(map)
 }
@@ -161,7 +164,11 @@ pub fn run_map(cmd: &MapCmd) -> Result<(), CliError> {
     let mut failed = 0;
     let mut error = None;
     let mut first = done == 0;
-    pool::solve_rows(&map, &rows[done..], threads, &mut |r, (up, down)| {
+    pool::solve_rows(&map, &rows[done..], threads, &|| false, &mut |r,
+                                                                    (
+        up,
+        down,
+    )| {
         failed += up
             .iter()
             .chain(&down)

@@ -21,11 +21,13 @@ const AHEAD: usize = 2;
 type Row = (Vec<SweepPoint>, Vec<SweepPoint>);
 
 /// Solves `rows` of `map` on `threads` threads and hands each whole row to
-/// `write` in the order given; `write` may stop the run.
+/// `write` in the order given; `write` may stop the run, and `cancel` too
+/// (asked every period).
 pub fn solve_rows(
     map: &Map,
     rows: &[usize],
     threads: usize,
+    cancel: &(dyn Fn() -> bool + Sync),
     write: &mut dyn FnMut(usize, Row) -> ControlFlow<()>,
 ) {
     let tasks = rows.len() * 2;
@@ -36,10 +38,14 @@ pub fn solve_rows(
     let window = AHEAD * threads;
     let (tx, rx) = mpsc::channel::<(usize, Option<Vec<SweepPoint>>)>();
     std::thread::scope(|s| {
-        for _ in 0..threads {
+        for i in 0..threads {
             let tx = tx.clone();
             let (next, stop, written) = (&next, &stop, &written);
-            s.spawn(move || {
+            let stopped = move || stop.load(Ordering::Relaxed) || cancel();
+            // named as the explorer's solver threads, whose panics are caught
+            let named = std::thread::Builder::new()
+                .name(format!("{}-map-{i}", crate::worker::THREAD_PREFIX));
+            let spawned = named.spawn_scoped(s, move || {
                 loop {
                     let t = next.fetch_add(1, Ordering::SeqCst);
                     if t >= tasks {
@@ -49,11 +55,11 @@ pub fn solve_rows(
                     {
                         let (lock, wake) = written;
                         let mut w = lock.lock().unwrap_or_else(|e| e.into_inner());
-                        while pos >= *w + window && !stop.load(Ordering::SeqCst) {
+                        while pos >= *w + window && !stopped() {
                             w = wake.wait(w).unwrap_or_else(|e| e.into_inner());
                         }
                     }
-                    if stop.load(Ordering::SeqCst) {
+                    if stopped() {
                         break;
                     }
                     let dir = if t % 2 == 0 {
@@ -61,12 +67,16 @@ pub fn solve_rows(
                     } else {
                         Direction::Down
                     };
-                    let pts = map.solve(rows[pos], dir, &|| stop.load(Ordering::Relaxed));
+                    let pts = map.solve(rows[pos], dir, &stopped);
                     if tx.send((t, pts)).is_err() {
                         break;
                     }
                 }
             });
+            if spawned.is_err() {
+                // no thread to be had: those that started do the work
+                break;
+            }
         }
         drop(tx);
         let mut pending: BTreeMap<usize, [Option<Vec<SweepPoint>>; 2]> = BTreeMap::new();

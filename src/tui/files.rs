@@ -1,8 +1,10 @@
 //! What the explorer writes when asked: the current case as a RON preset
-//! (`s`) and the main curve's sweeps as CSV (`e`), each atomically.
+//! (`s`), the main curve's sweeps as CSV (`e`) and, in map view, the map
+//! (`e`), each atomically.
 
 use super::rows::Setup;
 use hypoid_core::export;
+use hypoid_core::map::Map;
 use hypoid_core::{Preset, SweepPoint};
 use std::path::{Path, PathBuf};
 
@@ -37,6 +39,18 @@ pub fn save_preset(
 pub fn export_csv(dir: &Path, preset_name: &str, points: &[SweepPoint]) -> Result<PathBuf, String> {
     let path = dir.join(format!("{}-sweep.csv", stem(preset_name)));
     export::atomic_write(&path, export::csv(points).as_bytes())
+        .map(|()| path.clone())
+        .map_err(|e| format!("cannot export {}: {e}", path.display()))
+}
+
+/// Writes a map's CSV as `<stem>-map-<y>.csv` in `dir`.
+pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: &str) -> Result<PathBuf, String> {
+    let path = dir.join(format!(
+        "{}-map-{}.csv",
+        stem(preset_name),
+        map.y.param.name()
+    ));
+    export::atomic_write(&path, text.as_bytes())
         .map(|()| path.clone())
         .map_err(|e| format!("cannot export {}: {e}", path.display()))
 }

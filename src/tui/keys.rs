@@ -30,6 +30,8 @@ pub enum Action {
     Ltv,
     Continuation,
     Orbits,
+    /// The map of the selected parameter against ω.
+    Map,
     /// Ctrl-Z: give the terminal back and stop until `fg`.
     Suspend,
 }
@@ -111,11 +113,12 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('b')], "b", Action::Branch, "trace the up / down branch", None),
     b(Mode::Normal, &[Char('p')], "p", Action::Picker, "pick a preset", Some("presets")),
     b(Mode::Normal, &[Char('s')], "s", Action::Save, "save as a RON preset", Some("save")),
-    b(Mode::Normal, &[Char('e')], "e", Action::Export, "export the sweep as CSV", Some("csv")),
+    b(Mode::Normal, &[Char('e')], "e", Action::Export, "export sweep or map (CSV)", Some("csv")),
     b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin / unpin the curve", Some("pin")),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
+    b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),

@@ -2,8 +2,9 @@
 //! text changes it, and whether it differs from the preset. Every change is
 //! checked with the core's validation before it is accepted.
 
+use hypoid_core::map::Axis;
 use hypoid_core::names::Named;
-use hypoid_core::{Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
+use hypoid_core::{Bound, Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
 
 /// Everything the panel edits: the case, the sweep, and what is plotted.
 #[derive(Clone, Debug, PartialEq)]
@@ -12,6 +13,49 @@ pub struct Setup {
     pub settings: SweepSettings,
     /// What the chart plots.
     pub metric: Metric,
+    /// The map's y axis, while the map is shown.
+    pub map: Option<MapRange>,
+}
+
+/// Rows of the explorer's map.
+pub const MAP_ROWS: usize = 32;
+
+/// The y axis of the explorer's map: a parameter over a range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapRange {
+    pub param: ParamId,
+    pub from: f64,
+    pub to: f64,
+}
+
+impl MapRange {
+    /// The default: the parameter's valid range around its value `v`.
+    pub fn around(param: ParamId, v: f64) -> MapRange {
+        let spec = param.spec();
+        let (from, to) = match spec.bound {
+            Bound::Above(b) | Bound::AtLeast(b) => {
+                let span = (v - b).abs().max(20.0 * spec.step);
+                (b + span / 4.0, b + 2.0 * span)
+            }
+            Bound::AbsBelow(b) => ((v - 0.2 * b).max(-0.9 * b), (v + 0.2 * b).min(0.9 * b)),
+            Bound::Finite => (v - 0.5, v + 0.5),
+        };
+        MapRange {
+            param,
+            from: tidy(from),
+            to: tidy(to),
+        }
+    }
+
+    /// The rows' values: `MAP_ROWS` of them, both ends included.
+    pub fn axis(&self) -> Axis {
+        Axis {
+            param: self.param,
+            from: self.from,
+            to: self.to,
+            step: (self.to - self.from) / (MAP_ROWS - 1) as f64,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -24,6 +68,9 @@ pub enum Row {
     Settle,
     Measure,
     Metric,
+    /// The map's y range.
+    MapFrom,
+    MapTo,
 }
 
 /// The rows, in panel order.
@@ -38,6 +85,13 @@ pub fn all() -> Vec<Row> {
         Row::Measure,
         Row::Metric,
     ]);
+    rows
+}
+
+/// The rows while the map is shown: its y range too.
+pub fn with_map() -> Vec<Row> {
+    let mut rows = all();
+    rows.extend([Row::MapFrom, Row::MapTo]);
     rows
 }
 
@@ -64,11 +118,19 @@ fn settle_count(s: Settle) -> f64 {
 pub fn check(s: &Setup) -> Result<(), String> {
     let mut errs = s.params.validate().err().unwrap_or_default();
     errs.extend(s.settings.validate().err().unwrap_or_default());
-    if errs.is_empty() {
-        Ok(())
-    } else {
-        Err(Violation::joined(&errs))
+    if !errs.is_empty() {
+        return Err(Violation::joined(&errs));
     }
+    match s.map {
+        Some(m) => m.axis().validate(&s.params),
+        None => Ok(()),
+    }
+}
+
+/// A value of parameter `p` as shown.
+fn param_text(p: ParamId, v: f64) -> String {
+    let v = num(v);
+    if p.spec().angle { format!("{v}π") } else { v }
 }
 
 impl Row {
@@ -82,6 +144,8 @@ impl Row {
             Row::Settle => "settle",
             Row::Measure => "measure",
             Row::Metric => "plot",
+            Row::MapFrom => "map from",
+            Row::MapTo => "map to",
         }
     }
 
@@ -90,10 +154,14 @@ impl Row {
         let g = &s.settings.grid;
         match self {
             Row::Model => s.params.model.name().into(),
-            Row::Param(p) => {
-                let v = num(s.params.get(p));
-                if p.spec().angle { format!("{v}π") } else { v }
-            }
+            Row::Param(p) => param_text(p, s.params.get(p)),
+            Row::MapFrom | Row::MapTo => match s.map {
+                Some(m) => {
+                    let v = if self == Row::MapFrom { m.from } else { m.to };
+                    format!("{} {}", m.param.spec().label, param_text(m.param, v))
+                }
+                None => "-".into(),
+            },
             Row::From => num(g.from),
             Row::To => num(g.to),
             Row::Step => num(g.step),
@@ -116,6 +184,8 @@ impl Row {
             },
             Row::Measure => s.settings.measure.to_string(),
             Row::Metric => s.metric.name().into(),
+            Row::MapFrom => s.map.map_or(String::new(), |m| num(m.from)),
+            Row::MapTo => s.map.map_or(String::new(), |m| num(m.to)),
             _ => self.value(s),
         }
     }
@@ -135,6 +205,7 @@ impl Row {
             Row::Settle => 10.0,
             Row::Param(p) => p.spec().step,
             Row::From | Row::To => 0.1,
+            Row::MapFrom | Row::MapTo => 0.05,
             Row::Step => 0.005,
         }
     }
@@ -186,6 +257,16 @@ impl Row {
                 out.metric = Metric::ALL[cycle(i.unwrap_or(0), Metric::ALL.len())];
             }
             Row::Param(p) => out.params.set(p, tidy(s.params.get(p) + delta)),
+            Row::MapFrom | Row::MapTo => {
+                if let Some(m) = out.map.as_mut() {
+                    let end = if self == Row::MapFrom {
+                        &mut m.from
+                    } else {
+                        &mut m.to
+                    };
+                    *end = tidy(*end + delta);
+                }
+            }
             Row::From => out.settings.grid.from = tidy(s.settings.grid.from + delta),
             Row::To => out.settings.grid.to = tidy(s.settings.grid.to + delta),
             Row::Step => out.settings.grid.step = tidy(s.settings.grid.step + delta),
@@ -221,6 +302,16 @@ impl Row {
         match self {
             Row::Model => out.params.set_text("model", t)?,
             Row::Param(p) => out.params.set(p, number()?),
+            Row::MapFrom | Row::MapTo => {
+                let v = number()?;
+                if let Some(m) = out.map.as_mut() {
+                    *(if self == Row::MapFrom {
+                        &mut m.from
+                    } else {
+                        &mut m.to
+                    }) = v;
+                }
+            }
             Row::From => out.settings.grid.from = number()?,
             Row::To => out.settings.grid.to = number()?,
             Row::Step => out.settings.grid.step = number()?,
@@ -253,12 +344,19 @@ impl Row {
             Row::Settle => out.settings.settle = og.settle,
             Row::Measure => out.settings.measure = og.measure,
             Row::Metric => out.metric = original.metric,
+            // the default range around the value
+            Row::MapFrom | Row::MapTo => {
+                out.map = s
+                    .map
+                    .map(|m| MapRange::around(m.param, s.params.get(m.param)))
+            }
         }
         out
     }
 
+    /// Whether the row differs from the preset (the map's range is not of it).
     pub fn changed(self, s: &Setup, original: &Setup) -> bool {
-        self.value(s) != self.value(original)
+        !matches!(self, Row::MapFrom | Row::MapTo) && self.value(s) != self.value(original)
     }
 }
 
@@ -271,6 +369,7 @@ mod tests {
             params: Params::default(),
             settings: SweepSettings::default(),
             metric: Metric::FRms,
+            map: None,
         }
     }
 

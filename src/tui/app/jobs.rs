@@ -51,7 +51,8 @@ impl App {
         } else {
             None
         };
-        std::iter::once(sweep).chain(branches).collect()
+        let map = if rerun_main { self.map_job() } else { None };
+        std::iter::once(sweep).chain(branches).chain(map).collect()
     }
 
     /// A trace at the cursor on the chosen branch, once its point is solved.
@@ -84,6 +85,23 @@ impl App {
     /// screen changed (stale reports change nothing).
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
         match report {
+            Report::MapRow {
+                generation,
+                row,
+                up,
+                down,
+            } => (
+                Vec::new(),
+                self.on_map_row(generation, row, super::MapRow { up, down }),
+            ),
+            Report::MapDone {
+                generation,
+                coarse_ms,
+                done_ms,
+            } => (Vec::new(), self.on_map_done(generation, coarse_ms, done_ms)),
+            Report::MapBoundaries { generation, result } => {
+                (Vec::new(), self.on_map_boundaries(generation, result))
+            }
             Report::Strobe { generation, result } => {
                 (Vec::new(), self.on_strobe(generation, result))
             }

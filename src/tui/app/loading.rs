@@ -17,6 +17,7 @@ fn setup_of(preset: &Preset) -> Setup {
             ..SweepSettings::default()
         },
         metric: Metric::FRms,
+        map: None,
     }
 }
 
@@ -48,6 +49,8 @@ impl App {
             show_ltv: false,
             continuation: super::Continuation::Hidden,
             orbits: super::Orbits::Hidden,
+            map_view: None,
+            map_generation: 0,
             progress: Default::default(),
             trace: TraceState::Empty,
             trace_generation: 0,
@@ -67,6 +70,11 @@ impl App {
         self.preset_name = name;
         self.original = setup_of(&preset);
         self.setup = self.original.clone();
+        // (the map, if shown, is of the old case)
+        self.map_view = None;
+        self.rows = rows::all();
+        self.steps.truncate(self.rows.len());
+        self.selected = self.selected.min(self.rows.len() - 1);
         self.show_ltv = preset.compare_ltv;
         let grid = self.setup.settings.grid;
         let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);

@@ -8,6 +8,7 @@ mod continuation;
 mod editor;
 mod jobs;
 mod loading;
+mod map;
 mod orbits;
 
 use loading::nearest_index;
@@ -18,11 +19,12 @@ use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
-use crate::worker::{ContinuationJob, Curve, StrobeJob, SweepJob, TraceJob};
+use crate::worker::{ContinuationJob, Curve, MapJob, StrobeJob, SweepJob, TraceJob};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
+pub use map::{MapRow, MapView, fill_order};
 pub use orbits::Orbits;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
@@ -38,6 +40,7 @@ pub enum Effect {
     Trace(TraceJob),
     Continuation(ContinuationJob),
     Strobe(StrobeJob),
+    Map(MapJob),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,6 +90,9 @@ pub struct App {
     pub continuation: Continuation,
     /// The chart shows the orbit diagram instead of the response.
     pub orbits: Orbits,
+    /// The map view's rows, while `setup.map` is set.
+    pub map_view: Option<MapView>,
+    pub map_generation: u64,
     progress: Board,
     pub trace: TraceState,
     pub trace_generation: u64,
@@ -242,6 +248,9 @@ impl App {
         match action {
             Action::Quit => self.quit = true,
             Action::Help => self.help = true,
+            Action::Up | Action::Down if self.focus == Focus::Chart && self.map_shown() => {
+                return self.move_map_cursor(if action == Action::Up { 1 } else { -1 });
+            }
             Action::Up => self.selected = (self.selected + n_rows - 1) % n_rows,
             Action::Down => self.selected = (self.selected + 1) % n_rows,
             Action::Left | Action::Right => {
@@ -287,6 +296,7 @@ impl App {
                 self.picker = Some(Picker::open(Path::new("presets"), &self.preset_name))
             }
             Action::Save => self.save(),
+            Action::Export if self.map_shown() => self.export_map(),
             Action::Export => self.export(),
             Action::Pin => {
                 if self.pinned.take().is_some() {
@@ -300,6 +310,7 @@ impl App {
             }
             Action::Continuation => return self.toggle_continuation(),
             Action::Orbits => return self.toggle_orbits(),
+            Action::Map => return self.toggle_map(),
             Action::Suspend => self.suspend = true,
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
@@ -346,7 +357,9 @@ impl App {
                 self.setup.params.model.name()
             ));
         }
-        if row.resweeps(&self.setup) {
+        if matches!(row, Row::MapFrom | Row::MapTo) {
+            self.map_job().into_iter().collect()
+        } else if row.resweeps(&self.setup) {
             self.restart()
         } else {
             Vec::new()

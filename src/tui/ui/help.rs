@@ -1,5 +1,5 @@
 //! The help overlay: every binding of the key table, grouped by mode, in two
-//! columns so that it fits an 80×24 terminal.
+//! columns the lines flow through, so that it fits an 80×24 terminal.
 
 use super::super::app::App;
 use super::super::keys::{Action, BINDINGS, Binding, Mode};
@@ -53,22 +53,35 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, _app: &App, theme: &Theme) {
-    let left = section(Mode::Normal, theme);
-    let mut right = Vec::new();
-    for mode in [Mode::Edit, Mode::Picker] {
-        right.extend(section(mode, theme));
-        right.push(Line::raw(""));
-    }
-    // (no blank line before the symbols: the help fits 80×24)
-    right.extend(section(Mode::Help, theme));
-    right.extend(symbols(theme));
-    right.push(Line::styled("Ctrl-C quits from anywhere", theme.dim));
+    let mut sections: Vec<Vec<Line<'static>>> =
+        [Mode::Normal, Mode::Edit, Mode::Picker, Mode::Help]
+            .into_iter()
+            .map(|m| section(m, theme))
+            .collect();
+    sections.push(symbols(theme));
+    let mut footer = vec![Line::styled("Ctrl-C quits from anywhere", theme.dim)];
     for b in BINDINGS.iter().filter(|b| b.action == Action::Suspend) {
-        right.push(Line::from(vec![
+        footer.push(Line::from(vec![
             Span::styled(format!(" {:<9} ", b.label), theme.key),
             Span::raw(b.what),
         ]));
     }
+    sections.push(footer);
+    // two columns, the lines flowing from the left one into the right one;
+    // blank lines between the sections where there is room for them
+    let rows = area.height.saturating_sub(2) as usize;
+    let total: usize = sections.iter().map(Vec::len).sum();
+    let blanks = total + sections.len() - 1 <= 2 * rows;
+    let mut lines = Vec::new();
+    for (i, s) in sections.into_iter().enumerate() {
+        if i > 0 && blanks {
+            lines.push(Line::raw(""));
+        }
+        lines.extend(s);
+    }
+    let per_column = lines.len().div_ceil(2).max(lines.len().min(rows));
+    let right = lines.split_off(per_column.min(lines.len()));
+    let left = lines;
     let height = left.len().max(right.len()) as u16 + 2;
     let rect = centered(area, 78, height);
     let block = Block::bordered()

@@ -12,6 +12,7 @@
 mod axis;
 mod chart;
 mod help;
+pub mod map;
 mod orbits;
 mod params;
 mod picker;
@@ -44,7 +45,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         let [chart_area, trace_area] =
             Layout::vertical([Constraint::Percentage(60), Constraint::Fill(1)]).areas(right);
         params::render(frame, params_area, app, theme);
-        if app.orbits_shown() {
+        if app.map_shown() {
+            map::render(frame, chart_area, app, theme);
+        } else if app.orbits_shown() {
             orbits::render(frame, chart_area, app, theme);
         } else {
             chart::render(frame, chart_area, app, theme);

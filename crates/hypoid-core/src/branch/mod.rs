@@ -18,9 +18,9 @@ mod starts;
 mod two;
 
 pub use arclength::{ContinuationSettings, continue_from, stable_orbits_at};
+pub use boundaries::boundaries;
 pub use events::{Event, EventAt};
 pub use starts::{Seed, branches};
-pub use boundaries::boundaries;
 pub use two::{Boundary, BoundaryPoint, boundary};
 
 use crate::metric::Metrics;

@@ -103,6 +103,12 @@ impl Axis {
         (i >= 0.0 && (i as usize) < self.len() && self.value(i as usize) == y).then_some(i as usize)
     }
 
+    /// The row nearest to `y`.
+    pub fn nearest_row(&self, y: f64) -> usize {
+        let i = ((y - self.from) / self.step).round();
+        (i.max(0.0) as usize).min(self.len() - 1)
+    }
+
     /// `rk=0.25:2:0.05`, as it parses back.
     pub fn spec(&self) -> String {
         format!(
@@ -120,25 +126,25 @@ impl Axis {
         let name = self.param.name();
         if self.from >= self.to {
             return Err(format!(
-                "--y {}: from {} must be below to {}",
+                "{}: from {} must be below to {}",
                 self.spec(),
                 self.from,
                 self.to
             ));
         }
         if self.step <= 0.0 {
-            return Err(format!("--y {}: step must be > 0", self.spec()));
+            return Err(format!("{}: step must be > 0", self.spec()));
         }
         let rows = (self.to - self.from) / self.step + 1.0;
         if rows > MAX_ROWS as f64 {
             return Err(format!(
-                "--y {}: {rows:.0} rows, more than the limit of {MAX_ROWS} (raise the step)",
+                "{}: {rows:.0} rows, more than the limit of {MAX_ROWS} (raise the step)",
                 self.spec()
             ));
         }
         if !self.param.used_by(params.model) {
             return Err(format!(
-                "--y {}: the {} model ignores {name}, so every row would be the same",
+                "{}: the {} model ignores {name}, so every row would be the same",
                 self.spec(),
                 crate::names::Named::name(params.model)
             ));
@@ -147,7 +153,7 @@ impl Axis {
             let mut p = params.clone();
             p.set(self.param, v);
             if let Err(e) = p.validate() {
-                return Err(format!("--y {}: {}", self.spec(), Violation::joined(&e)));
+                return Err(format!("{}: {}", self.spec(), Violation::joined(&e)));
             }
         }
         Ok(())

@@ -7,14 +7,16 @@
 //! with its generation so that the receiver can drop stale ones. Panics inside a job are caught and
 //! reported as [`Report::Failed`]: the threads survive them.
 
+mod map;
+
 use crate::lane::Lane;
 use crossbeam_channel::{Receiver, Sender, unbounded};
 use hypoid_core::Params;
 use hypoid_core::State;
 use hypoid_core::names::Named;
 use hypoid_core::{
-    self as core, Branch, ContParam, ContinuationSettings, Direction, SweepPoint, SweepSettings,
-    branches,
+    self as core, Boundary, Branch, ContParam, ContinuationSettings, Direction, SweepPoint,
+    SweepSettings, branches,
 };
 use hypoid_core::{Trace, strobe, trace};
 use std::ops::ControlFlow;
@@ -88,6 +90,16 @@ pub struct StrobeJob {
     pub points: Vec<SweepPoint>,
 }
 
+/// The explorer's map: rows solved in `order`, the first `coarse` of them
+/// the coarse pass, then the boundary curves over the map's y range.
+#[derive(Clone, Debug)]
+pub struct MapJob {
+    pub generation: u64,
+    pub map: hypoid_core::map::Map,
+    pub order: Vec<usize>,
+    pub coarse: usize,
+}
+
 /// Stroboscopic points at most per steady state in the orbit diagram.
 pub const STROBE_POINTS: usize = 64;
 
@@ -130,6 +142,21 @@ pub enum Report {
         generation: u64,
         result: Result<Vec<Strobe>, String>,
     },
+    MapRow {
+        generation: u64,
+        row: usize,
+        up: Vec<SweepPoint>,
+        down: Vec<SweepPoint>,
+    },
+    MapDone {
+        generation: u64,
+        coarse_ms: u64,
+        done_ms: u64,
+    },
+    MapBoundaries {
+        generation: u64,
+        result: Result<Vec<Boundary>, String>,
+    },
 }
 
 /// Handle to the solver threads. Dropping it stops them.
@@ -139,6 +166,7 @@ pub struct Worker {
     traces: Arc<Lane<TraceJob>>,
     continuations: Arc<Lane<ContinuationJob>>,
     strobes: Arc<Lane<StrobeJob>>,
+    maps: Arc<Lane<MapJob>>,
     reports: Receiver<Report>,
 }
 
@@ -183,15 +211,24 @@ impl Worker {
             serve(&lane, |g, job, stale| continuation_job(g, job, stale, &out))
         });
         let strobes: Arc<Lane<StrobeJob>> = Arc::default();
-        let lane = strobes.clone();
+        let (lane, out) = (strobes.clone(), report_tx.clone());
         spawn_thread("strobe".into(), move || {
-            serve(&lane, |g, job, stale| strobe_job(g, job, stale, &report_tx))
+            serve(&lane, |g, job, stale| strobe_job(g, job, stale, &out))
+        });
+        let maps: Arc<Lane<MapJob>> = Arc::default();
+        let lane = maps.clone();
+        spawn_thread("map".into(), move || {
+            // (its own loop: the map's threads need a check they can share)
+            while let Some((g, job)) = lane.take() {
+                map::run(g, job, &|| !lane.is_current(g), &report_tx);
+            }
         });
         Worker {
             sweeps,
             traces,
             continuations,
             strobes,
+            maps,
             reports,
         }
     }
@@ -215,6 +252,10 @@ impl Worker {
         self.strobes.submit(job.generation, job);
     }
 
+    pub fn submit_map(&self, job: MapJob) {
+        self.maps.submit(job.generation, job);
+    }
+
     pub fn reports(&self) -> &Receiver<Report> {
         &self.reports
     }
@@ -228,10 +269,11 @@ impl Drop for Worker {
         self.traces.close();
         self.continuations.close();
         self.strobes.close();
+        self.maps.close();
     }
 }
 
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     payload
         .downcast_ref::<&str>()
         .map(|s| s.to_string())
