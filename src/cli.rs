@@ -166,44 +166,6 @@ pub struct SweepCmd {
     pub output: Option<PathBuf>,
 }
 
-#[derive(Args, Debug)]
-pub struct TraceCmd {
-    #[command(flatten)]
-    pub case: CaseArgs,
-    #[command(flatten)]
-    pub solve: SolveArgs,
-    /// Excitation frequency ω (dimensionless).
-    #[arg(long, allow_negative_numbers = true)]
-    pub omega: f64,
-    /// Periods to record after settling (1 to 100000).
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100_000))]
-    pub periods: u32,
-    /// Samples per period, 1 to 100000 (switching points are added); at most
-    /// 10 million samples in all.
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000))]
-    pub samples: u32,
-    /// Reach ω along a sweep (`up` from the grid's lowest ω, `down` from its
-    /// highest) instead of settling from rest: picks a branch where the
-    /// response is multi-valued.
-    #[arg(long, value_parser = named::<Direction>)]
-    pub branch: Option<Direction>,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    /// Output format.
-    #[arg(long, short = 'f', value_enum, default_value = "csv")]
-    pub format: TraceFormat,
-    /// Write to this file instead of standard output (`-`: standard output);
-    /// a regular file is replaced atomically, a device written in place.
-    #[arg(long, short = 'o')]
-    pub output: Option<PathBuf>,
-}
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TraceFormat {
-    Csv,
-    Json,
-}
-
 /// The preset with `--set` overrides applied, validated.
 pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
     let (name, mut preset) =
@@ -281,9 +243,6 @@ pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<Swe
     }
 }
 
-/// Most samples one trace may hold (about 320 MB of t, p, v, F).
-const MAX_TRACE_SAMPLES: u64 = 10_000_000;
-
 /// Most strobe points per steady state.
 const MAX_STROBE: usize = 1000;
 
@@ -336,78 +295,6 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
         ));
     }
     Ok(())
-}
-
-pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
-    let (_, preset) = load_case(&cmd.case)?;
-    if !(cmd.omega.is_finite() && cmd.omega > 0.0) {
-        return Err(CliError::Input(format!(
-            "--omega {}: must be > 0",
-            cmd.omega
-        )));
-    }
-    let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
-    // the samples are held in memory before they are written
-    let total = u64::from(cmd.periods) * u64::from(cmd.samples);
-    if total > MAX_TRACE_SAMPLES {
-        return Err(CliError::Input(format!(
-            "--periods {} × --samples {} = {total} samples, more than the limit of {MAX_TRACE_SAMPLES}",
-            cmd.periods, cmd.samples
-        )));
-    }
-    let start = match cmd.branch {
-        None => None,
-        Some(dir) => {
-            // sweep the grid part that leads to ω, then continue from its end
-            let g = &mut s.grid;
-            match dir {
-                Direction::Up => g.to = cmd.omega,
-                Direction::Down => g.from = cmd.omega,
-            }
-            if g.from >= g.to {
-                return Err(CliError::Input(format!(
-                    "--omega {} lies outside the grid for --branch {}",
-                    cmd.omega,
-                    dir.name()
-                )));
-            }
-            let pts = core::collect(&preset.params, &s, dir);
-            let last = pts.last().filter(|p| p.status == Status::Ok);
-            last.map(|p| p.end)
-        }
-    };
-    let (point, tr) = core::trace(
-        &preset.params,
-        &s,
-        cmd.omega,
-        start,
-        cmd.periods,
-        cmd.samples as usize,
-        &|| false,
-    )
-    .map_err(|st| {
-        CliError::Other(format!(
-            "ω = {}: the solution failed ({})",
-            cmd.omega,
-            st.name()
-        ))
-    })?;
-    crate::out::stderr(&format!(
-        "ω = {}: impact {}, period {}, F rms {:.6}, p min {:.6}",
-        cmd.omega,
-        point.impact.name(),
-        point
-            .period
-            .map(|m| m.to_string())
-            .unwrap_or_else(|| "none found".into()),
-        point.metrics.f_rms,
-        point.metrics.p_min
-    ));
-    let text = match cmd.format {
-        TraceFormat::Csv => export::trace_csv(&tr),
-        TraceFormat::Json => export::trace_json(&tr),
-    };
-    emit(&cmd.output, &text)
 }
 
 pub fn run_presets(show: Option<&str>) -> Result<()> {

@@ -7,5 +7,6 @@ pub mod continuation;
 mod lane;
 pub mod map;
 pub mod out;
+pub mod trace;
 pub mod tui;
 pub mod worker;

@@ -3,9 +3,10 @@
 
 use clap::{Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
-use hypoid::cli::{self, CliError, SweepCmd, TraceCmd};
+use hypoid::cli::{self, CliError, SweepCmd};
 use hypoid::continuation::{self, BoundariesCmd, ContinueCmd};
 use hypoid::map::{self, MapCmd, MergeCmd};
+use hypoid::trace::{self as trace_cmd, TraceCmd};
 use hypoid::tui::TuiOptions;
 
 #[derive(Parser, Debug)]
@@ -98,7 +99,7 @@ fn main() {
         None => explore(&cli.tui),
         Some(Command::Tui(t)) => explore(t),
         Some(Command::Sweep(c)) => cli::run_sweep(c),
-        Some(Command::Trace(c)) => cli::run_trace(c),
+        Some(Command::Trace(c)) => trace_cmd::run_trace(c),
         Some(Command::Map(c)) => map::run_map(c),
         Some(Command::Merge(c)) => map::run_merge(c),
         Some(Command::Continue(c)) => continuation::run_continue(c),
