@@ -155,6 +155,11 @@ pub struct SweepCmd {
     /// sweeps side by side (table).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
+    /// CSV: begin with `# key: value` lines saying what made it (program,
+    /// preset, every parameter, grid, method, tolerances); JSON always
+    /// carries them as `meta`. pandas reads it with `comment="#"`.
+    #[arg(long)]
+    pub meta: bool,
     /// Write the orbit diagram instead: the stroboscopic points p(kT),
     /// v(kT) of every steady state, one row each (its m points for a
     /// period-m orbit, N where no period was found; N ≤ 1000).
@@ -164,6 +169,11 @@ pub struct SweepCmd {
     /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
+}
+
+/// CSV text, after the `# key: value` lines of `meta` when asked.
+pub fn csv_with(meta: &export::Meta, on: bool, csv: String) -> String {
+    if on { meta.csv_lines() + &csv } else { csv }
 }
 
 /// The preset with `--set` overrides applied, validated.
@@ -249,6 +259,7 @@ const MAX_STROBE: usize = 1000;
 pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
     let (_, preset) = load_case(&cmd.case)?;
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    let meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
     if let Some(n) = cmd.strobe
         && !(1..=MAX_STROBE).contains(&n)
     {
@@ -277,14 +288,14 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
             })
             .collect();
         let text = match cmd.format {
-            Format::Json => export::strobe_json(&rows),
-            _ => export::strobe_csv(&rows),
+            Format::Json => export::strobe_json(&rows, &meta),
+            _ => csv_with(&meta, cmd.meta, export::strobe_csv(&rows)),
         };
         return emit(&cmd.output, &text);
     }
     let text = match cmd.format {
-        Format::Csv => export::csv(&points),
-        Format::Json => export::json(&points),
+        Format::Csv => csv_with(&meta, cmd.meta, export::csv(&points)),
+        Format::Json => export::json(&points, &meta),
         Format::Table => export::table(&points),
     };
     emit(&cmd.output, &text)?;

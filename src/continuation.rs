@@ -45,6 +45,11 @@ pub struct ContinueCmd {
     /// Relative and absolute local error tolerance of the integrator.
     #[arg(long, default_value_t = Tolerances::default().rtol)]
     pub rtol: f64,
+    /// CSV: begin with `# key: value` lines saying what made it (program,
+    /// preset, every parameter, grid, method, tolerances); JSON always
+    /// carries them as `meta`. pandas reads it with `comment="#"`.
+    #[arg(long)]
+    pub meta: bool,
     /// One row per branch point (csv, json) or aligned columns (table).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
@@ -112,6 +117,11 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         },
         ..SweepSettings::default()
     };
+    let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &sweep);
+    meta.extra = Some(serde_json::json!({
+        "param": cmd.param.name(), "from": from, "to": to, "omega": omega,
+        "max_step": cmd.max_step, "max_points": cmd.max_points, "ends_only": cmd.ends_only,
+    }));
     let seeds: Vec<Seed> = if cmd.param == ContParam::Omega && !cmd.ends_only {
         let (up, down) = collect_both(&preset.params, &sweep);
         up.iter()
@@ -155,8 +165,8 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         ));
     }
     let text = match cmd.format {
-        Format::Csv => export::branches_csv(&found),
-        Format::Json => export::branches_json(&found),
+        Format::Csv => crate::cli::csv_with(&meta, cmd.meta, export::branches_csv(&found)),
+        Format::Json => export::branches_json(&found, &meta),
         Format::Table => export::branches_table(&found),
     };
     emit(&cmd.output, &text)
@@ -180,6 +190,11 @@ pub struct BoundariesCmd {
     /// Largest arclength step in (p, v, ω, parameter).
     #[arg(long, default_value_t = ContinuationSettings::default().max_step)]
     pub max_step: f64,
+    /// CSV: begin with `# key: value` lines saying what made it (program,
+    /// preset, every parameter, grid, method, tolerances); JSON always
+    /// carries them as `meta`. pandas reads it with `comment="#"`.
+    #[arg(long)]
+    pub meta: bool,
     /// One row per curve point (csv, json).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
@@ -220,6 +235,17 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
         }
     }
     let grid = preset.grid;
+    let mut meta = export::Meta::new(
+        &cmd.case.preset,
+        &preset.title,
+        &params,
+        &SweepSettings::default(),
+    );
+    let kinds: Vec<&str> = cmd.kinds.iter().map(|k| k.name()).collect();
+    meta.extra = Some(serde_json::json!({
+        "param": id.name(), "from": cmd.from, "to": cmd.to, "kinds": kinds,
+        "max_step": cmd.max_step, "omega": [grid.from, grid.to],
+    }));
     let curves = hypoid_core::boundaries(
         &params,
         id,
@@ -241,8 +267,8 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
         ));
     }
     let text = match cmd.format {
-        Format::Json => export::boundaries_json(&curves),
-        _ => export::boundaries_csv(&curves),
+        Format::Json => export::boundaries_json(&curves, &meta),
+        _ => crate::cli::csv_with(&meta, cmd.meta, export::boundaries_csv(&curves)),
     };
     emit(&cmd.output, &text)
 }

@@ -31,6 +31,11 @@ pub struct TraceCmd {
     pub branch: Option<Direction>,
     #[command(flatten)]
     pub grid: GridArgs,
+    /// CSV: begin with `# key: value` lines saying what made it (program,
+    /// preset, every parameter, grid, method, tolerances); JSON always
+    /// carries them as `meta`. pandas reads it with `comment="#"`.
+    #[arg(long)]
+    pub meta: bool,
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: TraceFormat,
@@ -58,6 +63,11 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         )));
     }
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
+    meta.extra = Some(serde_json::json!({
+        "omega": cmd.omega, "periods": cmd.periods, "samples": cmd.samples,
+        "branch": cmd.branch.map(|d| d.name()),
+    }));
     // the samples are held in memory before they are written
     let total = u64::from(cmd.periods) * u64::from(cmd.samples);
     if total > MAX_TRACE_SAMPLES {
@@ -115,8 +125,8 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         point.metrics.p_min
     ));
     let text = match cmd.format {
-        TraceFormat::Csv => export::trace_csv(&tr),
-        TraceFormat::Json => export::trace_json(&tr),
+        TraceFormat::Csv => crate::cli::csv_with(&meta, cmd.meta, export::trace_csv(&tr)),
+        TraceFormat::Json => export::trace_json(&tr, &meta),
     };
     emit(&cmd.output, &text)
 }

@@ -72,12 +72,23 @@ fn json_and_table_formats() {
         "json",
         "--direction",
         "up",
+        "--set",
+        "rk=0.7",
     ]);
     assert_eq!(code, 0);
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let v = &doc["points"];
     assert_eq!(v.as_array().unwrap().len(), 2);
     assert_eq!(v[0]["direction"], "up");
     assert!(v[1]["f_rms"].as_f64().unwrap() > 0.0);
+    // what made it: the preset, every parameter as set, grid, method, tolerances
+    let meta = &doc["meta"];
+    assert_eq!(meta["preset"], "table1-light");
+    assert_eq!(meta["params"]["rk"], 0.7);
+    assert_eq!(meta["settings"]["grid"]["from"], 0.5);
+    assert_eq!(meta["settings"]["method"], "shoot");
+    assert_eq!(meta["settings"]["tol"]["rtol"], 1e-8);
+    assert!(meta["program"].as_str().unwrap().starts_with("hypoid "));
     let (code, out, _) = hypoid(&[
         "sweep", "--preset", "fig03", "--from", "0.7", "--to", "0.8", "--step", "0.05", "-f",
         "table",

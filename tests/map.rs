@@ -269,3 +269,44 @@ fn json_carries_the_axes_the_parameters_and_every_cell() {
     let f_rms: f64 = line.split(',').nth(3).unwrap().parse().unwrap();
     assert_eq!(cells[42]["f_rms"].as_f64().unwrap(), f_rms);
 }
+
+#[test]
+fn meta_lines_say_what_made_a_csv_and_readers_skip_them() {
+    let base = [
+        "sweep", "--preset", "fig03", "--from", "0.5", "--to", "0.7", "--step", "0.1",
+    ];
+    let (code, plain, _) = hypoid(&base);
+    assert_eq!(code, 0);
+    let (code, with, _) = hypoid(&[&base[..], &["--meta", "--set", "zeta=0.05"]].concat());
+    assert_eq!(code, 0);
+    let (meta, rest): (Vec<&str>, Vec<&str>) = with.lines().partition(|l| l.starts_with('#'));
+    // a reader that skips `#` lines (pandas comment="#") sees the plain CSV
+    assert_eq!(rest.join("\n") + "\n", plain);
+    assert!(meta.iter().any(|l| l.starts_with("# program: hypoid ")));
+    assert!(meta.contains(&"# preset: fig03"));
+    let params = meta
+        .iter()
+        .find_map(|l| l.strip_prefix("# params: "))
+        .unwrap();
+    let p: serde_json::Value = serde_json::from_str(params).unwrap();
+    assert_eq!(p["tp"], 0.4, "fig03's light load");
+    let settings = meta
+        .iter()
+        .find_map(|l| l.strip_prefix("# settings: "))
+        .unwrap();
+    let s: serde_json::Value = serde_json::from_str(settings).unwrap();
+    assert_eq!(s["grid"]["to"], 0.7);
+    // trace and continue carry it too, with what they were asked
+    let (code, tr, _) = hypoid(&["trace", "--preset", "fig03", "--omega", "0.8", "--meta"]);
+    assert_eq!(code, 0);
+    assert!(
+        tr.lines()
+            .any(|l| l.starts_with("# extra: ") && l.contains("\"omega\":0.8")),
+        "{tr}"
+    );
+    let (code, js, _) = hypoid(&["trace", "--preset", "fig03", "--omega", "0.8", "-f", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&js).unwrap();
+    assert_eq!(v["meta"]["extra"]["periods"], 3);
+    assert!(v["trace"]["t"].as_array().unwrap().len() > 100);
+}

@@ -278,7 +278,12 @@ fn save_and_export_write_files_and_show_their_paths() {
             .text
             .contains(&csv.display().to_string())
     );
-    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 2);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    // what made it first, as `# key: value` lines, then the header and the point
+    let (meta, rows): (Vec<&str>, Vec<&str>) = text.lines().partition(|l| l.starts_with('#'));
+    assert_eq!(rows.len(), 2);
+    assert!(meta.contains(&"# preset: table1-heavy"), "{text}");
+    assert!(meta.iter().any(|l| l.starts_with("# params: {")), "{text}");
     press(&mut app, KeyCode::Char('s'));
     let ron = dir.join("table1-heavy-modified.ron");
     assert!(

@@ -35,10 +35,17 @@ pub fn save_preset(
         .map_err(|e| format!("cannot save {}: {e}", path.display()))
 }
 
-/// Writes the points as `<stem>-sweep.csv` in `dir`.
-pub fn export_csv(dir: &Path, preset_name: &str, points: &[SweepPoint]) -> Result<PathBuf, String> {
+/// Writes the points as `<stem>-sweep.csv` in `dir`, after the `#` lines
+/// saying what made them.
+pub fn export_csv(
+    dir: &Path,
+    preset_name: &str,
+    points: &[SweepPoint],
+    meta: &export::Meta,
+) -> Result<PathBuf, String> {
     let path = dir.join(format!("{}-sweep.csv", stem(preset_name)));
-    export::atomic_write(&path, export::csv(points).as_bytes())
+    let text = meta.csv_lines() + &export::csv(points);
+    export::atomic_write(&path, text.as_bytes())
         .map(|()| path.clone())
         .map_err(|e| format!("cannot export {}: {e}", path.display()))
 }

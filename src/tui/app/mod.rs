@@ -391,7 +391,13 @@ impl App {
             return self.error("nothing to export yet");
         }
         let points = self.main.points();
-        match files::export_csv(&self.out_dir, &self.preset_name, &points) {
+        let meta = hypoid_core::export::Meta::new(
+            &self.preset_name,
+            &self.preset.title,
+            &self.setup.params,
+            &self.setup.settings,
+        );
+        match files::export_csv(&self.out_dir, &self.preset_name, &points, &meta) {
             Ok(path) => self.info(format!(
                 "exported {} points to {}",
                 points.len(),

@@ -49,11 +49,12 @@ pub fn branches_csv(branches: &[Branch]) -> String {
     csv_of(rows(branches))
 }
 
-pub fn branches_json(branches: &[Branch]) -> String {
+pub fn branches_json(branches: &[Branch], meta: &super::Meta) -> String {
     let rows: Vec<_> = rows(branches).collect();
-    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
-    s.push('\n');
-    s
+    meta.document(
+        "points",
+        serde_json::to_value(rows).expect("rows serialize"),
+    )
 }
 
 /// Aligned columns; unstable points and events stand out.
@@ -130,9 +131,10 @@ pub fn boundaries_csv(curves: &[Boundary]) -> String {
     csv_of(boundary_rows(curves))
 }
 
-pub fn boundaries_json(curves: &[Boundary]) -> String {
+pub fn boundaries_json(curves: &[Boundary], meta: &super::Meta) -> String {
     let rows: Vec<_> = boundary_rows(curves).collect();
-    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
-    s.push('\n');
-    s
+    meta.document(
+        "points",
+        serde_json::to_value(rows).expect("rows serialize"),
+    )
 }

@@ -10,8 +10,11 @@ use crate::sweep::trace::Trace;
 use crate::sweep::{Direction, Status, SweepPoint};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
+mod meta;
 mod partial;
 mod write;
+
+pub use meta::Meta;
 
 pub use partial::{PartialFile, partial_paths};
 
@@ -76,12 +79,13 @@ pub fn csv(points: &[SweepPoint]) -> String {
     csv_of(points.iter().map(Row))
 }
 
-/// The same rows as a JSON array.
-pub fn json(points: &[SweepPoint]) -> String {
+/// The same rows in a JSON document: `{"meta": …, "points": [rows]}`.
+pub fn json(points: &[SweepPoint], meta: &Meta) -> String {
     let rows: Vec<_> = points.iter().map(Row).collect();
-    let mut s = serde_json::to_string_pretty(&rows).expect("rows serialize");
-    s.push('\n');
-    s
+    meta.document(
+        "points",
+        serde_json::to_value(rows).expect("rows serialize"),
+    )
 }
 
 /// The metrics of the side-by-side table.
@@ -161,10 +165,11 @@ pub fn strobe_csv(rows: &[StrobeRow]) -> String {
     csv_of(rows)
 }
 
-pub fn strobe_json(rows: &[StrobeRow]) -> String {
-    let mut s = serde_json::to_string_pretty(rows).expect("rows serialize");
-    s.push('\n');
-    s
+pub fn strobe_json(rows: &[StrobeRow], meta: &Meta) -> String {
+    meta.document(
+        "points",
+        serde_json::to_value(rows).expect("rows serialize"),
+    )
 }
 
 /// One sample of a trace.
@@ -186,13 +191,11 @@ pub fn trace_csv(tr: &Trace) -> String {
     }))
 }
 
-pub fn trace_json(tr: &Trace) -> String {
+pub fn trace_json(tr: &Trace, meta: &Meta) -> String {
     let v = serde_json::json!({
         "omega": tr.omega, "d": tr.d, "t": tr.t, "p": tr.p, "v": tr.v, "f": tr.f,
     });
-    let mut s = serde_json::to_string_pretty(&v).expect("trace serializes");
-    s.push('\n');
-    s
+    meta.document("trace", v)
 }
 
 #[cfg(test)]
