@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod cli;
 pub mod continuation;
+pub mod figure;
 mod lane;
 pub mod map;
 pub mod out;

@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
 use hypoid::cli::{self, CliError, SweepCmd};
 use hypoid::continuation::{self, BoundariesCmd, ContinueCmd};
+use hypoid::figure::{self, FigureCmd};
 use hypoid::map::{self, MapCmd, MergeCmd};
 use hypoid::trace::{self as trace_cmd, TraceCmd};
 use hypoid::tui::TuiOptions;
@@ -43,6 +44,9 @@ enum Command {
     /// Join the shards of a map into the map one run writes, checking that
     /// they are of one map and hold every row once.
     Merge(MergeCmd),
+    /// Paper-style figures as SVG or PNG: a frequency response, every panel
+    /// of a paper figure, a time history, a map.
+    Figure(FigureCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
     Trace(TraceCmd),
     /// List the embedded presets, or print one (`presets show NAME`).
@@ -101,6 +105,7 @@ fn main() {
         Some(Command::Sweep(c)) => cli::run_sweep(c),
         Some(Command::Trace(c)) => trace_cmd::run_trace(c),
         Some(Command::Map(c)) => map::run_map(c),
+        Some(Command::Figure(c)) => figure::run_figure(c),
         Some(Command::Merge(c)) => map::run_merge(c),
         Some(Command::Continue(c)) => continuation::run_continue(c),
         Some(Command::Boundaries(c)) => continuation::run_boundaries(c),

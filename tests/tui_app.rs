@@ -284,6 +284,17 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert_eq!(rows.len(), 2);
     assert!(meta.contains(&"# preset: table1-heavy"), "{text}");
     assert!(meta.iter().any(|l| l.starts_with("# params: {")), "{text}");
+    // f: the chart as an SVG figure, the up sweep in it
+    press(&mut app, KeyCode::Char('f'));
+    let svg = dir.join("table1-heavy-figure.svg");
+    let msg = app.message.clone().unwrap();
+    assert!(
+        msg.text.contains(&svg.display().to_string()),
+        "{}",
+        msg.text
+    );
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(drawn.starts_with("<svg") && drawn.contains("increasing ω"));
     press(&mut app, KeyCode::Char('s'));
     let ron = dir.join("table1-heavy-modified.ron");
     assert!(

@@ -61,9 +61,9 @@ fn the_explorer_runs_in_a_terminal_and_quits_cleanly() {
     });
 
     s.send("?");
-    s.wait_for("help", |t| t.contains("Help (Esc closes)"));
+    s.wait_for("help", |t| t.contains("Esc closes)"));
     s.send("?");
-    s.wait_for("help to close", |t| !t.contains("Help (Esc closes)"));
+    s.wait_for("help to close", |t| !t.contains("Esc closes)"));
 
     s.send("q");
     let deadline = Instant::now() + Duration::from_secs(10);

@@ -143,7 +143,20 @@ fn the_help_overlay_lists_every_binding_of_the_key_table() {
     let mut app = solved_app();
     app.help = true;
     for (w, h) in [(80, 24), (160, 48)] {
-        let screen = text(&render(&app, &Theme::color(), w, h));
+        // every page
+        app.help_page = 0;
+        let mut screen = String::new();
+        loop {
+            let page = text(&render(&app, &Theme::color(), w, h));
+            let p = app.help_page + 1;
+            let last = !page.contains("→ ← pages") || page.contains(&format!("page {p}/{p}"));
+            assert!(p < 10, "the help's pages never end");
+            screen += &page;
+            if last {
+                break;
+            }
+            app.help_page += 1;
+        }
         assert!(screen.contains("Help"), "{screen}");
         for b in BINDINGS {
             assert!(

@@ -61,3 +61,16 @@ pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: &str) -> Resul
         .map(|()| path.clone())
         .map_err(|e| format!("cannot export {}: {e}", path.display()))
 }
+
+/// Writes `bytes` (a figure) as `<stem>-<what>.svg` in `dir`.
+pub fn export_figure(
+    dir: &Path,
+    preset_name: &str,
+    what: &str,
+    bytes: &[u8],
+) -> Result<PathBuf, String> {
+    let path = dir.join(format!("{}-{what}.svg", stem(preset_name)));
+    export::atomic_write(&path, bytes)
+        .map(|()| path.clone())
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

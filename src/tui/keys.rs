@@ -32,6 +32,8 @@ pub enum Action {
     Orbits,
     /// The map of the selected parameter against ω.
     Map,
+    /// The chart as an SVG figure.
+    Figure,
     /// Ctrl-Z: give the terminal back and stop until `fg`.
     Suspend,
 }
@@ -119,6 +121,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
+    b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),
@@ -131,6 +134,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Picker, &[Code(KeyCode::Esc), Char('q'), Char('p')], "Esc", Action::Close, "close the picker", Some("close")),
     // help
     b(Mode::Help, &[Code(KeyCode::Esc), Char('?'), Char('q')], "Esc ?", Action::Close, "close the help", Some("close")),
+    b(Mode::Help, &[Code(KeyCode::Right), Code(KeyCode::PageDown), Char('l')], "→ PgDn", Action::Right, "next page", Some("next page")),
+    b(Mode::Help, &[Code(KeyCode::Left), Code(KeyCode::PageUp), Char('h')], "← PgUp", Action::Left, "previous page", None),
     b(Mode::Normal, &[Ctrl('z')], "Ctrl-Z", Action::Suspend, "suspend (fg resumes)", None),
     // Ctrl-C quits from anywhere
     b(Mode::Edit, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),

@@ -42,6 +42,7 @@ impl App {
             editor: None,
             picker: None,
             help: false,
+            help_page: 0,
             generation: 0,
             main: Sweeps::default(),
             ltv: Sweeps::default(),

@@ -6,6 +6,7 @@
 
 mod continuation;
 mod editor;
+mod figure;
 mod jobs;
 mod loading;
 mod map;
@@ -81,6 +82,8 @@ pub struct App {
     pub editor: Option<Editor>,
     pub picker: Option<Picker>,
     pub help: bool,
+    /// The help's page, when it needs more than one.
+    pub help_page: usize,
     pub generation: u64,
     pub main: Sweeps,
     pub ltv: Sweeps,
@@ -182,10 +185,13 @@ impl App {
     }
 
     pub fn on_key(&mut self, ev: &KeyEvent) -> Vec<Effect> {
-        // Esc then a key, sent fast (as SSH does), reads as Alt+key: in the
-        // editor that is Esc, then the key on its own, never a typed letter
-        if self.mode() == Mode::Edit && ev.modifiers.contains(KeyModifiers::ALT) {
-            self.update(Action::Close);
+        // Esc then a key, sent fast (as SSH does), reads as Alt+key: that is
+        // Esc (closing the editor or an overlay), then the key on its own,
+        // never a typed letter
+        if ev.modifiers.contains(KeyModifiers::ALT) {
+            if self.mode() != Mode::Normal {
+                self.update(Action::Close);
+            }
             let plain = KeyEvent::new(ev.code, ev.modifiers - KeyModifiers::ALT);
             return self.on_key(&plain);
         }
@@ -232,8 +238,11 @@ impl App {
         }
         match self.mode() {
             Mode::Help => {
-                if matches!(action, Action::Close | Action::Help) {
-                    self.help = false;
+                match action {
+                    Action::Close | Action::Help => self.help = false,
+                    Action::Right | Action::Down => self.help_page += 1,
+                    Action::Left | Action::Up => self.help_page = self.help_page.saturating_sub(1),
+                    _ => {}
                 }
                 Vec::new()
             }
@@ -247,7 +256,10 @@ impl App {
         let n_rows = self.rows.len();
         match action {
             Action::Quit => self.quit = true,
-            Action::Help => self.help = true,
+            Action::Help => {
+                self.help = true;
+                self.help_page = 0;
+            }
             Action::Up | Action::Down if self.focus == Focus::Chart && self.map_shown() => {
                 return self.move_map_cursor(if action == Action::Up { 1 } else { -1 });
             }
@@ -311,6 +323,7 @@ impl App {
             Action::Continuation => return self.toggle_continuation(),
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
+            Action::Figure => self.figure(),
             Action::Suspend => self.suspend = true,
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;

@@ -52,7 +52,7 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
     lines
 }
 
-pub fn render(frame: &mut Frame, area: Rect, _app: &App, theme: &Theme) {
+pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut sections: Vec<Vec<Line<'static>>> =
         [Mode::Normal, Mode::Edit, Mode::Picker, Mode::Help]
             .into_iter()
@@ -79,14 +79,34 @@ pub fn render(frame: &mut Frame, area: Rect, _app: &App, theme: &Theme) {
         }
         lines.extend(s);
     }
+    // pages of two columns; the last page shown if asked beyond it
+    let per_page = 2 * rows.max(1);
+    let pages = lines.len().div_ceil(per_page).max(1);
+    let page = app.help_page.min(pages - 1);
+    let mut lines: Vec<Line> = lines
+        .into_iter()
+        .skip(page * per_page)
+        .take(per_page)
+        .collect();
     let per_column = lines.len().div_ceil(2).max(lines.len().min(rows));
     let right = lines.split_off(per_column.min(lines.len()));
     let left = lines;
-    let height = left.len().max(right.len()) as u16 + 2;
+    let title = if pages > 1 {
+        format!(" Help, page {}/{pages} (→ ← pages, Esc closes) ", page + 1)
+    } else {
+        " Help (Esc closes) ".to_string()
+    };
+    // every page as tall as the first
+    let height = if pages > 1 {
+        rows
+    } else {
+        left.len().max(right.len())
+    } as u16
+        + 2;
     let rect = centered(area, 78, height);
     let block = Block::bordered()
         .border_style(theme.focus_border)
-        .title(Line::styled(" Help (Esc closes) ", theme.title));
+        .title(Line::styled(title, theme.title));
     let inner = block.inner(rect);
     let [l, r] = Layout::horizontal([Constraint::Percentage(50), Constraint::Fill(1)]).areas(inner);
     frame.render_widget(Clear, rect);

@@ -29,7 +29,7 @@ pub enum Class {
 }
 
 impl Class {
-    fn of(p: &SweepPoint) -> Class {
+    pub fn of(p: &SweepPoint) -> Class {
         match (p.status, p.period) {
             (Status::Ok, Some(_)) => Class::Impact(p.impact),
             (Status::Ok, None) => Class::NoPeriod,
@@ -37,15 +37,34 @@ impl Class {
         }
     }
 
-    pub fn color(self) -> Color {
+    /// The xterm-256 colour index; none for a cell not solved yet.
+    fn index(self) -> Option<u8> {
         match self {
-            Class::Pending => Color::Reset,
-            Class::Failed => Color::Indexed(240),
-            Class::NoPeriod => Color::Indexed(133),
-            Class::Impact(Impact::None) => Color::Indexed(25),
-            Class::Impact(Impact::Single) => Color::Indexed(178),
-            Class::Impact(Impact::Double) => Color::Indexed(160),
+            Class::Pending => None,
+            Class::Failed => Some(240),
+            Class::NoPeriod => Some(133),
+            Class::Impact(Impact::None) => Some(25),
+            Class::Impact(Impact::Single) => Some(178),
+            Class::Impact(Impact::Double) => Some(160),
         }
+    }
+
+    pub fn color(self) -> Color {
+        self.index().map_or(Color::Reset, Color::Indexed)
+    }
+
+    /// The same colour as RGB, for figures (xterm's 6×6×6 cube and greys).
+    pub fn rgb(self) -> (u8, u8, u8) {
+        let Some(i) = self.index() else {
+            return (255, 255, 255);
+        };
+        if i >= 232 {
+            let g = 8 + 10 * (i - 232);
+            return (g, g, g);
+        }
+        let level = |c: u8| if c == 0 { 0 } else { 55 + 40 * c };
+        let c = i - 16;
+        (level(c / 36), level(c / 6 % 6), level(c % 6))
     }
 
     /// The glyph code without colour; capitals where up ≠ down.
@@ -73,7 +92,7 @@ impl Class {
         }
     }
 
-    fn name(self) -> &'static str {
+    pub fn name(self) -> &'static str {
         match self {
             Class::Pending => "…",
             Class::Failed => "failed",

@@ -1,0 +1,53 @@
+//! `f`: the chart as an SVG figure, as `hypoid figure` draws it: the
+//! response with the branches shown, or the map.
+
+use super::App;
+use crate::figure::{Kind, Panel, Response, render};
+use crate::tui::files;
+use hypoid_core::Direction;
+
+impl App {
+    pub(super) fn figure(&mut self) {
+        let (what, drawn) = if let Some(v) = &self.map_view {
+            let rows: Option<Vec<_>> = v
+                .rows
+                .iter()
+                .map(|r| r.as_ref().map(|r| (r.up.clone(), r.down.clone())))
+                .collect();
+            let Some(rows) = rows else {
+                return self.error("the map is not done yet: f draws it once it is");
+            };
+            let heat = crate::figure::Heat {
+                map: v.map.clone(),
+                rows,
+            };
+            (
+                format!("map-{}", v.map.y.param.name()),
+                render(Kind::Svg, (990, 560), &heat),
+            )
+        } else {
+            if self.main.is_empty() {
+                return self.error("nothing to draw yet");
+            }
+            let panel = Panel {
+                title: self.preset.title.clone(),
+                up: self.main.get(Direction::Up).to_vec(),
+                down: self.main.get(Direction::Down).to_vec(),
+                branches: self.branches().to_vec(),
+                metric: self.setup.metric,
+            };
+            let fig = Response {
+                panels: vec![panel],
+                cols: 1,
+            };
+            ("figure".into(), render(Kind::Svg, (800, 560), &fig))
+        };
+        let written = drawn.and_then(|bytes| {
+            files::export_figure(&self.out_dir, &self.preset_name, &what, &bytes)
+        });
+        match written {
+            Ok(path) => self.info(format!("drew {}", path.display())),
+            Err(e) => self.error(e),
+        }
+    }
+}
