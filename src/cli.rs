@@ -119,6 +119,26 @@ pub enum Which {
     Both,
 }
 
+/// Which units the output is in.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    /// The dimensionless model's only.
+    Model,
+    /// Also SI: rpm, Hz, N, µm, s.
+    Si,
+}
+
+/// The scales `--units si` asks for: from the preset's gear section.
+pub fn scales(preset: &Preset, units: Units) -> Result<Option<hypoid_core::units::Scales>> {
+    match (units, &preset.gear) {
+        (Units::Model, _) => Ok(None),
+        (Units::Si, Some(g)) => Ok(Some(g.scales())),
+        (Units::Si, None) => Err(CliError::Input(
+            "--units si: the preset has no gear section (the pair's inertias, radii, stiffnesses, backlash, torque; see `hypoid presets show automotive-light`)".into(),
+        )),
+    }
+}
+
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     Csv,
@@ -160,6 +180,11 @@ pub struct SweepCmd {
     /// carries them as `meta`. pandas reads it with `comment="#"`.
     #[arg(long)]
     pub meta: bool,
+    /// `si` adds the columns in physical units, each named with its unit
+    /// (pinion_rpm, mesh_hz, f_rms_n, p_max_um, …); the preset needs a gear
+    /// section (see `hypoid presets show automotive-light`).
+    #[arg(long, value_enum, default_value = "model")]
+    pub units: Units,
     /// Write the orbit diagram instead: the stroboscopic points p(kT),
     /// v(kT) of every steady state, one row each (its m points for a
     /// period-m orbit, N where no period was found; N ≤ 1000).
@@ -260,6 +285,7 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
     let (_, preset) = load_case(&cmd.case)?;
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
     let meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
+    let units = scales(&preset, cmd.units)?;
     if let Some(n) = cmd.strobe
         && !(1..=MAX_STROBE).contains(&n)
     {
@@ -294,8 +320,8 @@ pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
         return emit(&cmd.output, &text);
     }
     let text = match cmd.format {
-        Format::Csv => csv_with(&meta, cmd.meta, export::csv(&points)),
-        Format::Json => export::json(&points, &meta),
+        Format::Csv => csv_with(&meta, cmd.meta, export::csv_units(&points, units.as_ref())),
+        Format::Json => export::json(&points, &meta, units.as_ref()),
         Format::Table => export::table(&points),
     };
     emit(&cmd.output, &text)?;
@@ -319,11 +345,12 @@ pub fn run_presets(show: Option<&str>) -> Result<()> {
         }
         None => {
             let mut out = String::new();
+            let width = preset::embedded().iter().map(|(n, _)| n.len()).max().unwrap_or(0);
             for (name, text) in preset::embedded() {
                 let title = Preset::parse(text, name)
                     .map(|p| p.title)
                     .unwrap_or_default();
-                out += &format!("{name:<14} {title}\n");
+                out += &format!("{name:<width$}  {title}\n");
             }
             emit(&None, &out)
         }

@@ -1,7 +1,7 @@
 //! `hypoid continue`: every branch of periodic orbits through a parameter
 //! range, stable or not, with its events.
 
-use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
+use crate::cli::{CaseArgs, CliError, Format, Units, emit, load_case};
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
@@ -50,6 +50,11 @@ pub struct ContinueCmd {
     /// carries them as `meta`. pandas reads it with `comment="#"`.
     #[arg(long)]
     pub meta: bool,
+    /// `si` adds the columns in physical units, each named with its unit
+    /// (pinion_rpm, mesh_hz, f_rms_n, p_max_um, …); the preset needs a gear
+    /// section (see `hypoid presets show automotive-light`).
+    #[arg(long, value_enum, default_value = "model")]
+    pub units: Units,
     /// One row per branch point (csv, json) or aligned columns (table).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: Format,
@@ -117,6 +122,7 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         },
         ..SweepSettings::default()
     };
+    let units = crate::cli::scales(&preset, cmd.units)?;
     let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &sweep);
     meta.extra = Some(serde_json::json!({
         "param": cmd.param.name(), "from": from, "to": to, "omega": omega,
@@ -165,8 +171,12 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         ));
     }
     let text = match cmd.format {
-        Format::Csv => crate::cli::csv_with(&meta, cmd.meta, export::branches_csv(&found)),
-        Format::Json => export::branches_json(&found, &meta),
+        Format::Csv => crate::cli::csv_with(
+            &meta,
+            cmd.meta,
+            export::branches_csv(&found, units.as_ref()),
+        ),
+        Format::Json => export::branches_json(&found, &meta, units.as_ref()),
         Format::Table => export::branches_table(&found),
     };
     emit(&cmd.output, &text)

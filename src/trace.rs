@@ -1,6 +1,8 @@
 //! `hypoid trace`: the time history of the steady state at one frequency.
 
-use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, emit, load_case, named, settings};
+use crate::cli::{
+    CaseArgs, CliError, GridArgs, SolveArgs, Units, emit, load_case, named, settings,
+};
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::{self as core, Direction, Status, export};
@@ -36,6 +38,11 @@ pub struct TraceCmd {
     /// carries them as `meta`. pandas reads it with `comment="#"`.
     #[arg(long)]
     pub meta: bool,
+    /// `si` adds the columns in physical units, each named with its unit
+    /// (pinion_rpm, mesh_hz, f_rms_n, p_max_um, …); the preset needs a gear
+    /// section (see `hypoid presets show automotive-light`).
+    #[arg(long, value_enum, default_value = "model")]
+    pub units: Units,
     /// Output format.
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: TraceFormat,
@@ -63,6 +70,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         )));
     }
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
+    let units = crate::cli::scales(&preset, cmd.units)?;
     let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
     meta.extra = Some(serde_json::json!({
         "omega": cmd.omega, "periods": cmd.periods, "samples": cmd.samples,
@@ -125,7 +133,9 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         point.metrics.p_min
     ));
     let text = match cmd.format {
-        TraceFormat::Csv => crate::cli::csv_with(&meta, cmd.meta, export::trace_csv(&tr)),
+        TraceFormat::Csv => {
+            crate::cli::csv_with(&meta, cmd.meta, export::trace_csv(&tr, units.as_ref()))
+        }
         TraceFormat::Json => export::trace_json(&tr, &meta),
     };
     emit(&cmd.output, &text)

@@ -326,6 +326,7 @@ fn the_worker_fills_the_map_in_the_order_asked_with_the_rows_of_the_core() {
             ..Default::default()
         },
         y: Axis::parse("rk=0.5:2:0.5").unwrap(),
+        units: None,
     };
     let worker = Worker::spawn();
     worker.submit_map(MapJob {

@@ -153,6 +153,7 @@ pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
             params: preset.params.clone(),
             settings: s,
             y,
+            units: None,
         };
         map.y
             .validate(&map.params)

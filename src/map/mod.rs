@@ -7,7 +7,7 @@ mod sink;
 
 pub use merge::{MergeCmd, run_merge};
 
-use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, load_case, settings};
+use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, Units, load_case, settings};
 use clap::{Args, ValueEnum};
 use hypoid_core::map::{self, Axis, Map, Shard};
 use hypoid_core::{Status, SweepSettings};
@@ -77,6 +77,11 @@ pub struct MapCmd {
     /// FILE.partial are kept (they must be of this very map).
     #[arg(long)]
     pub resume: bool,
+    /// `si` adds the columns in physical units, each named with its unit
+    /// (pinion_rpm, mesh_hz, f_rms_n, p_max_um, …); the preset needs a gear
+    /// section (see `hypoid presets show automotive-light`).
+    #[arg(long, value_enum, default_value = "model")]
+    pub units: Units,
     /// csv (long format, streamed; shards and --resume) or json (axes,
     /// parameters and cells in one document).
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
@@ -100,11 +105,13 @@ pub fn build(cmd: &MapCmd) -> Result<Map, CliError> {
     } else {
         preset.title.clone()
     };
+    let units = crate::cli::scales(&preset, cmd.units)?;
     let map = Map {
         title,
         params: preset.params,
         settings,
         y: cmd.y,
+        units,
     };
     map.y
         .validate(&map.params)
@@ -124,7 +131,7 @@ pub fn run_map(cmd: &MapCmd) -> Result<(), CliError> {
     }
     let rows = shard.rows(map.y.len());
     let meta = map.meta(shard);
-    let header = map::header(map.y.param);
+    let header = map::header(&map);
     let head = if json {
         map::json_head(&map)
     } else {

@@ -29,6 +29,12 @@ pub fn save_preset(
         grid: setup.settings.grid,
         trace_omegas: base.trace_omegas.clone(),
         compare_ltv: show_ltv,
+        // kept while it still decides the parameters as they are now
+        gear: base.gear.clone().filter(|g| {
+            let mut p = setup.params.clone();
+            g.apply(&mut p);
+            p == setup.params
+        }),
     };
     export::atomic_write(&path, preset.to_ron().as_bytes())
         .map(|()| path.clone())

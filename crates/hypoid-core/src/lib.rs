@@ -26,6 +26,7 @@ mod model;
 pub mod names;
 mod param;
 mod sweep;
+pub mod units;
 mod violation;
 
 pub mod export;

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 macro_rules! metrics {
     ($(
         #[doc = $doc:literal]
-        $id:ident => $field:ident, $label:literal, unit: $unit:literal;
+        $id:ident => $field:ident, $label:literal, unit: $unit:literal, si: $si:ident;
     )*) => {
         /// What is measured of one steady state.
         #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -41,6 +41,11 @@ macro_rules! metrics {
                 match self { $(Metric::$id => $label,)* }
             }
 
+            /// The column of its value in SI units (`--units si`).
+            pub fn si_name(self) -> &'static str {
+                match self { $(Metric::$id => stringify!($si),)* }
+            }
+
             /// The unit of the dimensionless model it is measured in.
             pub fn unit(self) -> &'static str {
                 match self { $(Metric::$id => $unit,)* }
@@ -60,24 +65,29 @@ macro_rules! metrics {
 
 metrics! {
     /// RMS of the dynamic mesh force F about its mean (the paper's variational response)
-    FRms => f_rms, "F rms", unit: "k·b";
+    FRms => f_rms, "F rms", unit: "k·b", si: f_rms_n;
     /// Mean of the dynamic mesh force F
-    FMean => f_mean, "F mean", unit: "k·b";
+    FMean => f_mean, "F mean", unit: "k·b", si: f_mean_n;
     /// Largest dynamic mesh force F over the steady state
-    FMax => f_max, "F max", unit: "k·b";
+    FMax => f_max, "F max", unit: "k·b", si: f_max_n;
     /// Smallest dynamic mesh force F over the steady state
-    FMin => f_min, "F min", unit: "k·b";
+    FMin => f_min, "F min", unit: "k·b", si: f_min_n;
     /// RMS of the relative displacement p about its mean
-    PRms => p_rms, "p rms", unit: "b";
+    PRms => p_rms, "p rms", unit: "b", si: p_rms_um;
     /// Mean of the relative displacement p
-    PMean => p_mean, "p mean", unit: "b";
+    PMean => p_mean, "p mean", unit: "b", si: p_mean_um;
     /// Largest relative displacement p
-    PMax => p_max, "p max", unit: "b";
+    PMax => p_max, "p max", unit: "b", si: p_max_um;
     /// Smallest relative displacement p: it decides the impact class
-    PMin => p_min, "p min", unit: "b";
+    PMin => p_min, "p min", unit: "b", si: p_min_um;
 }
 
 impl Metric {
+    /// A force (in k·b: newtons in SI), else a displacement (in b: µm).
+    pub fn is_force(self) -> bool {
+        self.unit() == "k·b"
+    }
+
     pub fn parse(name: &str) -> Option<Metric> {
         Metric::ALL.iter().copied().find(|m| m.name() == name)
     }

@@ -72,6 +72,7 @@ fn key(params: &Params, settings: &SweepSettings, range: MapRange, title: &str) 
         params,
         settings: settings.clone(),
         y: range.axis(),
+        units: None,
     }
 }
 
@@ -218,7 +219,7 @@ impl App {
             .iter()
             .map(|l| format!("{l}\n"))
             .collect();
-        text += &hypoid_core::map::header(map.y.param);
+        text += &hypoid_core::map::header(map);
         for (r, m) in solved {
             text += &hypoid_core::map::row_csv(map, r, &m.up, &m.down);
         }

@@ -3,6 +3,7 @@
 use super::{csv_of, finite};
 use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam};
 use crate::metric::Metric;
+use crate::units::Scales;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 /// A branch point as a row: `branch`, `index`, the parameter (named as in
@@ -13,12 +14,13 @@ struct Row<'a> {
     index: usize,
     param: ContParam,
     point: &'a BranchPoint,
+    units: Option<&'a Scales>,
 }
 
 impl Serialize for Row<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         let p = self.point;
-        let mut s = ser.serialize_struct("BranchRow", Metric::ALL.len() + 8)?;
+        let mut s = ser.serialize_struct("BranchRow", Metric::ALL.len() + 8 + super::SI_FIELDS)?;
         s.serialize_field("branch", &self.branch)?;
         s.serialize_field("index", &self.index)?;
         s.serialize_field(self.param.name(), &p.mu)?;
@@ -30,27 +32,33 @@ impl Serialize for Row<'_> {
         s.serialize_field("max_multiplier", &p.floquet.max_modulus())?;
         s.serialize_field("stable", &p.stable())?;
         s.serialize_field("event", &p.event)?;
+        if let Some(u) = self.units {
+            let omega = (self.param == ContParam::Omega).then_some(p.mu);
+            super::si_fields(&mut s, u, omega, &p.metrics)?;
+        }
         s.end()
     }
 }
 
-fn rows(branches: &[Branch]) -> impl Iterator<Item = Row<'_>> {
-    branches.iter().enumerate().flat_map(|(b, br)| {
+fn rows<'a>(branches: &'a [Branch], units: Option<&'a Scales>) -> impl Iterator<Item = Row<'a>> {
+    branches.iter().enumerate().flat_map(move |(b, br)| {
         br.points.iter().enumerate().map(move |(i, point)| Row {
             branch: b,
             index: i,
             param: br.param,
             point,
+            units,
         })
     })
 }
 
-pub fn branches_csv(branches: &[Branch]) -> String {
-    csv_of(rows(branches))
+/// With `units`, the SI columns follow (rpm and Hz where the parameter is ω).
+pub fn branches_csv(branches: &[Branch], units: Option<&Scales>) -> String {
+    csv_of(rows(branches, units))
 }
 
-pub fn branches_json(branches: &[Branch], meta: &super::Meta) -> String {
-    let rows: Vec<_> = rows(branches).collect();
+pub fn branches_json(branches: &[Branch], meta: &super::Meta, units: Option<&Scales>) -> String {
+    let rows: Vec<_> = rows(branches, units).collect();
     meta.document(
         "points",
         serde_json::to_value(rows).expect("rows serialize"),

@@ -8,10 +8,13 @@ use crate::metric::Metric;
 use crate::names::Named;
 use crate::sweep::trace::Trace;
 use crate::sweep::{Direction, Status, SweepPoint};
+use crate::units::Scales;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
+pub(crate) use si::{SI_FIELDS, si_fields};
 
 mod meta;
 mod partial;
+mod si;
 mod write;
 
 pub use meta::Meta;
@@ -24,7 +27,7 @@ pub use write::{atomic_write, atomic_write_with, remove_current_temporary};
 /// serialized field names, one column per [`Metric`] among them, so a new
 /// metric is a new column without an edit here. NaN metrics of failed points
 /// are empty cells in CSV and null in JSON.
-struct Row<'a>(&'a SweepPoint);
+struct Row<'a>(&'a SweepPoint, Option<&'a Scales>);
 
 /// A finite value, or nothing.
 fn finite(x: f64) -> Option<f64> {
@@ -33,8 +36,11 @@ fn finite(x: f64) -> Option<f64> {
 
 impl Serialize for Row<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        let mut s = ser.serialize_struct("Row", POINT_FIELDS)?;
+        let mut s = ser.serialize_struct("Row", POINT_FIELDS + SI_FIELDS)?;
         point_fields(&mut s, self.0)?;
+        if let Some(u) = self.1 {
+            si_fields(&mut s, u, Some(self.0.omega), &self.0.metrics)?;
+        }
         s.end()
     }
 }
@@ -76,12 +82,17 @@ pub(crate) fn csv_of<T: Serialize>(rows: impl IntoIterator<Item = T>) -> String 
 
 /// One CSV row per point, in the order given.
 pub fn csv(points: &[SweepPoint]) -> String {
-    csv_of(points.iter().map(Row))
+    csv_units(points, None)
+}
+
+/// The same, with the SI columns after the others when `units` are given.
+pub fn csv_units(points: &[SweepPoint], units: Option<&Scales>) -> String {
+    csv_of(points.iter().map(|p| Row(p, units)))
 }
 
 /// The same rows in a JSON document: `{"meta": …, "points": [rows]}`.
-pub fn json(points: &[SweepPoint], meta: &Meta) -> String {
-    let rows: Vec<_> = points.iter().map(Row).collect();
+pub fn json(points: &[SweepPoint], meta: &Meta, units: Option<&Scales>) -> String {
+    let rows: Vec<_> = points.iter().map(|p| Row(p, units)).collect();
     meta.document(
         "points",
         serde_json::to_value(rows).expect("rows serialize"),
@@ -172,23 +183,35 @@ pub fn strobe_json(rows: &[StrobeRow], meta: &Meta) -> String {
     )
 }
 
-/// One sample of a trace.
-#[derive(serde::Serialize)]
-struct TraceRow {
-    t: f64,
-    p: f64,
-    v: f64,
-    f: f64,
+/// One sample of a trace, and in SI (seconds, µm, m/s, N) when asked.
+struct TraceRow<'a> {
+    tr: &'a Trace,
+    i: usize,
+    units: Option<&'a Scales>,
 }
 
-/// A trace as CSV: t, p, v, F.
-pub fn trace_csv(tr: &Trace) -> String {
-    csv_of((0..tr.t.len()).map(|i| TraceRow {
-        t: tr.t[i],
-        p: tr.p[i],
-        v: tr.v[i],
-        f: tr.f[i],
-    }))
+impl Serialize for TraceRow<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let (tr, i) = (self.tr, self.i);
+        let mut s = ser.serialize_struct("TraceRow", 8)?;
+        s.serialize_field("t", &tr.t[i])?;
+        s.serialize_field("p", &tr.p[i])?;
+        s.serialize_field("v", &tr.v[i])?;
+        s.serialize_field("f", &tr.f[i])?;
+        if let Some(u) = self.units {
+            s.serialize_field("t_s", &u.seconds(tr.t[i]))?;
+            s.serialize_field("p_um", &u.micrometres(tr.p[i]))?;
+            // dp/dt = ṽ b ωn
+            s.serialize_field("v_m_s", &(tr.v[i] * u.length * u.omega_n))?;
+            s.serialize_field("f_n", &u.newtons(tr.f[i]))?;
+        }
+        s.end()
+    }
+}
+
+/// A trace as CSV: t, p, v, F, then t_s, p_um, v_m_s, f_n with `units`.
+pub fn trace_csv(tr: &Trace, units: Option<&Scales>) -> String {
+    csv_of((0..tr.t.len()).map(|i| TraceRow { tr, i, units }))
 }
 
 pub fn trace_json(tr: &Trace, meta: &Meta) -> String {

@@ -18,14 +18,19 @@ struct MapLine<'a> {
     value: f64,
     point: &'a SweepPoint,
     hysteresis: Option<bool>,
+    units: Option<&'a crate::units::Scales>,
 }
 
 impl Serialize for MapLine<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        let mut s = ser.serialize_struct("MapLine", POINT_FIELDS + 2)?;
+        let mut s = ser.serialize_struct("MapLine", POINT_FIELDS + 2 + crate::export::SI_FIELDS)?;
         s.serialize_field(self.y.name(), &self.value)?;
         point_fields(&mut s, self.point)?;
         s.serialize_field("hysteresis", &self.hysteresis)?;
+        if let Some(u) = self.units {
+            let p = self.point;
+            crate::export::si_fields(&mut s, u, Some(p.omega), &p.metrics)?;
+        }
         s.end()
     }
 }
@@ -41,8 +46,8 @@ fn csv_lines<'a>(lines: impl IntoIterator<Item = MapLine<'a>>, headers: bool) ->
     String::from_utf8(bytes).expect("CSV of numbers and names is UTF-8")
 }
 
-/// The column names of a map over `y`, with the line end.
-pub fn header(y: ParamId) -> String {
+/// The column names of a map, with the line end.
+pub fn header(map: &Map) -> String {
     // the names come from the serializer, so they cannot drift from the rows
     let placeholder = SweepPoint {
         index: 0,
@@ -64,10 +69,11 @@ pub fn header(y: ParamId) -> String {
         floquet: None,
     };
     let line = MapLine {
-        y,
+        y: map.y.param,
         value: 0.0,
         point: &placeholder,
         hysteresis: None,
+        units: map.units.as_ref(),
     };
     let text = csv_lines([line], true);
     let end = text.find('\n').map_or(text.len(), |i| i + 1);
@@ -78,7 +84,7 @@ pub fn header(y: ParamId) -> String {
 /// own order, exactly as `sweep` writes them, between the y value and the
 /// hysteresis flag of the cell.
 fn row_lines<'a>(
-    map: &Map,
+    map: &'a Map,
     r: usize,
     up: &'a [SweepPoint],
     down: &'a [SweepPoint],
@@ -95,6 +101,7 @@ fn row_lines<'a>(
             value,
             point,
             hysteresis,
+            units: map.units.as_ref(),
         })
         .collect()
 }

@@ -199,6 +199,8 @@ pub struct Map {
     /// The sweep of every row; its grid is the ω axis.
     pub settings: SweepSettings,
     pub y: Axis,
+    /// With a gear section: the SI columns follow every line's own.
+    pub units: Option<crate::units::Scales>,
 }
 
 /// The first line of every map file.
@@ -266,6 +268,12 @@ impl Map {
                 serde_json::to_string(&self.settings).expect("settings serialize")
             ),
         ];
+        if let Some(u) = &self.units {
+            lines.push(format!(
+                "# units: si (ωn = {} rad/s, k1m·b = {} N, b = {} m, {} pinion teeth)",
+                u.omega_n, u.force, u.length, u.teeth
+            ));
+        }
         if shard.n > 1 {
             lines.push(format!("{SHARD_LINE}{}/{}", shard.k, shard.n));
         }

@@ -14,13 +14,14 @@ fn tiny() -> Map {
             ..SweepSettings::default()
         },
         y: Axis::parse("rk=0.5:1.5:0.5").unwrap(),
+        units: None,
     }
 }
 
 /// The text a run of `shard` writes, rows solved here.
 fn text(map: &Map, shard: Shard) -> String {
     let mut t: String = map.meta(shard).iter().map(|l| format!("{l}\n")).collect();
-    t += &header(map.y.param);
+    t += &header(map);
     for r in shard.rows(map.y.len()) {
         let up = map.solve(r, Direction::Up, &|| false).unwrap();
         let down = map.solve(r, Direction::Down, &|| false).unwrap();
@@ -96,7 +97,7 @@ fn a_row_is_the_sweep_at_its_value_between_y_and_the_hysteresis_flag() {
         assert_eq!(middle, *s);
         assert!(["true", "false", ""].contains(&flag), "{flag}");
     }
-    let head = header(ParamId::Rk);
+    let head = header(&map);
     assert!(head.starts_with("rk,omega,direction,"), "{head}");
     assert!(head.ends_with(",stable,hysteresis\n"), "{head}");
 }
@@ -119,7 +120,7 @@ fn a_file_reads_back_as_its_rows_and_a_cut_one_as_whole_rows_and_a_partial() {
     // resuming it keeps the two whole rows
     let expect = Shard::WHOLE.rows(3);
     let meta = map.meta(Shard::WHOLE);
-    let h = header(map.y.param);
+    let h = header(&map);
     assert_eq!(resume_point(&c, &meta, &h, &expect), Ok((2, l.rows[1].end)));
     // not for another map
     let mut other = map.clone();

@@ -8,6 +8,7 @@ pub use read::MAX_PRESET_BYTES;
 
 use crate::model::Params;
 use crate::sweep::Grid;
+use crate::units::{DERIVED, GearData};
 use crate::violation::Violation;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -35,6 +36,10 @@ pub struct Preset {
     /// The paper draws the LTV counterpart beside this case (Fig. 12).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub compare_ltv: bool,
+    /// The pair's dimensional quantities: they decide ζ, η, rk, Tp and ea,
+    /// and give results in rpm, Hz, N and µm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gear: Option<GearData>,
 }
 
 /// One thing wrong, and where.
@@ -91,7 +96,10 @@ fn skip_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
 impl Preset {
     /// Parses and validates a preset; `origin` names the source in errors.
     pub fn parse(text: &str, origin: &str) -> Result<Preset, PresetError> {
-        let preset: Preset = ron::from_str(text).map_err(|e| {
+        // `gear: (…)`, not `gear: Some((…))`
+        let options = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+        let mut preset: Preset = options.from_str(text).map_err(|e| {
             let (line, col) = skip_blanks(text, e.span.start.line, e.span.start.col);
             PresetError {
                 origin: origin.to_string(),
@@ -121,6 +129,30 @@ impl Preset {
                 message: v.message,
             });
         };
+        if let Some(gear) = &preset.gear {
+            match gear.validate() {
+                Err(errs) => errs.into_iter().for_each(|v| push(&["gear"], v)),
+                Ok(()) => {
+                    // a value the file gives both ways must agree
+                    let derived = gear.derived();
+                    for (field, d) in DERIVED.iter().zip(derived) {
+                        let Some(id) = crate::param::ParamId::parse(field) else {
+                            continue;
+                        };
+                        let given = preset.params.get(id);
+                        let stated = locate::value_position(text, &["params", field]).is_some();
+                        if stated && (given - d).abs() > 1e-9 * d.abs().max(1.0) {
+                            let message = format!(
+                                "params {field} = {given} conflicts with the gear section, which makes it {}: give it one way only",
+                                crate::violation::short(d)
+                            );
+                            push(&["params"], Violation::new(id.name(), message));
+                        }
+                    }
+                    gear.apply(&mut preset.params);
+                }
+            }
+        }
         for v in preset.params.validate().err().unwrap_or_default() {
             push(&["params"], v);
         }
@@ -175,7 +207,9 @@ impl Preset {
 
     /// The preset as RON text that [`Preset::parse`] reads back.
     pub fn to_ron(&self) -> String {
-        let cfg = ron::ser::PrettyConfig::new().struct_names(false);
+        let cfg = ron::ser::PrettyConfig::new()
+            .struct_names(false)
+            .extensions(ron::extensions::Extensions::IMPLICIT_SOME);
         let body = ron::ser::to_string_pretty(self, cfg).expect("a preset always serializes");
         format!(
             "// {}\n// Angles are in units of pi; parameters left out are Table 1's.\n{body}\n",
@@ -218,7 +252,7 @@ mod tests {
 
     #[test]
     fn every_embedded_preset_parses_and_validates() {
-        assert_eq!(embedded().len(), 49);
+        assert_eq!(embedded().len(), 51);
         for (name, text) in embedded() {
             let p = Preset::parse(text, name).unwrap_or_else(|e| panic!("{e}"));
             assert!(!p.title.is_empty(), "{name} has no title");
@@ -231,6 +265,11 @@ mod tests {
         let back = Preset::parse(&p.to_ron(), "saved").unwrap();
         assert_eq!(p, back);
         assert!(back.compare_ltv);
+        // with a gear section: it and the parameters it decides agree
+        let (_, g) = Preset::load("automotive-heavy").unwrap();
+        let back = Preset::parse(&g.to_ron(), "saved").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(g, back);
+        assert!(back.gear.is_some() && (back.params.tp - 2.0).abs() < 0.01);
     }
 
     #[test]
