@@ -159,7 +159,8 @@ fn an_unwritable_output_fails_with_1_and_leaves_nothing() {
 fn presets_lists_every_case_and_shows_one() {
     let (code, out, _) = hypoid(&["presets"]);
     assert_eq!(code, 0);
-    assert_eq!(out.lines().count(), 49);
+    assert_eq!(out.lines().count(), 51);
+    assert!(out.lines().any(|l| l.starts_with("automotive-light ")));
     assert!(
         out.lines()
             .any(|l| l.starts_with("fig05d") && l.contains("k1a = k2a = 0.2"))

@@ -43,6 +43,9 @@ fn presets_name_every_panel_of_the_paper() {
         "table1-heavy".to_string(),
         "table1-light".into(),
         "fig03".into(),
+        // besides the paper's: pairs in physical units
+        "automotive-light".into(),
+        "automotive-heavy".into(),
     ];
     for (fig, panels) in [
         ("02", "abcd"),
