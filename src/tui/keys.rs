@@ -34,6 +34,8 @@ pub enum Action {
     Map,
     /// The chart as an SVG figure.
     Figure,
+    /// SI units on the chart, or the model's.
+    Units,
     /// Ctrl-Z: give the terminal back and stop until `fg`.
     Suspend,
 }
@@ -122,6 +124,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),
+    b(Mode::Normal, &[Char('u')], "u", Action::Units, "SI units / the model's", None),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),

@@ -35,6 +35,22 @@ pub struct GearData {
     pub pinion_teeth: u32,
 }
 
+/// The quantities in file order: name, label, unit (labels apart from the
+/// dimensionless parameters' own: `torque`, not a second `Tp`).
+pub const FIELDS: [(&str, &str, &str); 11] = [
+    ("ip", "Ip", "kg·m²"),
+    ("ig", "Ig", "kg·m²"),
+    ("lambda_pm", "λpm", "m"),
+    ("lambda_gm", "λgm", "m"),
+    ("k1m", "k1m", "N/m"),
+    ("k2m", "k2m", "N/m"),
+    ("b", "b", "m"),
+    ("tp", "torque", "N·m"),
+    ("zeta", "ζ (gear)", ""),
+    ("ea", "TE ea", "m"),
+    ("pinion_teeth", "teeth", ""),
+];
+
 /// What the gear section decides of the dimensionless model, by field name.
 pub const DERIVED: [&str; 5] = ["zeta", "eta", "rk", "tp", "ea"];
 
@@ -61,6 +77,44 @@ impl GearData {
             self.lambda_pm * self.tp / (self.b * wn * wn * self.ip),
             self.ea / self.b,
         ]
+    }
+
+    /// Quantity `i` of [`FIELDS`].
+    pub fn get(&self, i: usize) -> f64 {
+        match i {
+            0 => self.ip,
+            1 => self.ig,
+            2 => self.lambda_pm,
+            3 => self.lambda_gm,
+            4 => self.k1m,
+            5 => self.k2m,
+            6 => self.b,
+            7 => self.tp,
+            8 => self.zeta,
+            9 => self.ea,
+            _ => self.pinion_teeth as f64,
+        }
+    }
+
+    /// Sets quantity `i` of [`FIELDS`] (the tooth count rounded, at least 0).
+    pub fn set(&mut self, i: usize, v: f64) {
+        let slot = match i {
+            0 => &mut self.ip,
+            1 => &mut self.ig,
+            2 => &mut self.lambda_pm,
+            3 => &mut self.lambda_gm,
+            4 => &mut self.k1m,
+            5 => &mut self.k2m,
+            6 => &mut self.b,
+            7 => &mut self.tp,
+            8 => &mut self.zeta,
+            9 => &mut self.ea,
+            _ => {
+                self.pinion_teeth = v.round().clamp(0.0, u32::MAX as f64) as u32;
+                return;
+            }
+        };
+        *slot = v;
     }
 
     /// `params` with the derived values set.

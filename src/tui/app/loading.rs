@@ -18,6 +18,7 @@ fn setup_of(preset: &Preset) -> Setup {
         },
         metric: Metric::FRms,
         map: None,
+        gear: preset.gear.clone(),
     }
 }
 
@@ -26,7 +27,7 @@ impl App {
     /// [`App::restart`] to get its first sweep.
     pub fn load(source: &str) -> Result<App, String> {
         let (name, preset) = Preset::load(source).map_err(|e| e.to_string())?;
-        let rows = rows::all();
+        let rows = rows::all(preset.gear.is_some());
         let steps = rows.iter().map(|r| r.default_step()).collect();
         let mut app = App {
             preset_name: String::new(),
@@ -42,6 +43,7 @@ impl App {
             editor: None,
             picker: None,
             help: false,
+            si: preset.gear.is_some(),
             help_page: 0,
             generation: 0,
             main: Sweeps::default(),
@@ -73,10 +75,11 @@ impl App {
         self.setup = self.original.clone();
         // (the map, if shown, is of the old case)
         self.map_view = None;
-        self.rows = rows::all();
-        self.steps.truncate(self.rows.len());
+        self.rows = rows::all(self.setup.gear.is_some());
+        self.steps = self.rows.iter().map(|r| r.default_step()).collect();
         self.selected = self.selected.min(self.rows.len() - 1);
         self.show_ltv = preset.compare_ltv;
+        self.si = preset.gear.is_some();
         let grid = self.setup.settings.grid;
         let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
         self.cursor = nearest_index(&grid, focus_omega);

@@ -85,7 +85,7 @@ impl App {
         if self.map_shown() {
             self.setup.map = None;
             self.map_view = None;
-            self.rows = rows::all();
+            self.rows = rows::all(self.setup.gear.is_some());
             self.selected = self.selected.min(self.rows.len() - 1);
             self.info("frequency response");
             return Vec::new();
@@ -101,7 +101,7 @@ impl App {
             return Vec::new();
         }
         self.setup = next;
-        self.rows = rows::with_map();
+        self.rows = rows::with_map(self.setup.gear.is_some());
         self.steps
             .resize(self.rows.len(), Row::MapFrom.default_step());
         self.info(format!(

@@ -82,6 +82,8 @@ pub struct App {
     pub editor: Option<Editor>,
     pub picker: Option<Picker>,
     pub help: bool,
+    /// The chart in SI units (`u`, with a gear section).
+    pub si: bool,
     /// The help's page, when it needs more than one.
     pub help_page: usize,
     pub generation: u64,
@@ -324,6 +326,18 @@ impl App {
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
             Action::Figure => self.figure(),
+            Action::Units => match &self.setup.gear {
+                None => self.error("no gear section in this preset: the model's units only"),
+                Some(_) => {
+                    self.si = !self.si;
+                    let which = if self.si {
+                        "SI: pinion rpm, N, µm"
+                    } else {
+                        "the model's"
+                    };
+                    self.info(format!("units: {which}"));
+                }
+            },
             Action::Suspend => self.suspend = true,
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;

@@ -75,6 +75,71 @@ fn class_points(
     out
 }
 
+/// How the chart's axes read: the model's units, or SI (`u`, with a gear
+/// section): ω as pinion rpm, forces in N, displacements in µm. Linear, so
+/// the data are scaled and the ticks fall on round SI values.
+struct View {
+    sx: f64,
+    sy: f64,
+    x_name: &'static str,
+    y_unit: String,
+}
+
+impl View {
+    fn of(app: &App, metric: Metric) -> View {
+        match (&app.setup.gear, app.si) {
+            (Some(g), true) => {
+                let s = g.scales();
+                View {
+                    sx: s.pinion_rpm(1.0),
+                    sy: if metric.is_force() {
+                        s.force
+                    } else {
+                        s.length * 1e6
+                    },
+                    x_name: "rpm",
+                    y_unit: if metric.is_force() { "N" } else { "µm" }.into(),
+                }
+            }
+            _ => View {
+                sx: 1.0,
+                sy: 1.0,
+                x_name: "ω",
+                y_unit: metric.unit().into(),
+            },
+        }
+    }
+
+    fn scale(&self, pts: &mut [(f64, f64)]) {
+        for p in pts {
+            (p.0, p.1) = (p.0 * self.sx, p.1 * self.sy);
+        }
+    }
+
+    fn x_text(&self, omega: f64) -> String {
+        if self.sx == 1.0 {
+            format!("ω {omega:.3}")
+        } else {
+            format!("{:.0} rpm", omega * self.sx)
+        }
+    }
+
+    fn y_text(&self, v: f64) -> String {
+        if self.sy == 1.0 {
+            return format!("{v:.4}");
+        }
+        // four significant digits: 8135 N, 12.35 µm
+        let v = v * self.sy;
+        let d = match v.abs() {
+            a if a >= 1000.0 => 0,
+            a if a >= 100.0 => 1,
+            a if a >= 10.0 => 2,
+            _ => 3,
+        };
+        format!("{v:.d$} {}", self.y_unit)
+    }
+}
+
 /// A polyline cut into dashes of `dash` points with gaps as long.
 fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
     pts.windows(2)
@@ -88,7 +153,7 @@ fn value_span(
     app: &App,
     dir: Direction,
     theme: &Theme,
-    metric: Metric,
+    (metric, view): (Metric, &View),
     with_multiplier: bool,
 ) -> Vec<Span<'static>> {
     let arrow = arrow(dir);
@@ -97,7 +162,7 @@ fn value_span(
         Some(p) if p.status == Status::Ok => {
             let v = metric.of(&p.metrics);
             let mut spans = vec![
-                Span::styled(format!(" {arrow}{v:.4} "), theme.sweep(dir)),
+                Span::styled(format!(" {arrow}{} ", view.y_text(v)), theme.sweep(dir)),
                 Span::styled(
                     format!("{} {}", impact_glyph(dir, p.impact), p.impact.name()),
                     theme.impact(dir, p.impact),
@@ -187,12 +252,22 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let focused = app.focus == Focus::Chart;
     let omega = app.cursor_omega();
 
-    let mut readout = vec![Span::styled(format!(" ω {omega:.3}"), theme.cursor)];
+    let view = View::of(app, metric);
+    let mut readout = vec![Span::styled(
+        format!(" {}", view.x_text(omega)),
+        theme.cursor,
+    )];
     // the multipliers' moduli fit beside the values on a wide chart; the
     // trace panel shows the multipliers of the traced branch in full
     let with_multiplier = area.width >= 72;
     for dir in DIRECTIONS {
-        readout.extend(value_span(app, dir, theme, metric, with_multiplier));
+        readout.extend(value_span(
+            app,
+            dir,
+            theme,
+            (metric, &view),
+            with_multiplier,
+        ));
     }
     // the events nearest the cursor: two on a wide chart, one otherwise
     for e in app.nearest_events(if area.width >= 110 { 2 } else { 1 }) {
@@ -208,7 +283,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         } else {
             theme.dim
         })
-        .title(Line::styled(format!(" {label} vs ω "), theme.title))
+        .title(Line::styled(
+            format!(" {label} vs {} ", view.x_name),
+            theme.title,
+        ))
         .title(legend(
             theme,
             app.show_ltv,
@@ -267,6 +345,27 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .filter(|(stable, _)| !stable)
         .flat_map(|(_, r)| dashes(r, 2))
         .collect();
+    // in the view's units from here on
+    let (mut main, mut ltv, mut ltv_dashes, mut pinned, mut near, mut markers) =
+        (main, ltv, ltv_dashes, pinned, near, markers);
+    let (mut branch_runs, mut branch_events, mut unstable_dashes) =
+        (branch_runs, branch_events, unstable_dashes);
+    let lists = main
+        .iter_mut()
+        .map(|(_, l)| l)
+        .chain(ltv.iter_mut())
+        .chain(ltv_dashes.iter_mut())
+        .chain(pinned.iter_mut())
+        .chain(near.iter_mut())
+        .chain(markers.iter_mut().map(|(_, _, l)| l))
+        .chain(branch_runs.iter_mut().map(|(_, r)| r))
+        .chain(unstable_dashes.iter_mut());
+    for l in lists {
+        view.scale(l);
+    }
+    for (_, xy) in &mut branch_events {
+        view.scale(std::slice::from_mut(xy));
+    }
     let all_y = main
         .iter()
         .flat_map(|(_, l)| l)
@@ -277,14 +376,14 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let (ylo, yhi) = axis::range(all_y).unwrap_or((0.0, 1.0));
     let grid = app.setup.settings.grid;
     let x_axis = axis::axis(
-        "ω",
-        grid.from,
-        grid.to,
+        view.x_name,
+        grid.from * view.sx,
+        grid.to * view.sx,
         (inner.width / 9).max(2) as usize,
         theme.axis,
     );
     let y_axis = axis::axis(
-        metric.unit(),
+        &view.y_unit,
         ylo,
         yhi,
         (inner.height / 3).max(2) as usize,
@@ -292,8 +391,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     );
     let y_ticks = axis::ticks(ylo, yhi, (inner.height / 3).max(2) as usize);
     let cursor = [
-        (omega, y_ticks[0]),
-        (omega, *y_ticks.last().unwrap_or(&1.0)),
+        (omega * view.sx, y_ticks[0]),
+        (omega * view.sx, *y_ticks.last().unwrap_or(&1.0)),
     ];
 
     let line_set = |data, style: Style| {

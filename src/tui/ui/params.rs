@@ -21,7 +21,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         theme.dim
     };
     let row = app.row();
-    let step = if row.ignored(&app.setup) {
+    let step = if row.decided(&app.setup) {
+        "from the gear rows".to_string()
+    } else if row.ignored(&app.setup) {
         format!("ignored by {}", app.setup.params.model.name())
     } else if row.is_choice() {
         "←/→ choose".to_string()
@@ -40,7 +42,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .map(|(i, r)| {
             let changed = r.changed(&app.setup, &app.original);
             // a parameter the model does not read is greyed out
-            let ignored = r.ignored(&app.setup);
+            let ignored = r.ignored(&app.setup) || r.decided(&app.setup);
             let mark = if changed { "•" } else { " " };
             let editing = app.editor.as_ref().filter(|_| i == app.selected);
             let value = match editing {

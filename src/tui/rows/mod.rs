@@ -2,8 +2,11 @@
 //! text changes it, and whether it differs from the preset. Every change is
 //! checked with the core's validation before it is accepted.
 
+mod gear;
+
 use hypoid_core::map::Axis;
 use hypoid_core::names::Named;
+use hypoid_core::units::{FIELDS, GearData};
 use hypoid_core::{Bound, Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
 
 /// Everything the panel edits: the case, the sweep, and what is plotted.
@@ -15,6 +18,8 @@ pub struct Setup {
     pub metric: Metric,
     /// The map's y axis, while the map is shown.
     pub map: Option<MapRange>,
+    /// The preset's gear section: it decides ζ, η, rk, Tp and ea.
+    pub gear: Option<GearData>,
 }
 
 /// Rows of the explorer's map.
@@ -71,12 +76,18 @@ pub enum Row {
     /// The map's y range.
     MapFrom,
     MapTo,
+    /// Quantity `i` of the gear section (`units::FIELDS`).
+    Gear(usize),
 }
 
-/// The rows, in panel order.
-pub fn all() -> Vec<Row> {
+/// The rows, in panel order; with a gear section, its quantities after the
+/// parameters.
+pub fn all(gear: bool) -> Vec<Row> {
     let mut rows = vec![Row::Model];
     rows.extend(ParamId::ALL.iter().map(|&p| Row::Param(p)));
+    if gear {
+        rows.extend((0..FIELDS.len()).map(Row::Gear));
+    }
     rows.extend([
         Row::From,
         Row::To,
@@ -89,8 +100,8 @@ pub fn all() -> Vec<Row> {
 }
 
 /// The rows while the map is shown: its y range too.
-pub fn with_map() -> Vec<Row> {
-    let mut rows = all();
+pub fn with_map(gear: bool) -> Vec<Row> {
+    let mut rows = all(gear);
     rows.extend([Row::MapFrom, Row::MapTo]);
     rows
 }
@@ -146,6 +157,7 @@ impl Row {
             Row::Metric => "plot",
             Row::MapFrom => "map from",
             Row::MapTo => "map to",
+            Row::Gear(i) => gear::label(i),
         }
     }
 
@@ -155,6 +167,7 @@ impl Row {
         match self {
             Row::Model => s.params.model.name().into(),
             Row::Param(p) => param_text(p, s.params.get(p)),
+            Row::Gear(i) => gear::value(s, i),
             Row::MapFrom | Row::MapTo => match s.map {
                 Some(m) => {
                     let v = if self == Row::MapFrom { m.from } else { m.to };
@@ -178,6 +191,7 @@ impl Row {
     pub fn edit_text(self, s: &Setup) -> String {
         match self {
             Row::Param(p) => num(s.params.get(p)),
+            Row::Gear(i) => gear::edit_text(s, i),
             Row::Settle => match s.settings.settle {
                 Settle::Auto => "auto".into(),
                 Settle::Fixed(n) => n.to_string(),
@@ -204,6 +218,7 @@ impl Row {
             Row::Model | Row::Metric | Row::Measure => 1.0,
             Row::Settle => 10.0,
             Row::Param(p) => p.spec().step,
+            Row::Gear(_) => gear::STEP,
             Row::From | Row::To => 0.1,
             Row::MapFrom | Row::MapTo => 0.05,
             Row::Step => 0.005,
@@ -226,6 +241,11 @@ impl Row {
         self != Row::Metric && !self.ignored(s)
     }
 
+    /// A parameter the gear section of `s` decides.
+    pub fn decided(self, s: &Setup) -> bool {
+        matches!(self, Row::Param(p) if gear::decided(s, p).is_some())
+    }
+
     /// A parameter the model variant of `s` does not read.
     pub fn ignored(self, s: &Setup) -> bool {
         matches!(self, Row::Param(p) if !p.used_by(s.params.model))
@@ -243,6 +263,15 @@ impl Row {
 
     /// `s` moved by `dir` (±1) steps; refused if the result is invalid.
     pub fn nudge(self, s: &Setup, dir: i32, step: f64) -> Result<Setup, String> {
+        match self {
+            Row::Gear(i) => return gear::nudge(s, i, dir, step),
+            Row::Param(p) => {
+                if let Some(why) = gear::decided(s, p) {
+                    return Err(why);
+                }
+            }
+            _ => {}
+        }
         let mut out = s.clone();
         let delta = dir as f64 * step;
         let cycle = |i: usize, n: usize| (i as i64 + dir as i64).rem_euclid(n as i64) as usize;
@@ -257,6 +286,7 @@ impl Row {
                 out.metric = Metric::ALL[cycle(i.unwrap_or(0), Metric::ALL.len())];
             }
             Row::Param(p) => out.params.set(p, tidy(s.params.get(p) + delta)),
+            Row::Gear(_) => {}
             Row::MapFrom | Row::MapTo => {
                 if let Some(m) = out.map.as_mut() {
                     let end = if self == Row::MapFrom {
@@ -289,6 +319,11 @@ impl Row {
     /// `s` with this row set from typed text; refused if unreadable or invalid.
     pub fn parse(self, s: &Setup, text: &str) -> Result<Setup, String> {
         let t = text.trim();
+        if let Row::Param(p) = self
+            && let Some(why) = gear::decided(s, p)
+        {
+            return Err(why);
+        }
         let mut out = s.clone();
         let number = || -> Result<f64, String> {
             let bare = t.trim_end_matches('π').trim_end_matches("pi").trim();
@@ -302,6 +337,7 @@ impl Row {
         match self {
             Row::Model => out.params.set_text("model", t)?,
             Row::Param(p) => out.params.set(p, number()?),
+            Row::Gear(i) => return gear::with(s, i, number()?),
             Row::MapFrom | Row::MapTo => {
                 let v = number()?;
                 if let Some(m) = out.map.as_mut() {
@@ -338,6 +374,14 @@ impl Row {
         match self {
             Row::Model => out.params.model = o.model,
             Row::Param(p) => out.params.set(p, o.get(p)),
+            Row::Gear(i) => {
+                let v = original.gear.as_ref().map(|g| g.get(i));
+                if let (Some(g), Some(v)) = (out.gear.as_mut(), v) {
+                    g.set(i, v);
+                    let g = g.clone();
+                    g.apply(&mut out.params);
+                }
+            }
             Row::From => out.settings.grid.from = og.grid.from,
             Row::To => out.settings.grid.to = og.grid.to,
             Row::Step => out.settings.grid.step = og.grid.step,
@@ -370,6 +414,7 @@ mod tests {
             settings: SweepSettings::default(),
             metric: Metric::FRms,
             map: None,
+            gear: None,
         }
     }
 
