@@ -345,7 +345,11 @@ pub fn run_presets(show: Option<&str>) -> Result<()> {
         }
         None => {
             let mut out = String::new();
-            let width = preset::embedded().iter().map(|(n, _)| n.len()).max().unwrap_or(0);
+            let width = preset::embedded()
+                .iter()
+                .map(|(n, _)| n.len())
+                .max()
+                .unwrap_or(0);
             for (name, text) in preset::embedded() {
                 let title = Preset::parse(text, name)
                     .map(|p| p.title)

@@ -8,6 +8,7 @@ pub mod figure;
 mod lane;
 pub mod map;
 pub mod out;
+pub mod reproduce;
 pub mod trace;
 pub mod tui;
 pub mod worker;

@@ -56,6 +56,8 @@ enum Command {
     },
     /// Time a full sweep of both directions (and optionally check its accuracy).
     Bench(BenchCmd),
+    /// Run every figure of the paper and write a report of what holds: images and README.md.
+    Reproduce(hypoid::reproduce::ReproduceCmd),
 }
 
 #[derive(Subcommand, Debug)]
@@ -114,6 +116,7 @@ fn main() {
             None => None,
         }),
         Some(Command::Bench(c)) => bench::run_bench(c),
+        Some(Command::Reproduce(c)) => hypoid::reproduce::run_reproduce(c),
     };
     if let Err(e) = result {
         hypoid::out::stderr(&format!("hypoid: {}", e.message()));

@@ -10,6 +10,7 @@ pub mod response;
 
 pub use canvas::{Kind, Painter, render};
 pub use heat::Heat;
+pub use history::History;
 pub use response::{Panel, Response};
 
 use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, load_case, settings};
@@ -86,12 +87,23 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
     } else {
         Vec::new()
     };
+    // linear: one sweep is the whole response
+    let ltv = if preset.compare_ltv {
+        hypoid_core::collect(
+            &preset.params.ltv_counterpart(),
+            s,
+            hypoid_core::Direction::Up,
+        )
+    } else {
+        Vec::new()
+    };
     Panel {
         title: title.into(),
         up,
         down,
         branches: found,
         metric: Metric::FRms,
+        ltv,
     }
 }
 

@@ -16,12 +16,16 @@ pub const DOWN: RGBColor = RGBColor(214, 39, 40);
 const BRANCH: RGBColor = RGBColor(60, 60, 60);
 
 /// One panel: a case's two sweeps and, if asked, its branches.
+#[derive(Clone)]
 pub struct Panel {
     pub title: String,
     pub up: Vec<SweepPoint>,
     pub down: Vec<SweepPoint>,
     pub branches: Vec<Branch>,
     pub metric: Metric,
+    /// The linear time-varying counterpart's sweep, where it is drawn beside
+    /// the case (Fig. 12); empty otherwise.
+    pub ltv: Vec<SweepPoint>,
 }
 
 /// Panels in a grid of `cols` columns.
@@ -63,12 +67,23 @@ impl Panel {
 
     fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let (up, down) = (self.series(Direction::Up), self.series(Direction::Down));
-        let all = up.iter().chain(&down);
+        let ltv: Vec<(f64, f64)> = self
+            .ltv
+            .iter()
+            .filter(|p| ok(p))
+            .map(|p| (p.omega, self.metric.of(&p.metrics)))
+            .collect();
+        let all = up.iter().chain(&down).chain(&ltv);
         let (mut x0, mut x1, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
         for &(x, y) in all {
             (x0, x1, y1) = (x0.min(x), x1.max(x), y1.max(y));
         }
-        let y0 = up.iter().chain(&down).map(|p| p.1).fold(0.0f64, f64::min);
+        let y0 = up
+            .iter()
+            .chain(&down)
+            .chain(&ltv)
+            .map(|p| p.1)
+            .fold(0.0f64, f64::min);
         if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
             (x0, x1) = (0.0, 1.0);
         }
@@ -101,6 +116,14 @@ impl Panel {
                     .draw_series(DashedLineSeries::new(run, 2, 3, style))
                     .map_err(err)?;
             }
+        }
+        if !ltv.is_empty() {
+            let grey = RGBColor(110, 110, 110);
+            chart
+                .draw_series(DashedLineSeries::new(ltv, 3, 3, grey.stroke_width(1)))
+                .map_err(err)?
+                .label("LTV counterpart")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 6, y)], grey));
         }
         chart
             .draw_series(LineSeries::new(up.clone(), UP.stroke_width(2)))

@@ -35,6 +35,7 @@ impl App {
                 down: self.main.get(Direction::Down).to_vec(),
                 branches: self.branches().to_vec(),
                 metric: self.setup.metric,
+                ltv: self.ltv.get(Direction::Up).to_vec(),
             };
             let fig = Response {
                 panels: vec![panel],

@@ -1,0 +1,266 @@
+//! What is measured of a panel's two sweeps: where they differ (the
+//! multi-valued bands and which way they lean), peaks, the impact classes'
+//! ω ranges, and how two panels compare point by point. Pure functions of
+//! the sweep points; the continued branches are `events.rs`'s.
+
+use hypoid_core::map::differ;
+use hypoid_core::{Impact, Status, SweepPoint};
+
+/// Which way a band where the sweeps differ leans: the increasing sweep on
+/// the lower branch (it jumps up at the band's top, the decreasing one down
+/// at its foot) is a softening jump; on the upper branch a hardening one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lean {
+    Softening,
+    Hardening,
+}
+
+impl Lean {
+    pub fn word(self) -> &'static str {
+        match self {
+            Lean::Softening => "softening",
+            Lean::Hardening => "hardening",
+        }
+    }
+}
+
+/// A maximal run of grid points where the up and down sweeps differ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Band {
+    pub from: f64,
+    pub to: f64,
+    pub points: usize,
+    pub lean: Lean,
+    /// The two sweeps settled to different periods somewhere in the band.
+    pub periods_differ: bool,
+}
+
+impl Band {
+    /// The ω span at grid resolution: each differing point stands for one
+    /// step, so a one-point band is one step wide, not zero.
+    pub fn width(&self, step: f64) -> f64 {
+        self.points as f64 * step
+    }
+}
+
+fn ok(p: &SweepPoint) -> bool {
+    p.status == Status::Ok && p.metrics.f_rms.is_finite()
+}
+
+/// The up point and the down point at each ω of the grid, in increasing ω
+/// (both sweeps hold their points in sweep order, so down runs backwards).
+pub fn pairs<'a>(
+    up: &'a [SweepPoint],
+    down: &'a [SweepPoint],
+) -> impl Iterator<Item = (&'a SweepPoint, &'a SweepPoint)> {
+    let n = up.len().min(down.len());
+    (0..n)
+        .map(move |i| (&up[i], &down[down.len() - 1 - i]))
+        .filter(|(u, d)| u.omega == d.omega)
+}
+
+/// A point that found no period but the other sweep's state within this
+/// (relative F RMS, same impact class) is one orbit not yet settled, not
+/// another branch: the first point of a sweep, or one beside a bifurcation.
+const UNSETTLED: f64 = 1e-2;
+
+/// Whether the sweeps differ at one ω: `map::differ` (as the explorer's
+/// hysteresis marks), except that an unsettled point is unknown.
+pub fn differs(u: &SweepPoint, d: &SweepPoint) -> Option<bool> {
+    let known = differ(u, d)?;
+    let unsettled = (u.period.is_none() || d.period.is_none())
+        && u.impact == d.impact
+        && rel(u.metrics.f_rms, d.metrics.f_rms) <= UNSETTLED;
+    if known && unsettled {
+        None
+    } else {
+        Some(known)
+    }
+}
+
+/// The bands where the sweeps differ, each of one lean; a point where that
+/// is unknown ends a band.
+pub fn bands(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<Band> {
+    let mut out = Vec::new();
+    let mut run: Vec<(&SweepPoint, &SweepPoint)> = Vec::new();
+    let mut close = |run: &mut Vec<(&SweepPoint, &SweepPoint)>| {
+        if let (Some(first), Some(last)) = (run.first(), run.last()) {
+            let above: f64 = run
+                .iter()
+                .map(|(u, d)| u.metrics.f_rms - d.metrics.f_rms)
+                .sum();
+            out.push(Band {
+                from: first.0.omega,
+                to: last.0.omega,
+                points: run.len(),
+                lean: if above > 0.0 {
+                    Lean::Hardening
+                } else {
+                    Lean::Softening
+                },
+                periods_differ: run.iter().any(|(u, d)| u.period != d.period),
+            });
+        }
+        run.clear();
+    };
+    let above = |(u, d): (&SweepPoint, &SweepPoint)| u.metrics.f_rms >= d.metrics.f_rms;
+    for (u, d) in pairs(up, down) {
+        if differs(u, d) != Some(true) {
+            close(&mut run);
+            continue;
+        }
+        // a softening band may run straight into a hardening one: where the
+        // sweeps cross, one band ends and the next begins
+        if run.last().is_some_and(|&last| above(last) != above((u, d))) {
+            close(&mut run);
+        }
+        run.push((u, d));
+    }
+    close(&mut run);
+    out
+}
+
+/// Grid points where it is unknown whether the sweeps differ (a point
+/// failed, neither settled to a period, a chaotic response, or one is
+/// unsettled).
+pub fn unknown(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<f64> {
+    pairs(up, down)
+        .filter(|(u, d)| differs(u, d).is_none())
+        .map(|(u, _)| u.omega)
+        .collect()
+}
+
+/// The total width of the bands, at grid resolution.
+pub fn total_width(bands: &[Band], step: f64) -> f64 {
+    bands.iter().map(|b| b.width(step)).fold(0.0, |a, b| a + b)
+}
+
+/// The largest F RMS of a sweep and its ω.
+pub fn peak(points: &[SweepPoint]) -> Option<(f64, f64)> {
+    points
+        .iter()
+        .filter(|p| ok(p))
+        .map(|p| (p.omega, p.metrics.f_rms))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// The larger peak of the two sweeps.
+pub fn peak_both(up: &[SweepPoint], down: &[SweepPoint]) -> Option<(f64, f64)> {
+    [peak(up), peak(down)]
+        .into_iter()
+        .flatten()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+fn by_omega(points: &[SweepPoint]) -> Vec<&SweepPoint> {
+    let mut v: Vec<&SweepPoint> = points.iter().filter(|p| ok(p)).collect();
+    v.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    v
+}
+
+/// The ω ranges (first and last point of each maximal run) where a sweep's
+/// steady states are of `class`.
+pub fn class_runs(points: &[SweepPoint], class: Impact) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut open = false;
+    for p in by_omega(points) {
+        match (p.impact == class, open) {
+            (true, true) => out.last_mut().expect("an open run").1 = p.omega,
+            (true, false) => out.push((p.omega, p.omega)),
+            _ => {}
+        }
+        open = p.impact == class;
+    }
+    out
+}
+
+/// Points of a sweep of `class`, optionally above some ω.
+pub fn class_count(points: &[SweepPoint], class: Impact, above: f64) -> usize {
+    points
+        .iter()
+        .filter(|p| ok(p) && p.impact == class && p.omega > above)
+        .count()
+}
+
+/// A local maximum of F RMS inside a window of ω, and its prominence: how
+/// far it stands above the higher of the two lowest points on either side
+/// within the window.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowPeak {
+    pub omega: f64,
+    pub f_rms: f64,
+    pub prominence: f64,
+}
+
+/// The most prominent local maximum of the sweep strictly inside
+/// `lo..=hi` (a maximum at the window's edge is the flank of another peak).
+pub fn window_peak(points: &[SweepPoint], lo: f64, hi: f64) -> Option<WindowPeak> {
+    let (om, w): (Vec<f64>, Vec<f64>) = by_omega(points)
+        .into_iter()
+        .filter(|p| (lo..=hi).contains(&p.omega))
+        .map(|p| (p.omega, p.metrics.f_rms))
+        .unzip();
+    let low = |s: &[f64]| s.iter().copied().fold(f64::INFINITY, f64::min);
+    (1..w.len().saturating_sub(1))
+        .filter(|&i| w[i] > w[i - 1] && w[i] >= w[i + 1])
+        .map(|i| WindowPeak {
+            omega: om[i],
+            f_rms: w[i],
+            prominence: w[i] - low(&w[..i]).max(low(&w[i + 1..])),
+        })
+        .max_by(|a, b| a.prominence.total_cmp(&b.prominence))
+}
+
+/// The largest step of F RMS between neighbouring points of a sweep (in
+/// sweep order) below ω = `below`, and the ω it lands on: the size of its
+/// biggest jump.
+pub fn biggest_jump(points: &[SweepPoint], below: f64) -> Option<(f64, f64)> {
+    points
+        .windows(2)
+        .filter(|w| ok(&w[0]) && ok(&w[1]) && w[0].omega < below && w[1].omega < below)
+        .map(|w| (w[1].omega, w[1].metrics.f_rms - w[0].metrics.f_rms))
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs()).max(1e-12)
+}
+
+/// How two panels' sweeps of one direction compare point by point.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Compare {
+    /// Points compared (solved in both).
+    pub points: usize,
+    /// Largest relative difference of F RMS, and its ω.
+    pub max_rel: f64,
+    pub at: f64,
+    /// Points within 1e-3 relative (the same steady state).
+    pub same: usize,
+}
+
+/// Compares `a` and `b` (the same grid, the same direction) at the points
+/// `keep` accepts.
+pub fn compare(
+    a: &[SweepPoint],
+    b: &[SweepPoint],
+    keep: impl Fn(&SweepPoint, &SweepPoint) -> bool,
+) -> Compare {
+    let mut c = Compare::default();
+    for (x, y) in a.iter().zip(b) {
+        if !(ok(x) && ok(y) && x.omega == y.omega && keep(x, y)) {
+            continue;
+        }
+        c.points += 1;
+        let r = rel(x.metrics.f_rms, y.metrics.f_rms);
+        c.same += (r <= 1e-3) as usize;
+        if r > c.max_rel {
+            (c.max_rel, c.at) = (r, x.omega);
+        }
+    }
+    c
+}
+
+/// Neither point hits the coast flank.
+pub fn no_double(x: &SweepPoint, y: &SweepPoint) -> bool {
+    x.impact != Impact::Double && y.impact != Impact::Double
+}
