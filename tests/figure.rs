@@ -126,7 +126,10 @@ fn a_paper_figure_has_every_panel_and_a_png_is_drawn_with_the_embedded_font() {
     assert_eq!(code, 0, "{err}");
     let svg12 = parse(&std::fs::read_to_string(&ltv).unwrap());
     assert!(svg12.texts.iter().any(|t| t == "LTV counterpart"));
-    assert!(!svg.texts.iter().any(|t| t == "LTV counterpart"), "not on Fig. 5");
+    assert!(
+        !svg.texts.iter().any(|t| t == "LTV counterpart"),
+        "not on Fig. 5"
+    );
     let png = d.join("fig03.png");
     let (code, _, err) = hypoid(&[
         "figure",
