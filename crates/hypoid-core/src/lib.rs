@@ -20,6 +20,7 @@
 //! ```
 
 mod branch;
+pub mod harmonics;
 mod integrate;
 mod metric;
 mod model;

@@ -83,26 +83,9 @@ pub enum Mode {
 }
 
 /// `a·cos(ωt + φ)` kept as `a·cosφ` and `−a·sinφ`, so that one `sin_cos(ωt)`
-/// per evaluation serves every time-varying term.
-#[derive(Clone, Copy, Debug)]
-struct Harmonic {
-    c: f64,
-    s: f64,
-}
-
-impl Harmonic {
-    fn new(amp: f64, phase_pi: f64) -> Self {
-        let (s, c) = (phase_pi * PI).sin_cos();
-        Harmonic {
-            c: amp * c,
-            s: -amp * s,
-        }
-    }
-    #[inline(always)]
-    fn at(self, sin: f64, cos: f64) -> f64 {
-        self.c * cos + self.s * sin
-    }
-}
+/// per evaluation serves every time-varying term (the higher harmonics too,
+/// by angle addition).
+use crate::harmonics::{Higher, Sums, Term as Harmonic};
 
 /// The equation of motion at one excitation frequency, with every constant
 /// folded in. Cheap to copy.
@@ -121,6 +104,8 @@ pub struct Gear {
     k1: Harmonic,
     k2: Harmonic,
     e: Harmonic,
+    /// j ≥ 2 of every series; none in the paper's cases.
+    higher: Higher,
 }
 
 /// sin ωt and cos ωt: every time-varying term is a sinusoid of one frequency.
@@ -147,10 +132,10 @@ impl Gear {
     pub fn new(p: &Params, omega: f64) -> Gear {
         let v = p.model;
         let rk = if v.keeps_rk() { p.rk } else { 1.0 };
-        let (k2a, phi_k2) = if v.keeps_coast_variation() {
-            (p.k2a, p.phi_k2)
+        let (k2a, phi_k2, k2_higher) = if v.keeps_coast_variation() {
+            (p.k2a, p.phi_k2, &p.harmonics.k2)
         } else {
-            (p.k1a, p.phi_k1)
+            (p.k1a, p.phi_k1, &p.harmonics.k1)
         };
         Gear {
             omega,
@@ -165,6 +150,7 @@ impl Gear {
             k1: Harmonic::new(p.k1a, p.phi_k1),
             k2: Harmonic::new(k2a, phi_k2),
             e: Harmonic::new(omega * omega * p.ea, p.phi_e),
+            higher: Higher::new(&p.harmonics, omega, k2_higher),
         }
     }
 
@@ -188,13 +174,24 @@ impl Gear {
     #[inline(always)]
     pub fn coeffs_at(&self, ph: Phase) -> Coeffs {
         let (s, c) = (ph.sin, ph.cos);
-        let lp = 1.0 + self.lp.at(s, c);
-        let lg = 1.0 + self.lg.at(s, c);
+        let h = self.higher_at(s, c);
+        let lp = 1.0 + self.lp.at(s, c) + h.lp;
+        let lg = 1.0 + self.lg.at(s, c) + h.lg;
         Coeffs {
             l: (lp * lp + self.eta * lg * lg) * self.inv_1_eta,
-            kd: 1.0 + self.k1.at(s, c),
-            kc: self.rk * (1.0 + self.k2.at(s, c)),
-            force: (lp + self.eta * lg) * self.tp + self.e.at(s, c),
+            kd: 1.0 + self.k1.at(s, c) + h.k1,
+            kc: self.rk * (1.0 + self.k2.at(s, c) + h.k2),
+            force: (lp + self.eta * lg) * self.tp + self.e.at(s, c) + h.e,
+        }
+    }
+
+    /// The higher harmonics' sums; zero, and nothing computed, without them.
+    #[inline(always)]
+    fn higher_at(&self, s: f64, c: f64) -> Sums {
+        if self.higher.n == 0 {
+            Sums::default()
+        } else {
+            self.higher.sums(s, c)
         }
     }
 
@@ -249,10 +246,14 @@ impl Gear {
     #[inline(always)]
     pub fn mesh_force_at(&self, ph: Phase, p: f64, v: f64, mode: Mode) -> f64 {
         let (s, c) = (ph.sin, ph.cos);
-        let (k, off) = match mode {
-            Mode::Drive => (1.0 + self.k1.at(s, c), self.d),
+        let h = match mode {
             Mode::Free => return 0.0,
-            Mode::Coast => (self.rk * (1.0 + self.k2.at(s, c)), -self.d),
+            _ => self.higher_at(s, c),
+        };
+        let (k, off) = match mode {
+            Mode::Drive => (1.0 + self.k1.at(s, c) + h.k1, self.d),
+            Mode::Free => return 0.0,
+            Mode::Coast => (self.rk * (1.0 + self.k2.at(s, c) + h.k2), -self.d),
         };
         k * (self.zeta2 * v + (p - off))
     }
@@ -274,7 +275,10 @@ impl Gear {
 
     /// Whether drive and coast contact are the same smooth law (no switch needed).
     pub fn symmetric_without_backlash(&self) -> bool {
-        self.d == 0.0 && self.rk == 1.0 && self.k1.c == self.k2.c && self.k1.s == self.k2.s
+        self.d == 0.0
+            && self.rk == 1.0
+            && self.k1 == self.k2
+            && self.higher.k1[..self.higher.n] == self.higher.k2[..self.higher.n]
     }
 }
 

@@ -3,6 +3,7 @@
 //! label, whether it is an angle, its step, its valid range, its Table 1
 //! value and its description. Everything else reads them from here.
 
+use crate::harmonics::Harmonics;
 use crate::model::Variant;
 use crate::names::Named;
 use crate::violation::{self, Violation};
@@ -61,12 +62,15 @@ macro_rules! parameters {
             /// Which nonlinearities are kept.
             pub model: Variant,
             $(#[doc = $doc] pub $field: f64,)*
+            /// Higher mesh harmonics, j ≥ 2; none in the paper's cases.
+            #[serde(skip_serializing_if = "Harmonics::is_empty")]
+            pub harmonics: Harmonics,
         }
 
         impl Default for Params {
             /// Table 1, heavy load.
             fn default() -> Self {
-                Params { model: Variant::Full, $($field: $default,)* }
+                Params { model: Variant::Full, $($field: $default,)* harmonics: Harmonics::default() }
             }
         }
 
@@ -213,6 +217,8 @@ impl Params {
                 ));
             }
         }
+        let first = [self.lambda_pa, self.lambda_ga, self.ea, self.k1a, self.k2a];
+        out.extend(self.harmonics.validate(first).err().unwrap_or_default());
         violation::result(out)
     }
 

@@ -1,0 +1,162 @@
+//! Higher mesh harmonics: absent ones change nothing, and a linear pair
+//! driven by a multi-harmonic transmission error responds with the sum of
+//! the closed-form responses to each harmonic.
+
+use hypoid_core::harmonics::Harmonics;
+use hypoid_core::{Direction, Grid, Params, SweepSettings, Variant, collect, collect_both};
+
+fn settings(from: f64, to: f64, step: f64) -> SweepSettings {
+    SweepSettings {
+        grid: Grid { from, to, step },
+        ..SweepSettings::default()
+    }
+}
+
+#[test]
+fn zero_higher_harmonics_give_the_very_same_sweep() {
+    let base = Params::default();
+    let mut zeros = base.clone();
+    zeros.harmonics = Harmonics {
+        lambda_p: vec![(0.0, 0.3)],
+        lambda_g: vec![(0.0, -0.2), (0.0, 0.1)],
+        e: vec![(0.0, 0.5)],
+        k1: vec![(0.0, 0.7), (0.0, 0.0), (0.0, -0.4)],
+        k2: vec![(0.0, 0.9)],
+    };
+    let s = settings(0.5, 1.5, 0.05);
+    let (u0, d0) = collect_both(&base, &s);
+    let (u1, d1) = collect_both(&zeros, &s);
+    // bit for bit: every added term is an exact zero
+    assert_eq!(u0, u1);
+    assert_eq!(d0, d1);
+    // and a harmonic that is there changes the response
+    let mut some = base.clone();
+    some.harmonics.k1 = vec![(0.1, 0.3)];
+    let u2 = collect(&some, &s, Direction::Up);
+    let moved = u0
+        .iter()
+        .zip(&u2)
+        .map(|(a, b)| (a.metrics.f_rms - b.metrics.f_rms).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        moved > 1e-3,
+        "a second stiffness harmonic of 0.1 moved F RMS by {moved}"
+    );
+}
+
+/// p'' + 2ζp' + p = (1+η)Tp + Σ (jω)² e_j cos(jωt + φ_j) (d = 0, rk = 1,
+/// constant stiffness and radii): each harmonic's steady state has the
+/// amplitude (jω)² e_j / √((1 − (jω)²)² + (2ζjω)²), F = p + 2ζp' carries
+/// it times √(1 + (2ζjω)²), and the RMS of the sum is √(Σ F_j² / 2).
+#[test]
+fn a_multi_harmonic_transmission_error_gives_the_sum_of_the_linear_responses() {
+    let zeta = 0.05;
+    let e = [(0.2, 0.74), (0.1, -0.3), (0.05, 0.5)];
+    let p = Params {
+        model: Variant::Ltv,
+        k1a: 0.0,
+        k2a: 0.0,
+        lambda_pa: 0.0,
+        lambda_ga: 0.0,
+        zeta,
+        ea: e[0].0,
+        phi_e: e[0].1,
+        harmonics: Harmonics {
+            e: e[1..].to_vec(),
+            ..Harmonics::default()
+        },
+        ..Params::default()
+    };
+    let pts = collect(&p, &settings(0.3, 1.5, 0.15), Direction::Up);
+    assert_eq!(pts.len(), 9);
+    for pt in &pts {
+        let w = pt.omega;
+        let sum: f64 = e
+            .iter()
+            .enumerate()
+            .map(|(i, (a, _))| {
+                let jw = (i + 1) as f64 * w;
+                let amp =
+                    jw * jw * a / ((1.0 - jw * jw).powi(2) + (2.0 * zeta * jw).powi(2)).sqrt();
+                let f = amp * (1.0 + (2.0 * zeta * jw).powi(2)).sqrt();
+                f * f / 2.0
+            })
+            .sum();
+        let exact = sum.sqrt();
+        let rel = (pt.metrics.f_rms - exact).abs() / exact;
+        assert!(
+            rel < 1e-6,
+            "ω = {w}: F RMS {} against {exact} ({rel:e})",
+            pt.metrics.f_rms
+        );
+        assert_eq!(pt.period, Some(1), "ω = {w}");
+    }
+}
+
+#[test]
+fn harmonics_that_could_make_a_stiffness_negative_are_refused() {
+    let mut p = Params::default();
+    p.harmonics.k1 = vec![(0.6, 0.0), (0.4, 0.0)];
+    let errs = p.validate().unwrap_err();
+    assert!(
+        errs.iter().any(|v| v.message.contains("harmonics k1")),
+        "{errs:?}"
+    );
+    let mut p = Params::default();
+    p.harmonics.e = vec![(0.1, 0.0); 16];
+    let errs = p.validate().unwrap_err();
+    assert!(
+        errs.iter().any(|v| v.message.contains("more than j = 2")),
+        "{errs:?}"
+    );
+    let mut p = Params::default();
+    p.harmonics.lambda_g = vec![(f64::NAN, 0.0)];
+    assert!(p.validate().is_err());
+}
+
+/// Shooting's period map carries the higher harmonics in its variational
+/// equations too: it finds the orbits marching settles into.
+#[test]
+fn shooting_and_marching_agree_with_stiffness_and_radius_harmonics() {
+    let mut p = Params::default();
+    p.harmonics.k1 = vec![(0.03, 0.4), (0.01, -0.2)];
+    p.harmonics.k2 = vec![(0.02, 0.1)];
+    p.harmonics.lambda_p = vec![(0.005, 0.3)];
+    let shoot = settings(0.6, 1.4, 0.1);
+    let march = SweepSettings {
+        method: hypoid_core::Method::March,
+        ..shoot.clone()
+    };
+    let a = collect(&p, &shoot, Direction::Up);
+    let b = collect(&p, &march, Direction::Up);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.period, y.period, "ω = {}", x.omega);
+        let rel = (x.metrics.f_rms - y.metrics.f_rms).abs() / y.metrics.f_rms;
+        assert!(
+            rel < 1e-5,
+            "ω = {}: {} against {}",
+            x.omega,
+            x.metrics.f_rms,
+            y.metrics.f_rms
+        );
+    }
+    assert!(
+        a.iter().any(|x| x.floquet.is_some()),
+        "shooting found orbits"
+    );
+}
+
+#[test]
+fn a_preset_gives_harmonics_inside_its_parameters() {
+    let text = "(title: \"h\", params: (harmonics: (k1: [(0.02, 0.3)], e: [(0.1, 0.0)])))";
+    let p = hypoid_core::Preset::parse(text, "h.ron").unwrap();
+    assert_eq!(p.params.harmonics.k1, vec![(0.02, 0.3)]);
+    let bad = "(title: \"h\",\n params: (\n  harmonics: (k1: [(0.99, 0.3)]),\n ),\n)";
+    let e = hypoid_core::Preset::parse(bad, "h.ron")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("h.ron:3:") && e.contains("harmonics k1"),
+        "{e}"
+    );
+}
