@@ -130,6 +130,19 @@ fn a_paper_figure_has_every_panel_and_a_png_is_drawn_with_the_embedded_font() {
         !svg.texts.iter().any(|t| t == "LTV counterpart"),
         "not on Fig. 5"
     );
+    // with a gear section: the axes in pinion rpm and newtons
+    let auto = d.join("auto.svg");
+    let (code, _, err) = hypoid(&["figure", "--preset", "automotive-light", "-o", s(&auto)]);
+    assert_eq!(code, 0, "{err}");
+    let si = parse(&std::fs::read_to_string(&auto).unwrap());
+    assert!(
+        si.texts.iter().any(|t| t == "pinion speed [rpm]"),
+        "{:?}",
+        si.texts
+    );
+    assert!(si.texts.iter().any(|t| t == "F rms [N]"));
+    // ticks at round rpm: 2000 … 18000 on ω 0.2–2 (9946 rpm at ω = 1)
+    assert!(si.texts.iter().any(|t| t == "10000"), "{:?}", si.texts);
     let png = d.join("fig03.png");
     let (code, _, err) = hypoid(&[
         "figure",

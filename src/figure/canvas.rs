@@ -51,6 +51,13 @@ impl Kind {
     }
 }
 
+/// A tick label: up to six decimals, no trailing zeros (14000, not 14000.0).
+pub fn tick(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
 /// A drawing error as text.
 pub fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("drawing failed: {e:?}")

@@ -104,6 +104,7 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
         branches: found,
         metric: Metric::FRms,
         ltv,
+        units: preset.gear.as_ref().map(|g| g.scales()),
     }
 }
 

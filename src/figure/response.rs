@@ -26,6 +26,8 @@ pub struct Panel {
     /// The linear time-varying counterpart's sweep, where it is drawn beside
     /// the case (Fig. 12); empty otherwise.
     pub ltv: Vec<SweepPoint>,
+    /// With a gear section: axes in pinion rpm and N (or µm).
+    pub units: Option<hypoid_core::units::Scales>,
 }
 
 /// Panels in a grid of `cols` columns.
@@ -51,6 +53,21 @@ fn ok(p: &SweepPoint) -> bool {
 }
 
 impl Panel {
+    /// A point (ω, value) on the axes: in SI where the panel has units.
+    fn xy(&self, omega: f64, v: f64) -> (f64, f64) {
+        match &self.units {
+            None => (omega, v),
+            Some(u) => {
+                let y = if self.metric.is_force() {
+                    u.newtons(v)
+                } else {
+                    u.micrometres(v)
+                };
+                (u.pinion_rpm(omega), y)
+            }
+        }
+    }
+
     fn series(&self, dir: Direction) -> Vec<(f64, f64)> {
         let pts = match dir {
             Direction::Up => &self.up,
@@ -59,7 +76,7 @@ impl Panel {
         let mut xy: Vec<(f64, f64)> = pts
             .iter()
             .filter(|p| ok(p))
-            .map(|p| (p.omega, self.metric.of(&p.metrics)))
+            .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
             .collect();
         xy.sort_by(|a, b| a.0.total_cmp(&b.0));
         xy
@@ -71,7 +88,7 @@ impl Panel {
             .ltv
             .iter()
             .filter(|p| ok(p))
-            .map(|p| (p.omega, self.metric.of(&p.metrics)))
+            .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
             .collect();
         let all = up.iter().chain(&down).chain(&ltv);
         let (mut x0, mut x1, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
@@ -95,17 +112,24 @@ impl Panel {
             .y_label_area_size(58)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
-        let y_desc = format!("{} [{}]", self.metric.label(), self.metric.unit());
+        let (x_desc, unit) = match (&self.units, self.metric.is_force()) {
+            (None, _) => ("ω (excitation / natural frequency)", self.metric.unit()),
+            (Some(_), true) => ("pinion speed [rpm]", "N"),
+            (Some(_), false) => ("pinion speed [rpm]", "µm"),
+        };
+        let y_desc = format!("{} [{}]", self.metric.label(), unit);
         chart
             .configure_mesh()
             .disable_mesh()
-            .x_desc("ω (excitation / natural frequency)")
+            .x_desc(x_desc)
+            .x_label_formatter(&|v| super::canvas::tick(*v))
+            .y_label_formatter(&|v| super::canvas::tick(*v))
             .y_desc(y_desc)
             .label_style((FAMILY, 13))
             .axis_desc_style((FAMILY, 15))
             .draw()
             .map_err(err)?;
-        for (stable, run) in branch_runs(&self.branches, self.metric) {
+        for (stable, run) in self.branch_runs() {
             let style = BRANCH.stroke_width(1);
             if stable {
                 chart
@@ -149,7 +173,7 @@ impl Panel {
                 let all: Vec<(f64, f64)> = pts
                     .iter()
                     .filter(|p| ok(p) && p.impact == class)
-                    .map(|p| (p.omega, self.metric.of(&p.metrics)))
+                    .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
                     .collect();
                 // at most about 60 markers a series, so that dense grids stay legible
                 let every = all.len().div_ceil(60).max(1);
@@ -180,7 +204,7 @@ impl Panel {
         for b in &self.branches {
             for e in &b.events {
                 if let Some(p) = b.points.get(e.index) {
-                    events.push((e.event, (e.mu, self.metric.of(&p.metrics))));
+                    events.push((e.event, self.xy(e.mu, self.metric.of(&p.metrics))));
                 }
             }
         }
@@ -234,19 +258,21 @@ fn marker_at<'a, DB: DrawingBackend>(
     }
 }
 
-/// The branches cut into runs of one stability.
-fn branch_runs(branches: &[Branch], metric: Metric) -> Vec<(bool, Vec<(f64, f64)>)> {
-    let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
-    for b in branches {
-        let mut last: Option<bool> = None;
-        for p in &b.points {
-            let xy = (p.mu, metric.of(&p.metrics));
-            match runs.last_mut() {
-                Some((s, r)) if last == Some(p.stable()) && *s == p.stable() => r.push(xy),
-                _ => runs.push((p.stable(), vec![xy])),
+impl Panel {
+    /// The branches cut into runs of one stability.
+    fn branch_runs(&self) -> Vec<(bool, Vec<(f64, f64)>)> {
+        let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+        for b in &self.branches {
+            let mut last: Option<bool> = None;
+            for p in &b.points {
+                let xy = self.xy(p.mu, self.metric.of(&p.metrics));
+                match runs.last_mut() {
+                    Some((s, r)) if last == Some(p.stable()) && *s == p.stable() => r.push(xy),
+                    _ => runs.push((p.stable(), vec![xy])),
+                }
+                last = Some(p.stable());
             }
-            last = Some(p.stable());
         }
+        runs
     }
-    runs
 }

@@ -36,6 +36,12 @@ impl App {
                 branches: self.branches().to_vec(),
                 metric: self.setup.metric,
                 ltv: self.ltv.get(Direction::Up).to_vec(),
+                units: self
+                    .setup
+                    .gear
+                    .as_ref()
+                    .filter(|_| self.si)
+                    .map(|g| g.scales()),
             };
             let fig = Response {
                 panels: vec![panel],
