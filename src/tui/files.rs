@@ -35,6 +35,8 @@ pub fn save_preset(
             g.apply(&mut p);
             p == setup.params
         }),
+        // its series are in the parameters now
+        mesh_table: None,
     };
     export::atomic_write(&path, preset.to_ron().as_bytes())
         .map(|()| path.clone())

@@ -160,3 +160,73 @@ fn a_preset_gives_harmonics_inside_its_parameters() {
         "{e}"
     );
 }
+
+/// A table over one mesh cycle, in N/m and in units of b: its Fourier
+/// series, normalized by the stiffness's mean, are the parameters.
+#[test]
+fn a_mesh_table_gives_the_series_of_its_samples() {
+    use std::f64::consts::PI;
+    let dir = std::env::temp_dir().join(format!("hypoid-table-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let n = 48;
+    let mut csv = String::from("angle_deg,k1,e\n");
+    for k in 0..=n {
+        // the closing row (360°, equal to 0°) is counted once
+        let th = 2.0 * PI * k as f64 / n as f64;
+        let k1 = 3e8 * (1.0 + 0.05 * (th - 0.57 * PI).cos() + 0.02 * (2.0 * th + 0.3 * PI).cos());
+        let e = 0.49 * (th + 0.74 * PI).cos() + 0.1 * (3.0 * th).cos();
+        csv += &format!("{},{k1},{e}\n", 360.0 * k as f64 / n as f64);
+    }
+    std::fs::write(dir.join("lta.csv"), &csv).unwrap();
+    let preset = dir.join("case.ron");
+    std::fs::write(
+        &preset,
+        "(title: \"from a table\", mesh_table: \"lta.csv\")",
+    )
+    .unwrap();
+    let (_, p) =
+        hypoid_core::Preset::load(preset.to_str().unwrap()).unwrap_or_else(|e| panic!("{e}"));
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    assert!(
+        near(p.params.k1a, 0.05) && near(p.params.phi_k1, -0.57),
+        "{:?}",
+        p.params
+    );
+    assert_eq!(p.params.harmonics.k1.len(), 1);
+    assert!(near(p.params.harmonics.k1[0].0, 0.02) && near(p.params.harmonics.k1[0].1, 0.3));
+    assert!(near(p.params.ea, 0.49) && near(p.params.phi_e, 0.74));
+    assert!(near(p.params.harmonics.e[0].0, 0.0) && near(p.params.harmonics.e[1].0, 0.1));
+    // the same sweep as the series given by hand
+    let mut by_hand = Params::default();
+    (by_hand.k1a, by_hand.phi_k1, by_hand.ea, by_hand.phi_e) = (0.05, -0.57, 0.49, 0.74);
+    by_hand.harmonics.k1 = vec![(0.02, 0.3)];
+    by_hand.harmonics.e = vec![(0.0, 0.0), (0.1, 0.0)];
+    let s = settings(0.8, 1.2, 0.1);
+    let a = collect(&p.params, &s, Direction::Up);
+    let b = collect(&by_hand, &s, Direction::Up);
+    for (x, y) in a.iter().zip(&b) {
+        assert!(
+            (x.metrics.f_rms - y.metrics.f_rms).abs() < 1e-7 * y.metrics.f_rms,
+            "ω = {}",
+            x.omega
+        );
+    }
+    // a series given both ways: refused at the parameter
+    std::fs::write(
+        &preset,
+        "(title: \"x\",\n params: (\n  k1a: 0.1,\n ),\n mesh_table: \"lta.csv\")",
+    )
+    .unwrap();
+    let e = hypoid_core::Preset::load(preset.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("case.ron:3:") && e.contains("mesh table"), "{e}");
+    // a bad cell: the table's line
+    std::fs::write(dir.join("lta.csv"), "k1\n1\nx\n1\n").unwrap();
+    std::fs::write(&preset, "(title: \"x\", mesh_table: \"lta.csv\")").unwrap();
+    let e = hypoid_core::Preset::load(preset.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("lta.csv: line 3") && e.contains("`x`"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

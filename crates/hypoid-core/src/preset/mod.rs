@@ -3,6 +3,7 @@
 
 mod locate;
 mod read;
+pub mod table;
 
 pub use read::MAX_PRESET_BYTES;
 
@@ -40,6 +41,10 @@ pub struct Preset {
     /// and give results in rpm, Hz, N and µm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gear: Option<GearData>,
+    /// A CSV of the mesh parameters over one mesh cycle (path relative to
+    /// the preset's folder): their series come from its Fourier series.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mesh_table: Option<String>,
 }
 
 /// One thing wrong, and where.
@@ -95,7 +100,13 @@ fn skip_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
 
 impl Preset {
     /// Parses and validates a preset; `origin` names the source in errors.
+    /// A mesh table is read relative to the working folder.
     pub fn parse(text: &str, origin: &str) -> Result<Preset, PresetError> {
+        Preset::parse_in(text, origin, None)
+    }
+
+    /// The same, a mesh table read relative to `dir`.
+    pub fn parse_in(text: &str, origin: &str, dir: Option<&Path>) -> Result<Preset, PresetError> {
         // `gear: (…)`, not `gear: Some((…))`
         let options = ron::Options::default()
             .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
@@ -153,6 +164,35 @@ impl Preset {
                 }
             }
         }
+        if let Some(t) = preset.mesh_table.clone() {
+            let path = dir.map_or_else(|| Path::new(&t).to_path_buf(), |d| d.join(&t));
+            match read::read_text(&path, &t) {
+                Err(e) => push(
+                    &[],
+                    Violation::new("mesh_table", format!("mesh_table: {e}")),
+                ),
+                Ok(csv) => {
+                    // a series the table gives is not also given by hand
+                    let cols = table::columns(&csv).unwrap_or_default();
+                    for (col, amp, phase) in table::COLUMNS.iter().filter(|c| cols.contains(&c.0)) {
+                        for field in [amp, phase] {
+                            if locate::value_position(text, &["params", field]).is_some() {
+                                let Some(id) = crate::param::ParamId::parse(field) else {
+                                    continue;
+                                };
+                                let message = format!(
+                                    "params {field} is given by the mesh table's {col} column too: give it in one place"
+                                );
+                                push(&["params"], Violation::new(id.name(), message));
+                            }
+                        }
+                    }
+                    if let Err(m) = table::apply(&mut preset.params, &csv, &t) {
+                        push(&[], Violation::new("mesh_table", format!("mesh_table {m}")));
+                    }
+                }
+            }
+        }
         for v in preset.params.validate().err().unwrap_or_default() {
             push(&["params"], v);
         }
@@ -202,7 +242,7 @@ impl Preset {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| name_or_path.to_string());
-        Ok((name, Preset::parse(&text, name_or_path)?))
+        Ok((name, Preset::parse_in(&text, name_or_path, path.parent())?))
     }
 
     /// The preset as RON text that [`Preset::parse`] reads back.
@@ -210,7 +250,12 @@ impl Preset {
         let cfg = ron::ser::PrettyConfig::new()
             .struct_names(false)
             .extensions(ron::extensions::Extensions::IMPLICIT_SOME);
-        let body = ron::ser::to_string_pretty(self, cfg).expect("a preset always serializes");
+        // a mesh table's series are in the parameters by now
+        let flat = Preset {
+            mesh_table: None,
+            ..self.clone()
+        };
+        let body = ron::ser::to_string_pretty(&flat, cfg).expect("a preset always serializes");
         format!(
             "// {}\n// Angles are in units of pi; parameters left out are Table 1's.\n{body}\n",
             self.title
