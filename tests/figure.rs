@@ -186,6 +186,32 @@ fn a_trace_shows_the_contact_surfaces_and_a_map_its_classes() {
     let svg = parse(&std::fs::read_to_string(&tr).unwrap());
     assert!(svg.texts.iter().any(|t| t == "+d (drive flank)"));
     assert!(svg.texts.iter().any(|t| t == "t / T") && svg.texts.iter().any(|t| t == "p′ = dp/dt"));
+    // the orbit diagram: fig05d's period doublings fork into several dots
+    let orb = d.join("orbits.svg");
+    let (code, _, err) = hypoid(&[
+        "figure",
+        "--preset",
+        "fig05d",
+        "--orbits",
+        "--from",
+        "1.3",
+        "--to",
+        "2",
+        "--step",
+        "0.02",
+        "-o",
+        s(&orb),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&orb).unwrap();
+    let svg = parse(&text);
+    assert!(svg.texts.iter().any(|t| t == "p(kT) (units of b)"));
+    // more dots than steady states (36 ω × 2 sweeps): some orbits are not period 1
+    assert!(
+        text.matches("<circle").count() > 100,
+        "{} dots",
+        text.matches("<circle").count()
+    );
     let map = d.join("map.svg");
     let (code, _, err) = hypoid(&[
         "figure",

@@ -6,6 +6,7 @@
 mod canvas;
 mod heat;
 mod history;
+mod orbits;
 pub mod response;
 
 pub use canvas::{Kind, Painter, render};
@@ -43,6 +44,10 @@ pub struct FigureCmd {
     /// Draw the time history and phase portrait at this ω instead.
     #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
     pub trace: Option<f64>,
+    /// Draw the orbit diagram instead: the stroboscopic points p(kT) of
+    /// every steady state of both sweeps (at most 64 each).
+    #[arg(long)]
+    pub orbits: bool,
     /// Draw the map over ω and this parameter instead (NAME=FROM:TO:STEP).
     #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = Axis::parse, allow_hyphen_values = true)]
     pub map: Option<Axis>,
@@ -158,6 +163,23 @@ pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
             trace: tr,
         };
         let bytes = render(kind, (w * 3 / 2, h), &fig).map_err(CliError::Other)?;
+        return write(cmd, bytes);
+    }
+    if cmd.orbits {
+        let (up, down) = collect_both(&preset.params, &s);
+        let dots = up
+            .iter()
+            .chain(&down)
+            .filter_map(|p| {
+                let xs = hypoid_core::strobe(&preset.params, &s, p, 64).ok()?;
+                Some((p.direction, p.omega, xs.iter().map(|x| x[0]).collect()))
+            })
+            .collect();
+        let fig = orbits::Orbits {
+            title: format!("{}: orbit diagram", short_title(&preset.title)),
+            dots,
+        };
+        let bytes = render(kind, (w, h), &fig).map_err(CliError::Other)?;
         return write(cmd, bytes);
     }
     if let Some(y) = cmd.map {
