@@ -12,6 +12,7 @@ pub mod response;
 pub use canvas::{Kind, Painter, render};
 pub use heat::Heat;
 pub use history::History;
+pub use orbits::Orbits;
 pub use response::{Panel, Response};
 
 use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, load_case, settings};

@@ -1,5 +1,5 @@
 //! `f`: the chart as an SVG figure, as `hypoid figure` draws it: the
-//! response with the branches shown, or the map.
+//! response with the branches shown, the orbit diagram, or the map.
 
 use super::App;
 use crate::figure::{Kind, Panel, Response, render};
@@ -25,6 +25,18 @@ impl App {
                 format!("map-{}", v.map.y.param.name()),
                 render(Kind::Svg, (990, 560), &heat),
             )
+        } else if self.orbits_shown() {
+            let super::Orbits::Ready(dots) = &self.orbits else {
+                return self.error("the orbit diagram is not done yet: f draws it once it is");
+            };
+            let fig = crate::figure::Orbits {
+                title: format!(
+                    "{}: orbit diagram",
+                    crate::figure::short_title(&self.preset.title)
+                ),
+                dots: dots.clone(),
+            };
+            ("orbits".into(), render(Kind::Svg, (800, 560), &fig))
         } else {
             if self.main.is_empty() {
                 return self.error("nothing to draw yet");
