@@ -84,7 +84,12 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     select(&mut app, Row::Param(ParamId::Rk));
     let generation = app.generation;
     press(&mut app, KeyCode::Enter);
-    typed(&mut app, "abc");
+    // a letter is refused as it is typed
+    typed(&mut app, "x");
+    let msg = app.message.clone().expect("an error message");
+    assert!(msg.error && msg.text.contains("takes a number"), "{msg:?}");
+    assert_eq!(app.editor.as_ref().unwrap().text, "1.24", "nothing typed");
+    typed(&mut app, "1.2.3");
     let effects = press(&mut app, KeyCode::Enter);
     assert!(effects.is_empty());
     assert_eq!(app.setup.params.rk, 1.24);
@@ -92,9 +97,9 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     let msg = app.message.clone().expect("an error message");
     assert!(msg.error && msg.text.contains("not a number"), "{msg:?}");
     // a number the model refuses: rk must be > 0
-    press(&mut app, KeyCode::Backspace);
-    press(&mut app, KeyCode::Backspace);
-    press(&mut app, KeyCode::Backspace);
+    for _ in 0..5 {
+        press(&mut app, KeyCode::Backspace);
+    }
     typed(&mut app, "-2");
     press(&mut app, KeyCode::Enter);
     assert_eq!(app.setup.params.rk, 1.24);

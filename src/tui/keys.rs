@@ -36,6 +36,8 @@ pub enum Action {
     Figure,
     /// SI units on the chart, or the model's.
     Units,
+    /// The recent messages.
+    Messages,
     /// Ctrl-Z: give the terminal back and stop until `fg`.
     Suspend,
 }
@@ -47,6 +49,8 @@ pub enum Mode {
     Edit,
     Picker,
     Help,
+    /// The recent messages, newest first.
+    Messages,
 }
 
 impl Mode {
@@ -56,6 +60,7 @@ impl Mode {
             Mode::Edit => "Typing a value",
             Mode::Picker => "Preset picker",
             Mode::Help => "Help",
+            Mode::Messages => "Messages",
         }
     }
 }
@@ -125,6 +130,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),
     b(Mode::Normal, &[Char('u')], "u", Action::Units, "SI units / the model's", None),
+    b(Mode::Normal, &[Char('m')], "m", Action::Messages, "the recent messages", Some("messages")),
+    b(Mode::Messages, &[Code(KeyCode::Esc), Char('m'), Char('q')], "Esc m", Action::Close, "close the messages", Some("close")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
     b(Mode::Edit, &[Code(KeyCode::Esc)], "Esc", Action::Close, "cancel", Some("cancel")),
@@ -144,6 +151,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Edit, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Picker, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Help, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+    b(Mode::Messages, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
 ];
 
 fn matches(key: Key, ev: &KeyEvent) -> bool {

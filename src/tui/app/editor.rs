@@ -33,6 +33,16 @@ impl Editor {
 
 impl App {
     pub(super) fn update_editor(&mut self, action: Action) -> Vec<Effect> {
+        let row = self.row();
+        if let Action::Type(c) = action
+            && !row.accepts(c)
+        {
+            self.error(format!(
+                "{} takes a number: `{c}` is not part of one (digits . - e, π for angles)",
+                row.label()
+            ));
+            return Vec::new();
+        }
         let Some(ed) = self.editor.as_mut() else {
             return Vec::new();
         };
@@ -47,7 +57,6 @@ impl App {
             Action::Close => self.editor = None,
             Action::Confirm => {
                 let text = ed.text.clone();
-                let row = self.row();
                 match row.parse(&self.setup, &text) {
                     Ok(next) => {
                         self.editor = None;

@@ -59,6 +59,8 @@ impl App {
             trace_generation: 0,
             trace_key: None,
             message: None,
+            history: Vec::new(),
+            show_messages: false,
             quit: false,
             suspend: false,
             out_dir: PathBuf::from("."),

@@ -10,6 +10,7 @@ mod figure;
 mod jobs;
 mod loading;
 mod map;
+mod messages;
 mod orbits;
 
 use loading::nearest_index;
@@ -103,6 +104,10 @@ pub struct App {
     pub trace_generation: u64,
     trace_key: Option<(u64, Direction, usize)>,
     pub message: Option<Message>,
+    /// Every message of the session, oldest first (the last 100).
+    pub history: Vec<Message>,
+    /// The messages overlay is open.
+    pub show_messages: bool,
     pub quit: bool,
     /// Ctrl-Z was pressed: the event loop suspends the explorer.
     pub suspend: bool,
@@ -115,6 +120,8 @@ impl App {
     pub fn mode(&self) -> Mode {
         if self.help {
             Mode::Help
+        } else if self.show_messages {
+            Mode::Messages
         } else if self.picker.is_some() {
             Mode::Picker
         } else if self.editor.is_some() {
@@ -170,20 +177,6 @@ impl App {
 
     pub fn is_solving(&self) -> bool {
         self.progress.is_solving()
-    }
-
-    fn info(&mut self, text: impl Into<String>) {
-        self.message = Some(Message {
-            text: text.into(),
-            error: false,
-        });
-    }
-
-    fn error(&mut self, text: impl Into<String>) {
-        self.message = Some(Message {
-            text: text.into(),
-            error: true,
-        });
     }
 
     pub fn on_key(&mut self, ev: &KeyEvent) -> Vec<Effect> {
@@ -249,6 +242,12 @@ impl App {
                 Vec::new()
             }
             Mode::Picker => self.update_picker(action),
+            Mode::Messages => {
+                if action == Action::Close {
+                    self.show_messages = false;
+                }
+                Vec::new()
+            }
             Mode::Edit => self.update_editor(action),
             Mode::Normal => self.update_normal(action),
         }
@@ -287,6 +286,8 @@ impl App {
             Action::Edit => self.editor = Some(Editor::new(self.row().edit_text(&self.setup))),
             Action::Restore => {
                 let row = self.row();
+                // the step goes back to the row's own too
+                self.steps[self.selected] = row.default_step();
                 let restored = row.restore(&self.setup, &self.original);
                 self.info(format!(
                     "{} restored to {}",
@@ -326,6 +327,7 @@ impl App {
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
             Action::Figure => self.figure(),
+            Action::Messages => self.show_messages = true,
             Action::Units => match &self.setup.gear {
                 None => self.error("no gear section in this preset: the model's units only"),
                 Some(_) => {

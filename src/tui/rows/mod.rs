@@ -3,11 +3,13 @@
 //! checked with the core's validation before it is accepted.
 
 mod gear;
+mod range;
 
-use hypoid_core::map::Axis;
+pub use range::{MAP_ROWS, MapRange};
+
 use hypoid_core::names::Named;
 use hypoid_core::units::{FIELDS, GearData};
-use hypoid_core::{Bound, Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
+use hypoid_core::{Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
 
 /// Everything the panel edits: the case, the sweep, and what is plotted.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,47 +22,6 @@ pub struct Setup {
     pub map: Option<MapRange>,
     /// The preset's gear section: it decides ζ, η, rk, Tp and ea.
     pub gear: Option<GearData>,
-}
-
-/// Rows of the explorer's map.
-pub const MAP_ROWS: usize = 32;
-
-/// The y axis of the explorer's map: a parameter over a range.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MapRange {
-    pub param: ParamId,
-    pub from: f64,
-    pub to: f64,
-}
-
-impl MapRange {
-    /// The default: the parameter's valid range around its value `v`.
-    pub fn around(param: ParamId, v: f64) -> MapRange {
-        let spec = param.spec();
-        let (from, to) = match spec.bound {
-            Bound::Above(b) | Bound::AtLeast(b) => {
-                let span = (v - b).abs().max(20.0 * spec.step);
-                (b + span / 4.0, b + 2.0 * span)
-            }
-            Bound::AbsBelow(b) => ((v - 0.2 * b).max(-0.9 * b), (v + 0.2 * b).min(0.9 * b)),
-            Bound::Finite => (v - 0.5, v + 0.5),
-        };
-        MapRange {
-            param,
-            from: tidy(from),
-            to: tidy(to),
-        }
-    }
-
-    /// The rows' values: `MAP_ROWS` of them, both ends included.
-    pub fn axis(&self) -> Axis {
-        Axis {
-            param: self.param,
-            from: self.from,
-            to: self.to,
-            step: (self.to - self.from) / (MAP_ROWS - 1) as f64,
-        }
-    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -201,6 +162,16 @@ impl Row {
             Row::MapFrom => s.map.map_or(String::new(), |m| num(m.from)),
             Row::MapTo => s.map.map_or(String::new(), |m| num(m.to)),
             _ => self.value(s),
+        }
+    }
+
+    /// Whether `c` can be part of what this row takes: a number (and π, or
+    /// `auto` for settle) for the numeric rows, a name for the choices.
+    pub fn accepts(self, c: char) -> bool {
+        match self {
+            Row::Model | Row::Metric => c.is_alphanumeric() || c == '_',
+            Row::Settle => c.is_ascii_digit() || "auto".contains(c),
+            _ => c.is_ascii_digit() || ".-+eEπpi".contains(c),
         }
     }
 

@@ -5,6 +5,7 @@
 use super::super::app::{App, DIRECTIONS, Focus, Sweeps};
 use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
+use super::view::View;
 use crate::worker::Curve;
 use hypoid_core::names::Named;
 use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
@@ -73,71 +74,6 @@ fn class_points(
         }
     }
     out
-}
-
-/// How the chart's axes read: the model's units, or SI (`u`, with a gear
-/// section): ω as pinion rpm, forces in N, displacements in µm. Linear, so
-/// the data are scaled and the ticks fall on round SI values.
-struct View {
-    sx: f64,
-    sy: f64,
-    x_name: &'static str,
-    y_unit: String,
-}
-
-impl View {
-    fn of(app: &App, metric: Metric) -> View {
-        match (&app.setup.gear, app.si) {
-            (Some(g), true) => {
-                let s = g.scales();
-                View {
-                    sx: s.pinion_rpm(1.0),
-                    sy: if metric.is_force() {
-                        s.force
-                    } else {
-                        s.length * 1e6
-                    },
-                    x_name: "rpm",
-                    y_unit: if metric.is_force() { "N" } else { "µm" }.into(),
-                }
-            }
-            _ => View {
-                sx: 1.0,
-                sy: 1.0,
-                x_name: "ω",
-                y_unit: metric.unit().into(),
-            },
-        }
-    }
-
-    fn scale(&self, pts: &mut [(f64, f64)]) {
-        for p in pts {
-            (p.0, p.1) = (p.0 * self.sx, p.1 * self.sy);
-        }
-    }
-
-    fn x_text(&self, omega: f64) -> String {
-        if self.sx == 1.0 {
-            format!("ω {omega:.3}")
-        } else {
-            format!("{:.0} rpm", omega * self.sx)
-        }
-    }
-
-    fn y_text(&self, v: f64) -> String {
-        if self.sy == 1.0 {
-            return format!("{v:.4}");
-        }
-        // four significant digits: 8135 N, 12.35 µm
-        let v = v * self.sy;
-        let d = match v.abs() {
-            a if a >= 1000.0 => 0,
-            a if a >= 100.0 => 1,
-            a if a >= 10.0 => 2,
-            _ => 3,
-        };
-        format!("{v:.d$} {}", self.y_unit)
-    }
 }
 
 /// A polyline cut into dashes of `dash` points with gaps as long.

@@ -53,11 +53,16 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let mut sections: Vec<Vec<Line<'static>>> =
-        [Mode::Normal, Mode::Edit, Mode::Picker, Mode::Help]
-            .into_iter()
-            .map(|m| section(m, theme))
-            .collect();
+    let mut sections: Vec<Vec<Line<'static>>> = [
+        Mode::Normal,
+        Mode::Edit,
+        Mode::Picker,
+        Mode::Help,
+        Mode::Messages,
+    ]
+    .into_iter()
+    .map(|m| section(m, theme))
+    .collect();
     sections.push(symbols(theme));
     let mut footer = vec![Line::styled("Ctrl-C quits from anywhere", theme.dim)];
     for b in BINDINGS.iter().filter(|b| b.action == Action::Suspend) {

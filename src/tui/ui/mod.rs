@@ -13,11 +13,13 @@ mod axis;
 mod chart;
 mod help;
 pub mod map;
+mod messages;
 mod orbits;
 mod params;
 mod picker;
 mod status;
 mod trace;
+mod view;
 
 use super::app::App;
 use super::theme::Theme;
@@ -59,6 +61,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         }
         if app.help {
             help::render(frame, body, app, theme);
+        }
+        if app.show_messages {
+            messages::render(frame, body, app, theme);
         }
     }
     if theme.mono {

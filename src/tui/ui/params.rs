@@ -13,6 +13,16 @@ use ratatui::widgets::{Block, List, ListItem, ListState};
 
 const LABEL_WIDTH: usize = 9;
 
+/// The text with the cursor, its last `width` characters where longer.
+fn tail(text: &str, width: usize) -> String {
+    let n = text.chars().count() + 1;
+    if n <= width {
+        return format!("{text}▏");
+    }
+    let skip = n + 1 - width;
+    format!("…{}▏", text.chars().skip(skip).collect::<String>())
+}
+
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let focused = app.focus == Focus::Params;
     let border = if focused {
@@ -46,8 +56,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             let mark = if changed { "•" } else { " " };
             let editing = app.editor.as_ref().filter(|_| i == app.selected);
             let value = match editing {
+                // the end being typed stays in view: a long text shows its tail
                 Some(ed) => Span::styled(
-                    format!("{:>w$}", format!("{}▏", ed.text), w = value_width),
+                    format!("{:>w$}", tail(&ed.text, value_width), w = value_width),
                     theme.changed.add_modifier(Modifier::UNDERLINED),
                 ),
                 None => Span::styled(

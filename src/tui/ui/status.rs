@@ -54,9 +54,23 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ("done", theme.ok)
     };
     top.push(Span::styled(format!("[{state}]"), style));
+    // the message: after the state where it fits, else on the line below in
+    // place of the hints, cut with … past the width (`m` lists them whole)
+    let used: usize = top.iter().map(|s| s.width()).sum();
+    let mut below = None;
     if let Some(m) = &app.message {
         let style = if m.error { theme.error } else { theme.dim };
-        top.push(Span::styled(format!("  {}", m.text), style));
+        let w = area.width as usize;
+        if used + 2 + m.text.chars().count() <= w {
+            top.push(Span::styled(format!("  {}", m.text), style));
+        } else {
+            let mut text: String = m.text.chars().take(w.saturating_sub(1)).collect();
+            if m.text.chars().count() > w.saturating_sub(1) {
+                text.pop();
+                text.push('…');
+            }
+            below = Some(Line::from(Span::styled(text, style)));
+        }
     }
 
     // whole hints only, in table order, as many as fit
@@ -71,6 +85,6 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         hints.push(Span::styled(key, theme.key));
         hints.push(Span::raw(format!(" {what}  ")));
     }
-    let lines = vec![Line::from(top), Line::from(hints)];
+    let lines = vec![Line::from(top), below.unwrap_or_else(|| Line::from(hints))];
     frame.render_widget(Paragraph::new(lines), area);
 }
