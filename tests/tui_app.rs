@@ -275,6 +275,9 @@ fn save_and_export_write_files_and_show_their_paths() {
         point: point(Direction::Up, 0, 0.2),
     });
     press(&mut app, KeyCode::Char('e'));
+    // the name is proposed; Enter takes it
+    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy-sweep.csv");
+    press(&mut app, KeyCode::Enter);
     let csv = dir.join("table1-heavy-sweep.csv");
     assert!(
         app.message
@@ -291,6 +294,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert!(meta.iter().any(|l| l.starts_with("# params: {")), "{text}");
     // f: the chart as an SVG figure, the up sweep in it
     press(&mut app, KeyCode::Char('f'));
+    press(&mut app, KeyCode::Enter);
     let svg = dir.join("table1-heavy-figure.svg");
     let msg = app.message.clone().unwrap();
     assert!(
@@ -301,6 +305,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     let drawn = std::fs::read_to_string(&svg).unwrap();
     assert!(drawn.starts_with("<svg") && drawn.contains("increasing ω"));
     press(&mut app, KeyCode::Char('s'));
+    press(&mut app, KeyCode::Enter);
     let ron = dir.join("table1-heavy-modified.ron");
     assert!(
         app.message
@@ -311,6 +316,56 @@ fn save_and_export_write_files_and_show_their_paths() {
     );
     let (_, saved) = hypoid_core::preset::Preset::load(ron.to_str().unwrap()).unwrap();
     assert!((saved.params.rk - 1.25).abs() < 1e-12);
+    // again: the file exists, so it asks; n keeps the old one
+    let before = std::fs::read_to_string(&csv).unwrap();
+    app.on_report(Report::Point {
+        generation: app.generation,
+        curve: Curve::Main,
+        point: point(Direction::Up, 1, 0.21),
+    });
+    press(&mut app, KeyCode::Char('e'));
+    press(&mut app, KeyCode::Enter);
+    assert!(app.prompt.as_ref().unwrap().replacing);
+    assert!(app.message.as_ref().unwrap().text.contains("replace it?"));
+    press(&mut app, KeyCode::Char('n'));
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        before,
+        "not replaced"
+    );
+    // another name: written beside it
+    for _ in 0..4 {
+        press(&mut app, KeyCode::Backspace);
+    }
+    typed(&mut app, "-2.csv");
+    press(&mut app, KeyCode::Enter);
+    assert!(app.prompt.is_none());
+    let other = dir.join("table1-heavy-sweep-2.csv");
+    assert_eq!(
+        std::fs::read_to_string(&other)
+            .unwrap()
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .count(),
+        3
+    );
+    // and y replaces
+    press(&mut app, KeyCode::Char('e'));
+    press(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Char('y'));
+    assert_ne!(std::fs::read_to_string(&csv).unwrap(), before, "replaced");
+    // Esc writes nothing
+    press(&mut app, KeyCode::Char('s'));
+    press(&mut app, KeyCode::Esc);
+    assert!(
+        app.prompt.is_none()
+            && app
+                .message
+                .as_ref()
+                .unwrap()
+                .text
+                .contains("nothing written")
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

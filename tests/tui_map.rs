@@ -169,6 +169,7 @@ fn e_in_map_view_writes_the_map_csv_hypoid_map_writes() {
     let mut app = mapped();
     app.out_dir = dir.clone();
     app.update(Action::Export);
+    app.update(Action::Confirm);
     let msg = app.message.clone().unwrap();
     assert!(!msg.error, "{}", msg.text);
     let path = dir.join("table1-heavy-map-rk.csv");

@@ -1,6 +1,8 @@
 //! What the explorer writes when asked: the current case as a RON preset
 //! (`s`), the main curve's sweeps as CSV (`e`) and, in map view, the map
-//! (`e`), each atomically.
+//! (`e`), the chart as SVG (`f`). Each is made here as a file name and its
+//! bytes; the prompt (`app/prompt.rs`) asks for the name, and before
+//! replacing a file, then writes it atomically.
 
 use super::rows::Setup;
 use hypoid_core::export;
@@ -13,14 +15,24 @@ fn stem(preset_name: &str) -> &str {
     preset_name.strip_suffix("-modified").unwrap_or(preset_name)
 }
 
-/// Saves the setup as `<stem>-modified.ron` in `dir`; the message to show.
+/// A file to write: where by default, and what.
+pub type File = (PathBuf, Vec<u8>);
+
+/// Writes `bytes` to `path` atomically; the path written.
+pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
+    export::atomic_write(path, bytes)
+        .map(|()| path.to_path_buf())
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+/// The setup as `<stem>-modified.ron` in `dir`.
 pub fn save_preset(
     dir: &Path,
     preset_name: &str,
     base: &Preset,
     setup: &Setup,
     show_ltv: bool,
-) -> Result<PathBuf, String> {
+) -> File {
     let path = dir.join(format!("{}-modified.ron", stem(preset_name)));
     let title = base.title.trim_end_matches(" (modified)");
     let preset = Preset {
@@ -38,47 +50,32 @@ pub fn save_preset(
         // its series are in the parameters now
         mesh_table: None,
     };
-    export::atomic_write(&path, preset.to_ron().as_bytes())
-        .map(|()| path.clone())
-        .map_err(|e| format!("cannot save {}: {e}", path.display()))
+    (path, preset.to_ron().into_bytes())
 }
 
-/// Writes the points as `<stem>-sweep.csv` in `dir`, after the `#` lines
-/// saying what made them.
+/// The points as `<stem>-sweep.csv` in `dir`, after the `#` lines saying
+/// what made them.
 pub fn export_csv(
     dir: &Path,
     preset_name: &str,
     points: &[SweepPoint],
     meta: &export::Meta,
-) -> Result<PathBuf, String> {
+) -> File {
     let path = dir.join(format!("{}-sweep.csv", stem(preset_name)));
-    let text = meta.csv_lines() + &export::csv(points);
-    export::atomic_write(&path, text.as_bytes())
-        .map(|()| path.clone())
-        .map_err(|e| format!("cannot export {}: {e}", path.display()))
+    (path, (meta.csv_lines() + &export::csv(points)).into_bytes())
 }
 
-/// Writes a map's CSV as `<stem>-map-<y>.csv` in `dir`.
-pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: &str) -> Result<PathBuf, String> {
+/// A map's CSV as `<stem>-map-<y>.csv` in `dir`.
+pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: String) -> File {
     let path = dir.join(format!(
         "{}-map-{}.csv",
         stem(preset_name),
         map.y.param.name()
     ));
-    export::atomic_write(&path, text.as_bytes())
-        .map(|()| path.clone())
-        .map_err(|e| format!("cannot export {}: {e}", path.display()))
+    (path, text.into_bytes())
 }
 
-/// Writes `bytes` (a figure) as `<stem>-<what>.svg` in `dir`.
-pub fn export_figure(
-    dir: &Path,
-    preset_name: &str,
-    what: &str,
-    bytes: &[u8],
-) -> Result<PathBuf, String> {
-    let path = dir.join(format!("{}-{what}.svg", stem(preset_name)));
-    export::atomic_write(&path, bytes)
-        .map(|()| path.clone())
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+/// A figure as `<stem>-<what>.svg` in `dir`.
+pub fn export_figure(dir: &Path, preset_name: &str, what: &str, bytes: Vec<u8>) -> File {
+    (dir.join(format!("{}-{what}.svg", stem(preset_name))), bytes)
 }

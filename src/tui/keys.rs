@@ -51,6 +51,8 @@ pub enum Mode {
     Help,
     /// The recent messages, newest first.
     Messages,
+    /// Asking for a file name.
+    Prompt,
 }
 
 impl Mode {
@@ -61,6 +63,7 @@ impl Mode {
             Mode::Picker => "Preset picker",
             Mode::Help => "Help",
             Mode::Messages => "Messages",
+            Mode::Prompt => "Writing a file",
         }
     }
 }
@@ -152,6 +155,11 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Picker, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Help, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Messages, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+    b(Mode::Prompt, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "write (y: replace)", Some("write")),
+    b(Mode::Prompt, &[Code(KeyCode::Esc)], "Esc", Action::Close, "write nothing", Some("cancel")),
+    b(Mode::Prompt, &[Code(KeyCode::Backspace)], "⌫", Action::Backspace, "delete a character", Some("delete")),
+    b(Mode::Prompt, &[Key::Printable], "a-z …", Action::Type(' '), "type the file's name", None),
+    b(Mode::Prompt, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
 ];
 
 fn matches(key: Key, ev: &KeyEvent) -> bool {

@@ -61,11 +61,11 @@ impl App {
             };
             ("figure".into(), render(Kind::Svg, (800, 560), &fig))
         };
-        let written = drawn.and_then(|bytes| {
-            files::export_figure(&self.out_dir, &self.preset_name, &what, &bytes)
-        });
-        match written {
-            Ok(path) => self.info(format!("drew {}", path.display())),
+        match drawn {
+            Ok(bytes) => {
+                let file = files::export_figure(&self.out_dir, &self.preset_name, &what, bytes);
+                self.ask(file, "drew");
+            }
             Err(e) => self.error(e),
         }
     }

@@ -41,6 +41,7 @@ impl App {
             cursor: 0,
             branch: Direction::Up,
             editor: None,
+            prompt: None,
             picker: None,
             help: false,
             si: preset.gear.is_some(),

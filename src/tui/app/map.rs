@@ -223,13 +223,8 @@ impl App {
         for (r, m) in solved {
             text += &hypoid_core::map::row_csv(map, r, &m.up, &m.down);
         }
-        match crate::tui::files::export_map(&self.out_dir, &self.preset_name, map, &text) {
-            Ok(path) => self.info(format!(
-                "exported the {}-row map to {}",
-                v.rows.len(),
-                path.display()
-            )),
-            Err(e) => self.error(e),
-        }
+        let done = format!("exported the {}-row map to", v.rows.len());
+        let file = crate::tui::files::export_map(&self.out_dir, &self.preset_name, map, text);
+        self.ask(file, done);
     }
 }

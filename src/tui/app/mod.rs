@@ -12,6 +12,7 @@ mod loading;
 mod map;
 mod messages;
 mod orbits;
+mod prompt;
 
 use loading::nearest_index;
 
@@ -28,6 +29,7 @@ use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
 pub use map::{MapRow, MapView, fill_order};
 pub use orbits::Orbits;
+pub use prompt::Prompt;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
 
@@ -81,6 +83,8 @@ pub struct App {
     /// Which sweep's branch the trace panel follows.
     pub branch: Direction,
     pub editor: Option<Editor>,
+    /// Asking for a file name (`s`, `e`, `f`).
+    pub prompt: Option<Prompt>,
     pub picker: Option<Picker>,
     pub help: bool,
     /// The chart in SI units (`u`, with a gear section).
@@ -122,6 +126,8 @@ impl App {
             Mode::Help
         } else if self.show_messages {
             Mode::Messages
+        } else if self.prompt.is_some() {
+            Mode::Prompt
         } else if self.picker.is_some() {
             Mode::Picker
         } else if self.editor.is_some() {
@@ -242,6 +248,7 @@ impl App {
                 Vec::new()
             }
             Mode::Picker => self.update_picker(action),
+            Mode::Prompt => self.update_prompt(action),
             Mode::Messages => {
                 if action == Action::Close {
                     self.show_messages = false;
@@ -402,17 +409,14 @@ impl App {
     }
 
     fn save(&mut self) {
-        let saved = files::save_preset(
+        let file = files::save_preset(
             &self.out_dir,
             &self.preset_name,
             &self.preset,
             &self.setup,
             self.show_ltv,
         );
-        match saved {
-            Ok(path) => self.info(format!("saved {}", path.display())),
-            Err(e) => self.error(e),
-        }
+        self.ask(file, "saved");
     }
 
     fn export(&mut self) {
@@ -426,13 +430,7 @@ impl App {
             &self.setup.params,
             &self.setup.settings,
         );
-        match files::export_csv(&self.out_dir, &self.preset_name, &points, &meta) {
-            Ok(path) => self.info(format!(
-                "exported {} points to {}",
-                points.len(),
-                path.display()
-            )),
-            Err(e) => self.error(e),
-        }
+        let file = files::export_csv(&self.out_dir, &self.preset_name, &points, &meta);
+        self.ask(file, format!("exported {} points to", points.len()));
     }
 }

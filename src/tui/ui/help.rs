@@ -56,6 +56,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut sections: Vec<Vec<Line<'static>>> = [
         Mode::Normal,
         Mode::Edit,
+        Mode::Prompt,
         Mode::Picker,
         Mode::Help,
         Mode::Messages,

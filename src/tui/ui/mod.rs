@@ -17,6 +17,7 @@ mod messages;
 mod orbits;
 mod params;
 mod picker;
+mod prompt;
 mod status;
 mod trace;
 mod view;
@@ -64,6 +65,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         }
         if app.show_messages {
             messages::render(frame, body, app, theme);
+        }
+        if app.prompt.is_some() {
+            prompt::render(frame, body, app, theme);
         }
     }
     if theme.mono {
