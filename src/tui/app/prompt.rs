@@ -61,10 +61,8 @@ impl App {
                 pr.replacing = false;
                 self.info("not replaced: change the name, or Esc");
             }
-            (Action::Type(c), false) => {
-                if pr.text.chars().count() < MAX_NAME && !c.is_control() {
-                    pr.text.push(c);
-                }
+            (Action::Type(c), false) if pr.text.chars().count() < MAX_NAME && !c.is_control() => {
+                pr.text.push(c);
             }
             (Action::Backspace, _) => {
                 pr.replacing = false;
