@@ -78,3 +78,14 @@ fn r_restores_the_step_and_a_long_edit_shows_its_end() {
     let screen = lines(&app, 80, 24).join("\n");
     assert!(screen.contains("…") && screen.contains("4567▏"), "{screen}");
 }
+
+#[test]
+fn the_hints_follow_the_focus() {
+    let mut app = App::load("table1-heavy").unwrap();
+    app.restart();
+    let hints = |app: &App| lines(app, 120, 40)[39].clone();
+    assert!(hints(&app).contains("→ l change"), "{}", hints(&app));
+    app.update(Action::Focus);
+    assert!(hints(&app).contains("→ l cursor"), "{}", hints(&app));
+    assert!(!hints(&app).contains("change"));
+}

@@ -189,10 +189,19 @@ pub fn action_for(mode: Mode, ev: &KeyEvent) -> Option<Action> {
 
 /// The status-line hints of a mode, as (keys, short name).
 pub fn hints(mode: Mode) -> impl Iterator<Item = (&'static str, &'static str)> {
+    hints_for(mode, false)
+}
+
+/// The hints as they read with the chart focused or not: ←/→ then move the
+/// frequency cursor, not the value.
+pub fn hints_for(mode: Mode, chart: bool) -> impl Iterator<Item = (&'static str, &'static str)> {
     BINDINGS
         .iter()
         .filter(move |b| b.mode == mode)
-        .filter_map(|b| Some((b.label, b.hint?)))
+        .filter_map(move |b| match (b.action, chart) {
+            (Action::Right, true) => Some((b.label, "cursor")),
+            _ => Some((b.label, b.hint?)),
+        })
 }
 
 #[cfg(test)]

@@ -76,7 +76,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // whole hints only, in table order, as many as fit
     let mut hints = Vec::new();
     let mut width = 0;
-    for (key, what) in keys::hints(app.mode()) {
+    let chart = app.focus == super::super::app::Focus::Chart;
+    for (key, what) in keys::hints_for(app.mode(), chart) {
         let w = key.chars().count() + what.chars().count() + 3;
         if width + w > area.width as usize + 2 {
             break;
