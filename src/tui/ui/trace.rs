@@ -162,7 +162,11 @@ fn render_phase(
     theme: &Theme,
 ) {
     let pts: Vec<(f64, f64)> = tr.p.iter().zip(&tr.v).map(|(p, v)| (*p, *v)).collect();
-    let (plo, phi) = axis::range(tr.p.iter().copied().chain(tr.surfaces())).unwrap_or((-1.0, 1.0));
+    // scaled to the orbit: a contact surface is drawn only where it is near
+    // it (within a quarter of the orbit's width), not at the cost of the orbit
+    let surfaces: Vec<f64> = in_view(tr.p.iter().copied(), tr.surfaces());
+    let (plo, phi) =
+        axis::range(tr.p.iter().copied().chain(surfaces.iter().copied())).unwrap_or((-1.0, 1.0));
     let (vlo, vhi) = axis::range(tr.v.iter().copied()).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
     let x = axis::axis("p", plo, phi, (area.width / 6).max(3) as usize, theme.axis);
@@ -170,7 +174,7 @@ fn render_phase(
     let y = axis::axis("p'", vlo, vhi, v_ticks_max, theme.axis);
     let v_ticks = axis::ticks(vlo, vhi, v_ticks_max);
     let (v0, v1) = (v_ticks[0], *v_ticks.last().unwrap_or(&1.0));
-    let walls: Vec<[(f64, f64); 2]> = tr.surfaces().map(|p| [(p, v0), (p, v1)]).collect();
+    let walls: Vec<[(f64, f64); 2]> = surfaces.iter().map(|&p| [(p, v0), (p, v1)]).collect();
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(" p' vs p ", theme.title));
@@ -179,4 +183,33 @@ fn render_phase(
         .x_axis(x)
         .y_axis(y);
     frame.render_widget(chart, area);
+}
+
+/// The surfaces within a quarter of the data's span of it.
+pub fn in_view(data: impl Iterator<Item = f64>, surfaces: impl Iterator<Item = f64>) -> Vec<f64> {
+    let (lo, hi) = data.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
+    let margin = 0.25 * (hi - lo).max(1e-9);
+    surfaces
+        .filter(|s| *s >= lo - margin && *s <= hi + margin)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::in_view;
+
+    #[test]
+    fn a_surface_far_from_the_orbit_is_left_out_of_the_phase_portrait() {
+        // fig03 at ω = 0.5: p from 1.4 to 1.9, the surfaces at ±1
+        let p = [1.4, 1.65, 1.9];
+        assert!(in_view(p.into_iter(), [1.0, -1.0].into_iter()).is_empty());
+        // an orbit that reaches the drive flank's surface shows it
+        let q = [0.9, 1.5, 2.5];
+        assert_eq!(in_view(q.into_iter(), [1.0, -1.0].into_iter()), [1.0]);
+        // and near it, within a quarter of the orbit's width
+        let r = [1.2, 2.8];
+        assert_eq!(in_view(r.into_iter(), [1.0, -1.0].into_iter()), [1.0]);
+    }
 }
