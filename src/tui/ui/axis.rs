@@ -52,12 +52,44 @@ fn label(v: f64, step: f64) -> String {
 pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'a> {
     let t = ticks(lo, hi, max_ticks);
     let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
-    let labels: Vec<Line> = t.iter().map(|v| Line::from(label(*v, step))).collect();
+    let mut labels: Vec<Line> = t.iter().map(|v| Line::from(label(*v, step))).collect();
+    // no room for the inner ones: the two ends only
+    if max_ticks <= 2 && labels.len() > 2 {
+        let last = labels.pop();
+        labels.truncate(1);
+        labels.extend(last);
+    }
     Axis::default()
         .title(title)
         .style(style)
         .bounds([t[0], t[t.len() - 1]])
         .labels(labels)
+}
+
+/// The most ticks whose labels fit along `width` cells of an x axis, each
+/// with a blank between it and the next (at most `cap`): wide labels
+/// (−25000) get fewer ticks rather than running into each other.
+pub fn fit_x(lo: f64, hi: f64, width: u16, cap: usize) -> usize {
+    let width = width as usize;
+    for n in (3..=cap.max(3)).rev() {
+        let t = ticks(lo, hi, n);
+        let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+        let widest = t
+            .iter()
+            .map(|v| label(*v, step).chars().count())
+            .max()
+            .unwrap_or(1);
+        if (t.len() - 1) * (widest + 1) <= width {
+            return n;
+        }
+    }
+    2
+}
+
+/// The most ticks of a y axis of `height` rows, one label every other row
+/// at most, so that no two labels touch.
+pub fn fit_y(height: u16, cap: usize) -> usize {
+    ((height as usize).div_ceil(2)).clamp(2, cap.max(2))
 }
 
 /// Min and max of finite values, if there are any.
@@ -85,5 +117,19 @@ mod tests {
         assert!(ticks(1.0, 1.0, 4).len() >= 2);
         assert_eq!(label(0.25, 0.25), "0.25");
         assert_eq!(label(-0.0, 0.5), "0.0");
+    }
+
+    #[test]
+    fn labels_that_would_run_into_each_other_get_fewer_ticks() {
+        // −25000 … 25000 on 30 cells: 6-character labels, a blank each
+        let n = fit_x(-25000.0, 25000.0, 30, 10);
+        let t = ticks(-25000.0, 25000.0, n);
+        let step = t[1] - t[0];
+        let widest = t.iter().map(|v| label(*v, step).len()).max().unwrap();
+        assert!((t.len() - 1) * (widest + 1) <= 30, "{t:?}");
+        assert!(t.len() >= 2);
+        // a short axis: labels every other row at most
+        assert_eq!(fit_y(5, 10), 3);
+        assert_eq!(fit_y(40, 6), 6);
     }
 }

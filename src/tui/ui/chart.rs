@@ -310,22 +310,25 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .chain(branch_runs.iter().flat_map(|(_, r)| r))
         .map(|p| p.1);
     let (ylo, yhi) = axis::range(all_y).unwrap_or((0.0, 1.0));
+    let y_max = axis::fit_y(
+        inner.height.saturating_sub(2),
+        (inner.height / 3).max(2) as usize,
+    );
     let grid = app.setup.settings.grid;
     let x_axis = axis::axis(
         view.x_name,
         grid.from * view.sx,
         grid.to * view.sx,
-        (inner.width / 9).max(2) as usize,
+        axis::fit_x(
+            grid.from * view.sx,
+            grid.to * view.sx,
+            inner.width.saturating_sub(8),
+            (inner.width / 9).max(2) as usize,
+        ),
         theme.axis,
     );
-    let y_axis = axis::axis(
-        &view.y_unit,
-        ylo,
-        yhi,
-        (inner.height / 3).max(2) as usize,
-        theme.axis,
-    );
-    let y_ticks = axis::ticks(ylo, yhi, (inner.height / 3).max(2) as usize);
+    let y_axis = axis::axis(&view.y_unit, ylo, yhi, y_max, theme.axis);
+    let y_ticks = axis::ticks(ylo, yhi, y_max);
     let cursor = [
         (omega * view.sx, y_ticks[0]),
         (omega * view.sx, *y_ticks.last().unwrap_or(&1.0)),

@@ -118,12 +118,18 @@ fn render_time(
     let t_end = pts.last().map_or(1.0, |p| p.0);
     let (lo, hi) = axis::range(tr.p.iter().copied().chain(tr.surfaces())).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
-    let y = axis::axis("p", lo, hi, (inner_h * 2 / 3).max(3) as usize, theme.axis);
+    let y_max = axis::fit_y(inner_h.saturating_sub(1), (inner_h * 2 / 3).max(3) as usize);
+    let y = axis::axis("p", lo, hi, y_max, theme.axis);
     let x = axis::axis(
         "t/T",
         0.0,
         t_end,
-        (area.width / 10).max(2) as usize,
+        axis::fit_x(
+            0.0,
+            t_end,
+            area.width.saturating_sub(8),
+            (area.width / 10).max(2) as usize,
+        ),
         theme.axis,
     );
     let walls: Vec<[(f64, f64); 2]> = tr.surfaces().map(|p| [(0.0, p), (t_end, p)]).collect();
@@ -169,8 +175,14 @@ fn render_phase(
         axis::range(tr.p.iter().copied().chain(surfaces.iter().copied())).unwrap_or((-1.0, 1.0));
     let (vlo, vhi) = axis::range(tr.v.iter().copied()).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
-    let x = axis::axis("p", plo, phi, (area.width / 6).max(3) as usize, theme.axis);
-    let v_ticks_max = (inner_h * 2 / 3).max(3) as usize;
+    let x_max = axis::fit_x(
+        plo,
+        phi,
+        area.width.saturating_sub(8),
+        (area.width / 6).max(3) as usize,
+    );
+    let x = axis::axis("p", plo, phi, x_max, theme.axis);
+    let v_ticks_max = axis::fit_y(inner_h.saturating_sub(1), (inner_h * 2 / 3).max(3) as usize);
     let y = axis::axis("p'", vlo, vhi, v_ticks_max, theme.axis);
     let v_ticks = axis::ticks(vlo, vhi, v_ticks_max);
     let (v0, v1) = (v_ticks[0], *v_ticks.last().unwrap_or(&1.0));
