@@ -11,6 +11,10 @@ fn every_malformed_fixture_fails_at_its_stated_place() {
     let mut n = 0;
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
+        // (the tables the mesh_table fixtures read are beside them)
+        if path.extension().is_none_or(|e| e != "ron") {
+            continue;
+        }
         // (lossy: a fixture may hold bytes that are not UTF-8 on purpose)
         let text = String::from_utf8_lossy(&std::fs::read(&path).unwrap()).into_owned();
         let expect = text
@@ -33,7 +37,7 @@ fn every_malformed_fixture_fails_at_its_stated_place() {
         );
         n += 1;
     }
-    assert!(n >= 8, "only {n} fixtures");
+    assert!(n >= 42, "only {n} fixtures");
 }
 
 #[test]
