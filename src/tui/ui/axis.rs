@@ -33,7 +33,7 @@ pub fn ticks(lo: f64, hi: f64, max_ticks: usize) -> Vec<f64> {
 }
 
 /// Shortest label that tells the ticks apart.
-fn label(v: f64, step: f64) -> String {
+pub fn label(v: f64, step: f64) -> String {
     let decimals = (0..=6)
         .find(|d| {
             let scaled = step * 10f64.powi(*d);
@@ -90,6 +90,48 @@ pub fn fit_x(lo: f64, hi: f64, width: u16, cap: usize) -> usize {
 /// at most, so that no two labels touch.
 pub fn fit_y(height: u16, cap: usize) -> usize {
     ((height as usize).div_ceil(2)).clamp(2, cap.max(2))
+}
+
+/// Draws the x labels of a chart rendered into `chart` (an area whose last
+/// row is the axis line), one row below it, each centred on the column its
+/// value is drawn at: ratatui left-aligns them in equal slots instead, so
+/// that "1.75" stood at ω ≈ 1.59. The plot's left edge is found where the
+/// chart drew the axis corner.
+pub fn x_labels(
+    buf: &mut ratatui::buffer::Buffer,
+    chart: ratatui::layout::Rect,
+    (lo, hi): (f64, f64),
+    ticks_max: usize,
+    style: Style,
+) {
+    let axis_y = chart.y + chart.height.saturating_sub(1);
+    let row_y = axis_y + 1;
+    if row_y >= buf.area.y + buf.area.height {
+        return;
+    }
+    let Some(corner) = (chart.x..chart.x + chart.width).find(|&x| buf[(x, axis_y)].symbol() == "└")
+    else {
+        return;
+    };
+    let (left, right) = (corner + 1, chart.x + chart.width - 1);
+    if right <= left || hi <= lo {
+        return;
+    }
+    let width = (right - left) as f64;
+    let t = ticks(lo, hi, ticks_max);
+    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+    let mut free = chart.x;
+    for v in t.iter().filter(|v| **v >= lo - 1e-9 && **v <= hi + 1e-9) {
+        let text = label(*v, step);
+        let n = text.chars().count() as u16;
+        let col = left + ((v - lo) / (hi - lo) * width).round() as u16;
+        let start = col.saturating_sub((n.saturating_sub(1)) / 2).max(chart.x);
+        if start < free || start + n > chart.x + chart.width {
+            continue;
+        }
+        buf.set_string(start, row_y, &text, style);
+        free = start + n + 1;
+    }
 }
 
 /// Min and max of finite values, if there are any.
