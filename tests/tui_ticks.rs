@@ -79,3 +79,57 @@ fn every_omega_label_is_centred_on_the_column_of_its_value() {
         }
     }
 }
+
+/// The p(t) panel: the contact surfaces p = ±1 are drawn on the rows
+/// labelled 1 and −1 (they were a row apart).
+#[test]
+fn the_contact_surfaces_lie_on_the_rows_of_their_labels() {
+    use hypoid::tui::app::TraceState;
+    for (w, h) in [(120, 40), (200, 60)] {
+        let mut app = App::load("fig03").unwrap();
+        app.restart();
+        let s = app.setup.settings.clone();
+        let (_, trace) =
+            hypoid_core::trace(&app.setup.params, &s, 0.5, None, 4, 96, &|| false).unwrap();
+        app.trace = TraceState::Ready {
+            direction: hypoid_core::Direction::Up,
+            trace,
+        };
+        let buf = render(&app, w, h);
+        let rows: Vec<String> = (0..h)
+            .map(|y| (0..w).map(|x| buf[(x, y)].symbol().to_string()).collect())
+            .collect();
+        let top = rows.iter().position(|r| r.contains("p(t) ω")).unwrap();
+        let start = rows[top].find("p(t) ω").unwrap();
+        let col0 = rows[top][..start].chars().count().saturating_sub(2);
+        let mut found = 0;
+        for (y, r) in rows.iter().enumerate().skip(top + 1) {
+            let cells: Vec<char> = r.chars().skip(col0 + 1).take(60).collect();
+            let text: String = cells.iter().collect();
+            let Some(bar) = text.find('│') else {
+                continue;
+            };
+            let label = text[..bar]
+                .trim()
+                .trim_start_matches('│')
+                .trim()
+                .to_string();
+            let v: Option<f64> = label.parse().ok();
+            if v == Some(1.0) || v == Some(-1.0) {
+                // a long run of one braille glyph: the wall
+                let after: Vec<char> = text[bar..].chars().skip(1).take(30).collect();
+                let wall = after.windows(20).any(|w| {
+                    w.iter()
+                        .all(|c| *c == w[0] && ('\u{2801}'..='\u{28ff}').contains(c))
+                });
+                assert!(
+                    wall,
+                    "{w}×{h}: no surface on the row labelled {label} (row {y}):\n{}",
+                    rows[top..y + 2].join("\n")
+                );
+                found += 1;
+            }
+        }
+        assert_eq!(found, 2, "{w}×{h}: labels 1 and -1");
+    }
+}

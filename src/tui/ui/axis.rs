@@ -134,6 +134,53 @@ pub fn x_labels(
     }
 }
 
+/// The y labels to give ratatui: blanks as wide as the real ones, so that
+/// it keeps their room; [`y_labels`] draws them where their values are.
+pub fn blank_y_labels(lo: f64, hi: f64, ticks_max: usize) -> Vec<Line<'static>> {
+    let t = ticks(lo, hi, ticks_max);
+    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+    let w = t
+        .iter()
+        .map(|v| label(*v, step).chars().count())
+        .max()
+        .unwrap_or(1);
+    vec![Line::from(" ".repeat(w)), Line::from(" ".repeat(w))]
+}
+
+/// Draws the y labels of a chart in `chart` (whose last row is the x axis
+/// line) right-aligned left of the y axis, each on the row its value is
+/// drawn at.
+pub fn y_labels(
+    buf: &mut ratatui::buffer::Buffer,
+    chart: ratatui::layout::Rect,
+    (lo, hi): (f64, f64),
+    ticks_max: usize,
+    style: Style,
+) {
+    let axis_y = chart.y + chart.height.saturating_sub(1);
+    let Some(corner) = (chart.x..chart.x + chart.width).find(|&x| buf[(x, axis_y)].symbol() == "└")
+    else {
+        return;
+    };
+    if axis_y <= chart.y || hi <= lo {
+        return;
+    }
+    let rows = (axis_y - chart.y) as f64;
+    let t = ticks(lo, hi, ticks_max);
+    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
+    let mut used: Option<u16> = None;
+    for v in t.iter().filter(|v| **v >= lo - 1e-9 && **v <= hi + 1e-9) {
+        let text = label(*v, step);
+        let n = text.chars().count() as u16;
+        let row = axis_y - 1 - ((v - lo) / (hi - lo) * (rows - 1.0)).round() as u16;
+        if n > corner - chart.x || used.is_some_and(|u| u.abs_diff(row) < 2) {
+            continue;
+        }
+        buf.set_string(corner - n, row, &text, style);
+        used = Some(row);
+    }
+}
+
 /// Min and max of finite values, if there are any.
 pub fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values

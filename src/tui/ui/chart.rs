@@ -333,7 +333,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let x_bounds = [xt[0], xt[xt.len() - 1]];
     // empty labels: ratatui still keeps their row and draws the axis line
     let x_axis = x_axis.labels(vec![Line::from(""), Line::from("")]);
-    let y_axis = axis::axis(&view.y_unit, ylo, yhi, y_max, theme.axis);
+    let yt = axis::ticks(ylo, yhi, y_max);
+    let y_bounds = (yt[0], yt[yt.len() - 1]);
+    let y_axis = axis::axis(&view.y_unit, ylo, yhi, y_max, theme.axis)
+        .labels(axis::blank_y_labels(ylo, yhi, y_max));
     let y_ticks = axis::ticks(ylo, yhi, y_max);
     let cursor = [
         (omega * view.sx, y_ticks[0]),
@@ -409,4 +412,5 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         x_ticks,
         theme.axis,
     );
+    axis::y_labels(frame.buffer_mut(), plot, y_bounds, y_max, theme.axis);
 }
