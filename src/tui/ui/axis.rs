@@ -181,6 +181,50 @@ pub fn y_labels(
     }
 }
 
+/// One axis of [`render_chart`]: its title, data range and most ticks.
+pub struct Scale<'a> {
+    pub title: &'a str,
+    pub lo: f64,
+    pub hi: f64,
+    pub ticks: usize,
+}
+
+impl Scale<'_> {
+    /// The bounds the axis gets: its outer ticks.
+    pub fn bounds(&self) -> (f64, f64) {
+        let t = ticks(self.lo, self.hi, self.ticks);
+        (t[0], t[t.len() - 1])
+    }
+}
+
+/// Renders `chart` in `block` on `area` with these axes, and every tick
+/// label on the row or column its value is drawn at.
+pub fn render_chart(
+    frame: &mut ratatui::Frame,
+    area: ratatui::layout::Rect,
+    block: ratatui::widgets::Block,
+    chart: ratatui::widgets::Chart,
+    (x, y): (Scale, Scale),
+    style: Style,
+) {
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let x_axis =
+        axis(x.title, x.lo, x.hi, x.ticks, style).labels(vec![Line::from(""), Line::from("")]);
+    let y_axis =
+        axis(y.title, y.lo, y.hi, y.ticks, style).labels(blank_y_labels(y.lo, y.hi, y.ticks));
+    frame.render_widget(chart.x_axis(x_axis).y_axis(y_axis), inner);
+    // (the chart above its label row)
+    let plot = ratatui::layout::Rect::new(
+        inner.x,
+        inner.y,
+        inner.width,
+        inner.height.saturating_sub(1),
+    );
+    x_labels(frame.buffer_mut(), plot, x.bounds(), x.ticks, style);
+    y_labels(frame.buffer_mut(), plot, y.bounds(), y.ticks, style);
+}
+
 /// Min and max of finite values, if there are any.
 pub fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values

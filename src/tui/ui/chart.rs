@@ -321,22 +321,6 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         inner.width.saturating_sub(8),
         (inner.width / 9).max(2) as usize,
     );
-    let x_axis = axis::axis(
-        view.x_name,
-        grid.from * view.sx,
-        grid.to * view.sx,
-        x_ticks,
-        theme.axis,
-    );
-    // its bounds are its outer ticks (axis::axis)
-    let xt = axis::ticks(grid.from * view.sx, grid.to * view.sx, x_ticks);
-    let x_bounds = [xt[0], xt[xt.len() - 1]];
-    // empty labels: ratatui still keeps their row and draws the axis line
-    let x_axis = x_axis.labels(vec![Line::from(""), Line::from("")]);
-    let yt = axis::ticks(ylo, yhi, y_max);
-    let y_bounds = (yt[0], yt[yt.len() - 1]);
-    let y_axis = axis::axis(&view.y_unit, ylo, yhi, y_max, theme.axis)
-        .labels(axis::blank_y_labels(ylo, yhi, y_max));
     let y_ticks = axis::ticks(ylo, yhi, y_max);
     let cursor = [
         (omega * view.sx, y_ticks[0]),
@@ -390,27 +374,18 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .marker(Marker::Custom(event_glyph(*e)))
             .style(theme.event)
     }));
-    // the x labels are drawn below the chart, each on its value's column
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
-    let chart = Chart::new(sets)
-        .x_axis(x_axis)
-        .y_axis(y_axis)
-        .legend_position(None);
-    frame.render_widget(chart, inner);
-    // (the chart above its label row)
-    let plot = Rect::new(
-        inner.x,
-        inner.y,
-        inner.width,
-        inner.height.saturating_sub(1),
-    );
-    axis::x_labels(
-        frame.buffer_mut(),
-        plot,
-        (x_bounds[0], x_bounds[1]),
-        x_ticks,
-        theme.axis,
-    );
-    axis::y_labels(frame.buffer_mut(), plot, y_bounds, y_max, theme.axis);
+    let chart = Chart::new(sets).legend_position(None);
+    let x = axis::Scale {
+        title: view.x_name,
+        lo: grid.from * view.sx,
+        hi: grid.to * view.sx,
+        ticks: x_ticks,
+    };
+    let y = axis::Scale {
+        title: &view.y_unit,
+        lo: ylo,
+        hi: yhi,
+        ticks: y_max,
+    };
+    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
 }

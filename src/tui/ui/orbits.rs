@@ -68,15 +68,16 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let (lo, hi) = axis::range(all).unwrap_or((-1.0, 1.0));
     let inner = block.inner(area);
     let grid = app.setup.settings.grid;
-    let x_axis = axis::axis(
-        "ω",
+    let x_ticks = axis::fit_x(
         grid.from,
         grid.to,
+        inner.width.saturating_sub(8),
         (inner.width / 9).max(2) as usize,
-        theme.axis,
     );
-    let y_ticks = (inner.height / 3).max(2) as usize;
-    let y_axis = axis::axis("p", lo, hi, y_ticks, theme.axis);
+    let y_ticks = axis::fit_y(
+        inner.height.saturating_sub(2),
+        (inner.height / 3).max(2) as usize,
+    );
     let t = axis::ticks(lo, hi, y_ticks);
     let cursor = [(omega, t[0]), (omega, *t.last().unwrap_or(&1.0))];
     let marker = app.marker.marker();
@@ -121,10 +122,25 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         readout.push(Span::styled(format!(" {}{what}", arrow(d)), theme.sweep(d)));
     }
     readout.push(Span::raw(" "));
-    let chart = Chart::new(sets)
-        .block(block.title_bottom(Line::from(readout)))
-        .x_axis(x_axis)
-        .y_axis(y_axis)
-        .legend_position(None);
-    frame.render_widget(chart, area);
+    let chart = Chart::new(sets).legend_position(None);
+    let x = axis::Scale {
+        title: "ω",
+        lo: grid.from,
+        hi: grid.to,
+        ticks: x_ticks,
+    };
+    let y = axis::Scale {
+        title: "p",
+        lo,
+        hi,
+        ticks: y_ticks,
+    };
+    axis::render_chart(
+        frame,
+        area,
+        block.title_bottom(Line::from(readout)),
+        chart,
+        (x, y),
+        theme.axis,
+    );
 }

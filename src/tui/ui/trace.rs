@@ -119,38 +119,32 @@ fn render_time(
     let (lo, hi) = axis::range(tr.p.iter().copied().chain(tr.surfaces())).unwrap_or((-1.0, 1.0));
     let inner_h = area.height.saturating_sub(2);
     let y_max = axis::fit_y(inner_h.saturating_sub(1), (inner_h * 2 / 3).max(3) as usize);
-    let yt = axis::ticks(lo, hi, y_max);
-    let y_bounds = (yt[0], yt[yt.len() - 1]);
-    // the labels are drawn on their rows and columns (axis::y_labels)
-    let y = axis::axis("p", lo, hi, y_max, theme.axis).labels(axis::blank_y_labels(lo, hi, y_max));
     let x_max = axis::fit_x(
         0.0,
         t_end,
         area.width.saturating_sub(8),
         (area.width / 10).max(2) as usize,
     );
-    let xt = axis::ticks(0.0, t_end, x_max);
-    let x_bounds = (xt[0], xt[xt.len() - 1]);
-    let x = axis::axis("t/T", 0.0, t_end, x_max, theme.axis)
-        .labels(vec![Line::from(""), Line::from("")]);
     let walls: Vec<[(f64, f64); 2]> = tr.surfaces().map(|p| [(0.0, p), (t_end, p)]).collect();
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(title.to_string(), theme.title))
         .title(Line::styled(" ─±d ", theme.contact).right_aligned())
         .title_bottom(stability);
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
-    let chart = with_walls(&walls, &pts, marker, theme).x_axis(x).y_axis(y);
-    frame.render_widget(chart, inner);
-    let plot = Rect::new(
-        inner.x,
-        inner.y,
-        inner.width,
-        inner.height.saturating_sub(1),
-    );
-    axis::x_labels(frame.buffer_mut(), plot, x_bounds, x_max, theme.axis);
-    axis::y_labels(frame.buffer_mut(), plot, y_bounds, y_max, theme.axis);
+    let chart = with_walls(&walls, &pts, marker, theme);
+    let x = axis::Scale {
+        title: "t/T",
+        lo: 0.0,
+        hi: t_end,
+        ticks: x_max,
+    };
+    let y = axis::Scale {
+        title: "p",
+        lo,
+        hi,
+        ticks: y_max,
+    };
+    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
 }
 
 /// The trajectory over the contact surfaces.
@@ -189,20 +183,27 @@ fn render_phase(
         area.width.saturating_sub(8),
         (area.width / 6).max(3) as usize,
     );
-    let x = axis::axis("p", plo, phi, x_max, theme.axis);
     let v_ticks_max = axis::fit_y(inner_h.saturating_sub(1), (inner_h * 2 / 3).max(3) as usize);
-    let y = axis::axis("p'", vlo, vhi, v_ticks_max, theme.axis);
     let v_ticks = axis::ticks(vlo, vhi, v_ticks_max);
     let (v0, v1) = (v_ticks[0], *v_ticks.last().unwrap_or(&1.0));
     let walls: Vec<[(f64, f64); 2]> = surfaces.iter().map(|&p| [(p, v0), (p, v1)]).collect();
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(" p' vs p ", theme.title));
-    let chart = with_walls(&walls, &pts, marker, theme)
-        .block(block)
-        .x_axis(x)
-        .y_axis(y);
-    frame.render_widget(chart, area);
+    let chart = with_walls(&walls, &pts, marker, theme);
+    let x = axis::Scale {
+        title: "p",
+        lo: plo,
+        hi: phi,
+        ticks: x_max,
+    };
+    let y = axis::Scale {
+        title: "p'",
+        lo: vlo,
+        hi: vhi,
+        ticks: v_ticks_max,
+    };
+    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
 }
 
 /// The surfaces within a quarter of the data's span of it.
