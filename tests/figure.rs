@@ -1,26 +1,10 @@
 //! `hypoid figure`: the SVG parsed, the PNG decoded, against the data the
 //! same case's sweep gives.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod run;
+use run::{hypoid, scratch};
 
-const BIN: &str = env!("CARGO_BIN_EXE_hypoid");
-
-fn hypoid(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(BIN).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("hypoid-fig-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use std::path::Path;
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()

@@ -1,26 +1,13 @@
 //! `hypoid map` and `hypoid merge` as a script or a scheduler drives them:
 //! rows against `sweep`, threads, shards, merge checks, kill and resume.
 
-use std::path::{Path, PathBuf};
+mod run;
+use run::{hypoid, scratch};
+
+use std::path::Path;
 use std::process::{Command, Stdio};
 
 const BIN: &str = env!("CARGO_BIN_EXE_hypoid");
-
-fn hypoid(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(BIN).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("hypoid-map-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 /// A small map: 5 rows of 21 frequencies, light load (impacts of every kind).
 const SMALL: [&str; 4] = ["--preset", "fig03", "--x", "omega=0.5:1.5:0.05"];

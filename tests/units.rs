@@ -1,19 +1,8 @@
 //! Physical units: a gear section's derivation against the dimensionless
 //! case it stands for, the SI columns, and a conflict named in both places.
 
-use std::process::Command;
-
-fn hypoid(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hypoid"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod run;
+use run::{hypoid, scratch};
 
 const GRID: [&str; 6] = ["--from", "0.6", "--to", "1.2", "--step", "0.05"];
 
@@ -126,8 +115,7 @@ fn si_columns_are_the_model_columns_scaled_by_the_hand_computed_factors() {
 
 #[test]
 fn a_conflict_names_both_places_and_si_needs_a_gear_section() {
-    let dir = std::env::temp_dir().join(format!("hypoid-units-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("units");
     let (_, text, _) = hypoid(&["presets", "show", "automotive-light"]);
     let bad = text.replace("    gear: (", "    params: (rk: 1.24),\n    gear: (");
     let path = dir.join("conflict.ron");

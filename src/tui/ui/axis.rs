@@ -92,6 +92,14 @@ pub fn fit_y(height: u16, cap: usize) -> usize {
     ((height as usize).div_ceil(2)).clamp(2, cap.max(2))
 }
 
+/// Where the chart drew its axes' corner └ on its last row: the column of
+/// the y axis and the row of the x axis.
+fn corner(buf: &ratatui::buffer::Buffer, chart: ratatui::layout::Rect) -> Option<(u16, u16)> {
+    let axis_y = chart.y + chart.height.checked_sub(1)?;
+    let x = (chart.x..chart.x + chart.width).find(|&x| buf[(x, axis_y)].symbol() == "└")?;
+    Some((x, axis_y))
+}
+
 /// Draws the x labels of a chart rendered into `chart` (an area whose last
 /// row is the axis line), one row below it, each centred on the column its
 /// value is drawn at: ratatui left-aligns them in equal slots instead, so
@@ -104,15 +112,13 @@ pub fn x_labels(
     ticks_max: usize,
     style: Style,
 ) {
-    let axis_y = chart.y + chart.height.saturating_sub(1);
+    let Some((corner, axis_y)) = corner(buf, chart) else {
+        return;
+    };
     let row_y = axis_y + 1;
     if row_y >= buf.area.y + buf.area.height {
         return;
     }
-    let Some(corner) = (chart.x..chart.x + chart.width).find(|&x| buf[(x, axis_y)].symbol() == "└")
-    else {
-        return;
-    };
     let (left, right) = (corner + 1, chart.x + chart.width - 1);
     if right <= left || hi <= lo {
         return;
@@ -157,9 +163,7 @@ pub fn y_labels(
     ticks_max: usize,
     style: Style,
 ) {
-    let axis_y = chart.y + chart.height.saturating_sub(1);
-    let Some(corner) = (chart.x..chart.x + chart.width).find(|&x| buf[(x, axis_y)].symbol() == "└")
-    else {
+    let Some((corner, axis_y)) = corner(buf, chart) else {
         return;
     };
     if axis_y <= chart.y || hi <= lo {
