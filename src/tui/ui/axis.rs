@@ -33,7 +33,7 @@ pub fn ticks(lo: f64, hi: f64, max_ticks: usize) -> Vec<f64> {
 }
 
 /// Shortest label that tells the ticks apart.
-pub fn label(v: f64, step: f64) -> String {
+fn label(v: f64, step: f64) -> String {
     let decimals = (0..=6)
         .find(|d| {
             let scaled = step * 10f64.powi(*d);
@@ -48,11 +48,32 @@ pub fn label(v: f64, step: f64) -> String {
     }
 }
 
-/// An axis from the data range, with `max_ticks` labels at most.
-pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'a> {
+/// The round ticks covering `[lo, hi]` with their labels.
+fn labelled(lo: f64, hi: f64, max_ticks: usize) -> Vec<(f64, String)> {
     let t = ticks(lo, hi, max_ticks);
     let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
-    let mut labels: Vec<Line> = t.iter().map(|v| Line::from(label(*v, step))).collect();
+    t.iter().map(|&v| (v, label(v, step))).collect()
+}
+
+/// Whether a tick lies on the axis `[lo, hi]` (to rounding).
+fn within(v: f64, lo: f64, hi: f64) -> bool {
+    v >= lo - 1e-9 && v <= hi + 1e-9
+}
+
+/// The widest label of those ticks, in characters.
+fn widest(labels: &[(f64, String)]) -> usize {
+    labels
+        .iter()
+        .map(|(_, l)| l.chars().count())
+        .max()
+        .unwrap_or(1)
+}
+
+/// An axis from the data range, with `max_ticks` labels at most.
+pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'a> {
+    let l = labelled(lo, hi, max_ticks);
+    let bounds = [l[0].0, l[l.len() - 1].0];
+    let mut labels: Vec<Line> = l.into_iter().map(|(_, t)| Line::from(t)).collect();
     // no room for the inner ones: the two ends only
     if max_ticks <= 2 && labels.len() > 2 {
         let last = labels.pop();
@@ -62,7 +83,7 @@ pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style
     Axis::default()
         .title(title)
         .style(style)
-        .bounds([t[0], t[t.len() - 1]])
+        .bounds(bounds)
         .labels(labels)
 }
 
@@ -72,14 +93,8 @@ pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style
 pub fn fit_x(lo: f64, hi: f64, width: u16, cap: usize) -> usize {
     let width = width as usize;
     for n in (3..=cap.max(3)).rev() {
-        let t = ticks(lo, hi, n);
-        let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
-        let widest = t
-            .iter()
-            .map(|v| label(*v, step).chars().count())
-            .max()
-            .unwrap_or(1);
-        if (t.len() - 1) * (widest + 1) <= width {
+        let l = labelled(lo, hi, n);
+        if (l.len() - 1) * (widest(&l) + 1) <= width {
             return n;
         }
     }
@@ -105,7 +120,7 @@ fn corner(buf: &ratatui::buffer::Buffer, chart: ratatui::layout::Rect) -> Option
 /// value is drawn at: ratatui left-aligns them in equal slots instead, so
 /// that "1.75" stood at ω ≈ 1.59. The plot's left edge is found where the
 /// chart drew the axis corner.
-pub fn x_labels(
+fn x_labels(
     buf: &mut ratatui::buffer::Buffer,
     chart: ratatui::layout::Rect,
     (lo, hi): (f64, f64),
@@ -124,39 +139,33 @@ pub fn x_labels(
         return;
     }
     let width = (right - left) as f64;
-    let t = ticks(lo, hi, ticks_max);
-    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
     let mut free = chart.x;
-    for v in t.iter().filter(|v| **v >= lo - 1e-9 && **v <= hi + 1e-9) {
-        let text = label(*v, step);
+    for (v, text) in labelled(lo, hi, ticks_max)
+        .iter()
+        .filter(|l| within(l.0, lo, hi))
+    {
         let n = text.chars().count() as u16;
         let col = left + ((v - lo) / (hi - lo) * width).round() as u16;
         let start = col.saturating_sub((n.saturating_sub(1)) / 2).max(chart.x);
         if start < free || start + n > chart.x + chart.width {
             continue;
         }
-        buf.set_string(start, row_y, &text, style);
+        buf.set_string(start, row_y, text, style);
         free = start + n + 1;
     }
 }
 
 /// The y labels to give ratatui: blanks as wide as the real ones, so that
 /// it keeps their room; [`y_labels`] draws them where their values are.
-pub fn blank_y_labels(lo: f64, hi: f64, ticks_max: usize) -> Vec<Line<'static>> {
-    let t = ticks(lo, hi, ticks_max);
-    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
-    let w = t
-        .iter()
-        .map(|v| label(*v, step).chars().count())
-        .max()
-        .unwrap_or(1);
+fn blank_y_labels(lo: f64, hi: f64, ticks_max: usize) -> Vec<Line<'static>> {
+    let w = widest(&labelled(lo, hi, ticks_max));
     vec![Line::from(" ".repeat(w)), Line::from(" ".repeat(w))]
 }
 
 /// Draws the y labels of a chart in `chart` (whose last row is the x axis
 /// line) right-aligned left of the y axis, each on the row its value is
 /// drawn at.
-pub fn y_labels(
+fn y_labels(
     buf: &mut ratatui::buffer::Buffer,
     chart: ratatui::layout::Rect,
     (lo, hi): (f64, f64),
@@ -170,17 +179,17 @@ pub fn y_labels(
         return;
     }
     let rows = (axis_y - chart.y) as f64;
-    let t = ticks(lo, hi, ticks_max);
-    let step = if t.len() > 1 { t[1] - t[0] } else { 1.0 };
     let mut used: Option<u16> = None;
-    for v in t.iter().filter(|v| **v >= lo - 1e-9 && **v <= hi + 1e-9) {
-        let text = label(*v, step);
+    for (v, text) in labelled(lo, hi, ticks_max)
+        .iter()
+        .filter(|l| within(l.0, lo, hi))
+    {
         let n = text.chars().count() as u16;
         let row = axis_y - 1 - ((v - lo) / (hi - lo) * (rows - 1.0)).round() as u16;
         if n > corner - chart.x || used.is_some_and(|u| u.abs_diff(row) < 2) {
             continue;
         }
-        buf.set_string(corner - n, row, &text, style);
+        buf.set_string(corner - n, row, text, style);
         used = Some(row);
     }
 }
