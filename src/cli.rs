@@ -7,8 +7,8 @@ use hypoid_core::export;
 use hypoid_core::names::Named;
 use hypoid_core::preset::{self, Preset};
 use hypoid_core::{
-    self as core, Direction, Method, Metric, ParamId, Settle, Status, SweepPoint, SweepSettings,
-    Tolerances, Violation,
+    self as core, Direction, Method, Metric, Settle, Status, SweepPoint, SweepSettings, Tolerances,
+    Violation,
 };
 use std::path::PathBuf;
 
@@ -207,14 +207,11 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
         Preset::load(&case.preset).map_err(|e| CliError::Input(e.to_string()))?;
     let mut given = Vec::new();
     for kv in &case.set {
-        let (k, v) = kv
-            .split_once('=')
-            .ok_or_else(|| CliError::Input(format!("--set {kv}: expected KEY=VALUE")))?;
-        preset
+        let id = preset
             .params
-            .set_text(k.trim(), v)
+            .assign(kv)
             .map_err(|e| CliError::Input(format!("--set {kv}: {e}")))?;
-        given.extend(ParamId::parse(k.trim()));
+        given.extend(id);
     }
     preset
         .params

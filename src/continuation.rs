@@ -93,7 +93,10 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     }
     let omega = cmd.omega.unwrap_or(1.0);
     if !(omega.is_finite() && omega > 0.0) {
-        return bad(format!("--omega {omega}: must be > 0"));
+        return bad(format!(
+            "--omega {}: must be > 0",
+            hypoid_core::short(omega)
+        ));
     }
     if !(cmd.max_step > 0.0 && cmd.max_step.is_finite()) || cmd.max_points < 2 {
         return bad("--max-step must be > 0 and --max-points at least 2".into());

@@ -5,7 +5,7 @@ use crate::cli::{
 };
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
-use hypoid_core::{self as core, Direction, Status, export};
+use hypoid_core::{self as core, Direction, Status, export, short};
 use std::path::PathBuf;
 
 type Result<T> = std::result::Result<T, CliError>;
@@ -66,7 +66,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
     if !(cmd.omega.is_finite() && cmd.omega > 0.0) {
         return Err(CliError::Input(format!(
             "--omega {}: must be > 0",
-            cmd.omega
+            short(cmd.omega)
         )));
     }
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
@@ -96,7 +96,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
             if g.from >= g.to {
                 return Err(CliError::Input(format!(
                     "--omega {} lies outside the grid for --branch {}",
-                    cmd.omega,
+                    short(cmd.omega),
                     dir.name()
                 )));
             }
@@ -117,13 +117,13 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
     .map_err(|st| {
         CliError::Other(format!(
             "ω = {}: the solution failed ({})",
-            cmd.omega,
+            short(cmd.omega),
             st.name()
         ))
     })?;
     crate::out::stderr(&format!(
         "ω = {}: impact {}, period {}, F rms {:.6}, p min {:.6}",
-        cmd.omega,
+        short(cmd.omega),
         point.impact.name(),
         point
             .period

@@ -18,9 +18,10 @@ pub use response::{Panel, Response};
 use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, load_case, settings};
 use clap::Args;
 use hypoid_core::map::{Axis, Map};
+use hypoid_core::names::Named;
 use hypoid_core::{
     ContParam, ContinuationSettings, Metric, Preset, SweepSettings, branches, collect_both, export,
-    preset,
+    preset, short,
 };
 use std::path::PathBuf;
 
@@ -155,10 +156,19 @@ pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
     if let Some(omega) = cmd.trace {
         if !(omega.is_finite() && omega > 0.0) {
-            return Err(CliError::Input(format!("--trace {omega}: ω must be > 0")));
+            return Err(CliError::Input(format!(
+                "--trace {}: ω must be > 0",
+                short(omega)
+            )));
         }
         let (_, tr) = hypoid_core::trace(&preset.params, &s, omega, None, 4, 400, &|| false)
-            .map_err(|st| CliError::Other(format!("ω = {omega}: the solution failed ({st:?})")))?;
+            .map_err(|st| {
+                CliError::Other(format!(
+                    "ω = {}: the solution failed ({})",
+                    short(omega),
+                    st.name()
+                ))
+            })?;
         let fig = history::History {
             title: format!("{}: steady state at ω = {omega}", preset.title),
             trace: tr,

@@ -58,4 +58,4 @@ pub use sweep::{
     Status, SweepPoint, SweepSettings, collect, collect_both, run, solve_point, static_state,
 };
 /// What validation reports.
-pub use violation::Violation;
+pub use violation::{Violation, short};

@@ -200,6 +200,16 @@ impl Params {
         Ok(())
     }
 
+    /// Applies one `KEY=VALUE` of `--set`; the parameter it set, if not
+    /// `model`.
+    pub fn assign(&mut self, kv: &str) -> Result<Option<ParamId>, String> {
+        let (k, v) = kv
+            .split_once('=')
+            .ok_or_else(|| "expected KEY=VALUE".to_string())?;
+        self.set_text(k.trim(), v)?;
+        Ok(ParamId::parse(k.trim()))
+    }
+
     /// Every violated constraint, one per parameter at most, naming it.
     pub fn validate(&self) -> Result<(), Vec<Violation>> {
         let mut out = Vec::new();

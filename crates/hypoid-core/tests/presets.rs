@@ -18,6 +18,7 @@ fn every_malformed_fixture_fails_at_its_stated_place() {
         // (lossy: a fixture may hold bytes that are not UTF-8 on purpose)
         let text = String::from_utf8_lossy(&std::fs::read(&path).unwrap()).into_owned();
         let expect = text
+            .trim_start_matches('\u{feff}')
             .lines()
             .next()
             .unwrap()
@@ -37,7 +38,7 @@ fn every_malformed_fixture_fails_at_its_stated_place() {
         );
         n += 1;
     }
-    assert!(n >= 42, "only {n} fixtures");
+    assert!(n >= 60, "only {n} fixtures");
 }
 
 #[test]

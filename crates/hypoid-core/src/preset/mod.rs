@@ -5,7 +5,7 @@ mod locate;
 mod read;
 pub mod table;
 
-pub use read::MAX_PRESET_BYTES;
+pub use read::{MAX_PRESET_BYTES, decode};
 
 use crate::model::Params;
 use crate::sweep::Grid;
@@ -256,9 +256,11 @@ impl Preset {
             ..self.clone()
         };
         let body = ron::ser::to_string_pretty(&flat, cfg).expect("a preset always serializes");
+        // (a title of several lines would end the comment and become RON)
+        let heading: Vec<&str> = self.title.lines().collect();
         format!(
             "// {}\n// Angles are in units of pi; parameters left out are Table 1's.\n{body}\n",
-            self.title
+            heading.join(" ")
         )
     }
 }
@@ -315,6 +317,12 @@ mod tests {
         let back = Preset::parse(&g.to_ron(), "saved").unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(g, back);
         assert!(back.gear.is_some() && (back.params.tp - 2.0).abs() < 0.01);
+        // a title of two lines (found by fuzzing: its second line became RON)
+        let two = Preset {
+            title: "first\n(second".into(),
+            ..p
+        };
+        assert_eq!(Preset::parse(&two.to_ron(), "saved"), Ok(two));
     }
 
     #[test]

@@ -34,13 +34,34 @@ pub fn read_text(path: &Path, origin: &str) -> Result<String, PresetError> {
     std::fs::File::open(path)
         .and_then(|f| f.take(MAX_PRESET_BYTES + 1).read_to_end(&mut bytes))
         .map_err(|e| whole(format!("cannot read: {e}")))?;
-    let body = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(&bytes);
+    decode(&bytes, origin)
+}
+
+/// Preset bytes as text: a byte-order mark skipped, the first byte that is
+/// not UTF-8 reported at its line:col.
+pub fn decode(bytes: &[u8], origin: &str) -> Result<String, PresetError> {
+    let body = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     match std::str::from_utf8(body) {
-        Ok(t) => Ok(t.to_string()),
+        Ok(t) => Ok(lone_cr_as_lf(t)),
         Err(e) => {
             let good = std::str::from_utf8(&body[..e.valid_up_to()]).unwrap_or("");
             let at = line_col(good, good.len());
             Err(problem(origin, at, "not UTF-8 text from here on".into()))
         }
     }
+}
+
+/// Old Mac line ends (a CR alone) as LF, byte for byte, so that RON's
+/// positions and ours count lines as an editor does.
+fn lone_cr_as_lf(t: &str) -> String {
+    let mut out = String::with_capacity(t.len());
+    let mut chars = t.chars().peekable();
+    while let Some(c) = chars.next() {
+        out.push(if c == '\r' && chars.peek() != Some(&'\n') {
+            '\n'
+        } else {
+            c
+        });
+    }
+    out
 }
