@@ -1,11 +1,12 @@
 //! `hypoid trace`: the time history of the steady state at one frequency.
 
 use crate::cli::{
-    CaseArgs, CliError, GridArgs, SolveArgs, Units, emit, load_case, named, settings,
+    CaseArgs, CliError, GridArgs, SolveArgs, Units, emit, emit_with, load_case, named, settings,
 };
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::{self as core, Direction, Status, export, short};
+use std::cell::Cell;
 use std::path::PathBuf;
 
 type Result<T> = std::result::Result<T, CliError>;
@@ -76,7 +77,8 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         "omega": cmd.omega, "periods": cmd.periods, "samples": cmd.samples,
         "branch": cmd.branch.map(|d| d.name()),
     }));
-    // the samples are held in memory before they are written
+    // (CSV streams, but JSON holds the samples; the limit bounds both, and
+    // a CSV file to about 750 MB)
     let total = u64::from(cmd.periods) * u64::from(cmd.samples);
     if total > MAX_TRACE_SAMPLES {
         return Err(CliError::Input(format!(
@@ -105,22 +107,73 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
             last.map(|p| p.end)
         }
     };
-    let (point, tr) = core::trace(
-        &preset.params,
-        &s,
-        cmd.omega,
-        start,
-        cmd.periods,
-        cmd.samples as usize,
-        &|| false,
-    )
-    .map_err(|st| {
+    let shape = (cmd.periods, cmd.samples as usize);
+    let failed = |st: Status| {
         CliError::Other(format!(
             "ω = {}: the solution failed ({})",
             short(cmd.omega),
             st.name()
         ))
-    })?;
+    };
+    let point = match cmd.format {
+        TraceFormat::Csv => {
+            // streamed: each row written as its sample is made, none held
+            let mut solved = None;
+            emit_with(&cmd.output, |w| {
+                if cmd.meta {
+                    w.write_all(meta.csv_lines().as_bytes())?;
+                }
+                let mut csv = export::TraceCsv::new(w, units);
+                let (mut error, stop) = (None, Cell::new(false));
+                let r = core::trace_each(
+                    &preset.params,
+                    &s,
+                    cmd.omega,
+                    start,
+                    shape,
+                    &|| stop.get(),
+                    &mut |x| {
+                        if let Err(e) = csv.row(x) {
+                            error.get_or_insert(e);
+                            stop.set(true);
+                        }
+                    },
+                );
+                if let Some(e) = error {
+                    return Err(e);
+                }
+                solved = Some(r);
+                match solved {
+                    Some(Ok(_)) => csv.finish(),
+                    // (an error: the partial file is not kept)
+                    _ => Err(std::io::Error::other("the solution failed")),
+                }
+            })
+            .or_else(|e| match solved {
+                Some(Err(_)) => Ok(()),
+                _ => Err(e),
+            })?;
+            match solved {
+                Some(r) => r.map_err(failed)?,
+                // (standard output closed early: nothing more to say)
+                None => return Ok(()),
+            }
+        }
+        TraceFormat::Json => {
+            let (point, tr) = core::trace(
+                &preset.params,
+                &s,
+                cmd.omega,
+                start,
+                cmd.periods,
+                cmd.samples as usize,
+                &|| false,
+            )
+            .map_err(failed)?;
+            emit(&cmd.output, &export::trace_json(&tr, &meta))?;
+            point
+        }
+    };
     crate::out::stderr(&format!(
         "ω = {}: impact {}, period {}, F rms {:.6}, p min {:.6}",
         short(cmd.omega),
@@ -132,11 +185,5 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         point.metrics.f_rms,
         point.metrics.p_min
     ));
-    let text = match cmd.format {
-        TraceFormat::Csv => {
-            crate::cli::csv_with(&meta, cmd.meta, export::trace_csv(&tr, units.as_ref()))
-        }
-        TraceFormat::Json => export::trace_json(&tr, &meta),
-    };
-    emit(&cmd.output, &text)
+    Ok(())
 }

@@ -9,6 +9,8 @@ use std::time::{Duration, Instant};
 struct Session {
     screen: Arc<Mutex<vt100::Parser>>,
     writer: Box<dyn Write + Send>,
+    /// Kept open: the terminal's modes live as long as its master does.
+    master: Box<dyn portable_pty::MasterPty + Send>,
 }
 
 impl Session {
@@ -28,6 +30,32 @@ impl Session {
                 "timed out waiting for {what}:\n{text}"
             );
             std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    /// The terminal as the explorer must leave it: main screen, cursor shown,
+    /// line editing and echo back on (what `stty -a` shows).
+    fn assert_restored(&self, what: &str) {
+        std::thread::sleep(Duration::from_millis(200));
+        {
+            let parser = self.screen.lock().unwrap();
+            assert!(
+                !parser.screen().alternate_screen(),
+                "{what}: left in the alternate screen"
+            );
+            assert!(!parser.screen().hide_cursor(), "{what}: cursor left hidden");
+        }
+        let tty = self.master.tty_name().expect("the pty's name");
+        let out = std::process::Command::new("stty")
+            .arg("-a")
+            .arg("-F")
+            .arg(&tty)
+            .output()
+            .unwrap();
+        let modes = String::from_utf8_lossy(&out.stdout);
+        let on = |flag: &str| modes.split_whitespace().any(|w| w == flag);
+        for flag in ["icanon", "echo", "isig", "opost"] {
+            assert!(on(flag), "{what}: {flag} left off:\n{modes}");
         }
     }
 
@@ -75,17 +103,16 @@ fn the_explorer_runs_in_a_terminal_and_quits_cleanly() {
         std::thread::sleep(Duration::from_millis(50));
     };
     assert!(status.success(), "exit status {status:?}");
-    std::thread::sleep(Duration::from_millis(200));
-    let parser = s.screen.lock().unwrap();
-    assert!(
-        !parser.screen().alternate_screen(),
-        "left in the alternate screen"
-    );
-    assert!(!parser.screen().hide_cursor(), "cursor left hidden");
+    s.assert_restored("q");
 }
 
 /// A session of the explorer in a pseudo-terminal, with its child process.
 fn launch() -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
+    launch_with(None)
+}
+
+/// The same, with `HYPOID_FAULT` set to inject a panic.
+fn launch_with(fault: Option<&str>) -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
     let pty = native_pty_system()
         .openpty(PtySize {
             rows: 24,
@@ -97,6 +124,10 @@ fn launch() -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
     let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_hypoid"));
     cmd.env("TERM", "xterm-256color");
     cmd.env_remove("NO_COLOR");
+    match fault {
+        Some(f) => cmd.env("HYPOID_FAULT", f),
+        None => cmd.env_remove("HYPOID_FAULT"),
+    }
     cmd.cwd(std::env::temp_dir());
     let child = pty.slave.spawn_command(cmd).unwrap();
     drop(pty.slave);
@@ -119,6 +150,7 @@ fn launch() -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
     let s = Session {
         screen,
         writer: pty.master.take_writer().unwrap(),
+        master: pty.master,
     };
 
     (s, child)
@@ -146,15 +178,103 @@ fn every_ending_signal_restores_the_terminal() {
             std::thread::sleep(Duration::from_millis(50));
         };
         assert_eq!(status.exit_code(), 128 + number, "SIG{name}");
-        std::thread::sleep(Duration::from_millis(200));
-        let parser = s.screen.lock().unwrap();
-        assert!(
-            !parser.screen().alternate_screen(),
-            "SIG{name}: left in the alternate screen"
-        );
-        assert!(
-            !parser.screen().hide_cursor(),
-            "SIG{name}: cursor left hidden"
-        );
+        s.assert_restored(&format!("SIG{name}"));
     }
+}
+
+fn wait_exit(child: &mut Box<dyn portable_pty::Child + Send + Sync>, what: &str) -> u32 {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            return st.exit_code();
+        }
+        assert!(Instant::now() < deadline, "{what}: still running");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// A panic in the UI thread: the terminal is restored before the message,
+/// which stays readable on the main screen, and the exit code is Rust's 101.
+#[test]
+fn a_panic_in_the_ui_restores_the_terminal_and_says_why() {
+    let (mut s, mut child) = launch_with(Some("ui"));
+    s.wait_for("the chart", |t| t.contains("F rms vs ω"));
+    s.send("j");
+    assert_eq!(wait_exit(&mut child, "UI panic"), 101);
+    s.assert_restored("a UI panic");
+    let text = s.contents();
+    assert!(text.contains("injected fault (HYPOID_FAULT=ui)"), "{text}");
+}
+
+/// A panic in a solver thread: the explorer stays up, says so in the status
+/// line, and still quits cleanly on `q`.
+#[test]
+fn a_panic_in_a_worker_is_shown_and_the_explorer_goes_on() {
+    let (mut s, mut child) = launch_with(Some("worker"));
+    s.wait_for("the panic reported", |t| t.contains("solver panicked"));
+    s.send("j");
+    s.send("\x1b[C");
+    s.wait_for("a change to be taken", |t| {
+        t.contains("2.11") && t.contains("(modified)")
+    });
+    s.send("q");
+    assert_eq!(wait_exit(&mut child, "q after a worker panic"), 0);
+    s.assert_restored("q after a worker panic");
+}
+
+/// The Ctrl-C key (raw mode makes it a key, not a signal) quits like `q`.
+#[test]
+fn the_ctrl_c_key_quits_cleanly() {
+    let (mut s, mut child) = launch();
+    s.wait_for("the chart", |t| t.contains("F rms vs ω"));
+    s.send("\x03");
+    assert_eq!(wait_exit(&mut child, "Ctrl-C"), 0);
+    s.assert_restored("Ctrl-C");
+}
+
+/// 5,000 pasted characters, as a terminal sends them with bracketed paste:
+/// in normal mode they run as no keys (nothing saved, nothing quit); in the
+/// value editor they are cut to its length; either way the explorer answers
+/// the next key at once.
+#[test]
+fn a_long_paste_never_runs_as_keys_nor_wedges_input() {
+    let paste = |body: &str| format!("\x1b[200~{body}\x1b[201~");
+    let (mut s, mut child) = launch();
+    s.wait_for("the chart", |t| t.contains("F rms vs ω"));
+    // in normal mode: text full of keys (s saves, e exports, q quits)
+    let keys = "see the plot? q ".repeat(313);
+    s.send(&paste(&keys[..5000]));
+    s.wait_for("the hint", |t| t.contains("paste ignored"));
+    assert!(child.try_wait().unwrap().is_none(), "a paste quit");
+    // in the editor: Enter on Tp, 5,000 digits, Enter
+    s.send("j\r");
+    s.send(&paste(&"7".repeat(5000)));
+    s.wait_for("the cut", |t| t.contains("paste cut to"));
+    s.send("\r");
+    s.wait_for("the value taken, in short form", |t| {
+        t.contains("Tp = 7.77778e63")
+    });
+    s.send("?");
+    s.wait_for("help", |t| t.contains("Esc closes)"));
+    s.send("q");
+    s.send("q");
+    assert_eq!(wait_exit(&mut child, "q after the pastes"), 0);
+    s.assert_restored("q after the pastes");
+}
+
+/// Esc then a key, sent together as a slow link bundles them: the editor
+/// closes and the key acts on its own; it is never typed.
+#[test]
+fn esc_then_a_key_closes_the_editor_and_is_not_typed() {
+    let (mut s, mut child) = launch();
+    s.wait_for("the chart", |t| t.contains("F rms vs ω"));
+    s.send("j\r");
+    s.wait_for("the editor's cursor", |t| t.contains("2.01▏"));
+    s.send("\x1bj");
+    s.wait_for("the editor closed", |t| !t.contains('▏'));
+    let text = s.contents();
+    assert!(!text.contains("2.01j"), "the key was typed:\n{text}");
+    s.send("q");
+    assert_eq!(wait_exit(&mut child, "q"), 0);
+    s.assert_restored("q after Esc-j");
 }

@@ -4,6 +4,7 @@
 //! something changed, at most `fps` times a second.
 
 pub mod app;
+mod fault;
 pub mod files;
 pub mod keys;
 pub mod picker;
@@ -53,8 +54,15 @@ pub struct TuiOptions {
 /// Whether mouse capture is on, for the panic hook to undo it.
 static MOUSE_CAPTURED: AtomicBool = AtomicBool::new(false);
 
-/// Puts the terminal back: cooked mode, main screen, no mouse capture.
+/// Whether the explorer holds the terminal: restoring twice would clear the
+/// main screen, and with it a panic's message.
+static TERMINAL_TAKEN: AtomicBool = AtomicBool::new(false);
+
+/// Puts the terminal back, once: cooked mode, main screen, no mouse capture.
 fn restore_terminal() {
+    if !TERMINAL_TAKEN.swap(false, Ordering::SeqCst) {
+        return;
+    }
     let mut out = io::stdout();
     if MOUSE_CAPTURED.swap(false, Ordering::SeqCst) {
         let _ = execute!(out, DisableMouseCapture);
@@ -102,6 +110,7 @@ impl Drop for TerminalGuard {
 /// arrives as one event, not as keys), the mouse if asked; and a terminal
 /// that has drawn nothing yet, so the next frame is whole.
 fn take_terminal(mouse: bool) -> io::Result<Terminal<CrosstermBackend<Stdout>>> {
+    TERMINAL_TAKEN.store(true, Ordering::SeqCst);
     enable_raw_mode()?;
     execute!(
         io::stdout(),
@@ -171,7 +180,8 @@ pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
     install_panic_hook();
     let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;
     let (_guard, mut terminal) = setup_terminal(opts.mouse)?;
-    let worker = Worker::spawn();
+    let fault = fault::from_env();
+    let worker = fault::worker(fault);
     let input = spawn_input();
     let frame_tick = tick(Duration::from_secs(1) / opts.fps.clamp(1, 240));
     dispatch(&worker, app.restart());
@@ -181,6 +191,7 @@ pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
         select! {
             recv(input) -> ev => match ev {
                 Ok(Ok(Event::Key(k))) => {
+                    fault::on_key(fault);
                     dispatch(&worker, app.on_key(&k));
                     dirty = true;
                     // raw mode turns Ctrl-Z into a key: suspend as the signal would

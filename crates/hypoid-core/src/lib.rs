@@ -51,7 +51,7 @@ pub use preset::Preset;
 /// The m-period map with its monodromy matrix (Newton shooting's building block).
 pub use sweep::shoot::{PeriodMap, period_map};
 /// Time histories of a steady state.
-pub use sweep::trace::{Trace, strobe, trace};
+pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.
 pub use sweep::{
     Direction, Floquet, Grid, Impact, Method, Metrics, NEAR_BIFURCATION, Settle, SolvedBy, Start,

@@ -69,6 +69,13 @@ pub fn with_map(gear: bool) -> Vec<Row> {
 
 /// Shortest readable number: up to 6 significant decimals, no trailing zeros.
 pub fn num(v: f64) -> String {
+    let a = v.abs();
+    // (beyond these, six decimals are dozens of digits, or a bare 0)
+    if a != 0.0 && a.is_finite() && !(1e-4..1e9).contains(&a) {
+        let s = format!("{v:.5e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        return format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'));
+    }
     let s = format!("{v:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.into() }
@@ -387,6 +394,16 @@ mod tests {
             map: None,
             gear: None,
         }
+    }
+
+    #[test]
+    fn numbers_show_short_at_any_size() {
+        assert_eq!(num(2.01), "2.01");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(7.777777777e63), "7.77778e63");
+        assert_eq!(num(-2.5e-7), "-2.5e-7");
+        assert_eq!(num(123456789.0), "123456789");
     }
 
     #[test]

@@ -6,11 +6,12 @@ pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, b
 
 use crate::metric::Metric;
 use crate::names::Named;
-use crate::sweep::trace::Trace;
+use crate::sweep::trace::{Sample, Trace};
 use crate::sweep::{Direction, Status, SweepPoint};
 use crate::units::Scales;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 pub(crate) use si::{SI_FIELDS, si_fields};
+use std::io::Write;
 
 mod meta;
 mod partial;
@@ -185,25 +186,24 @@ pub fn strobe_json(rows: &[StrobeRow], meta: &Meta) -> String {
 
 /// One sample of a trace, and in SI (seconds, µm, m/s, N) when asked.
 struct TraceRow<'a> {
-    tr: &'a Trace,
-    i: usize,
+    s: Sample,
     units: Option<&'a Scales>,
 }
 
 impl Serialize for TraceRow<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        let (tr, i) = (self.tr, self.i);
+        let x = self.s;
         let mut s = ser.serialize_struct("TraceRow", 8)?;
-        s.serialize_field("t", &tr.t[i])?;
-        s.serialize_field("p", &tr.p[i])?;
-        s.serialize_field("v", &tr.v[i])?;
-        s.serialize_field("f", &tr.f[i])?;
+        s.serialize_field("t", &x.t)?;
+        s.serialize_field("p", &x.p)?;
+        s.serialize_field("v", &x.v)?;
+        s.serialize_field("f", &x.f)?;
         if let Some(u) = self.units {
-            s.serialize_field("t_s", &u.seconds(tr.t[i]))?;
-            s.serialize_field("p_um", &u.micrometres(tr.p[i]))?;
+            s.serialize_field("t_s", &u.seconds(x.t))?;
+            s.serialize_field("p_um", &u.micrometres(x.p))?;
             // dp/dt = ṽ b ωn
-            s.serialize_field("v_m_s", &(tr.v[i] * u.length * u.omega_n))?;
-            s.serialize_field("f_n", &u.newtons(tr.f[i]))?;
+            s.serialize_field("v_m_s", &(x.v * u.length * u.omega_n))?;
+            s.serialize_field("f_n", &u.newtons(x.f))?;
         }
         s.end()
     }
@@ -211,7 +211,46 @@ impl Serialize for TraceRow<'_> {
 
 /// A trace as CSV: t, p, v, F, then t_s, p_um, v_m_s, f_n with `units`.
 pub fn trace_csv(tr: &Trace, units: Option<&Scales>) -> String {
-    csv_of((0..tr.t.len()).map(|i| TraceRow { tr, i, units }))
+    let sample = |i: usize| Sample {
+        t: tr.t[i],
+        p: tr.p[i],
+        v: tr.v[i],
+        f: tr.f[i],
+    };
+    csv_of((0..tr.t.len()).map(|i| TraceRow {
+        s: sample(i),
+        units,
+    }))
+}
+
+/// The same CSV written a row at a time, as the samples are made.
+pub struct TraceCsv<'w> {
+    w: csv::Writer<&'w mut dyn Write>,
+    units: Option<Scales>,
+}
+
+impl<'w> TraceCsv<'w> {
+    pub fn new(w: &'w mut dyn Write, units: Option<Scales>) -> TraceCsv<'w> {
+        TraceCsv {
+            w: csv::Writer::from_writer(w),
+            units,
+        }
+    }
+
+    pub fn row(&mut self, s: Sample) -> std::io::Result<()> {
+        let units = self.units.as_ref();
+        // (an I/O error keeps its kind: a closed pipe is still a closed pipe)
+        self.w
+            .serialize(TraceRow { s, units })
+            .map_err(|e| match e.into_kind() {
+                csv::ErrorKind::Io(io) => io,
+                other => std::io::Error::other(format!("{other:?}")),
+            })
+    }
+
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.w.flush()
+    }
 }
 
 pub fn trace_json(tr: &Trace, meta: &Meta) -> String {

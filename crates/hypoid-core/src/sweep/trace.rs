@@ -26,23 +26,43 @@ impl Trace {
     }
 }
 
+/// One sample of a trace: time, displacement, velocity and mesh force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub p: f64,
+    pub v: f64,
+    pub f: f64,
+}
+
+impl Trace {
+    fn push(&mut self, s: Sample) {
+        self.t.push(s.t);
+        self.p.push(s.p);
+        self.v.push(s.v);
+        self.f.push(s.f);
+    }
+}
+
 /// Uniform samples, plus every switching point so that contact kinks show.
 struct Sampler<'a> {
     gear: &'a Gear,
     offset: f64,
     dt: f64,
     next: f64,
-    out: Trace,
+    each: &'a mut dyn FnMut(Sample),
 }
 
 impl Sampler<'_> {
     fn push(&mut self, dense: &Dense<2>, th: f64, mode: Mode) {
         let y = dense.eval(th);
         let t = dense.time(th);
-        self.out.t.push(self.offset + t);
-        self.out.p.push(y[0]);
-        self.out.v.push(y[1]);
-        self.out.f.push(self.gear.mesh_force(t, y[0], y[1], mode));
+        (self.each)(Sample {
+            t: self.offset + t,
+            p: y[0],
+            v: y[1],
+            f: self.gear.mesh_force(t, y[0], y[1], mode),
+        });
     }
 }
 
@@ -72,6 +92,30 @@ pub fn trace(
     per_period: usize,
     cancel: &dyn Fn() -> bool,
 ) -> Result<(SweepPoint, Trace), Status> {
+    let mut out = Trace {
+        omega,
+        d: Gear::new(params, omega).d,
+        ..Trace::default()
+    };
+    let shape = (periods, per_period);
+    let point = trace_each(params, settings, omega, start, shape, cancel, &mut |s| {
+        out.push(s)
+    })?;
+    Ok((point, out))
+}
+
+/// The same, each sample handed to `each` as it is made, so that a long
+/// trace is never held: `shape` is (periods, samples per period). On an
+/// `Err` the samples given so far are a part of the trace only.
+pub fn trace_each(
+    params: &Params,
+    settings: &SweepSettings,
+    omega: f64,
+    start: Option<State>,
+    (periods, per_period): (u32, usize),
+    cancel: &dyn Fn() -> bool,
+    each: &mut dyn FnMut(Sample),
+) -> Result<SweepPoint, Status> {
     let gear = Gear::new(params, omega);
     let from = match start {
         None => Start::Rest,
@@ -90,11 +134,7 @@ pub fn trace(
         offset: 0.0,
         dt: big_t / per_period.max(1) as f64,
         next: 0.0,
-        out: Trace {
-            omega,
-            d: gear.d,
-            ..Trace::default()
-        },
+        each,
     };
     let mut x = point.end;
     for k in 0..periods {
@@ -107,7 +147,7 @@ pub fn trace(
             Err((failure, _)) => return Err(failure.into()),
         }
     }
-    Ok((point, s.out))
+    Ok(point)
 }
 
 /// The stroboscopic points x(kT) of a solved point's steady state, for the
