@@ -113,6 +113,14 @@ fn launch() -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
 
 /// The same, with `HYPOID_FAULT` set to inject a panic.
 fn launch_with(fault: Option<&str>) -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
+    launch_env(fault, &[])
+}
+
+/// The same, with more environment.
+fn launch_env(
+    fault: Option<&str>,
+    env: &[(&str, &str)],
+) -> (Session, Box<dyn portable_pty::Child + Send + Sync>) {
     let pty = native_pty_system()
         .openpty(PtySize {
             rows: 24,
@@ -123,10 +131,17 @@ fn launch_with(fault: Option<&str>) -> (Session, Box<dyn portable_pty::Child + S
         .unwrap();
     let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_hypoid"));
     cmd.env("TERM", "xterm-256color");
+    // (a UTF-8 locale, whatever the test's own: else the explorer is ASCII)
+    cmd.env("LANG", "C.UTF-8");
+    cmd.env_remove("LC_ALL");
+    cmd.env_remove("LC_CTYPE");
     cmd.env_remove("NO_COLOR");
     match fault {
         Some(f) => cmd.env("HYPOID_FAULT", f),
         None => cmd.env_remove("HYPOID_FAULT"),
+    }
+    for (k, v) in env {
+        cmd.env(k, v);
     }
     cmd.cwd(std::env::temp_dir());
     let child = pty.slave.spawn_command(cmd).unwrap();
@@ -277,4 +292,22 @@ fn esc_then_a_key_closes_the_editor_and_is_not_typed() {
     s.send("q");
     assert_eq!(wait_exit(&mut child, "q"), 0);
     s.assert_restored("q after Esc-j");
+}
+
+/// The C locale gets the ASCII fallback with no option given, and a dumb
+/// terminal is told what works instead of being drawn on.
+#[test]
+fn a_c_locale_gets_ascii_and_a_dumb_terminal_a_message() {
+    let (mut s, mut child) = launch_env(None, &[("LC_ALL", "C")]);
+    let text = s.wait_for("the chart", |t| t.contains("F rms vs w"));
+    assert!(text.is_ascii(), "{text}");
+    assert!(text.contains("lambda_pa"), "{text}");
+    s.send("q");
+    assert_eq!(wait_exit(&mut child, "q"), 0);
+    s.assert_restored("q in ASCII");
+
+    let (s, mut child) = launch_env(None, &[("TERM", "dumb")]);
+    assert_ne!(wait_exit(&mut child, "TERM=dumb"), 0);
+    let text = s.wait_for("the message", |t| t.contains("TERM=dumb"));
+    assert!(text.contains("hypoid sweep"), "{text}");
 }

@@ -241,14 +241,14 @@ fn every_cell_shows_the_class_of_the_data_it_maps_to_at_two_sizes_with_and_witho
                         assert_eq!(sym, want.glyph(h_here), "{w}×{h} at ({cx}, {cy})");
                     } else if h_here || sym == '×' {
                         assert_eq!(sym, '×', "{w}×{h} at ({cx}, {cy})");
-                        assert_eq!(cell.bg, want.color());
+                        assert_eq!(cell.bg, want.color(true));
                     } else {
                         assert_eq!(sym, '▀', "{w}×{h} at ({cx}, {cy})");
-                        assert_eq!(cell.fg, want.color(), "{w}×{h} at ({cx}, {cy})");
+                        assert_eq!(cell.fg, want.color(true), "{w}×{h} at ({cx}, {cy})");
                         let r2 = view.map.y.nearest_row(geo.y_at_sub(cy * 2 + 1));
                         let (i2, p2) = class(r2, i.min(n - 1), n);
                         let below = p2.map_or(Class::NoPeriod, |_| Class::Impact(i2));
-                        assert_eq!(cell.bg, below.color(), "{w}×{h} at ({cx}, {cy})");
+                        assert_eq!(cell.bg, below.color(true), "{w}×{h} at ({cx}, {cy})");
                     }
                     hyst += usize::from(h_here);
                     checked += 1;

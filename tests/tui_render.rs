@@ -2,97 +2,14 @@
 //! overlay, the too-small message, and the monochrome theme.
 
 mod common;
-use common::template;
-use hypoid::tui::app::{App, TraceState};
+mod screen;
+use hypoid::tui::app::App;
 use hypoid::tui::keys::BINDINGS;
 use hypoid::tui::theme::Theme;
-use hypoid::tui::ui;
-use hypoid::worker::{Curve, Report};
-use hypoid_core::Trace;
-use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-use ratatui::buffer::Buffer;
+use hypoid::worker::Report;
+use hypoid_core::Direction;
 use ratatui::style::{Color, Modifier};
-
-fn text(buf: &Buffer) -> String {
-    let w = buf.area.width as usize;
-    let cells = &buf.content;
-    cells
-        .chunks(w)
-        .map(|row| row.iter().map(|c| c.symbol()).collect::<String>())
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-fn render(app: &App, theme: &Theme, w: u16, h: u16) -> Buffer {
-    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
-    t.draw(|f| ui::draw(f, app, theme)).unwrap();
-    t.backend().buffer().clone()
-}
-
-fn point(dir: Direction, index: usize, omega: f64, f_rms: f64, impact: Impact) -> SweepPoint {
-    SweepPoint {
-        index,
-        omega,
-        direction: dir,
-        metrics: Metrics {
-            f_rms,
-            p_min: 0.0,
-            ..Metrics::NAN
-        },
-        impact,
-        status: Status::Ok,
-        ..template()
-    }
-}
-
-/// The preset with both sweeps solved synthetically: a resonance peak, the
-/// impact class changing along it.
-fn solved_app() -> App {
-    let mut app = App::load("table1-heavy").unwrap();
-    app.restart();
-    let grid = app.setup.settings.grid;
-    let n = grid.len();
-    for dir in [Direction::Up, Direction::Down] {
-        for k in 0..n {
-            let i = if dir == Direction::Up { k } else { n - 1 - k };
-            let w = grid.omega(i);
-            let peak = 1.0 / ((1.0 - w * w).powi(2) + 0.04).sqrt();
-            let impact = match peak {
-                p if p > 3.0 => Impact::Double,
-                p if p > 1.5 => Impact::Single,
-                _ => Impact::None,
-            };
-            let bump = if dir == Direction::Down { 0.3 } else { 0.0 };
-            app.on_report(Report::Point {
-                generation: app.generation,
-                curve: Curve::Main,
-                point: point(dir, k, w, peak + bump, impact),
-            });
-        }
-        app.on_report(Report::Finished {
-            generation: app.generation,
-            curve: Curve::Main,
-            direction: dir,
-            points: n,
-            elapsed_ms: 123,
-        });
-    }
-    let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();
-    app.trace = TraceState::Ready {
-        direction: Direction::Up,
-        trace: Trace {
-            omega: 1.0,
-            d: 1.0,
-            p: t.iter().map(|t| 1.5 + 2.0 * t.sin()).collect(),
-            v: t.iter().map(|t| 2.0 * t.cos()).collect(),
-            f: t.iter().map(|_| 0.0).collect(),
-            t,
-        },
-    };
-    app
-}
+use screen::{render, solved_app, text};
 
 #[test]
 fn the_panels_and_a_chart_with_data_render_at_80x24_and_160x48() {

@@ -11,6 +11,7 @@ pub mod picker;
 pub mod rows;
 pub mod signals;
 pub mod sweeps;
+pub mod term;
 pub mod theme;
 pub mod ui;
 
@@ -49,6 +50,23 @@ pub struct TuiOptions {
     /// Capture the mouse (off by default so the terminal's selection works).
     #[arg(long)]
     pub mouse: bool,
+    /// Draw in ASCII only: markers, borders and names. The default where the
+    /// locale (LC_ALL, LC_CTYPE, LANG) is not UTF-8 or TERM is linux or vt*.
+    #[arg(long, conflicts_with = "unicode")]
+    pub ascii: bool,
+    /// Draw braille, box drawing and Greek letters even where the locale does
+    /// not say UTF-8.
+    #[arg(long)]
+    pub unicode: bool,
+}
+
+impl TuiOptions {
+    /// The theme for this terminal, with the options' word on ASCII.
+    fn theme(&self) -> Theme {
+        let caps = term::detect(|k| std::env::var(k).ok());
+        let ascii = self.ascii || (!self.unicode && !caps.unicode);
+        Theme::for_terminal(caps, ascii)
+    }
 }
 
 /// Whether mouse capture is on, for the panic hook to undo it.
@@ -174,9 +192,12 @@ fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Res
 /// it. `Ok(Some(signal))`: ended by that signal, the terminal restored.
 /// `Err` is a message for stderr.
 pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
+    if let Some(why) = term::refusal(|k| std::env::var(k).ok()) {
+        return Err(why);
+    }
     let mut app = App::load(&opts.preset)?;
     app.marker = opts.marker;
-    let theme = Theme::from_env();
+    let theme = opts.theme();
     install_panic_hook();
     let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;
     let (_guard, mut terminal) = setup_terminal(opts.mouse)?;

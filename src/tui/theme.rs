@@ -1,4 +1,5 @@
-//! Colours, and a monochrome theme for `NO_COLOR`.
+//! Colours (the 16 basic ones, or 256 where advertised), a monochrome theme
+//! for `NO_COLOR`, and the ASCII fallback's switch.
 //!
 //! Under `NO_COLOR` crossterm 0.29 writes every colour change as a bare
 //! `ESC[m`, which also drops bold and reversed. The monochrome theme therefore
@@ -11,6 +12,10 @@ use ratatui::style::{Color, Modifier, Style};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Theme {
     pub mono: bool,
+    /// Draw in ASCII only (`--ascii`, or no UTF-8 in the locale or terminal).
+    pub ascii: bool,
+    /// The xterm-256 palette may be used (the map's cells); else 16 colours.
+    pub colors256: bool,
     pub up: Style,
     pub down: Style,
     pub ltv: Style,
@@ -65,11 +70,17 @@ pub fn impact_glyph(dir: Direction, i: Impact) -> char {
 }
 
 impl Theme {
-    pub fn from_env() -> Theme {
-        if no_color_requested() {
+    /// The theme for a terminal with `caps`, in ASCII if `ascii`.
+    pub fn for_terminal(caps: super::term::Caps, ascii: bool) -> Theme {
+        let base = if no_color_requested() {
             Theme::mono()
         } else {
             Theme::color()
+        };
+        Theme {
+            ascii,
+            colors256: caps.colors256 && !base.mono,
+            ..base
         }
     }
 
@@ -77,6 +88,8 @@ impl Theme {
         let fg = |c| Style::new().fg(c);
         Theme {
             mono: false,
+            ascii: false,
+            colors256: true,
             up: fg(Color::LightCyan),
             down: fg(Color::LightMagenta),
             ltv: fg(Color::Yellow),
@@ -106,6 +119,8 @@ impl Theme {
         let plain = Style::new();
         Theme {
             mono: true,
+            ascii: false,
+            colors256: false,
             up: m(Modifier::BOLD),
             down: plain,
             ltv: m(Modifier::DIM),

@@ -164,7 +164,15 @@ fn legend(theme: &Theme, show_ltv: bool, pinned: bool, branches: bool) -> Line<'
     let mut spans = Vec::new();
     for dir in DIRECTIONS {
         let glyphs: String = CLASSES.iter().map(|c| impact_glyph(dir, *c)).collect();
-        spans.push(Span::styled(format!(" ━{} ", dir.name()), theme.sweep(dir)));
+        let stroke = if theme.mono && dir == Direction::Down {
+            '╌'
+        } else {
+            '━'
+        };
+        spans.push(Span::styled(
+            format!(" {stroke}{} ", dir.name()),
+            theme.sweep(dir),
+        ));
         spans.push(Span::styled(glyphs, theme.sweep(dir)));
     }
     if show_ltv {
@@ -349,7 +357,18 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .filter(|(stable, _)| *stable)
             .map(|(_, r)| line_set(r, theme.branch)),
     );
-    sets.extend(main.iter().map(|(d, l)| line_set(l, theme.sweep(*d))));
+    // without colour the down sweep is dashed, so the two stay apart
+    let down_dashes: Vec<_> = main
+        .iter()
+        .filter(|(d, _)| theme.mono && *d == Direction::Down)
+        .flat_map(|(_, l)| dashes(l, stride.max(2)))
+        .collect();
+    sets.extend(
+        main.iter()
+            .filter(|(d, _)| !(theme.mono && *d == Direction::Down))
+            .map(|(d, l)| line_set(l, theme.sweep(*d))),
+    );
+    sets.extend(down_dashes.iter().map(|l| line_set(l, theme.down)));
     sets.extend(markers.iter().map(|(d, c, pts)| {
         Dataset::default()
             .data(pts)

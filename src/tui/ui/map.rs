@@ -49,8 +49,19 @@ impl Class {
         }
     }
 
-    pub fn color(self) -> Color {
-        self.index().map_or(Color::Reset, Color::Indexed)
+    /// Its colour: the xterm-256 one, or the nearest of the basic 16.
+    pub fn color(self, colors256: bool) -> Color {
+        if colors256 {
+            return self.index().map_or(Color::Reset, Color::Indexed);
+        }
+        match self {
+            Class::Pending => Color::Reset,
+            Class::Failed => Color::DarkGray,
+            Class::NoPeriod => Color::Magenta,
+            Class::Impact(Impact::None) => Color::Blue,
+            Class::Impact(Impact::Single) => Color::Yellow,
+            Class::Impact(Impact::Double) => Color::Red,
+        }
     }
 
     /// The same colour as RGB, for figures (xterm's 6×6×6 cube and greys).
@@ -220,7 +231,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     if inner.width <= LABEL_WIDTH + 4 || inner.height < 4 {
         return;
     }
-    let geo = geometry(inner, v, theme.mono);
+    let geo = geometry(inner, v, glyphs(theme));
     let grid = v.map.settings.grid;
     let near = nearest_solved(v);
     let buf = frame.buffer_mut();
@@ -233,14 +244,18 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             };
             let c = &mut buf[(geo.plot.x + cx, geo.plot.y + cy)];
             let (top, h_top) = at(0);
-            if theme.mono {
+            let color = |c: Class| c.color(theme.colors256);
+            if glyphs(theme) {
                 c.set_char(top.glyph(h_top));
+                if !theme.mono {
+                    c.set_fg(color(top));
+                }
             } else {
                 let (bottom, h_bottom) = at(1);
                 if h_top || h_bottom {
-                    c.set_char('×').set_fg(Color::White).set_bg(top.color());
+                    c.set_char('×').set_fg(Color::White).set_bg(color(top));
                 } else {
-                    c.set_char('▀').set_fg(top.color()).set_bg(bottom.color());
+                    c.set_char('▀').set_fg(color(top)).set_bg(color(bottom));
                 }
             }
         }
@@ -248,6 +263,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     boundaries(buf, &geo, v, theme);
     crosshair(buf, &geo, app, theme);
     labels(buf, &geo, inner, theme);
+}
+
+/// Cells as glyphs, one a character: without colour, or in ASCII (which has
+/// no half blocks).
+fn glyphs(theme: &Theme) -> bool {
+    theme.mono || theme.ascii
 }
 
 fn nearest_grid(g: hypoid_core::Grid, w: f64) -> usize {
@@ -355,16 +376,17 @@ fn short(v: f64, width: usize) -> String {
 /// The key to the cells, as much of it as fits in `width`.
 fn legend(theme: &Theme, width: u16) -> Line<'static> {
     let key = |c: Class| -> Vec<Span<'static>> {
-        if theme.mono {
-            vec![Span::raw(format!("{}={} ", c.glyph(false), c.name()))]
-        } else {
-            vec![
-                Span::styled("■", Style::new().fg(c.color())),
-                Span::raw(format!("{} ", c.name())),
-            ]
+        let fg = Style::new().fg(c.color(theme.colors256));
+        match (theme.mono, glyphs(theme)) {
+            (true, _) => vec![Span::raw(format!("{}={} ", c.glyph(false), c.name()))],
+            (false, true) => vec![
+                Span::styled(c.glyph(false).to_string(), fg),
+                Span::raw(format!("={} ", c.name())),
+            ],
+            (false, false) => vec![Span::styled("■", fg), Span::raw(format!("{} ", c.name()))],
         }
     };
-    let hyst = if theme.mono {
+    let hyst = if glyphs(theme) {
         "CAPS=up≠down "
     } else {
         "×up≠down "

@@ -9,6 +9,7 @@
 //! status: preset, progress, solver, message / key hints
 //! ```
 
+pub mod ascii;
 mod axis;
 mod chart;
 mod help;
@@ -73,13 +74,16 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
     if theme.mono {
         strip_colors(frame);
     }
+    if theme.ascii {
+        ascii::transliterate(frame.buffer_mut());
+    }
 }
 
 fn too_small(frame: &mut Frame, area: Rect) {
     let text = vec![
         Line::from("Terminal too small"),
         Line::from(format!(
-            "{}×{} here, {MIN_WIDTH}×{MIN_HEIGHT} needed",
+            "{}x{} here, {MIN_WIDTH}x{MIN_HEIGHT} needed",
             area.width, area.height
         )),
         Line::from("enlarge it, or press q to quit"),

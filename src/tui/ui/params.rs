@@ -3,7 +3,7 @@
 
 use super::super::app::{App, Focus};
 use super::super::theme::Theme;
-use crate::tui::rows;
+use crate::tui::rows::{self, Row};
 use hypoid_core::names::Named;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -62,7 +62,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                     theme.changed.add_modifier(Modifier::UNDERLINED),
                 ),
                 None => Span::styled(
-                    format!("{:>w$}", r.value(&app.setup), w = value_width),
+                    format!("{:>w$}", shown(theme, r.value(&app.setup)), w = value_width),
                     if ignored {
                         theme.dim
                     } else if changed {
@@ -75,7 +75,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             ListItem::new(Line::from(vec![
                 Span::styled(mark, theme.changed),
                 Span::styled(
-                    format!("{:<LABEL_WIDTH$} ", r.label()),
+                    format!("{:<LABEL_WIDTH$} ", label(theme, *r)),
                     if ignored {
                         theme.dim
                     } else {
@@ -97,4 +97,22 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let list = List::new(items).block(block).highlight_style(highlight);
     let mut state = ListState::default().with_selected(Some(app.selected));
     frame.render_stateful_widget(list, area, &mut state);
+}
+
+/// A row's name: in ASCII a parameter goes by its field name, which `--set`
+/// and preset files use too.
+fn label(theme: &Theme, r: Row) -> &'static str {
+    match r {
+        Row::Param(p) if theme.ascii => p.name(),
+        _ => r.label(),
+    }
+}
+
+/// A value as shown: angles end in "pi" in ASCII, where π cannot be drawn.
+fn shown(theme: &Theme, v: String) -> String {
+    if theme.ascii {
+        v.replace('π', "pi")
+    } else {
+        v
+    }
 }
