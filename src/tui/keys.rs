@@ -40,6 +40,27 @@ pub enum Action {
     Messages,
     /// Ctrl-Z: give the terminal back and stop until `fg`.
     Suspend,
+    /// The first or last row, or ω; a page back or on.
+    Home,
+    End,
+    PageUp,
+    PageDown,
+    /// The cursor to the preset's next frequency of interest.
+    NextTrace,
+    /// The next metric on the y axis.
+    NextMetric,
+    /// The list of pins.
+    PinList,
+    /// Remove the selected item (a pin).
+    Remove,
+    /// The chart's ω window: half, double, whole; moved half a window.
+    ZoomIn,
+    ZoomOut,
+    ZoomReset,
+    PanLeft,
+    PanRight,
+    /// The y axis as log10 or linear.
+    LogY,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -53,6 +74,8 @@ pub enum Mode {
     Messages,
     /// Asking for a file name.
     Prompt,
+    /// The pinned curves.
+    Pins,
 }
 
 impl Mode {
@@ -64,6 +87,7 @@ impl Mode {
             Mode::Help => "Help",
             Mode::Messages => "Messages",
             Mode::Prompt => "Writing a file",
+            Mode::Pins => "Pinned curves",
         }
     }
 }
@@ -126,7 +150,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('p')], "p", Action::Picker, "pick a preset", Some("presets")),
     b(Mode::Normal, &[Char('s')], "s", Action::Save, "save as a RON preset", Some("save")),
     b(Mode::Normal, &[Char('e')], "e", Action::Export, "export sweep or map (CSV)", Some("csv")),
-    b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin / unpin the curve", Some("pin")),
+    b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin the curve (up to 4)", Some("pin")),
+    b(Mode::Normal, &[Char('P')], "P", Action::PinList, "list the pins, remove them", None),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
@@ -134,6 +159,18 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),
     b(Mode::Normal, &[Char('u')], "u", Action::Units, "SI units / the model's", None),
     b(Mode::Normal, &[Char('m')], "m", Action::Messages, "the recent messages", Some("messages")),
+    b(Mode::Normal, &[Char('y')], "y", Action::NextMetric, "plot the next metric", Some("metric")),
+    b(Mode::Normal, &[Char('t')], "t", Action::NextTrace, "next ω of interest", None),
+    b(Mode::Normal, &[Code(KeyCode::Home), Char('g')], "Home g", Action::Home, "first row / lowest ω", None),
+    b(Mode::Normal, &[Code(KeyCode::End), Char('G')], "End G", Action::End, "last row / highest ω", None),
+    b(Mode::Normal, &[Code(KeyCode::PageUp)], "PgUp", Action::PageUp, "page up: 10 rows, ω 1/10", None),
+    b(Mode::Normal, &[Code(KeyCode::PageDown)], "PgDn", Action::PageDown, "page down: 10 rows, ω 1/10", None),
+    b(Mode::Normal, &[Char('+'), Char('=')], "+", Action::ZoomIn, "zoom in around the cursor", Some("zoom")),
+    b(Mode::Normal, &[Char('-')], "-", Action::ZoomOut, "zoom out", None),
+    b(Mode::Normal, &[Char('0')], "0", Action::ZoomReset, "the whole ω range", None),
+    b(Mode::Normal, &[Char('<'), Char(',')], "< ,", Action::PanLeft, "pan the zoom left", None),
+    b(Mode::Normal, &[Char('>'), Char('.')], "> .", Action::PanRight, "pan the zoom right", None),
+    b(Mode::Normal, &[Char('Y')], "Y", Action::LogY, "log10 / linear y axis", None),
     b(Mode::Messages, &[Code(KeyCode::Esc), Char('m'), Char('q')], "Esc m", Action::Close, "close the messages", Some("close")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
@@ -155,6 +192,11 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Picker, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Help, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Messages, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
+    b(Mode::Pins, &[Code(KeyCode::Up), Char('k')], "↑ k", Action::Up, "previous pin", Some("previous")),
+    b(Mode::Pins, &[Code(KeyCode::Down), Char('j')], "↓ j", Action::Down, "next pin", Some("next")),
+    b(Mode::Pins, &[Char('d'), Code(KeyCode::Delete), Code(KeyCode::Backspace)], "d Del", Action::Remove, "remove the pin", Some("remove")),
+    b(Mode::Pins, &[Code(KeyCode::Esc), Char('P'), Char('q')], "Esc P", Action::Close, "close the list", Some("close")),
+    b(Mode::Pins, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     b(Mode::Prompt, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "write (y: replace)", Some("write")),
     b(Mode::Prompt, &[Code(KeyCode::Esc)], "Esc", Action::Close, "write nothing", Some("cancel")),
     b(Mode::Prompt, &[Code(KeyCode::Backspace)], "⌫", Action::Backspace, "delete a character", Some("delete")),

@@ -19,7 +19,8 @@ pub struct Theme {
     pub up: Style,
     pub down: Style,
     pub ltv: Style,
-    pub pinned: Style,
+    /// The pinned curves, each its own.
+    pins: [Style; 4],
     pub cursor: Style,
     pub axis: Style,
     pub dim: Style,
@@ -93,7 +94,12 @@ impl Theme {
             up: fg(Color::LightCyan),
             down: fg(Color::LightMagenta),
             ltv: fg(Color::Yellow),
-            pinned: fg(Color::DarkGray),
+            pins: [
+                fg(Color::Gray),
+                fg(Color::Green),
+                fg(Color::Blue),
+                fg(Color::Red),
+            ],
             cursor: fg(Color::White),
             axis: fg(Color::Gray),
             dim: fg(Color::DarkGray),
@@ -124,7 +130,8 @@ impl Theme {
             up: m(Modifier::BOLD),
             down: plain,
             ltv: m(Modifier::DIM),
-            pinned: m(Modifier::DIM),
+            // (their digits tell them apart)
+            pins: [m(Modifier::DIM); 4],
             cursor: m(Modifier::BOLD),
             axis: plain,
             dim: m(Modifier::DIM),
@@ -152,6 +159,11 @@ impl Theme {
                 m(Modifier::BOLD | Modifier::REVERSED),
             ],
         }
+    }
+
+    /// Pin `k`'s style.
+    pub fn pin(&self, k: usize) -> Style {
+        self.pins[k % self.pins.len()]
     }
 
     pub fn sweep(&self, dir: Direction) -> Style {

@@ -49,7 +49,11 @@ impl App {
             generation: 0,
             main: Sweeps::default(),
             ltv: Sweeps::default(),
-            pinned: None,
+            pins: Vec::new(),
+            show_pins: false,
+            pin_selected: 0,
+            zoom: None,
+            log_y: false,
             show_ltv: false,
             continuation: super::Continuation::Hidden,
             orbits: super::Orbits::Hidden,
@@ -86,6 +90,7 @@ impl App {
         let grid = self.setup.settings.grid;
         let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
         self.cursor = nearest_index(&grid, focus_omega);
+        self.zoom = None;
         self.preset = preset;
         self.trace = TraceState::Empty;
     }

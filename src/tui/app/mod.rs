@@ -11,12 +11,15 @@ mod jobs;
 mod loading;
 mod map;
 mod messages;
+mod nav;
 mod orbits;
+mod outputs;
+mod pins;
 mod prompt;
+mod zoom;
 
 use loading::nearest_index;
 
-use super::files;
 use super::keys::{self, Action, Mode};
 use super::picker::Picker;
 use super::rows::{self, Row, Setup};
@@ -29,9 +32,11 @@ use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
 pub use map::{MapRow, MapView, fill_order};
 pub use orbits::Orbits;
+pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers, MouseEvent, MouseEventKind};
 use std::path::{Path, PathBuf};
+pub use zoom::Window;
 
 /// Periods and samples per period of the trace panel.
 pub const TRACE_PERIODS: u32 = 4;
@@ -94,7 +99,15 @@ pub struct App {
     pub generation: u64,
     pub main: Sweeps,
     pub ltv: Sweeps,
-    pub pinned: Option<Sweeps>,
+    /// Named comparisons over the chart (`c`), at most [`MAX_PINS`].
+    pub pins: Vec<Pin>,
+    /// The pin list is open (`P`), at this pin.
+    pub show_pins: bool,
+    pub pin_selected: usize,
+    /// The chart's ω window (`+`, `-`, `<`, `>`), `None`: the whole grid.
+    pub zoom: Option<Window>,
+    /// The chart's y axis as log10 of the metric (`Y`).
+    pub log_y: bool,
     pub show_ltv: bool,
     /// The continued branches over the chart.
     pub continuation: Continuation,
@@ -126,6 +139,8 @@ impl App {
             Mode::Help
         } else if self.show_messages {
             Mode::Messages
+        } else if self.show_pins {
+            Mode::Pins
         } else if self.prompt.is_some() {
             Mode::Prompt
         } else if self.picker.is_some() {
@@ -255,6 +270,10 @@ impl App {
                 }
                 Vec::new()
             }
+            Mode::Pins => {
+                self.update_pins(action);
+                Vec::new()
+            }
             Mode::Edit => self.update_editor(action),
             Mode::Normal => self.update_normal(action),
         }
@@ -277,7 +296,7 @@ impl App {
                 let dir = if action == Action::Left { -1 } else { 1 };
                 return match self.focus {
                     Focus::Params => self.nudge(dir),
-                    Focus::Chart => self.move_cursor(dir),
+                    Focus::Chart => self.move_cursor(dir as i64),
                 };
             }
             Action::StepShrink | Action::StepGrow => {
@@ -320,15 +339,10 @@ impl App {
             Action::Save => self.save(),
             Action::Export if self.map_shown() => self.export_map(),
             Action::Export => self.export(),
-            Action::Pin => {
-                if self.pinned.take().is_some() {
-                    self.info("overlay removed");
-                } else if self.main.is_empty() {
-                    self.error("nothing to pin yet");
-                } else {
-                    self.pinned = Some(self.main.clone());
-                    self.info("curve pinned as an overlay (c again removes it)");
-                }
+            Action::Pin => self.pin(),
+            Action::PinList => {
+                self.show_pins = true;
+                self.pin_selected = 0;
             }
             Action::Continuation => return self.toggle_continuation(),
             Action::Orbits => return self.toggle_orbits(),
@@ -348,6 +362,19 @@ impl App {
                 }
             },
             Action::Suspend => self.suspend = true,
+            Action::Home => return self.jump(nav::Jump::First),
+            Action::End => return self.jump(nav::Jump::Last),
+            Action::PageUp => return self.jump(nav::Jump::PageBack),
+            Action::PageDown => return self.jump(nav::Jump::PageOn),
+            Action::NextTrace => return self.next_trace_omega(),
+            Action::NextMetric => return self.next_metric(),
+            Action::ZoomIn => self.zoom_by(true),
+            Action::ZoomOut => self.zoom_by(false),
+            Action::ZoomReset => self.zoom_reset(),
+            Action::PanLeft => self.pan(-1),
+            Action::PanRight => self.pan(1),
+            Action::LogY => self.toggle_log_y(),
+            Action::Remove => {}
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };
@@ -384,6 +411,7 @@ impl App {
         self.setup = next;
         if grid_changed {
             self.cursor = nearest_index(&self.setup.settings.grid, omega);
+            self.zoom = None;
         }
         if row.ignored(&self.setup) {
             self.info(format!(
@@ -400,37 +428,5 @@ impl App {
         } else {
             Vec::new()
         }
-    }
-
-    fn move_cursor(&mut self, dir: i32) -> Vec<Effect> {
-        let last = self.grid_len().saturating_sub(1) as i64;
-        self.cursor = (self.cursor as i64 + dir as i64).clamp(0, last) as usize;
-        self.request_trace().into_iter().collect()
-    }
-
-    fn save(&mut self) {
-        let file = files::save_preset(
-            &self.out_dir,
-            &self.preset_name,
-            &self.preset,
-            &self.setup,
-            self.show_ltv,
-        );
-        self.ask(file, "saved");
-    }
-
-    fn export(&mut self) {
-        if self.main.is_empty() {
-            return self.error("nothing to export yet");
-        }
-        let points = self.main.points();
-        let meta = hypoid_core::export::Meta::new(
-            &self.preset_name,
-            &self.preset.title,
-            &self.setup.params,
-            &self.setup.settings,
-        );
-        let file = files::export_csv(&self.out_dir, &self.preset_name, &points, &meta);
-        self.ask(file, format!("exported {} points to", points.len()));
     }
 }

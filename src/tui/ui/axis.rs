@@ -224,8 +224,10 @@ pub fn render_chart(
     frame.render_widget(block, area);
     let x_axis =
         axis(x.title, x.lo, x.hi, x.ticks, style).labels(vec![Line::from(""), Line::from("")]);
+    // (room for the labels that y_labels draws: those of the bounds)
+    let (y_lo, y_hi) = y.bounds();
     let y_axis =
-        axis(y.title, y.lo, y.hi, y.ticks, style).labels(blank_y_labels(y.lo, y.hi, y.ticks));
+        axis(y.title, y.lo, y.hi, y.ticks, style).labels(blank_y_labels(y_lo, y_hi, y.ticks));
     frame.render_widget(chart.x_axis(x_axis).y_axis(y_axis), inner);
     // (the chart above its label row)
     let plot = ratatui::layout::Rect::new(

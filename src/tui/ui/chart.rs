@@ -2,88 +2,24 @@
 //! paper's impact symbols on the points, the LTV counterpart dashed, a pinned
 //! curve faint, and the frequency cursor with its readout.
 
-use super::super::app::{App, DIRECTIONS, Focus, Sweeps};
+use super::super::app::{App, DIRECTIONS, Focus};
 use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
+use super::layers::{
+    BIFURCATION_GLYPH, CLASSES, class_points, dashes, event_glyph, events, line, near_bifurcation,
+    runs,
+};
 use super::view::View;
 use crate::worker::Curve;
 use hypoid_core::names::Named;
-use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
+use hypoid_core::{Direction, Event, Metric, Status};
 use ratatui::Frame;
+use ratatui::layout::Constraint;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Chart, Dataset, GraphType};
-
-const CLASSES: [Impact; 3] = [Impact::None, Impact::Single, Impact::Double];
-
-/// The mark drawn on points close to a bifurcation (fold, period
-/// doubling): the branch may end nearby.
-pub const BIFURCATION_GLYPH: char = '!';
-
-/// (ω, value) of the points of one sweep close to a bifurcation.
-fn near_bifurcation(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
-    points
-        .iter()
-        .filter(|p| p.status == Status::Ok)
-        .filter(|p| p.floquet.is_some_and(|f| f.near_bifurcation()))
-        .map(|p| (p.omega, metric.of(&p.metrics)))
-        .filter(|(_, y)| y.is_finite())
-        .collect()
-}
-
-/// (ω, value) of the solved points of one sweep, in sweep order.
-fn line(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
-    points
-        .iter()
-        .filter(|p| p.status == Status::Ok)
-        .map(|p| (p.omega, metric.of(&p.metrics)))
-        .filter(|(_, y)| y.is_finite())
-        .collect()
-}
-
-/// Points of one impact class, thinned so that symbols do not fill every
-/// cell and hide the line; a point where the class changes is always kept.
-/// The two sweeps are thinned out of phase, so that where they coincide the
-/// symbols of both show.
-fn class_points(
-    points: &[SweepPoint],
-    metric: Metric,
-    class: Impact,
-    (stride, n): (usize, usize),
-) -> Vec<(f64, f64)> {
-    let phase = |p: &SweepPoint| match p.direction {
-        Direction::Up => 0,
-        Direction::Down => stride / 2,
-    };
-    let mut out = Vec::new();
-    let mut prev: Option<Impact> = None;
-    for p in points {
-        if p.status != Status::Ok {
-            prev = None;
-            continue;
-        }
-        let boundary = prev != Some(p.impact);
-        prev = Some(p.impact);
-        let grid_index = p.direction.grid_index(p.index, n).unwrap_or(0);
-        let shown = boundary || grid_index % stride == phase(p);
-        let y = metric.of(&p.metrics);
-        if y.is_finite() && p.impact == class && shown {
-            out.push((p.omega, y));
-        }
-    }
-    out
-}
-
-/// A polyline cut into dashes of `dash` points with gaps as long.
-fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
-    pts.windows(2)
-        .enumerate()
-        .filter(|(i, _)| (i / dash).is_multiple_of(2))
-        .map(|(_, w)| w.to_vec())
-        .collect()
-}
+use ratatui::widgets::{Block, Chart, Dataset, GraphType, LegendPosition};
 
 fn value_span(
     app: &App,
@@ -121,46 +57,12 @@ fn value_span(
     }
 }
 
-/// The letter drawn at an event of a continued branch.
-pub fn event_glyph(e: Event) -> char {
-    match e {
-        Event::Fold => 'F',
-        Event::PeriodDoubling => 'D',
-        Event::NeimarkSacker => 'N',
-        Event::Grazing => 'G',
-        Event::BranchPoint => 'B',
-        Event::End => '|',
-    }
+/// The digit drawn along pin k's curve, and beside its label.
+fn pin_digit(k: usize) -> char {
+    char::from_digit(k as u32 + 1, 10).unwrap_or('#')
 }
 
-/// A branch as polylines of one stability each (neighbours share their
-/// boundary point, so the curve stays connected), stable first.
-fn runs(b: &Branch, metric: Metric) -> Vec<(bool, Vec<(f64, f64)>)> {
-    let mut out: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
-    for p in &b.points {
-        let xy = (p.mu, metric.of(&p.metrics));
-        match out.last_mut() {
-            Some((stable, run)) if *stable == p.stable() => run.push(xy),
-            Some((_, run)) => {
-                let last = *run.last().unwrap_or(&xy);
-                out.push((p.stable(), vec![last, xy]));
-            }
-            None => out.push((p.stable(), vec![xy])),
-        }
-    }
-    out
-}
-
-/// (ω, value) of a branch's events but its end, by kind.
-fn events(b: &Branch, metric: Metric) -> Vec<(Event, (f64, f64))> {
-    b.events
-        .iter()
-        .filter(|e| e.event != Event::End)
-        .filter_map(|e| Some((e.event, (e.mu, metric.of(&b.points.get(e.index)?.metrics)))))
-        .collect()
-}
-
-fn legend(theme: &Theme, show_ltv: bool, pinned: bool, branches: bool) -> Line<'static> {
+fn legend(theme: &Theme, show_ltv: bool, branches: bool) -> Line<'static> {
     let mut spans = Vec::new();
     for dir in DIRECTIONS {
         let glyphs: String = CLASSES.iter().map(|c| impact_glyph(dir, *c)).collect();
@@ -178,15 +80,43 @@ fn legend(theme: &Theme, show_ltv: bool, pinned: bool, branches: bool) -> Line<'
     if show_ltv {
         spans.push(Span::styled(" ╌LTV", theme.ltv));
     }
-    if pinned {
-        spans.push(Span::styled(" ─pin", theme.pinned));
-    }
     if branches {
         spans.push(Span::styled(" ━branch", theme.branch));
         spans.push(Span::styled(" ╌unstable", theme.branch_unstable));
     }
     spans.push(Span::raw(" "));
     Line::from(spans).right_aligned()
+}
+
+/// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871".
+fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
+    let (omega, metric) = (app.cursor_omega(), app.setup.metric);
+    app.pins
+        .iter()
+        .enumerate()
+        .map(|(k, pin)| {
+            let up = pin.value_at(Direction::Up, omega, metric);
+            let down = pin.value_at(Direction::Down, omega, metric);
+            let text = match (up, down) {
+                (Some(u), Some(d)) if (u - d).abs() > 1e-3 * u.abs().max(1e-12) => {
+                    format!("{}/{}", view.y_text(u), view.y_text(d))
+                }
+                (Some(v), _) | (None, Some(v)) => view.y_text(v),
+                (None, None) => "…".into(),
+            };
+            Span::styled(format!(" {}:{text}", pin_digit(k)), theme.pin(k))
+        })
+        .collect()
+}
+
+/// y as the axis draws it: log10 where asked (values ≤ 0 dropped).
+fn y_axis(pts: &mut Vec<(f64, f64)>, log: bool) {
+    if log {
+        pts.retain(|p| p.1 > 0.0);
+        for p in pts.iter_mut() {
+            p.1 = p.1.log10();
+        }
+    }
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
@@ -203,7 +133,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     )];
     // the multipliers' moduli fit beside the values on a wide chart; the
     // trace panel shows the multipliers of the traced branch in full
-    let with_multiplier = area.width >= 72;
+    let with_multiplier = area.width >= 72 && app.pins.is_empty();
     for dir in DIRECTIONS {
         readout.extend(value_span(
             app,
@@ -213,14 +143,22 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             with_multiplier,
         ));
     }
+    readout.extend(pin_values(app, theme, &view));
     // the events nearest the cursor: two on a wide chart, one otherwise
-    for e in app.nearest_events(if area.width >= 110 { 2 } else { 1 }) {
+    let events_shown = match (area.width >= 110, app.pins.is_empty()) {
+        (true, true) => 2,
+        (_, true) | (true, false) => 1,
+        _ => 0,
+    };
+    for e in app.nearest_events(events_shown) {
         readout.push(Span::styled(
             format!(" {} {} ω {:.4}", event_glyph(e.event), e.event.name(), e.mu),
             theme.event,
         ));
     }
     readout.push(Span::raw(" "));
+    let zoomed = if app.zoom.is_some() { " (zoomed)" } else { "" };
+    let log = if app.log_y { "log10 " } else { "" };
     let block = Block::bordered()
         .border_style(if focused {
             theme.focus_border
@@ -228,22 +166,19 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             theme.dim
         })
         .title(Line::styled(
-            format!(" {label} vs {} ", view.x_name),
+            format!(" {log}{label} vs {}{zoomed} ", view.x_name),
             theme.title,
         ))
-        .title(legend(
-            theme,
-            app.show_ltv,
-            app.pinned.is_some(),
-            !app.branches().is_empty(),
-        ))
+        .title(legend(theme, app.show_ltv, !app.branches().is_empty()))
         .title_bottom(Line::from(readout));
 
     let inner = block.inner(area);
     let plot_width = inner.width.saturating_sub(8).max(1) as usize;
+    let window = app.window();
     let n = app.grid_len().max(1);
+    let shown = window.hi - window.lo + 1;
     // one symbol of each sweep about every fourth cell
-    let stride = (4 * n).div_ceil(plot_width).max(1);
+    let stride = (4 * shown).div_ceil(plot_width).max(1);
 
     let main: Vec<_> = DIRECTIONS
         .iter()
@@ -257,11 +192,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else {
         Vec::new()
     };
-    let ltv_dashes: Vec<_> = ltv.iter().flat_map(|l| dashes(l, stride.max(2))).collect();
-    let pinned: Vec<_> = app
-        .pinned
+    let pins: Vec<(usize, Vec<(f64, f64)>)> = app
+        .pins
         .iter()
-        .flat_map(|s: &Sweeps| DIRECTIONS.map(|d| line(s.get(d), metric)))
+        .enumerate()
+        .flat_map(|(k, p)| DIRECTIONS.map(|d| (k, line(p.sweeps.get(d), metric))))
         .collect();
     let near: Vec<_> = DIRECTIONS
         .iter()
@@ -273,7 +208,6 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             CLASSES.map(|c| (d, c, class_points(app.main.get(d), metric, c, (stride, n))))
         })
         .collect();
-
     let branch_runs: Vec<_> = app
         .branches()
         .iter()
@@ -284,48 +218,72 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .iter()
         .flat_map(|b| events(b, metric))
         .collect();
+
+    // in the view's units, and log10 where asked, from here on
+    let (mut main, mut ltv, mut pins, mut near, mut markers) = (main, ltv, pins, near, markers);
+    let (mut branch_runs, mut branch_events) = (branch_runs, branch_events);
+    let lists = main
+        .iter_mut()
+        .map(|(_, l)| l)
+        .chain(ltv.iter_mut())
+        .chain(pins.iter_mut().map(|(_, l)| l))
+        .chain(near.iter_mut())
+        .chain(markers.iter_mut().map(|(_, _, l)| l))
+        .chain(branch_runs.iter_mut().map(|(_, r)| r));
+    for l in lists {
+        view.scale(l);
+        y_axis(l, app.log_y);
+    }
+    for (_, xy) in &mut branch_events {
+        view.scale(std::slice::from_mut(xy));
+    }
+    if app.log_y {
+        branch_events.retain(|(_, xy)| xy.1 > 0.0);
+        for (_, xy) in &mut branch_events {
+            xy.1 = xy.1.log10();
+        }
+    }
+    let ltv_dashes: Vec<_> = ltv.iter().flat_map(|l| dashes(l, stride.max(2))).collect();
     let unstable_dashes: Vec<_> = branch_runs
         .iter()
         .filter(|(stable, _)| !stable)
         .flat_map(|(_, r)| dashes(r, 2))
         .collect();
-    // in the view's units from here on
-    let (mut main, mut ltv, mut ltv_dashes, mut pinned, mut near, mut markers) =
-        (main, ltv, ltv_dashes, pinned, near, markers);
-    let (mut branch_runs, mut branch_events, mut unstable_dashes) =
-        (branch_runs, branch_events, unstable_dashes);
-    let lists = main
-        .iter_mut()
-        .map(|(_, l)| l)
-        .chain(ltv.iter_mut())
-        .chain(ltv_dashes.iter_mut())
-        .chain(pinned.iter_mut())
-        .chain(near.iter_mut())
-        .chain(markers.iter_mut().map(|(_, _, l)| l))
-        .chain(branch_runs.iter_mut().map(|(_, r)| r))
-        .chain(unstable_dashes.iter_mut());
-    for l in lists {
-        view.scale(l);
-    }
-    for (_, xy) in &mut branch_events {
-        view.scale(std::slice::from_mut(xy));
-    }
+    // each pin's digit along its curve, about every twelfth cell
+    let pin_marks: Vec<(usize, Vec<(f64, f64)>)> = pins
+        .iter()
+        .map(|(k, l)| {
+            (
+                *k,
+                l.iter()
+                    .copied()
+                    .skip(k * stride)
+                    .step_by(3 * stride)
+                    .collect(),
+            )
+        })
+        .collect();
+
+    // the y axis follows the data in the ω window
+    let (x_lo, x_hi) = app.omega_window();
+    let (x_lo, x_hi) = (x_lo * view.sx, x_hi * view.sx);
+    let in_window = |p: &&(f64, f64)| p.0 >= x_lo - 1e-12 && p.0 <= x_hi + 1e-12;
     let all_y = main
         .iter()
         .flat_map(|(_, l)| l)
         .chain(ltv.iter().flatten())
-        .chain(pinned.iter().flatten())
+        .chain(pins.iter().flat_map(|(_, l)| l))
         .chain(branch_runs.iter().flat_map(|(_, r)| r))
+        .filter(in_window)
         .map(|p| p.1);
     let (ylo, yhi) = axis::range(all_y).unwrap_or((0.0, 1.0));
     let y_max = axis::fit_y(
         inner.height.saturating_sub(2),
         (inner.height / 3).max(2) as usize,
     );
-    let grid = app.setup.settings.grid;
     let x_ticks = axis::fit_x(
-        grid.from * view.sx,
-        grid.to * view.sx,
+        x_lo,
+        x_hi,
         inner.width.saturating_sub(8),
         (inner.width / 9).max(2) as usize,
     );
@@ -342,9 +300,24 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .marker(marker)
             .style(style)
     };
+    let scatter = |data, glyph: char, style: Style| {
+        Dataset::default()
+            .data(data)
+            .graph_type(GraphType::Scatter)
+            .marker(Marker::Custom(glyph))
+            .style(style)
+    };
     let cursor_style = if focused { theme.cursor } else { theme.dim };
     let mut sets = vec![line_set(&cursor[..], cursor_style)];
-    sets.extend(pinned.iter().map(|l| line_set(l, theme.pinned)));
+    // the first line of each pin is named: the chart's legend lists those
+    sets.extend(pins.iter().enumerate().map(|(i, (k, l))| {
+        let set = line_set(l, theme.pin(*k));
+        if i % 2 == 0 {
+            set.name(format!("{} {}", pin_digit(*k), app.pins[*k].label))
+        } else {
+            set
+        }
+    }));
     sets.extend(ltv_dashes.iter().map(|l| line_set(l, theme.ltv)));
     sets.extend(
         unstable_dashes
@@ -369,39 +342,43 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .map(|(d, l)| line_set(l, theme.sweep(*d))),
     );
     sets.extend(down_dashes.iter().map(|l| line_set(l, theme.down)));
-    sets.extend(markers.iter().map(|(d, c, pts)| {
-        Dataset::default()
-            .data(pts)
-            .graph_type(GraphType::Scatter)
-            .marker(Marker::Custom(impact_glyph(*d, *c)))
-            .style(theme.impact(*d, *c))
-    }));
-    sets.extend(near.iter().map(|pts| {
-        Dataset::default()
-            .data(pts)
-            .graph_type(GraphType::Scatter)
-            .marker(Marker::Custom(BIFURCATION_GLYPH))
-            .style(theme.error)
-    }));
-
+    sets.extend(
+        pin_marks
+            .iter()
+            .map(|(k, pts)| scatter(pts, pin_digit(*k), theme.pin(*k))),
+    );
+    sets.extend(
+        markers
+            .iter()
+            .map(|(d, c, pts)| scatter(pts, impact_glyph(*d, *c), theme.impact(*d, *c))),
+    );
+    sets.extend(
+        near.iter()
+            .map(|pts| scatter(pts, BIFURCATION_GLYPH, theme.error)),
+    );
     let event_points: Vec<(Event, [(f64, f64); 1])> =
         branch_events.iter().map(|(e, xy)| (*e, [*xy])).collect();
-    sets.extend(event_points.iter().map(|(e, xy)| {
-        Dataset::default()
-            .data(xy)
-            .graph_type(GraphType::Scatter)
-            .marker(Marker::Custom(event_glyph(*e)))
-            .style(theme.event)
-    }));
-    let chart = Chart::new(sets).legend_position(None);
+    sets.extend(
+        event_points
+            .iter()
+            .map(|(e, xy)| scatter(xy, event_glyph(*e), theme.event)),
+    );
+    let chart = Chart::new(sets)
+        .legend_position(Some(LegendPosition::TopLeft))
+        .hidden_legend_constraints((Constraint::Percentage(70), Constraint::Percentage(60)));
+    let y_title = if app.log_y {
+        format!("log {}", view.y_unit)
+    } else {
+        view.y_unit.clone()
+    };
     let x = axis::Scale {
         title: view.x_name,
-        lo: grid.from * view.sx,
-        hi: grid.to * view.sx,
+        lo: x_lo,
+        hi: x_hi,
         ticks: x_ticks,
     };
     let y = axis::Scale {
-        title: &view.y_unit,
+        title: &y_title,
         lo: ylo,
         hi: yhi,
         ticks: y_max,

@@ -43,7 +43,10 @@ fn symbols(theme: &Theme) -> Vec<Line<'static>> {
         lines.push(Line::from(spans));
     }
     lines.push(Line::from(vec![
-        Span::styled(format!(" {}", super::chart::BIFURCATION_GLYPH), theme.error),
+        Span::styled(
+            format!(" {}", super::layers::BIFURCATION_GLYPH),
+            theme.error,
+        ),
         Span::raw(format!(
             " near a bifurcation: |μ| > {}",
             hypoid_core::NEAR_BIFURCATION
@@ -60,6 +63,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Mode::Picker,
         Mode::Help,
         Mode::Messages,
+        Mode::Pins,
     ]
     .into_iter()
     .map(|m| section(m, theme))

@@ -13,11 +13,13 @@ pub mod ascii;
 mod axis;
 mod chart;
 mod help;
+mod layers;
 pub mod map;
 mod messages;
 mod orbits;
 mod params;
 mod picker;
+mod pins;
 mod prompt;
 mod status;
 mod trace;
@@ -66,6 +68,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         }
         if app.show_messages {
             messages::render(frame, body, app, theme);
+        }
+        if app.show_pins {
+            pins::render(frame, body, app, theme);
         }
         if app.prompt.is_some() {
             prompt::render(frame, body, app, theme);

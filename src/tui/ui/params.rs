@@ -94,9 +94,33 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .remove_modifier(Modifier::REVERSED)
             .add_modifier(Modifier::BOLD)
     };
+    let total = items.len();
     let list = List::new(items).block(block).highlight_style(highlight);
     let mut state = ListState::default().with_selected(Some(app.selected));
     frame.render_stateful_widget(list, area, &mut state);
+    scroll_marks(frame, area, (state.offset(), total), theme);
+}
+
+/// "↑ N more" on the top border and "↓ N more" on the bottom one, where
+/// rows are scrolled out of the panel.
+fn scroll_marks(frame: &mut Frame, area: Rect, (offset, total): (usize, usize), theme: &Theme) {
+    let shown = area.height.saturating_sub(2) as usize;
+    let below = total.saturating_sub(offset + shown);
+    let marks = [
+        (offset, "↑", area.y),
+        (below, "↓", area.bottom().saturating_sub(1)),
+    ];
+    for (n, arrow, y) in marks {
+        if n > 0 && area.width > 14 {
+            let text = format!(" {arrow} {n} more ");
+            let x = if arrow == "↑" {
+                area.right() - 2 - text.chars().count() as u16
+            } else {
+                area.x + 1
+            };
+            frame.buffer_mut().set_string(x, y, text, theme.key);
+        }
+    }
 }
 
 /// A row's name: in ASCII a parameter goes by its field name, which `--set`
