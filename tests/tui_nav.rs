@@ -208,3 +208,47 @@ fn log_y_plots_log10_of_the_metric() {
     key(&mut app, 'Y');
     assert!(!app.log_y);
 }
+
+#[test]
+fn the_picker_lists_saved_files_and_slash_filters_it() {
+    let dir = std::env::temp_dir().join(format!("hypoid-picker-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = hypoid_core::Preset::load("fig03").unwrap().1.to_ron();
+    std::fs::write(dir.join("my-study.ron"), text.replace("Fig. 3", "My study")).unwrap();
+    let mut app = fig03();
+    app.out_dir = dir.clone();
+    key(&mut app, 'p');
+    let names = |app: &App| -> Vec<String> {
+        let p = app.picker.as_ref().unwrap();
+        p.visible()
+            .iter()
+            .map(|&i| p.entries[i].name.clone())
+            .collect()
+    };
+    assert!(
+        names(&app).contains(&"my-study".to_string()),
+        "{:?}",
+        names(&app)
+    );
+    // `/` then text: by name or title, any case
+    key(&mut app, '/');
+    for c in "FIG12".chars() {
+        key(&mut app, c);
+    }
+    assert_eq!(
+        names(&app),
+        ["fig12a", "fig12b", "fig12c", "fig12d", "fig12e", "fig12f"]
+    );
+    press(&mut app, KeyCode::Esc);
+    assert!(app.picker.is_some(), "Esc clears the filter first");
+    assert!(names(&app).len() > 50);
+    key(&mut app, '/');
+    for c in "my study".chars() {
+        key(&mut app, c);
+    }
+    assert_eq!(names(&app), ["my-study"]);
+    press(&mut app, KeyCode::Enter);
+    assert!(app.picker.is_none());
+    assert_eq!(app.preset_name, "my-study");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

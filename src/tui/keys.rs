@@ -61,6 +61,8 @@ pub enum Action {
     PanRight,
     /// The y axis as log10 or linear.
     LogY,
+    /// Type a filter for the list (the picker's `/`).
+    Filter,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -76,6 +78,8 @@ pub enum Mode {
     Prompt,
     /// The pinned curves.
     Pins,
+    /// Typing the picker's filter.
+    Filter,
 }
 
 impl Mode {
@@ -88,6 +92,7 @@ impl Mode {
             Mode::Messages => "Messages",
             Mode::Prompt => "Writing a file",
             Mode::Pins => "Pinned curves",
+            Mode::Filter => "Filtering presets",
         }
     }
 }
@@ -181,7 +186,20 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Picker, &[Code(KeyCode::Up), Char('k')], "↑ k", Action::Up, "previous preset", Some("previous")),
     b(Mode::Picker, &[Code(KeyCode::Down), Char('j')], "↓ j", Action::Down, "next preset", Some("next")),
     b(Mode::Picker, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "load it and sweep", Some("load")),
+    b(Mode::Picker, &[Char('/')], "/", Action::Filter, "filter by name or title", Some("filter")),
+    b(Mode::Picker, &[Code(KeyCode::Home)], "Home", Action::Home, "first preset", None),
+    b(Mode::Picker, &[Code(KeyCode::End)], "End", Action::End, "last preset", None),
+    b(Mode::Picker, &[Code(KeyCode::PageUp)], "PgUp", Action::PageUp, "10 presets up", None),
+    b(Mode::Picker, &[Code(KeyCode::PageDown)], "PgDn", Action::PageDown, "10 presets down", None),
     b(Mode::Picker, &[Code(KeyCode::Esc), Char('q'), Char('p')], "Esc", Action::Close, "close the picker", Some("close")),
+    // typing the picker's filter
+    b(Mode::Filter, &[Code(KeyCode::Up)], "↑", Action::Up, "previous match", Some("previous")),
+    b(Mode::Filter, &[Code(KeyCode::Down)], "↓", Action::Down, "next match", Some("next")),
+    b(Mode::Filter, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "load the selected match", Some("load")),
+    b(Mode::Filter, &[Code(KeyCode::Esc)], "Esc", Action::Close, "clear the filter", Some("clear")),
+    b(Mode::Filter, &[Code(KeyCode::Backspace)], "⌫", Action::Backspace, "delete a character", Some("delete")),
+    b(Mode::Filter, &[Key::Printable], "a-z …", Action::Type(' '), "type the filter", None),
+    b(Mode::Filter, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
     // help
     b(Mode::Help, &[Code(KeyCode::Esc), Char('?'), Char('q')], "Esc ?", Action::Close, "close the help", Some("close")),
     b(Mode::Help, &[Code(KeyCode::Right), Code(KeyCode::PageDown), Char('l')], "→ PgDn", Action::Right, "next page", Some("next page")),

@@ -143,8 +143,12 @@ impl App {
             Mode::Pins
         } else if self.prompt.is_some() {
             Mode::Prompt
-        } else if self.picker.is_some() {
-            Mode::Picker
+        } else if let Some(p) = &self.picker {
+            if p.filtering {
+                Mode::Filter
+            } else {
+                Mode::Picker
+            }
         } else if self.editor.is_some() {
             Mode::Edit
         } else {
@@ -262,7 +266,7 @@ impl App {
                 }
                 Vec::new()
             }
-            Mode::Picker => self.update_picker(action),
+            Mode::Picker | Mode::Filter => self.update_picker(action),
             Mode::Prompt => self.update_prompt(action),
             Mode::Messages => {
                 if action == Action::Close {
@@ -334,7 +338,8 @@ impl App {
                 return self.request_trace().into_iter().collect();
             }
             Action::Picker => {
-                self.picker = Some(Picker::open(Path::new("presets"), &self.preset_name))
+                let dirs = [Path::new("presets"), self.out_dir.as_path()];
+                self.picker = Some(Picker::open(&dirs, &self.preset_name))
             }
             Action::Save => self.save(),
             Action::Export if self.map_shown() => self.export_map(),
@@ -374,7 +379,7 @@ impl App {
             Action::PanLeft => self.pan(-1),
             Action::PanRight => self.pan(1),
             Action::LogY => self.toggle_log_y(),
-            Action::Remove => {}
+            Action::Remove | Action::Filter => {}
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };

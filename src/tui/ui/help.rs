@@ -61,6 +61,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Mode::Edit,
         Mode::Prompt,
         Mode::Picker,
+        Mode::Filter,
         Mode::Help,
         Mode::Messages,
         Mode::Pins,

@@ -14,9 +14,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         return;
     };
     let rect = centered(area, area.width.saturating_sub(4).max(40), area.height);
-    let items: Vec<ListItem> = picker
-        .entries
+    let shown = picker.visible();
+    let items: Vec<ListItem> = shown
         .iter()
+        .map(|&i| &picker.entries[i])
         .map(|e| {
             let title = match &e.title {
                 Ok(t) => Span::raw(t.clone()),
@@ -31,16 +32,26 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let block = Block::bordered()
         .border_style(theme.focus_border)
         .title(Line::styled(
-            format!(
-                " Presets ({}) — Enter loads, Esc closes ",
-                picker.entries.len()
-            ),
+            match (picker.filtering, picker.filter.is_empty()) {
+                (false, true) => format!(
+                    " Presets ({}) — Enter loads, / filters, Esc closes ",
+                    picker.entries.len()
+                ),
+                (typing, _) => format!(
+                    " Presets ({} of {}) /{}{} ",
+                    shown.len(),
+                    picker.entries.len(),
+                    picker.filter,
+                    if typing { "▏" } else { "" }
+                ),
+            },
             theme.title,
         ));
     let list = List::new(items)
         .block(block)
         .highlight_style(theme.selected);
-    let mut state = ListState::default().with_selected(Some(picker.selected));
+    let selected = (!shown.is_empty()).then_some(picker.selected);
+    let mut state = ListState::default().with_selected(selected);
     frame.render_widget(Clear, rect);
     frame.render_stateful_widget(list, rect, &mut state);
 }
