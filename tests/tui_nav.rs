@@ -252,3 +252,20 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     assert_eq!(app.preset_name, "my-study");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn f_turns_the_phase_portrait_into_the_spectrum_of_f_then_of_p() {
+    let mut app = screen::solved_app();
+    let shown = |app: &App| text(&render(app, &Theme::color(), 120, 40));
+    assert!(shown(&app).contains("p' vs p"));
+    key(&mut app, 'F');
+    let screen = shown(&app);
+    assert!(screen.contains("|F| by mesh order"), "{screen}");
+    assert!(!screen.contains("p' vs p"));
+    key(&mut app, 'F');
+    // p = 1.5 + 2 sin t: its mean is 1.5
+    let screen = shown(&app);
+    assert!(screen.contains("|p| by mesh order, mean 1.5"), "{screen}");
+    key(&mut app, 'F');
+    assert!(shown(&app).contains("p' vs p"));
+}

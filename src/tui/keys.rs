@@ -63,6 +63,8 @@ pub enum Action {
     LogY,
     /// Type a filter for the list (the picker's `/`).
     Filter,
+    /// The trace panel's spectrum: of F, of p, or none.
+    Spectrum,
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -176,6 +178,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('<'), Char(',')], "< ,", Action::PanLeft, "pan the zoom left", None),
     b(Mode::Normal, &[Char('>'), Char('.')], "> .", Action::PanRight, "pan the zoom right", None),
     b(Mode::Normal, &[Char('Y')], "Y", Action::LogY, "log10 / linear y axis", None),
+    b(Mode::Normal, &[Char('F')], "F", Action::Spectrum, "spectrum of F, of p, or none", None),
     b(Mode::Messages, &[Code(KeyCode::Esc), Char('m'), Char('q')], "Esc m", Action::Close, "close the messages", Some("close")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),

@@ -26,6 +26,7 @@ mod metric;
 mod model;
 pub mod names;
 mod param;
+pub mod spectrum;
 mod sweep;
 pub mod units;
 mod violation;

@@ -54,6 +54,7 @@ impl App {
             pin_selected: 0,
             zoom: None,
             log_y: false,
+            spectrum: None,
             show_ltv: false,
             continuation: super::Continuation::Hidden,
             orbits: super::Orbits::Hidden,

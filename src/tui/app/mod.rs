@@ -108,6 +108,8 @@ pub struct App {
     pub zoom: Option<Window>,
     /// The chart's y axis as log10 of the metric (`Y`).
     pub log_y: bool,
+    /// The trace panel's spectrum (`F`) in place of the phase portrait.
+    pub spectrum: Option<hypoid_core::spectrum::Signal>,
     pub show_ltv: bool,
     /// The continued branches over the chart.
     pub continuation: Continuation,
@@ -379,6 +381,7 @@ impl App {
             Action::PanLeft => self.pan(-1),
             Action::PanRight => self.pan(1),
             Action::LogY => self.toggle_log_y(),
+            Action::Spectrum => self.cycle_spectrum(),
             Action::Remove | Action::Filter => {}
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;

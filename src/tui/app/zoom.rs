@@ -1,6 +1,7 @@
-//! Zoom and pan on the chart's ω axis, around the cursor, and the log-y
-//! option. The window is a range of grid indices, so it always holds whole
-//! points; it follows the cursor and resets when the grid changes.
+//! How the data are viewed: zoom and pan on the chart's ω axis, around the
+//! cursor; the log-y option; the trace panel's spectrum. The zoom window is
+//! a range of grid indices, so it always holds whole points; it follows the
+//! cursor and resets when the grid changes.
 
 use super::App;
 
@@ -97,5 +98,21 @@ impl App {
             "linear"
         };
         self.info(format!("y axis: {how}"));
+    }
+
+    /// The spectrum of F, then of p, then the phase portrait again.
+    pub(super) fn cycle_spectrum(&mut self) {
+        use hypoid_core::spectrum::Signal;
+        self.spectrum = match self.spectrum {
+            None => Some(Signal::Force),
+            Some(Signal::Force) => Some(Signal::Displacement),
+            Some(Signal::Displacement) => None,
+        };
+        let what = match self.spectrum {
+            Some(Signal::Force) => "the spectrum of F",
+            Some(Signal::Displacement) => "the spectrum of p",
+            None => "the phase portrait",
+        };
+        self.info(format!("trace panel: {what} (F changes it)"));
     }
 }

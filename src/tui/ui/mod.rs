@@ -21,6 +21,7 @@ mod params;
 mod picker;
 mod pins;
 mod prompt;
+mod spectrum;
 mod status;
 mod trace;
 mod view;

@@ -52,7 +52,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .find(|p| (p.omega - tr.omega).abs() < 1e-12);
     let stability = point.map(|p| stability_line(p, theme)).unwrap_or_default();
     render_time(frame, time_area, tr, (&title, stability), marker, theme);
-    render_phase(frame, phase_area, tr, marker, theme);
+    match app.spectrum {
+        Some(signal) => super::spectrum::render(frame, phase_area, tr, signal, theme),
+        None => render_phase(frame, phase_area, tr, marker, theme),
+    }
 }
 
 /// How the traced point was solved and its Floquet multipliers.
