@@ -178,7 +178,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('<'), Char(',')], "< ,", Action::PanLeft, "pan the zoom left", None),
     b(Mode::Normal, &[Char('>'), Char('.')], "> .", Action::PanRight, "pan the zoom right", None),
     b(Mode::Normal, &[Char('Y')], "Y", Action::LogY, "log10 / linear y axis", None),
-    b(Mode::Normal, &[Char('F')], "F", Action::Spectrum, "spectrum of F, of p, or none", None),
+    b(Mode::Normal, &[Char('F')], "F", Action::Spectrum, "spectrum of F / p / off", None),
     b(Mode::Messages, &[Code(KeyCode::Esc), Char('m'), Char('q')], "Esc m", Action::Close, "close the messages", Some("close")),
     // typing a value
     b(Mode::Edit, &[Code(KeyCode::Enter)], "Enter", Action::Confirm, "accept the value", Some("accept")),
