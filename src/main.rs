@@ -1,7 +1,7 @@
 //! `hypoid`: a terminal explorer for hypoid gear dynamics. With no subcommand
 //! it opens the explorer; the other subcommands drive the same core headless.
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use hypoid::bench::{self, BenchCmd};
 use hypoid::cli::{self, CliError, SweepCmd};
 use hypoid::continuation::{self, BoundariesCmd, ContinueCmd};
@@ -58,6 +58,14 @@ enum Command {
     Bench(BenchCmd),
     /// Run every figure of the paper and write a report of what holds: images and README.md.
     Reproduce(hypoid::reproduce::ReproduceCmd),
+    /// Print a shell's completion script, e.g. `hypoid completions bash >
+    /// ~/.local/share/bash-completion/completions/hypoid`.
+    Completions {
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff), e.g. `hypoid man | man -l -`.
+    Man,
 }
 
 #[derive(Subcommand, Debug)]
@@ -67,14 +75,35 @@ enum PresetsAction {
 }
 
 fn explore(t: &TuiOptions) -> Result<(), CliError> {
+    use hypoid::tui::config;
+    let file = config::path(|k| std::env::var(k).ok());
+    let cfg = config::load(file.as_deref())
+        .map_err(CliError::Input)?
+        .with(t);
+    if t.print_config {
+        let from = match file.as_ref().filter(|f| f.exists()) {
+            Some(f) => format!("// flags over {}\n", f.display()),
+            None => "// flags over the defaults (no config file)\n".into(),
+        };
+        return cli::emit(&None, &(from + &cfg.to_ron() + "\n"));
+    }
     // Check the preset before the terminal is taken over, so that a bad one
     // is reported like everywhere else: file:line:col, exit code 2.
-    hypoid_core::Preset::load(&t.preset).map_err(|e| CliError::Input(e.to_string()))?;
-    match hypoid::tui::run(t.clone()).map_err(CliError::Other)? {
+    hypoid_core::Preset::load(&cfg.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    match hypoid::tui::run(cfg).map_err(CliError::Other)? {
         // ended by a signal, the terminal restored and the workers stopped
         Some(signal) => std::process::exit(128 + signal),
         None => Ok(()),
     }
+}
+
+/// The manual page, roff, on standard output.
+fn man_page() -> Result<(), CliError> {
+    let mut out = Vec::new();
+    clap_mangen::Man::new(Cli::command())
+        .render(&mut out)
+        .map_err(|e| CliError::Other(format!("cannot render the manual: {e}")))?;
+    cli::emit(&None, &String::from_utf8_lossy(&out))
 }
 
 /// The headless commands end on SIGTERM, SIGINT, SIGHUP or SIGQUIT with
@@ -117,6 +146,12 @@ fn main() {
         }),
         Some(Command::Bench(c)) => bench::run_bench(c),
         Some(Command::Reproduce(c)) => hypoid::reproduce::run_reproduce(c),
+        Some(Command::Completions { shell }) => {
+            let mut out = Vec::new();
+            clap_complete::generate(*shell, &mut Cli::command(), "hypoid", &mut out);
+            cli::emit(&None, &String::from_utf8_lossy(&out))
+        }
+        Some(Command::Man) => man_page(),
     };
     if let Err(e) = result {
         hypoid::out::stderr(&format!("hypoid: {}", e.message()));

@@ -18,7 +18,7 @@ fn ascii() -> Theme {
         unicode: false,
         colors256: false,
     };
-    Theme::for_terminal(caps, true)
+    Theme::for_terminal(caps, true, false)
 }
 
 #[test]
@@ -81,7 +81,12 @@ fn sixteen_colours_where_256_are_not_advertised() {
         unicode: true,
         colors256: false,
     };
-    let buf = render(&solved_app(), &Theme::for_terminal(caps, false), 120, 40);
+    let buf = render(
+        &solved_app(),
+        &Theme::for_terminal(caps, false, false),
+        120,
+        40,
+    );
     assert!(buf.content.iter().all(|c| basic(c.fg) && basic(c.bg)));
 }
 

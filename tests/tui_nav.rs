@@ -269,3 +269,44 @@ fn f_turns_the_phase_portrait_into_the_spectrum_of_f_then_of_p() {
     key(&mut app, 'F');
     assert!(shown(&app).contains("p' vs p"));
 }
+
+#[test]
+fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
+    use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
+    let mouse = |kind, column, row| MouseEvent {
+        kind,
+        column,
+        row,
+        modifiers: KeyModifiers::NONE,
+    };
+    let mut app = fig03();
+    solve(&mut app, 1.0);
+    // where a frame drew the panels
+    render(&app, &Theme::color(), 120, 40);
+    let (params, _) = app.hits.params.get().expect("the parameters were drawn");
+    let (plot, (lo, hi)) = app.hits.chart.get().expect("the chart was drawn");
+    assert_eq!((lo, hi), (0.0, 2.0), "fig03's ω axis");
+    // the 5th row (rk) is at the panel's top + 1 + 4
+    let click = MouseEventKind::Down(MouseButton::Left);
+    app.on_mouse(&mouse(click, params.x + 3, params.y + 5));
+    assert_eq!(app.row(), Row::Param(ParamId::Rk));
+    app.on_mouse(&mouse(MouseEventKind::ScrollUp, params.x + 3, params.y + 5));
+    assert!(
+        (app.setup.params.rk - 1.01).abs() < 1e-9,
+        "{}",
+        app.setup.params.rk
+    );
+    // the middle of the plot is ω = 1
+    let mid = plot.x + (plot.width - 1) / 2;
+    app.on_mouse(&mouse(click, mid, plot.y + 2));
+    assert_eq!(app.focus, Focus::Chart);
+    let half_cell = 2.0 / (plot.width - 1) as f64;
+    assert!(
+        (app.cursor_omega() - 1.0).abs() <= half_cell,
+        "{}",
+        app.cursor_omega()
+    );
+    let before = app.cursor;
+    app.on_mouse(&mouse(MouseEventKind::ScrollDown, mid, plot.y + 2));
+    assert_eq!(app.cursor, before - 1);
+}

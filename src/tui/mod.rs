@@ -4,6 +4,7 @@
 //! something changed, at most `fps` times a second.
 
 pub mod app;
+pub mod config;
 mod fault;
 pub mod files;
 pub mod keys;
@@ -15,6 +16,7 @@ pub mod term;
 pub mod theme;
 pub mod ui;
 
+pub use config::{Config, TuiOptions};
 pub use theme::MarkerKind;
 
 use crate::worker::{self, Worker};
@@ -33,41 +35,6 @@ use ratatui::crossterm::terminal::{
 use std::io::{self, Stdout};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
-use theme::Theme;
-
-/// Options of the explorer: the command line's, with their defaults here only.
-#[derive(clap::Args, Debug, Clone)]
-pub struct TuiOptions {
-    /// Embedded preset name (see `hypoid presets`) or path to a RON file.
-    #[arg(long, short = 'p', default_value = hypoid_core::preset::DEFAULT)]
-    pub preset: String,
-    /// Most redraws per second (lower it over slow SSH links).
-    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=240))]
-    pub fps: u32,
-    /// Chart marker: braille (finest), dot or halfblock for fonts without braille.
-    #[arg(long, value_enum, default_value = "braille")]
-    pub marker: MarkerKind,
-    /// Capture the mouse (off by default so the terminal's selection works).
-    #[arg(long)]
-    pub mouse: bool,
-    /// Draw in ASCII only: markers, borders and names. The default where the
-    /// locale (LC_ALL, LC_CTYPE, LANG) is not UTF-8 or TERM is linux or vt*.
-    #[arg(long, conflicts_with = "unicode")]
-    pub ascii: bool,
-    /// Draw braille, box drawing and Greek letters even where the locale does
-    /// not say UTF-8.
-    #[arg(long)]
-    pub unicode: bool,
-}
-
-impl TuiOptions {
-    /// The theme for this terminal, with the options' word on ASCII.
-    fn theme(&self) -> Theme {
-        let caps = term::detect(|k| std::env::var(k).ok());
-        let ascii = self.ascii || (!self.unicode && !caps.unicode);
-        Theme::for_terminal(caps, ascii)
-    }
-}
 
 /// Whether mouse capture is on, for the panic hook to undo it.
 static MOUSE_CAPTURED: AtomicBool = AtomicBool::new(false);
@@ -191,7 +158,7 @@ fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Res
 /// Opens the explorer full-screen until `q`, Ctrl-C or a signal that ends
 /// it. `Ok(Some(signal))`: ended by that signal, the terminal restored.
 /// `Err` is a message for stderr.
-pub fn run(opts: TuiOptions) -> Result<Option<i32>, String> {
+pub fn run(opts: Config) -> Result<Option<i32>, String> {
     if let Some(why) = term::refusal(|k| std::env::var(k).ok()) {
         return Err(why);
     }

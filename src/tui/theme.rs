@@ -71,13 +71,10 @@ pub fn impact_glyph(dir: Direction, i: Impact) -> char {
 }
 
 impl Theme {
-    /// The theme for a terminal with `caps`, in ASCII if `ascii`.
-    pub fn for_terminal(caps: super::term::Caps, ascii: bool) -> Theme {
-        let base = if no_color_requested() {
-            Theme::mono()
-        } else {
-            Theme::color()
-        };
+    /// The theme for a terminal with `caps`: in ASCII if `ascii`, without
+    /// colour if `mono`.
+    pub fn for_terminal(caps: super::term::Caps, ascii: bool, mono: bool) -> Theme {
+        let base = if mono { Theme::mono() } else { Theme::color() };
         Theme {
             ascii,
             colors256: caps.colors256 && !base.mono,
@@ -183,7 +180,18 @@ impl Theme {
 
 /// How chart lines are drawn; `dot` and `halfblock` are fallbacks for fonts
 /// without braille.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    clap::ValueEnum,
+    serde::Serialize,
+    serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum MarkerKind {
     #[default]
     Braille,

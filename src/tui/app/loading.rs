@@ -1,6 +1,6 @@
 //! Loading a preset into the explorer: at start-up and from the picker.
 
-use super::{App, Effect, Focus, TraceState};
+use super::{App, Effect, Focus, Hits, TraceState};
 use crate::tui::keys::Action;
 use crate::tui::picker::Picked;
 use crate::tui::rows::{self, Setup};
@@ -55,6 +55,7 @@ impl App {
             zoom: None,
             log_y: false,
             spectrum: None,
+            hits: Hits::default(),
             show_ltv: false,
             continuation: super::Continuation::Hidden,
             orbits: super::Orbits::Hidden,

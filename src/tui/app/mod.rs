@@ -11,6 +11,7 @@ mod jobs;
 mod loading;
 mod map;
 mod messages;
+mod mouse;
 mod nav;
 mod orbits;
 mod outputs;
@@ -31,10 +32,11 @@ pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
 pub use map::{MapRow, MapView, fill_order};
+pub use mouse::Hits;
 pub use orbits::Orbits;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
-use ratatui::crossterm::event::{KeyEvent, KeyModifiers, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
 pub use zoom::Window;
 
@@ -108,6 +110,8 @@ pub struct App {
     pub zoom: Option<Window>,
     /// The chart's y axis as log10 of the metric (`Y`).
     pub log_y: bool,
+    /// Where the last frame drew what the mouse can click.
+    pub hits: Hits,
     /// The trace panel's spectrum (`F`) in place of the phase portrait.
     pub spectrum: Option<hypoid_core::spectrum::Signal>,
     pub show_ltv: bool,
@@ -235,21 +239,6 @@ impl App {
         let cut = ed.paste(&clean);
         if cut {
             self.error(format!("paste cut to {} characters", editor::MAX_TEXT));
-        }
-    }
-
-    pub fn on_mouse(&mut self, ev: &MouseEvent) -> Vec<Effect> {
-        let action = match (ev.kind, self.focus) {
-            (MouseEventKind::ScrollUp, Focus::Params) => Action::Up,
-            (MouseEventKind::ScrollDown, Focus::Params) => Action::Down,
-            (MouseEventKind::ScrollUp, Focus::Chart) => Action::Right,
-            (MouseEventKind::ScrollDown, Focus::Chart) => Action::Left,
-            _ => return Vec::new(),
-        };
-        if self.mode() == Mode::Normal {
-            self.update(action)
-        } else {
-            Vec::new()
         }
     }
 

@@ -211,7 +211,8 @@ impl Scale<'_> {
 }
 
 /// Renders `chart` in `block` on `area` with these axes, and every tick
-/// label on the row or column its value is drawn at.
+/// label on the row or column its value is drawn at. Returns where the
+/// data went: the cells inside the axes, and the x range they span.
 pub fn render_chart(
     frame: &mut ratatui::Frame,
     area: ratatui::layout::Rect,
@@ -219,7 +220,7 @@ pub fn render_chart(
     chart: ratatui::widgets::Chart,
     (x, y): (Scale, Scale),
     style: Style,
-) {
+) -> Option<(ratatui::layout::Rect, (f64, f64))> {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let x_axis =
@@ -238,6 +239,14 @@ pub fn render_chart(
     );
     x_labels(frame.buffer_mut(), plot, x.bounds(), x.ticks, style);
     y_labels(frame.buffer_mut(), plot, y.bounds(), y.ticks, style);
+    let (cx, cy) = corner(frame.buffer_mut(), plot)?;
+    let data = ratatui::layout::Rect::new(
+        cx + 1,
+        plot.y,
+        (plot.right()).checked_sub(cx + 1)?,
+        cy - plot.y,
+    );
+    Some((data, x.bounds()))
 }
 
 /// Min and max of finite values, if there are any.

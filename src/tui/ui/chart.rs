@@ -383,5 +383,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         hi: yhi,
         ticks: y_max,
     };
-    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
+    let data = axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
+    // (for the mouse: where a click falls, in ω)
+    app.hits
+        .chart
+        .set(data.map(|(r, (lo, hi))| (r, (lo / view.sx, hi / view.sx))));
 }

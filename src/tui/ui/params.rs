@@ -99,6 +99,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut state = ListState::default().with_selected(Some(app.selected));
     frame.render_stateful_widget(list, area, &mut state);
     scroll_marks(frame, area, (state.offset(), total), theme);
+    app.hits.params.set(Some((area, state.offset())));
 }
 
 /// "↑ N more" on the top border and "↓ N more" on the bottom one, where

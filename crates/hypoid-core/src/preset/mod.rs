@@ -5,7 +5,7 @@ mod locate;
 mod read;
 pub mod table;
 
-pub use read::{MAX_PRESET_BYTES, decode};
+pub use read::{MAX_PRESET_BYTES, decode, read_text};
 
 use crate::model::Params;
 use crate::sweep::Grid;

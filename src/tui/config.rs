@@ -1,0 +1,207 @@
+//! The explorer's options: the command line's flags over the config file
+//! (`$XDG_CONFIG_HOME/hypoid/config.ron`, else `~/.config/hypoid/config.ron`)
+//! over the defaults here. `--print-config` shows the result.
+
+use super::term;
+use super::theme::{MarkerKind, Theme};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// How colour is chosen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum ThemeChoice {
+    /// Colour, or none where NO_COLOR is set.
+    #[default]
+    Auto,
+    Color,
+    /// No colour at all: modifiers and glyphs tell things apart.
+    Mono,
+}
+
+/// What the explorer runs with, resolved.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    /// The preset it opens on: an embedded name or a RON file.
+    pub preset: String,
+    /// Most redraws per second.
+    pub fps: u32,
+    pub marker: MarkerKind,
+    /// ASCII only (true), Unicode (false), or as the locale and TERM say.
+    pub ascii: Option<bool>,
+    pub theme: ThemeChoice,
+    /// Capture the mouse.
+    pub mouse: bool,
+}
+
+impl Default for Config {
+    fn default() -> Config {
+        Config {
+            preset: hypoid_core::preset::DEFAULT.into(),
+            fps: 20,
+            marker: MarkerKind::Braille,
+            ascii: None,
+            theme: ThemeChoice::Auto,
+            mouse: false,
+        }
+    }
+}
+
+/// The explorer's flags; each one given overrides the config file.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct TuiOptions {
+    /// Embedded preset name (see `hypoid presets`) or path to a RON file
+    /// [default: table1-heavy].
+    #[arg(long, short = 'p')]
+    pub preset: Option<String>,
+    /// Most redraws per second (lower it over slow SSH links) [default: 20].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=240))]
+    pub fps: Option<u32>,
+    /// Chart marker: braille (finest), dot or halfblock for fonts without
+    /// braille [default: braille].
+    #[arg(long, value_enum)]
+    pub marker: Option<MarkerKind>,
+    /// Capture the mouse: click a row or the chart, wheel to change (off by
+    /// default so the terminal's selection works).
+    #[arg(long)]
+    pub mouse: bool,
+    /// Draw in ASCII only: markers, borders and names. The default where the
+    /// locale (LC_ALL, LC_CTYPE, LANG) is not UTF-8 or TERM is linux or vt*.
+    #[arg(long, conflicts_with = "unicode")]
+    pub ascii: bool,
+    /// Draw braille, box drawing and Greek letters even where the locale does
+    /// not say UTF-8.
+    #[arg(long)]
+    pub unicode: bool,
+    /// Colour: auto (none under NO_COLOR), color or mono [default: auto].
+    #[arg(long, value_enum)]
+    pub theme: Option<ThemeChoice>,
+    /// Print the options in effect (flags over the config file) and exit.
+    #[arg(long)]
+    pub print_config: bool,
+}
+
+impl Config {
+    /// The flags given, over `self` (the file's or the defaults).
+    pub fn with(self, o: &TuiOptions) -> Config {
+        Config {
+            preset: o.preset.clone().unwrap_or(self.preset),
+            fps: o.fps.unwrap_or(self.fps),
+            marker: o.marker.unwrap_or(self.marker),
+            ascii: match (o.ascii, o.unicode) {
+                (true, _) => Some(true),
+                (_, true) => Some(false),
+                _ => self.ascii,
+            },
+            theme: o.theme.unwrap_or(self.theme),
+            mouse: o.mouse || self.mouse,
+        }
+    }
+
+    /// The theme for this terminal.
+    pub fn theme(&self) -> Theme {
+        let caps = term::detect(|k| std::env::var(k).ok());
+        let ascii = self.ascii.unwrap_or(!caps.unicode);
+        let mono = match self.theme {
+            ThemeChoice::Auto => super::theme::no_color_requested(),
+            ThemeChoice::Color => false,
+            ThemeChoice::Mono => true,
+        };
+        Theme::for_terminal(caps, ascii, mono)
+    }
+
+    pub fn to_ron(&self) -> String {
+        let cfg = ron::ser::PrettyConfig::new()
+            .struct_names(false)
+            .extensions(ron::extensions::Extensions::IMPLICIT_SOME);
+        ron::ser::to_string_pretty(self, cfg).unwrap_or_default()
+    }
+}
+
+/// Where the config file is looked for, from `var` (an environment lookup).
+pub fn path(var: impl Fn(&str) -> Option<String>) -> Option<PathBuf> {
+    let set = |k: &str| var(k).filter(|v| !v.is_empty()).map(PathBuf::from);
+    let dir = set("XDG_CONFIG_HOME").or_else(|| set("HOME").map(|h| h.join(".config")))?;
+    Some(dir.join("hypoid").join("config.ron"))
+}
+
+/// The config file at `path` over the defaults; none there is the defaults.
+/// A bad one is refused at its line:col.
+pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
+    let Some(path) = path.filter(|p| p.exists()) else {
+        return Ok(Config::default());
+    };
+    let origin = path.display().to_string();
+    let text = hypoid_core::preset::read_text(path, &origin).map_err(|e| e.to_string())?;
+    ron::Options::default()
+        .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+        .from_str(&text)
+        .map_err(|e| {
+            let at = e.span.start;
+            format!("{origin}:{}:{}: {}", at.line, at.col, e.code)
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flags_override_the_file_which_overrides_the_defaults() {
+        let file = Config {
+            fps: 5,
+            mouse: true,
+            ascii: Some(false),
+            ..Config::default()
+        };
+        let flags = TuiOptions {
+            preset: Some("fig03".into()),
+            ascii: true,
+            ..TuiOptions::default()
+        };
+        let c = file.with(&flags);
+        assert_eq!(
+            (c.preset.as_str(), c.fps, c.ascii, c.mouse),
+            ("fig03", 5, Some(true), true)
+        );
+        assert_eq!(c.marker, MarkerKind::Braille);
+    }
+
+    #[test]
+    fn the_file_is_found_by_xdg_then_home() {
+        let env = |pairs: &'static [(&'static str, &'static str)]| {
+            move |k: &str| {
+                pairs
+                    .iter()
+                    .find(|(n, _)| *n == k)
+                    .map(|(_, v)| v.to_string())
+            }
+        };
+        let xdg = path(env(&[("XDG_CONFIG_HOME", "/x"), ("HOME", "/h")]));
+        assert_eq!(xdg, Some(PathBuf::from("/x/hypoid/config.ron")));
+        let home = path(env(&[("XDG_CONFIG_HOME", ""), ("HOME", "/h")]));
+        assert_eq!(home, Some(PathBuf::from("/h/.config/hypoid/config.ron")));
+        assert_eq!(path(env(&[])), None);
+    }
+
+    #[test]
+    fn a_config_reads_back_and_a_bad_one_says_where() {
+        let dir = std::env::temp_dir().join(format!("hypoid-config-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("config.ron");
+        let c = Config {
+            fps: 7,
+            ascii: Some(true),
+            theme: ThemeChoice::Mono,
+            ..Config::default()
+        };
+        std::fs::write(&f, c.to_ron()).unwrap();
+        assert_eq!(load(Some(&f)), Ok(c));
+        std::fs::write(&f, "(\n  fps: 10,\n  colour: true,\n)\n").unwrap();
+        let e = load(Some(&f)).unwrap_err();
+        assert!(e.contains("config.ron:3:3") && e.contains("colour"), "{e}");
+        assert_eq!(load(Some(&dir.join("none.ron"))), Ok(Config::default()));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
