@@ -18,7 +18,7 @@ fn render(app: &App, w: u16, h: u16) -> Buffer {
 
 #[test]
 fn every_omega_label_is_centred_on_the_column_of_its_value() {
-    for (w, h) in [(120, 40), (200, 60)] {
+    for (w, h) in [(60, 18), (80, 24), (120, 40), (200, 60)] {
         for target in [0.5, 1.0, 1.5] {
             let mut app = App::load("fig03").unwrap();
             app.restart();

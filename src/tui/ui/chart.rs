@@ -88,6 +88,28 @@ fn legend(theme: &Theme, show_ltv: bool, branches: bool) -> Line<'static> {
     Line::from(spans).right_aligned()
 }
 
+/// The legend as much as fits beside the title in `room` cells: whole,
+/// then without the impact glyphs, then none; the title is never cut.
+fn fitted_legend(full: Line<'static>, room: usize) -> Line<'static> {
+    if full.width() <= room {
+        return full;
+    }
+    // (spans alternate stroke+name, glyphs for the sweeps; others follow)
+    let spans: Vec<Span<'static>> = full
+        .spans
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !(*i < 4 && i % 2 == 1))
+        .map(|(_, s)| s.clone())
+        .collect();
+    let compact = Line::from(spans).right_aligned();
+    if compact.width() <= room {
+        compact
+    } else {
+        Line::default()
+    }
+}
+
 /// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871".
 fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
     let (omega, metric) = (app.cursor_omega(), app.setup.metric);
@@ -159,17 +181,18 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     readout.push(Span::raw(" "));
     let zoomed = if app.zoom.is_some() { " (zoomed)" } else { "" };
     let log = if app.log_y { "log10 " } else { "" };
+    let title = format!(" {log}{label} vs {}{zoomed} ", view.x_name);
     let block = Block::bordered()
         .border_style(if focused {
             theme.focus_border
         } else {
             theme.dim
         })
-        .title(Line::styled(
-            format!(" {log}{label} vs {}{zoomed} ", view.x_name),
-            theme.title,
+        .title(Line::styled(title.clone(), theme.title))
+        .title(fitted_legend(
+            legend(theme, app.show_ltv, !app.branches().is_empty()),
+            (area.width as usize).saturating_sub(title.chars().count() + 2),
         ))
-        .title(legend(theme, app.show_ltv, !app.branches().is_empty()))
         .title_bottom(Line::from(readout));
 
     let inner = block.inner(area);
