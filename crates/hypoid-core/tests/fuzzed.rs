@@ -1,5 +1,8 @@
-//! The inputs fuzzing kept (the crashes it found, then the minimized corpus
-//! of `fuzz/`), run again through the same checks as the fuzz targets.
+//! The inputs fuzzing kept (the crashes it found, then the corpus of the
+//! recorded runs, minimized with `cargo fuzz cmin`), run again through the
+//! same checks as the fuzz targets. To fuzz on from them:
+//! `cp -r crates/hypoid-core/tests/fixtures/fuzzed/preset fuzz/corpus/` and
+//! `cargo +nightly fuzz run -O preset fuzz/corpus/preset` (RELIABILITY.md).
 
 mod checks;
 
@@ -22,7 +25,8 @@ fn each(folder: &str, check: impl Fn(&[u8])) -> usize {
 
 #[test]
 fn every_kept_preset_input_holds() {
-    assert!(each("preset", checks::preset_bytes) >= 1);
+    // the crash found (a title of two lines) and the minimized corpus
+    assert!(each("preset", checks::preset_bytes) >= 1000);
 }
 
 #[test]
@@ -33,5 +37,5 @@ fn every_kept_set_input_holds() {
             checks::set_lines(t)
         }
     });
-    assert!(n >= 1);
+    assert!(n >= 400);
 }
