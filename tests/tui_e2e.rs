@@ -59,6 +59,13 @@ impl Session {
         }
     }
 
+    /// `q`, exit code 0, the terminal restored.
+    fn quit(&mut self, child: &mut Box<dyn portable_pty::Child + Send + Sync>, what: &str) {
+        self.send("q");
+        assert_eq!(wait_exit(child, what), 0, "{what}");
+        self.assert_restored(what);
+    }
+
     fn send(&mut self, keys: &str) {
         self.writer.write_all(keys.as_bytes()).unwrap();
         self.writer.flush().unwrap();
@@ -232,9 +239,7 @@ fn a_panic_in_a_worker_is_shown_and_the_explorer_goes_on() {
     s.wait_for("a change to be taken", |t| {
         t.contains("2.11") && t.contains("(modified)")
     });
-    s.send("q");
-    assert_eq!(wait_exit(&mut child, "q after a worker panic"), 0);
-    s.assert_restored("q after a worker panic");
+    s.quit(&mut child, "q after a worker panic");
 }
 
 /// The Ctrl-C key (raw mode makes it a key, not a signal) quits like `q`.
@@ -272,9 +277,7 @@ fn a_long_paste_never_runs_as_keys_nor_wedges_input() {
     s.send("?");
     s.wait_for("help", |t| t.contains("Esc closes)"));
     s.send("q");
-    s.send("q");
-    assert_eq!(wait_exit(&mut child, "q after the pastes"), 0);
-    s.assert_restored("q after the pastes");
+    s.quit(&mut child, "q after the pastes");
 }
 
 /// Esc then a key, sent together as a slow link bundles them: the editor
@@ -289,9 +292,7 @@ fn esc_then_a_key_closes_the_editor_and_is_not_typed() {
     s.wait_for("the editor closed", |t| !t.contains('▏'));
     let text = s.contents();
     assert!(!text.contains("2.01j"), "the key was typed:\n{text}");
-    s.send("q");
-    assert_eq!(wait_exit(&mut child, "q"), 0);
-    s.assert_restored("q after Esc-j");
+    s.quit(&mut child, "q after Esc-j");
 }
 
 /// The C locale gets the ASCII fallback with no option given, and a dumb
@@ -302,9 +303,7 @@ fn a_c_locale_gets_ascii_and_a_dumb_terminal_a_message() {
     let text = s.wait_for("the chart", |t| t.contains("F rms vs w"));
     assert!(text.is_ascii(), "{text}");
     assert!(text.contains("lambda_pa"), "{text}");
-    s.send("q");
-    assert_eq!(wait_exit(&mut child, "q"), 0);
-    s.assert_restored("q in ASCII");
+    s.quit(&mut child, "q in ASCII");
 
     let (s, mut child) = launch_env(None, &[("TERM", "dumb")]);
     assert_ne!(wait_exit(&mut child, "TERM=dumb"), 0);

@@ -4,14 +4,13 @@
 
 mod common;
 mod screen;
-use common::template;
 use hypoid::tui::app::{App, Effect, Focus, MAX_PINS};
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
 use hypoid::worker::{Curve, Report};
-use hypoid_core::{Direction, Impact, Metric, Metrics, ParamId, Status, SweepPoint};
+use hypoid_core::{Direction, Impact, Metric, ParamId};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
-use screen::{render, text};
+use screen::{point, render, text};
 
 fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
     app.on_key(&KeyEvent::new(code, KeyModifiers::NONE))
@@ -29,22 +28,10 @@ fn solve(app: &mut App, scale: f64) {
         for k in 0..n {
             let i = if dir == Direction::Up { k } else { n - 1 - k };
             let omega = grid.omega(i);
-            let point = SweepPoint {
-                index: k,
-                omega,
-                direction: dir,
-                metrics: Metrics {
-                    f_rms: scale * omega,
-                    ..Metrics::NAN
-                },
-                impact: Impact::None,
-                status: Status::Ok,
-                ..template()
-            };
             app.on_report(Report::Point {
                 generation: app.generation,
                 curve: Curve::Main,
-                point,
+                point: point(dir, k, omega, scale * omega, Impact::None),
             });
         }
     }
