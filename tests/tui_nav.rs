@@ -247,12 +247,12 @@ fn f_turns_the_phase_portrait_into_the_spectrum_of_f_then_of_p() {
     assert!(shown(&app).contains("p' vs p"));
     key(&mut app, 'F');
     let screen = shown(&app);
-    assert!(screen.contains("|F| by mesh order"), "{screen}");
+    assert!(screen.contains("|F| by order"), "{screen}");
     assert!(!screen.contains("p' vs p"));
     key(&mut app, 'F');
     // p = 1.5 + 2 sin t: its mean is 1.5
     let screen = shown(&app);
-    assert!(screen.contains("|p| by mesh order, mean 1.5"), "{screen}");
+    assert!(screen.contains("|p| by order, mean 1.5"), "{screen}");
     key(&mut app, 'F');
     assert!(shown(&app).contains("p' vs p"));
 }

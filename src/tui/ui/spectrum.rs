@@ -27,7 +27,7 @@ pub fn render(frame: &mut Frame, area: Rect, tr: &Trace, signal: Signal, theme: 
         return;
     };
     let block = block.title(Line::styled(
-        format!(" |{name}| by mesh order, mean {:.3} ", s.mean),
+        format!(" |{name}| by order, mean {:.3} ", s.mean),
         theme.title,
     ));
     // a bar is a vertical line from 0 to the amplitude
