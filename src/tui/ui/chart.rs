@@ -9,6 +9,7 @@ use super::layers::{
     BIFURCATION_GLYPH, CLASSES, class_points, dashes, event_glyph, events, line, near_bifurcation,
     runs,
 };
+use super::pins::{emptier_corner, pin_digit, pin_values};
 use super::view::View;
 use crate::worker::Curve;
 use hypoid_core::names::Named;
@@ -19,7 +20,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Chart, Dataset, GraphType, LegendPosition};
+use ratatui::widgets::{Block, Chart, Dataset, GraphType};
 
 fn value_span(
     app: &App,
@@ -55,11 +56,6 @@ fn value_span(
         )],
         None => vec![Span::styled(format!(" {arrow}…"), theme.dim)],
     }
-}
-
-/// The digit drawn along pin k's curve, and beside its label.
-fn pin_digit(k: usize) -> char {
-    char::from_digit(k as u32 + 1, 10).unwrap_or('#')
 }
 
 fn legend(theme: &Theme, show_ltv: bool, branches: bool) -> Line<'static> {
@@ -108,27 +104,6 @@ fn fitted_legend(full: Line<'static>, room: usize) -> Line<'static> {
     } else {
         Line::default()
     }
-}
-
-/// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871".
-fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
-    let (omega, metric) = (app.cursor_omega(), app.setup.metric);
-    app.pins
-        .iter()
-        .enumerate()
-        .map(|(k, pin)| {
-            let up = pin.value_at(Direction::Up, omega, metric);
-            let down = pin.value_at(Direction::Down, omega, metric);
-            let text = match (up, down) {
-                (Some(u), Some(d)) if (u - d).abs() > 1e-3 * u.abs().max(1e-12) => {
-                    format!("{}/{}", view.y_text(u), view.y_text(d))
-                }
-                (Some(v), _) | (None, Some(v)) => view.y_text(v),
-                (None, None) => "…".into(),
-            };
-            Span::styled(format!(" {}:{text}", pin_digit(k)), theme.pin(k))
-        })
-        .collect()
 }
 
 /// y as the axis draws it: log10 where asked (values ≤ 0 dropped).
@@ -386,8 +361,15 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .iter()
             .map(|(e, xy)| scatter(xy, event_glyph(*e), theme.event)),
     );
+    let corner = emptier_corner(
+        main.iter()
+            .map(|(_, l)| l)
+            .chain(pins.iter().map(|(_, l)| l)),
+        (x_lo, x_hi),
+        (ylo, yhi),
+    );
     let chart = Chart::new(sets)
-        .legend_position(Some(LegendPosition::TopLeft))
+        .legend_position(Some(corner))
         .hidden_legend_constraints((Constraint::Percentage(70), Constraint::Percentage(60)));
     let y_title = if app.log_y {
         format!("log {}", view.y_unit)

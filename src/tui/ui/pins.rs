@@ -1,13 +1,16 @@
-//! The pin list (`P`): each pinned curve with its digit, style and label;
-//! `d` removes the selected one.
+//! Pins: the list (`P`), each pinned curve with its digit, style and label
+//! (`d` removes the selected one); and how they show on the chart: their
+//! digits, their values at the cursor, where their legend goes.
 
 use super::super::app::{App, MAX_PINS};
 use super::super::theme::Theme;
 use super::centered;
+use super::view::View;
+use hypoid_core::Direction;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, List, ListItem, ListState};
+use ratatui::widgets::{Block, Clear, LegendPosition, List, ListItem, ListState};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let widest = app.pins.iter().map(|p| p.label.chars().count()).max();
@@ -46,4 +49,67 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let selected = (!app.pins.is_empty()).then_some(app.pin_selected);
     let mut state = ListState::default().with_selected(selected);
     frame.render_stateful_widget(list, rect, &mut state);
+}
+
+/// The digit drawn along pin k's curve, and beside its label.
+pub(super) fn pin_digit(k: usize) -> char {
+    char::from_digit(k as u32 + 1, 10).unwrap_or('#')
+}
+
+/// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871".
+pub(super) fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
+    let (omega, metric) = (app.cursor_omega(), app.setup.metric);
+    app.pins
+        .iter()
+        .enumerate()
+        .map(|(k, pin)| {
+            let up = pin.value_at(Direction::Up, omega, metric);
+            let down = pin.value_at(Direction::Down, omega, metric);
+            let text = match (up, down) {
+                (Some(u), Some(d)) if (u - d).abs() > 1e-3 * u.abs().max(1e-12) => {
+                    format!("{}/{}", view.y_text(u), view.y_text(d))
+                }
+                (Some(v), _) | (None, Some(v)) => view.y_text(v),
+                (None, None) => "…".into(),
+            };
+            Span::styled(format!(" {}:{text}", pin_digit(k)), theme.pin(k))
+        })
+        .collect()
+}
+
+/// The top corner where fewer points of `lines` fall (the third of the x
+/// range and the upper half of y there): the pins' legend covers less.
+pub(super) fn emptier_corner<'a>(
+    lines: impl Iterator<Item = &'a Vec<(f64, f64)>>,
+    (x_lo, x_hi): (f64, f64),
+    (y_lo, y_hi): (f64, f64),
+) -> LegendPosition {
+    let (third, mid) = ((x_hi - x_lo) / 3.0, (y_lo + y_hi) / 2.0);
+    let (mut left, mut right) = (0, 0);
+    for &(x, _) in lines.flatten().filter(|p| p.1 >= mid) {
+        if (x_lo..x_lo + third).contains(&x) {
+            left += 1;
+        } else if (x_hi - third..=x_hi).contains(&x) {
+            right += 1;
+        }
+    }
+    if right < left {
+        LegendPosition::TopRight
+    } else {
+        LegendPosition::TopLeft
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_legend_goes_to_the_top_corner_with_fewer_points() {
+        let rising: Vec<(f64, f64)> = (0..=20).map(|i| (i as f64 / 10.0, i as f64)).collect();
+        let falling: Vec<(f64, f64)> = rising.iter().map(|&(x, y)| (x, 20.0 - y)).collect();
+        let at = |l: &Vec<(f64, f64)>| emptier_corner(std::iter::once(l), (0.0, 2.0), (0.0, 20.0));
+        assert_eq!(at(&rising), LegendPosition::TopLeft);
+        assert_eq!(at(&falling), LegendPosition::TopRight);
+    }
 }
