@@ -88,3 +88,26 @@ fn a_gear_quantity_derives_the_model_again_and_the_derived_ones_are_refused() {
     let msg = app.message.clone().unwrap();
     assert!(msg.error && msg.text.contains("k2m or k1m"), "{}", msg.text);
 }
+
+/// The trace panel reads in SI with the chart: p in µm, p' in m/s, F in N;
+/// `u` gives the model's back.
+#[test]
+fn the_trace_panel_follows_the_charts_units() {
+    use hypoid::tui::app::TraceState;
+    let mut app = App::load("automotive-light").unwrap();
+    app.restart();
+    let s = app.setup.settings.clone();
+    let (_, trace) =
+        hypoid_core::trace(&app.setup.params, &s, 0.8, None, 4, 96, &|| false).unwrap();
+    app.trace = TraceState::Ready {
+        direction: hypoid_core::Direction::Up,
+        trace,
+    };
+    let si = screen(&app);
+    assert!(si.contains("p µm") && si.contains("p' m/s"), "{si}");
+    app.update(Action::Spectrum);
+    assert!(screen(&app).contains("F N"), "{}", screen(&app));
+    app.update(Action::Units);
+    let model = screen(&app);
+    assert!(!model.contains("p µm") && !model.contains("F N"), "{model}");
+}

@@ -5,6 +5,7 @@
 use super::super::app::TRACE_SAMPLES;
 use super::super::theme::Theme;
 use super::axis;
+use super::trace::Units;
 use hypoid_core::Trace;
 use hypoid_core::spectrum::{Signal, spectrum};
 use ratatui::Frame;
@@ -15,10 +16,16 @@ use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 /// The highest mesh order shown.
 const MAX_ORDER: f64 = 6.0;
 
-pub fn render(frame: &mut Frame, area: Rect, tr: &Trace, signal: Signal, theme: &Theme) {
-    let name = match signal {
-        Signal::Force => "F",
-        Signal::Displacement => "p",
+pub fn render(
+    frame: &mut Frame,
+    area: Rect,
+    tr: &Trace,
+    (signal, units): (Signal, Units),
+    theme: &Theme,
+) {
+    let (name, axis_name) = match signal {
+        Signal::Force => ("F", units.f),
+        Signal::Displacement => ("p", units.p),
     };
     let block = Block::bordered().border_style(theme.dim);
     let Some(s) = spectrum(tr, signal, TRACE_SAMPLES, MAX_ORDER) else {
@@ -56,7 +63,7 @@ pub fn render(frame: &mut Frame, area: Rect, tr: &Trace, signal: Signal, theme: 
         ticks: axis::fit_x(0.0, MAX_ORDER, inner.width.saturating_sub(6), 7),
     };
     let y = axis::Scale {
-        title: name,
+        title: axis_name,
         lo: 0.0,
         hi: if top > 0.0 { top } else { 1.0 },
         ticks: axis::fit_y(inner.height.saturating_sub(2), 4),

@@ -51,10 +51,62 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .iter()
         .find(|p| (p.omega - tr.omega).abs() < 1e-12);
     let stability = point.map(|p| stability_line(p, theme)).unwrap_or_default();
-    render_time(frame, time_area, tr, (&title, stability), marker, theme);
+    // in SI where the chart is (`u`): p and ±d in µm, p' in m/s, F in N
+    let scales = app
+        .setup
+        .gear
+        .as_ref()
+        .filter(|_| app.si)
+        .map(|g| g.scales());
+    let scaled = scales.map(|s| in_si(tr, &s));
+    let (tr, units) = match &scaled {
+        Some(t) => (t, Units::SI),
+        None => (tr, Units::MODEL),
+    };
+    render_time(
+        frame,
+        time_area,
+        tr,
+        (&title, stability),
+        (marker, units),
+        theme,
+    );
     match app.spectrum {
-        Some(signal) => super::spectrum::render(frame, phase_area, tr, signal, theme),
-        None => render_phase(frame, phase_area, tr, marker, theme),
+        Some(signal) => super::spectrum::render(frame, phase_area, tr, (signal, units), theme),
+        None => render_phase(frame, phase_area, tr, (marker, units), theme),
+    }
+}
+
+/// The axis names of p, p' and F: the model's, or SI's.
+#[derive(Clone, Copy)]
+pub struct Units {
+    pub p: &'static str,
+    pub v: &'static str,
+    pub f: &'static str,
+}
+
+impl Units {
+    const MODEL: Units = Units {
+        p: "p",
+        v: "p'",
+        f: "F",
+    };
+    const SI: Units = Units {
+        p: "p µm",
+        v: "p' m/s",
+        f: "F N",
+    };
+}
+
+/// The trace with p, d in µm, p' in m/s and F in N (t stays in periods).
+fn in_si(tr: &Trace, s: &hypoid_core::units::Scales) -> Trace {
+    Trace {
+        omega: tr.omega,
+        d: s.micrometres(tr.d),
+        t: tr.t.clone(),
+        p: tr.p.iter().map(|&p| s.micrometres(p)).collect(),
+        v: tr.v.iter().map(|&v| v * s.length * s.omega_n).collect(),
+        f: tr.f.iter().map(|&f| s.newtons(f)).collect(),
     }
 }
 
@@ -109,7 +161,7 @@ fn render_time(
     area: Rect,
     tr: &Trace,
     (title, stability): (&str, Line<'static>),
-    marker: ratatui::symbols::Marker,
+    (marker, units): (ratatui::symbols::Marker, Units),
     theme: &Theme,
 ) {
     let period = 2.0 * std::f64::consts::PI / tr.omega;
@@ -142,7 +194,7 @@ fn render_time(
         ticks: x_max,
     };
     let y = axis::Scale {
-        title: "p",
+        title: units.p,
         lo,
         hi,
         ticks: y_max,
@@ -169,7 +221,7 @@ fn render_phase(
     frame: &mut Frame,
     area: Rect,
     tr: &Trace,
-    marker: ratatui::symbols::Marker,
+    (marker, units): (ratatui::symbols::Marker, Units),
     theme: &Theme,
 ) {
     let pts: Vec<(f64, f64)> = tr.p.iter().zip(&tr.v).map(|(p, v)| (*p, *v)).collect();
@@ -195,13 +247,13 @@ fn render_phase(
         .title(Line::styled(" p' vs p ", theme.title));
     let chart = with_walls(&walls, &pts, marker, theme);
     let x = axis::Scale {
-        title: "p",
+        title: units.p,
         lo: plo,
         hi: phi,
         ticks: x_max,
     };
     let y = axis::Scale {
-        title: "p'",
+        title: units.v,
         lo: vlo,
         hi: vhi,
         ticks: v_ticks_max,
