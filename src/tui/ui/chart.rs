@@ -6,8 +6,8 @@ use super::super::app::{App, DIRECTIONS, Focus};
 use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
 use super::layers::{
-    BIFURCATION_GLYPH, CLASSES, class_points, dashes, event_glyph, events, line, near_bifurcation,
-    runs,
+    BIFURCATION_GLYPH, CLASSES, class_points, dash_dots, dashes, event_glyph, events, line,
+    near_bifurcation, runs,
 };
 use super::pins::{emptier_corner, pin_digit, pin_values};
 use super::view::View;
@@ -329,17 +329,25 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .map(|(_, r)| line_set(r, theme.branch)),
     );
     // without colour the down sweep is dashed, so the two stay apart
+    // (one scatter of the dashes' dots: a dataset per dash would cost a
+    // canvas layer each, 5× the frame; see BENCHMARKS.md)
     let down_dashes: Vec<_> = main
         .iter()
         .filter(|(d, _)| theme.mono && *d == Direction::Down)
-        .flat_map(|(_, l)| dashes(l, stride.max(2)))
+        .map(|(_, l)| dash_dots(l, stride.max(2)))
         .collect();
     sets.extend(
         main.iter()
             .filter(|(d, _)| !(theme.mono && *d == Direction::Down))
             .map(|(d, l)| line_set(l, theme.sweep(*d))),
     );
-    sets.extend(down_dashes.iter().map(|l| line_set(l, theme.down)));
+    sets.extend(down_dashes.iter().map(|l| {
+        Dataset::default()
+            .data(l)
+            .graph_type(GraphType::Scatter)
+            .marker(marker)
+            .style(theme.down)
+    }));
     sets.extend(
         pin_marks
             .iter()

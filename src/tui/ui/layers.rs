@@ -73,6 +73,24 @@ pub fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
         .collect()
 }
 
+/// Dashes of `dash` segments with gaps twice as long, as dots in one list:
+/// each "on" segment sampled at 16 points, close enough that braille draws
+/// them as a line (dots spill into the gaps' cells, hence the longer gaps).
+pub fn dash_dots(pts: &[(f64, f64)], dash: usize) -> Vec<(f64, f64)> {
+    const PER_SEGMENT: usize = 16;
+    pts.windows(2)
+        .enumerate()
+        .filter(|(i, _)| i % (3 * dash) < dash)
+        .flat_map(|(_, w)| {
+            let (a, b) = (w[0], w[1]);
+            (0..=PER_SEGMENT).map(move |k| {
+                let f = k as f64 / PER_SEGMENT as f64;
+                (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1))
+            })
+        })
+        .collect()
+}
+
 /// The letter drawn at an event of a continued branch.
 pub fn event_glyph(e: Event) -> char {
     match e {

@@ -1,10 +1,13 @@
 //! `hypoid bench`: times the sweep as a user runs it, checks its accuracy
-//! against tighter tolerances, and times the explorer's worker.
+//! against tighter tolerances, times the explorer's worker and what its
+//! frames cost to draw.
 
 use crate::cli::{
     CaseArgs, CliError, GridArgs, SolveArgs, Which, load_case, settings, solve_sweeps,
 };
 use clap::Args;
+
+mod draw;
 use hypoid_core::{Params, Status, SweepPoint, SweepSettings};
 use std::time::Instant;
 
@@ -44,6 +47,11 @@ pub struct BenchCmd {
     /// its last row and its boundary curves arrive.
     #[arg(long)]
     pub map: bool,
+    /// Also time drawing one frame of the explorer, per view (the response,
+    /// pins, zoom with log y, the spectrum, ASCII, NO_COLOR, help), at
+    /// 120×40 and 200×60, with the preset's own sweeps and trace.
+    #[arg(long)]
+    pub draw: bool,
 }
 
 pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
@@ -99,6 +107,9 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
     }
     if cmd.map {
         map_latency(&cmd.case.preset, cmd.repeat.max(1));
+    }
+    if cmd.draw {
+        draw::run(&cmd.case.preset, cmd.repeat, say).map_err(CliError::Input)?;
     }
     if cmd.check {
         let mut tight = s.clone();

@@ -1,0 +1,116 @@
+//! `hypoid bench --draw`: what a frame of the explorer costs to draw, per
+//! view, with the preset's real sweeps and trace: the cost a key pays after
+//! its data are in (the solve is timed by `--latency`).
+
+use crate::tui::app::{App, TraceState};
+use crate::tui::keys::Action;
+use crate::tui::term::Caps;
+use crate::tui::theme::Theme;
+use crate::tui::ui;
+use crate::worker::{Curve, Report};
+use hypoid_core::{Direction, Status};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use std::time::Instant;
+
+/// The preset's explorer with both sweeps and the cursor's trace solved.
+fn solved(preset: &str) -> Result<App, String> {
+    let mut app = App::load(preset)?;
+    app.restart();
+    let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
+    let (up, down) = hypoid_core::collect_both(&p, &s);
+    for point in up.into_iter().chain(down) {
+        let generation = app.generation;
+        app.on_report(Report::Point {
+            generation,
+            curve: Curve::Main,
+            point,
+        });
+    }
+    let at = app.cursor_omega();
+    if let Ok((_, trace)) = hypoid_core::trace(&p, &s, at, None, 4, 96, &|| false) {
+        app.trace = TraceState::Ready {
+            direction: Direction::Up,
+            trace,
+        };
+    }
+    Ok(app)
+}
+
+/// Median and slowest of `repeat` draws of `app` at `w`×`h`, in ms.
+fn time(app: &App, theme: &Theme, (w, h): (u16, u16), repeat: u32) -> (f64, f64) {
+    let mut t = Terminal::new(TestBackend::new(w, h)).expect("a test backend");
+    let mut ms: Vec<f64> = (0..repeat.max(3))
+        .map(|_| {
+            let t0 = Instant::now();
+            let _ = t.draw(|f| ui::draw(f, app, theme));
+            t0.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    ms.sort_by(f64::total_cmp);
+    (ms[ms.len() / 2], ms[ms.len() - 1])
+}
+
+pub fn run(preset: &str, repeat: u32, say: impl Fn(String)) -> Result<(), String> {
+    let mut app = solved(preset)?;
+    let failed = app
+        .main
+        .points()
+        .iter()
+        .filter(|p| p.status != Status::Ok)
+        .count();
+    let caps = Caps {
+        unicode: true,
+        colors256: true,
+    };
+    let colour = Theme::for_terminal(caps, false, false);
+    let mut views: Vec<(&str, App, Theme)> = Vec::new();
+    let mut with = |name, f: &dyn Fn(&mut App), theme: &Theme| {
+        let mut a = solved(preset).expect("loaded once already");
+        f(&mut a);
+        views.push((name, a, theme.clone()));
+    };
+    with("response", &|_| {}, &colour);
+    with(
+        "4 pins",
+        &|a| {
+            for k in 0..4 {
+                a.setup.params.rk += 0.01 * k as f64;
+                a.update(Action::Pin);
+            }
+        },
+        &colour,
+    );
+    with(
+        "zoomed, log y",
+        &|a| {
+            a.update(Action::ZoomIn);
+            a.update(Action::LogY);
+        },
+        &colour,
+    );
+    with(
+        "spectrum",
+        &|a| {
+            a.update(Action::Spectrum);
+        },
+        &colour,
+    );
+    with("ASCII", &|_| {}, &Theme::for_terminal(caps, true, false));
+    with("NO_COLOR", &|_| {}, &Theme::for_terminal(caps, false, true));
+    app.update(Action::Help);
+    views.push(("help", app, colour));
+    say(format!(
+        "draw          {preset}: {failed} failed points; median / slowest of {} frames, ms",
+        repeat.max(3)
+    ));
+    for (name, a, theme) in &views {
+        let small = time(a, theme, (120, 40), repeat);
+        let big = time(a, theme, (200, 60), repeat);
+        say(format!(
+            "  {name:<14} 120×40 {:.2} / {:.2}   200×60 {:.2} / {:.2}",
+            small.0, small.1, big.0, big.1
+        ));
+    }
+    Ok(())
+}
