@@ -64,8 +64,12 @@ enum Command {
         #[arg(value_enum)]
         shell: clap_complete::Shell,
     },
-    /// Print the manual page (roff), e.g. `hypoid man | man -l -`.
-    Man,
+    /// Print the manual page (roff), e.g. `hypoid man | man -l -`; with
+    /// `--dir`, write it and one page per subcommand there (hypoid-sweep.1, …).
+    Man {
+        #[arg(long)]
+        dir: Option<std::path::PathBuf>,
+    },
 }
 
 #[derive(Subcommand, Debug)]
@@ -97,13 +101,32 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     }
 }
 
-/// The manual page, roff, on standard output.
-fn man_page() -> Result<(), CliError> {
-    let mut out = Vec::new();
-    clap_mangen::Man::new(Cli::command())
-        .render(&mut out)
-        .map_err(|e| CliError::Other(format!("cannot render the manual: {e}")))?;
-    cli::emit(&None, &String::from_utf8_lossy(&out))
+/// The manual page, roff, on standard output; or every page into `dir`.
+fn man_page(dir: Option<&std::path::Path>) -> Result<(), CliError> {
+    let render = |cmd: clap::Command| -> Result<Vec<u8>, CliError> {
+        let mut out = Vec::new();
+        clap_mangen::Man::new(cmd)
+            .render(&mut out)
+            .map_err(|e| CliError::Other(format!("cannot render the manual: {e}")))?;
+        Ok(out)
+    };
+    let top = Cli::command();
+    let Some(dir) = dir else {
+        return cli::emit(&None, &String::from_utf8_lossy(&render(top)?));
+    };
+    let mut pages = vec![("hypoid".to_string(), top.clone())];
+    for sub in top.get_subcommands() {
+        let name = format!("hypoid-{}", sub.get_name());
+        // (clap names a command with a &'static str; a few, once, in a process that ends)
+        let name: &'static str = Box::leak(name.into_boxed_str());
+        pages.push((name.to_string(), sub.clone().name(name)));
+    }
+    for (name, cmd) in pages {
+        let path = dir.join(format!("{name}.1"));
+        hypoid_core::export::atomic_write(&path, &render(cmd)?)
+            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+    }
+    Ok(())
 }
 
 /// The headless commands end on SIGTERM, SIGINT, SIGHUP or SIGQUIT with
@@ -151,7 +174,7 @@ fn main() {
             clap_complete::generate(*shell, &mut Cli::command(), "hypoid", &mut out);
             cli::emit(&None, &String::from_utf8_lossy(&out))
         }
-        Some(Command::Man) => man_page(),
+        Some(Command::Man { dir }) => man_page(dir.as_deref()),
     };
     if let Err(e) = result {
         hypoid::out::stderr(&format!("hypoid: {}", e.message()));

@@ -32,6 +32,23 @@ fn completions_for_every_shell_and_a_manual_page() {
         man.contains("print\\-config") && man.contains("sweep"),
         "{man}"
     );
+    // a page per subcommand with --dir
+    let dir = scratch("man");
+    let (code, _, err) = hypoid(&["man", "--dir", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    for page in [
+        "hypoid.1",
+        "hypoid-sweep.1",
+        "hypoid-map.1",
+        "hypoid-trace.1",
+    ] {
+        let text = std::fs::read_to_string(dir.join(page)).unwrap();
+        let title = format!(".TH {} 1", page.trim_end_matches(".1"));
+        assert!(text.contains(&title), "{page}: no {title}");
+    }
+    let (code, _, err) = hypoid(&["man", "--dir", "/nonexistent/here"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("cannot write"), "{err}");
 }
 
 /// `--print-config` in a folder of its own as the config home.
