@@ -1,5 +1,5 @@
 //! `hypoid bench --draw`: what a frame of the explorer costs to draw, per
-//! view, with the preset's real sweeps and trace: the cost a key pays after
+//! view, with the preset's real sweeps (and its LTV counterpart's) and trace: the cost a key pays after
 //! its data are in (the solve is timed by `--latency`).
 
 use crate::tui::app::{App, TraceState};
@@ -86,6 +86,23 @@ pub fn run(preset: &str, repeat: u32, say: impl Fn(String)) -> Result<(), String
         &|a| {
             a.update(Action::ZoomIn);
             a.update(Action::LogY);
+        },
+        &colour,
+    );
+    with(
+        "LTV beside",
+        &|a| {
+            a.show_ltv = true;
+            let (p, s) = (a.setup.params.ltv_counterpart(), a.setup.settings.clone());
+            let (up, down) = hypoid_core::collect_both(&p, &s);
+            for point in up.into_iter().chain(down) {
+                let generation = a.generation;
+                a.on_report(Report::Point {
+                    generation,
+                    curve: Curve::Ltv,
+                    point,
+                });
+            }
         },
         &colour,
     );

@@ -6,7 +6,7 @@ use super::super::app::{App, DIRECTIONS, Focus};
 use super::super::theme::{Theme, arrow, impact_glyph};
 use super::axis;
 use super::layers::{
-    BIFURCATION_GLYPH, CLASSES, class_points, dash_dots, dashes, event_glyph, events, line,
+    BIFURCATION_GLYPH, CLASSES, class_points, dash_dots, event_glyph, events, line,
     near_bifurcation, runs,
 };
 use super::pins::{emptier_corner, pin_digit, pin_values};
@@ -241,11 +241,13 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             xy.1 = xy.1.log10();
         }
     }
-    let ltv_dashes: Vec<_> = ltv.iter().flat_map(|l| dashes(l, stride.max(2))).collect();
+    // dashed curves as one scatter of dots each: a dataset per dash would
+    // cost a canvas layer each, up to 10× the frame (BENCHMARKS.md)
+    let ltv_dashes: Vec<_> = ltv.iter().map(|l| dash_dots(l, stride.max(2))).collect();
     let unstable_dashes: Vec<_> = branch_runs
         .iter()
         .filter(|(stable, _)| !stable)
-        .flat_map(|(_, r)| dashes(r, 2))
+        .map(|(_, r)| dash_dots(r, 2))
         .collect();
     // each pin's digit along its curve, about every twelfth cell
     let pin_marks: Vec<(usize, Vec<(f64, f64)>)> = pins
@@ -298,6 +300,13 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .marker(marker)
             .style(style)
     };
+    let dots = |data, style: Style| {
+        Dataset::default()
+            .data(data)
+            .graph_type(GraphType::Scatter)
+            .marker(marker)
+            .style(style)
+    };
     let scatter = |data, glyph: char, style: Style| {
         Dataset::default()
             .data(data)
@@ -316,11 +325,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             set
         }
     }));
-    sets.extend(ltv_dashes.iter().map(|l| line_set(l, theme.ltv)));
+    sets.extend(ltv_dashes.iter().map(|l| dots(l, theme.ltv)));
     sets.extend(
         unstable_dashes
             .iter()
-            .map(|l| line_set(l, theme.branch_unstable)),
+            .map(|l| dots(l, theme.branch_unstable)),
     );
     sets.extend(
         branch_runs
@@ -329,8 +338,6 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .map(|(_, r)| line_set(r, theme.branch)),
     );
     // without colour the down sweep is dashed, so the two stay apart
-    // (one scatter of the dashes' dots: a dataset per dash would cost a
-    // canvas layer each, 5× the frame; see BENCHMARKS.md)
     let down_dashes: Vec<_> = main
         .iter()
         .filter(|(d, _)| theme.mono && *d == Direction::Down)
@@ -341,13 +348,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .filter(|(d, _)| !(theme.mono && *d == Direction::Down))
             .map(|(d, l)| line_set(l, theme.sweep(*d))),
     );
-    sets.extend(down_dashes.iter().map(|l| {
-        Dataset::default()
-            .data(l)
-            .graph_type(GraphType::Scatter)
-            .marker(marker)
-            .style(theme.down)
-    }));
+    sets.extend(down_dashes.iter().map(|l| dots(l, theme.down)));
     sets.extend(
         pin_marks
             .iter()

@@ -64,15 +64,6 @@ pub fn class_points(
     out
 }
 
-/// A polyline cut into dashes of `dash` points with gaps as long.
-pub fn dashes(pts: &[(f64, f64)], dash: usize) -> Vec<Vec<(f64, f64)>> {
-    pts.windows(2)
-        .enumerate()
-        .filter(|(i, _)| (i / dash).is_multiple_of(2))
-        .map(|(_, w)| w.to_vec())
-        .collect()
-}
-
 /// Dashes of `dash` segments with gaps twice as long, as dots in one list:
 /// each "on" segment sampled at 16 points, close enough that braille draws
 /// them as a line (dots spill into the gaps' cells, hence the longer gaps).
