@@ -1,4 +1,6 @@
 //! Running the real binary from the command-line tests.
+// (each test file uses a part of it)
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 use std::process::Command;
