@@ -369,3 +369,31 @@ fn the_worker_fills_the_map_in_the_order_asked_with_the_rows_of_the_core() {
     assert!(done);
     assert_eq!(rows, order);
 }
+
+/// A large panel gets a map of as many rows as it shows half-block cells
+/// (within 32 and 128), so every cell is a row of its own; a small one the
+/// 32 rows at least.
+#[test]
+fn a_large_panel_gets_as_many_rows_as_it_has_half_cells() {
+    for (w, h) in [(80, 24), (200, 60)] {
+        let mut app = App::load("table1-heavy").unwrap();
+        app.restart();
+        let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+        t.draw(|f| ui::draw(f, &app, &Theme::color())).unwrap();
+        let (plot, _) = app.hits.chart.get().expect("the chart was drawn");
+        select(&mut app, Row::Param(ParamId::Rk));
+        let job = map_job(&app.update(Action::Map)).unwrap().clone();
+        let want = (2 * plot.height as usize).clamp(MAP_ROWS, 128);
+        assert_eq!(job.map.y.len(), want, "{w}×{h}");
+        assert_eq!(job.order.len(), want, "every row solved once");
+        if h == 60 {
+            assert!(want > MAP_ROWS, "{w}×{h}: {want}");
+        }
+        // the range's ends stay rows, and a restore keeps the row count
+        assert!((job.map.y.value(want - 1) - job.map.y.to).abs() < 1e-12);
+        select(&mut app, Row::MapFrom);
+        app.update(Action::Right);
+        app.update(Action::Restore);
+        assert_eq!(app.setup.map.unwrap().rows, want);
+    }
+}

@@ -95,7 +95,9 @@ impl App {
             return Vec::new();
         };
         let mut next = self.setup.clone();
-        next.map = Some(MapRange::around(param, self.setup.params.get(param)));
+        // as many rows as the chart's panel shows half-block cells
+        let cells = self.hits.chart.get().map(|(r, _)| 2 * r.height as usize);
+        next.map = Some(MapRange::around(param, self.setup.params.get(param)).fitted(cells));
         if let Err(e) = rows::check(&next) {
             self.error(format!("no map of {}: {e}", param.spec().label));
             return Vec::new();

@@ -368,9 +368,10 @@ impl Row {
             Row::Metric => out.metric = original.metric,
             // the default range around the value
             Row::MapFrom | Row::MapTo => {
-                out.map = s
-                    .map
-                    .map(|m| MapRange::around(m.param, s.params.get(m.param)))
+                out.map = s.map.map(|m| MapRange {
+                    rows: m.rows,
+                    ..MapRange::around(m.param, s.params.get(m.param))
+                })
             }
         }
         out

@@ -4,8 +4,11 @@ use super::tidy;
 use hypoid_core::map::Axis;
 use hypoid_core::{Bound, ParamId};
 
-/// Rows of the explorer's map.
+/// Rows of the explorer's map: at least these, more where its panel has
+/// the cells to show them (two half-block cells a character row).
 pub const MAP_ROWS: usize = 32;
+/// The most rows a map gets from a large panel.
+pub const MAP_ROWS_MAX: usize = 128;
 
 /// The y axis of the explorer's map: a parameter over a range.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,6 +16,8 @@ pub struct MapRange {
     pub param: ParamId,
     pub from: f64,
     pub to: f64,
+    /// How many values of the parameter, both ends included.
+    pub rows: usize,
 }
 
 impl MapRange {
@@ -31,16 +36,23 @@ impl MapRange {
             param,
             from: tidy(from),
             to: tidy(to),
+            rows: MAP_ROWS,
         }
     }
 
-    /// The rows' values: `MAP_ROWS` of them, both ends included.
+    /// As many rows as `cells` half-block cells show, within the bounds.
+    pub fn fitted(self, cells: Option<usize>) -> MapRange {
+        let rows = cells.map_or(MAP_ROWS, |c| c.clamp(MAP_ROWS, MAP_ROWS_MAX));
+        MapRange { rows, ..self }
+    }
+
+    /// The rows' values: `rows` of them, both ends included.
     pub fn axis(&self) -> Axis {
         Axis {
             param: self.param,
             from: self.from,
             to: self.to,
-            step: (self.to - self.from) / (MAP_ROWS - 1) as f64,
+            step: (self.to - self.from) / (self.rows.max(2) - 1) as f64,
         }
     }
 }
