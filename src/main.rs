@@ -93,7 +93,12 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     }
     // Check the preset before the terminal is taken over, so that a bad one
     // is reported like everywhere else: file:line:col, exit code 2.
-    hypoid_core::Preset::load(&cfg.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    hypoid_core::Preset::load(&cfg.preset).map_err(|e| {
+        CliError::Input(match config::preset_origin(t, file.as_deref()) {
+            Some(from) => format!("{from}: {e}"),
+            None => e.to_string(),
+        })
+    })?;
     match hypoid::tui::run(cfg).map_err(CliError::Other)? {
         // ended by a signal, the terminal restored and the workers stopped
         Some(signal) => std::process::exit(128 + signal),

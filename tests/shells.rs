@@ -101,4 +101,13 @@ fn the_config_file_sets_defaults_flags_override_it_and_a_bad_one_says_where() {
         err.contains("config.ron:3:3") && err.contains("colour"),
         "{err}"
     );
+    // a preset the file names that is not there: the message says where
+    std::fs::write(&file, "(\n  preset: \"no-such\",\n)\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_hypoid"))
+        .env("XDG_CONFIG_HOME", &home)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("config.ron: preset: no-such"), "{err}");
 }

@@ -134,13 +134,31 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
     };
     let origin = path.display().to_string();
     let text = hypoid_core::preset::read_text(path, &origin).map_err(|e| e.to_string())?;
-    ron::Options::default()
+    let cfg: Config = ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
         .from_str(&text)
         .map_err(|e| {
             let at = e.span.start;
             format!("{origin}:{}:{}: {}", at.line, at.col, e.code)
-        })
+        })?;
+    // the bounds the flag has (a preset is checked where it is loaded)
+    if !(1..=240).contains(&cfg.fps) {
+        let (line, col) = hypoid_core::preset::value_position(&text, &["fps"]).unwrap_or((1, 1));
+        return Err(format!(
+            "{origin}:{line}:{col}: fps = {}: must be 1 to 240",
+            cfg.fps
+        ));
+    }
+    Ok(cfg)
+}
+
+/// The config file, where the preset to open was named there (not by
+/// `--preset`), so that a message about the preset can say so.
+pub fn preset_origin(o: &TuiOptions, file: Option<&std::path::Path>) -> Option<String> {
+    match (&o.preset, file.filter(|f| f.exists())) {
+        (None, Some(f)) => Some(format!("{}: preset", f.display())),
+        _ => None,
+    }
 }
 
 #[cfg(test)]
@@ -201,6 +219,12 @@ mod tests {
         std::fs::write(&f, "(\n  fps: 10,\n  colour: true,\n)\n").unwrap();
         let e = load(Some(&f)).unwrap_err();
         assert!(e.contains("config.ron:3:3") && e.contains("colour"), "{e}");
+        std::fs::write(&f, "(\n  mouse: true,\n  fps: 0,\n)\n").unwrap();
+        let e = load(Some(&f)).unwrap_err();
+        assert!(
+            e.contains("config.ron:3:8: fps = 0: must be 1 to 240"),
+            "{e}"
+        );
         assert_eq!(load(Some(&dir.join("none.ron"))), Ok(Config::default()));
         std::fs::remove_dir_all(&dir).unwrap();
     }

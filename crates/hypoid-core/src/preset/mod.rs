@@ -5,6 +5,7 @@ mod locate;
 mod read;
 pub mod table;
 
+pub use locate::value_position;
 pub use read::{MAX_PRESET_BYTES, decode, read_text};
 
 use crate::model::Params;
