@@ -216,6 +216,9 @@ mod tests {
         };
         std::fs::write(&f, c.to_ron()).unwrap();
         assert_eq!(load(Some(&f)), Ok(c));
+        // what --print-config prints reads back, `ascii: None` too
+        std::fs::write(&f, Config::default().to_ron()).unwrap();
+        assert_eq!(load(Some(&f)), Ok(Config::default()));
         std::fs::write(&f, "(\n  fps: 10,\n  colour: true,\n)\n").unwrap();
         let e = load(Some(&f)).unwrap_err();
         assert!(e.contains("config.ron:3:3") && e.contains("colour"), "{e}");
