@@ -385,8 +385,12 @@ impl App {
     }
 
     fn nudge(&mut self, dir: i32) -> Vec<Effect> {
-        let row = self.row();
-        match row.nudge(&self.setup, dir, self.step()) {
+        self.nudge_row(self.row(), dir, self.step())
+    }
+
+    /// `row` moved by `dir` steps of `step`, said and applied, or refused.
+    fn nudge_row(&mut self, row: Row, dir: i32, step: f64) -> Vec<Effect> {
+        match row.nudge(&self.setup, dir, step) {
             Ok(next) => {
                 self.info(row.message(&next));
                 self.apply(row, next)

@@ -81,15 +81,6 @@ impl App {
 
     /// The next metric on the chart's y axis, as the `plot` row's → does.
     pub(super) fn next_metric(&mut self) -> Vec<Effect> {
-        match Row::Metric.nudge(&self.setup, 1, 1.0) {
-            Ok(next) => {
-                self.info(Row::Metric.message(&next));
-                self.apply(Row::Metric, next)
-            }
-            Err(e) => {
-                self.error(format!("refused: {e}"));
-                Vec::new()
-            }
-        }
+        self.nudge_row(Row::Metric, 1, 1.0)
     }
 }
