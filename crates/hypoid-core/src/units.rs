@@ -205,6 +205,11 @@ impl Scales {
     pub fn seconds(&self, t: f64) -> f64 {
         t / self.omega_n
     }
+
+    /// A velocity p' [m/s]: dp/dt = ṽ b ωn.
+    pub fn metres_per_second(&self, v: f64) -> f64 {
+        v * self.length * self.omega_n
+    }
 }
 
 #[cfg(test)]

@@ -105,7 +105,7 @@ fn in_si(tr: &Trace, s: &hypoid_core::units::Scales) -> Trace {
         d: s.micrometres(tr.d),
         t: tr.t.clone(),
         p: tr.p.iter().map(|&p| s.micrometres(p)).collect(),
-        v: tr.v.iter().map(|&v| v * s.length * s.omega_n).collect(),
+        v: tr.v.iter().map(|&v| s.metres_per_second(v)).collect(),
         f: tr.f.iter().map(|&f| s.newtons(f)).collect(),
     }
 }

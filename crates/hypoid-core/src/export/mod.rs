@@ -201,8 +201,7 @@ impl Serialize for TraceRow<'_> {
         if let Some(u) = self.units {
             s.serialize_field("t_s", &u.seconds(x.t))?;
             s.serialize_field("p_um", &u.micrometres(x.p))?;
-            // dp/dt = ṽ b ωn
-            s.serialize_field("v_m_s", &(x.v * u.length * u.omega_n))?;
+            s.serialize_field("v_m_s", &u.metres_per_second(x.v))?;
             s.serialize_field("f_n", &u.newtons(x.f))?;
         }
         s.end()
