@@ -118,18 +118,15 @@ fn corner(buf: &ratatui::buffer::Buffer, chart: ratatui::layout::Rect) -> Option
 /// Draws the x labels of a chart rendered into `chart` (an area whose last
 /// row is the axis line), one row below it, each centred on the column its
 /// value is drawn at: ratatui left-aligns them in equal slots instead, so
-/// that "1.75" stood at ω ≈ 1.59. The plot's left edge is found where the
-/// chart drew the axis corner.
+/// that "1.75" stood at ω ≈ 1.59. The plot's left edge is the axis corner
+/// the chart drew (`corner`).
 fn x_labels(
     buf: &mut ratatui::buffer::Buffer,
-    chart: ratatui::layout::Rect,
+    (chart, (corner, axis_y)): (ratatui::layout::Rect, (u16, u16)),
     (lo, hi): (f64, f64),
     ticks_max: usize,
     style: Style,
 ) {
-    let Some((corner, axis_y)) = corner(buf, chart) else {
-        return;
-    };
     let row_y = axis_y + 1;
     if row_y >= buf.area.y + buf.area.height {
         return;
@@ -167,14 +164,11 @@ fn blank_y_labels(lo: f64, hi: f64, ticks_max: usize) -> Vec<Line<'static>> {
 /// drawn at.
 fn y_labels(
     buf: &mut ratatui::buffer::Buffer,
-    chart: ratatui::layout::Rect,
+    (chart, (corner, axis_y)): (ratatui::layout::Rect, (u16, u16)),
     (lo, hi): (f64, f64),
     ticks_max: usize,
     style: Style,
 ) {
-    let Some((corner, axis_y)) = corner(buf, chart) else {
-        return;
-    };
     if axis_y <= chart.y || hi <= lo {
         return;
     }
@@ -237,9 +231,22 @@ pub fn render_chart(
         inner.width,
         inner.height.saturating_sub(1),
     );
-    x_labels(frame.buffer_mut(), plot, x.bounds(), x.ticks, style);
-    y_labels(frame.buffer_mut(), plot, y.bounds(), y.ticks, style);
+    // (the corner the chart drew places both axes' labels and the data)
     let (cx, cy) = corner(frame.buffer_mut(), plot)?;
+    x_labels(
+        frame.buffer_mut(),
+        (plot, (cx, cy)),
+        x.bounds(),
+        x.ticks,
+        style,
+    );
+    y_labels(
+        frame.buffer_mut(),
+        (plot, (cx, cy)),
+        (y_lo, y_hi),
+        y.ticks,
+        style,
+    );
     let data = ratatui::layout::Rect::new(
         cx + 1,
         plot.y,
