@@ -100,17 +100,7 @@ fn the_explorer_runs_in_a_terminal_and_quits_cleanly() {
     s.send("?");
     s.wait_for("help to close", |t| !t.contains("Esc closes)"));
 
-    s.send("q");
-    let deadline = Instant::now() + Duration::from_secs(10);
-    let status = loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            break st;
-        }
-        assert!(Instant::now() < deadline, "still running after q");
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    assert!(status.success(), "exit status {status:?}");
-    s.assert_restored("q");
+    s.quit(&mut child, "q");
 }
 
 /// A session of the explorer in a pseudo-terminal, with its child process.
@@ -191,15 +181,8 @@ fn every_ending_signal_restores_the_terminal() {
             .status()
             .unwrap();
         assert!(sent.success());
-        let deadline = Instant::now() + Duration::from_secs(10);
-        let status = loop {
-            if let Some(st) = child.try_wait().unwrap() {
-                break st;
-            }
-            assert!(Instant::now() < deadline, "SIG{name}: still running");
-            std::thread::sleep(Duration::from_millis(50));
-        };
-        assert_eq!(status.exit_code(), 128 + number, "SIG{name}");
+        let what = format!("SIG{name}");
+        assert_eq!(wait_exit(&mut child, &what), 128 + number, "{what}");
         s.assert_restored(&format!("SIG{name}"));
     }
 }
