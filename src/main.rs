@@ -147,6 +147,9 @@ fn end_cleanly_on_signals() {
         .spawn(move || {
             if let Some(s) = signals.forever().next() {
                 hypoid_core::export::remove_current_temporary();
+                if let Some(note) = hypoid::map::interrupted_note() {
+                    hypoid::out::stderr(&note);
+                }
                 std::process::exit(128 + s);
             }
         });

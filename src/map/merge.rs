@@ -3,9 +3,8 @@
 
 use crate::cli::{CliError, emit_with};
 use clap::Args;
-use hypoid_core::map::{Layout, SHARD_LINE, plan_merge, read_layout};
-use std::fs::File;
-use std::io::{self, BufReader, Read, Seek, SeekFrom, Write};
+use hypoid_core::map::{Layout, SHARD_LINE, plan_merge};
+use std::io::{self, Read, Seek, SeekFrom, Write};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -22,11 +21,8 @@ pub struct MergeCmd {
 pub fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
     let names: Vec<String> = cmd.shards.iter().map(|p| p.display().to_string()).collect();
     let mut layouts: Vec<Layout> = Vec::new();
-    for (p, name) in cmd.shards.iter().zip(&names) {
-        let f = File::open(p).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
-        let l =
-            read_layout(BufReader::new(f)).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
-        layouts.push(l);
+    for p in &cmd.shards {
+        layouts.push(super::read::layout(p).map_err(CliError::Input)?.0);
     }
     let pieces = plan_merge(&names, &layouts).map_err(CliError::Input)?;
     let first = &layouts[0];
@@ -41,7 +37,7 @@ pub fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
         w.write_all(head.as_bytes())?;
         let mut files = Vec::new();
         for p in &cmd.shards {
-            files.push(File::open(p)?);
+            files.push(super::read::open(p).map_err(io::Error::other)?.0);
         }
         for piece in &pieces {
             let f = &mut files[piece.file];

@@ -3,9 +3,11 @@
 
 mod merge;
 pub(crate) mod pool;
+mod read;
 mod sink;
 
 pub use merge::{MergeCmd, run_merge};
+pub use sink::interrupted_note;
 
 use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, Units, load_case, settings};
 use clap::{Args, ValueEnum};

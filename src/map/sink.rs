@@ -3,16 +3,41 @@
 
 use crate::cli::CliError;
 use hypoid_core::export::{PartialFile, partial_paths};
-use hypoid_core::map::{Layout, read_layout, resume_point};
+use hypoid_core::map::{Layout, resume_point};
 use std::fs::{self, File};
-use std::io::{BufReader, ErrorKind, Write};
+use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 pub enum Sink {
     Stdout,
     /// A character device or a FIFO, written in place.
     Device(File),
     File(PartialFile),
+}
+
+/// The `.partial` a run is writing, for a signal's note (the one piece of
+/// process-wide state here: a process writes one map).
+static WRITING: Mutex<Option<PathBuf>> = Mutex::new(None);
+
+fn writing(partial: Option<&Path>) {
+    *WRITING.lock().unwrap_or_else(|e| e.into_inner()) = partial.map(Path::to_path_buf);
+}
+
+/// What is kept of an interrupted run, and how to go on.
+fn resumable(partial: &Path) -> String {
+    format!(
+        "the rows done are kept in {}: the same command with --resume continues it",
+        partial.display()
+    )
+}
+
+/// For a handler of SIGTERM or SIGINT: the note to print, if a map is
+/// being written to a file.
+pub fn interrupted_note() -> Option<String> {
+    let w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
+    w.as_deref()
+        .map(|p| format!("hypoid map: stopped; {}", resumable(p)))
 }
 
 /// Whether the reader is still there.
@@ -65,20 +90,29 @@ impl Sink {
                 .write_all(text.as_bytes())
                 .map(|_| Flow::Go)
                 .map_err(|e| CliError::Other(format!("cannot write the output device: {e}"))),
-            Sink::File(p) => p
-                .append(text)
-                .map(|_| Flow::Go)
-                .map_err(|e| CliError::Other(format!("cannot write the map: {e}"))),
+            Sink::File(p) => p.append(text).map(|_| Flow::Go).map_err(|e| {
+                CliError::Other(format!(
+                    "cannot write the map: {e}; {}",
+                    resumable(p.partial())
+                ))
+            }),
         }
     }
 
     /// Renames a file's `.partial` over it; the path written, if a file.
     pub fn finish(self) -> Result<Option<PathBuf>, CliError> {
         match self {
-            Sink::File(p) => p
-                .finish()
-                .map(Some)
-                .map_err(|e| CliError::Other(format!("cannot finish the map: {e}"))),
+            Sink::File(p) => {
+                let partial = p.partial().to_path_buf();
+                let done = p.finish().map(Some).map_err(|e| {
+                    CliError::Other(format!(
+                        "cannot finish the map: {e}; {}",
+                        resumable(&partial)
+                    ))
+                });
+                writing(None);
+                done
+            }
             Sink::Device(mut f) => f
                 .flush()
                 .map(|_| None)
@@ -88,10 +122,10 @@ impl Sink {
     }
 }
 
+/// A map file's layout; `None` where nothing is there.
 fn layout_of(path: &Path) -> Option<Result<(Layout, u64), String>> {
-    let f = File::open(path).ok()?;
-    let len = f.metadata().map(|m| m.len()).unwrap_or(0);
-    Some(read_layout(BufReader::new(f)).map(|l| (l, len)))
+    fs::symlink_metadata(path).ok()?;
+    Some(super::read::layout(path))
 }
 
 /// What a run to a regular file starts from.
@@ -113,6 +147,8 @@ pub fn open_file(
     rows: &[usize],
 ) -> Result<Start, CliError> {
     let (target, partial) = partial_paths(path).map_err(|e| other(path, e))?;
+    // before anything is read: a second run of the same -o is refused
+    let lock = PartialFile::lock(&target).map_err(|e| other(path, e))?;
     let show = |p: &Path| p.display().to_string();
     if resume {
         if let Some(Ok((l, len))) = layout_of(&target)
@@ -124,11 +160,10 @@ pub fn open_file(
         }
         match layout_of(&partial) {
             // killed before the column names were written: nothing to keep
-            Some(Err(_)) if fs::read(&partial).is_ok_and(|b| head.as_bytes().starts_with(&b)) => {}
+            Some(Err(_)) if super::read::is_start_of(&partial, head) => {}
             Some(Err(e)) => {
                 return Err(CliError::Input(format!(
-                    "--resume: {} is not a map this run can continue: {e}",
-                    show(&partial)
+                    "--resume: {e}: not a map this run can continue; remove it, or drop --resume to start over"
                 )));
             }
             Some(Ok((l, _))) => {
@@ -143,7 +178,8 @@ pub fn open_file(
                     show(&partial),
                     rows.len()
                 ));
-                let f = PartialFile::resume(&target, keep).map_err(|e| other(&partial, e))?;
+                let f = PartialFile::resume(&target, keep, lock).map_err(|e| other(&partial, e))?;
+                writing(Some(f.partial()));
                 return Ok(Start::From(Sink::File(f), done, true));
             }
             None => crate::out::stderr(&format!(
@@ -157,6 +193,7 @@ pub fn open_file(
             show(&partial)
         ));
     }
-    let f = PartialFile::create(&target).map_err(|e| other(&partial, e))?;
+    let f = PartialFile::create(&target, lock).map_err(|e| other(&partial, e))?;
+    writing(Some(f.partial()));
     Ok(Start::From(Sink::File(f), 0, false))
 }

@@ -133,7 +133,8 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
         return Ok(Config::default());
     };
     let origin = path.display().to_string();
-    let text = hypoid_core::preset::read_text(path, &origin).map_err(|e| e.to_string())?;
+    let text = hypoid_core::preset::read_text(path, &origin, hypoid_core::input::Kind::Config)
+        .map_err(|e| e.to_string())?;
     let cfg: Config = ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
         .from_str(&text)

@@ -32,6 +32,7 @@ pub mod units;
 mod violation;
 
 pub mod export;
+pub mod input;
 pub mod map;
 pub mod preset;
 

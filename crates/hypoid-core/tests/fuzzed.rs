@@ -39,3 +39,10 @@ fn every_kept_set_input_holds() {
     });
     assert!(n >= 400);
 }
+
+#[test]
+fn every_kept_map_input_holds() {
+    // shards, whole and partial maps, and ones tampered with, then what
+    // fuzzing kept
+    assert!(each("map", checks::map_bytes) >= 8);
+}

@@ -13,6 +13,7 @@ use serde::ser::{Serialize, SerializeStruct, Serializer};
 pub(crate) use si::{SI_FIELDS, si_fields};
 use std::io::Write;
 
+mod lock;
 mod meta;
 mod partial;
 mod si;
@@ -22,7 +23,8 @@ pub use meta::Meta;
 
 pub use partial::{PartialFile, partial_paths};
 
-pub use write::{atomic_write, atomic_write_with, remove_current_temporary};
+pub use lock::{Lock, lock, lock_path};
+pub use write::{atomic_write, atomic_write_with, remove_current_temporary, writable};
 
 /// One output row: a point of one sweep direction. The header is this row's
 /// serialized field names, one column per [`Metric`] among them, so a new

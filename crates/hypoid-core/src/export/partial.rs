@@ -3,8 +3,11 @@
 //! half-written, and a run that is killed leaves its whole pieces in the
 //! `.partial` file for `--resume` to keep. Each piece is one `write` of its
 //! whole text, so a kill leaves at most the last piece cut short, which the
-//! reader of the file recognizes and cuts off.
+//! reader of the file recognizes and cuts off. The writer holds the
+//! target's lock (see [`super::lock`]) from before it reads the `.partial`
+//! until the rename, so two runs never write one file.
 
+use super::lock::Lock;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
@@ -13,6 +16,7 @@ pub struct PartialFile {
     target: PathBuf,
     partial: PathBuf,
     file: File,
+    _lock: Lock,
 }
 
 /// The file written (a link's target) and its `.partial` beside it.
@@ -30,19 +34,30 @@ pub fn partial_paths(target: &Path) -> io::Result<(PathBuf, PathBuf)> {
 }
 
 impl PartialFile {
+    /// Takes the target's lock and checks that the user could write both
+    /// the target and its `.partial`: what a run does before it reads or
+    /// writes either.
+    pub fn lock(target: &Path) -> io::Result<Lock> {
+        let (target, partial) = partial_paths(target)?;
+        super::write::writable(&target)?;
+        super::write::writable(&partial)?;
+        super::lock::lock(&target)
+    }
+
     /// Starts afresh: an earlier `.partial` is emptied.
-    pub fn create(target: &Path) -> io::Result<PartialFile> {
+    pub fn create(target: &Path, lock: Lock) -> io::Result<PartialFile> {
         let (target, partial) = partial_paths(target)?;
         let file = File::create(&partial)?;
         Ok(PartialFile {
             target,
             partial,
             file,
+            _lock: lock,
         })
     }
 
     /// Continues an earlier `.partial`, cut to its first `keep` bytes.
-    pub fn resume(target: &Path, keep: u64) -> io::Result<PartialFile> {
+    pub fn resume(target: &Path, keep: u64, lock: Lock) -> io::Result<PartialFile> {
         let (target, partial) = partial_paths(target)?;
         let mut file = OpenOptions::new().write(true).open(&partial)?;
         file.set_len(keep)?;
@@ -51,7 +66,13 @@ impl PartialFile {
             target,
             partial,
             file,
+            _lock: lock,
         })
+    }
+
+    /// The `.partial` file being written.
+    pub fn partial(&self) -> &Path {
+        &self.partial
     }
 
     /// Appends one whole piece.
@@ -87,7 +108,7 @@ mod tests {
         fs::create_dir_all(&d).unwrap();
         let target = d.join("map.csv");
         fs::write(&target, "old map").unwrap();
-        let mut p = PartialFile::create(&target).unwrap();
+        let mut p = PartialFile::create(&target, PartialFile::lock(&target).unwrap()).unwrap();
         p.append("row 1\n").unwrap();
         p.append("row 2, cut sh").unwrap();
         drop(p);
@@ -98,7 +119,7 @@ mod tests {
             fs::read_to_string(&partial).unwrap(),
             "row 1\nrow 2, cut sh"
         );
-        let mut p = PartialFile::resume(&target, 6).unwrap();
+        let mut p = PartialFile::resume(&target, 6, PartialFile::lock(&target).unwrap()).unwrap();
         p.append("row 2\n").unwrap();
         p.finish().unwrap();
         assert_eq!(fs::read_to_string(&target).unwrap(), "row 1\nrow 2\n");

@@ -6,7 +6,9 @@
 //! written and the link stays. Anything else (`/dev/null`, a FIFO, a
 //! terminal) is written in place: renaming over a device would replace it.
 //! Temporary files a killed writer left are removed by the next write to the
-//! same target.
+//! same target. A file the user could not write with the shell's `>` is
+//! refused, not replaced; and one writer at a time holds a target (see
+//! [`super::lock`]).
 
 use std::fs;
 use std::io::{self, Write};
@@ -58,6 +60,16 @@ fn remove_stale(dir: &Path, name: &str) {
     }
 }
 
+/// Refuses a regular file the user could not open for writing, as the
+/// shell's `>` would (a file that does not exist yet is writable if its
+/// folder is, which creating the temporary checks).
+pub fn writable(path: &Path) -> io::Result<()> {
+    match fs::metadata(path) {
+        Ok(m) if m.is_file() => fs::OpenOptions::new().write(true).open(path).map(drop),
+        _ => Ok(()),
+    }
+}
+
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
     atomic_write_with(path, |w| w.write_all(bytes))
 }
@@ -83,6 +95,9 @@ pub fn atomic_write_with(
         let mut f = io::BufWriter::new(fs::OpenOptions::new().write(true).open(&target)?);
         return fill(&mut f).and_then(|_| f.flush());
     }
+    writable(&target)?;
+    // held until the rename: a second writer is refused, not interleaved
+    let _lock = super::lock::lock(&target)?;
     let dir = match target.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),

@@ -1,7 +1,9 @@
 //! A map's CSV: the text of a row, and reading back which rows a file holds.
 
+use super::check::RowCheck;
 use super::{Axis, Map, parse_range};
 use crate::export::{POINT_FIELDS, point_fields};
+use crate::input::MAX_MAP_LINE;
 use crate::integrate::{State, Work};
 use crate::model::Mode;
 use crate::param::ParamId;
@@ -9,7 +11,7 @@ use crate::sweep::{
     Direction, Grid, Impact, Metrics, SolvedBy, Status, SweepPoint, grid::MAX_POINTS,
 };
 use serde::ser::{Serialize, SerializeStruct, Serializer};
-use std::io::BufRead;
+use std::io::{BufRead, Read};
 
 /// One line of a map: the y value, a point's `sweep` columns, and whether
 /// the two sweeps differ at its ω.
@@ -190,26 +192,62 @@ fn axes(meta: &[String]) -> Result<(Axis, Grid), String> {
     Ok((axis, grid))
 }
 
+/// Why a file is not a map that can be kept, at its line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LayoutError {
+    /// 1-based.
+    pub line: usize,
+    pub message: String,
+}
+
+impl std::fmt::Display for LayoutError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "line {}: {}", self.line, self.message)
+    }
+}
+
+/// One line into `buf`, at most [`MAX_MAP_LINE`] bytes: a file without line
+/// ends (`/dev/zero` copied to a file) cannot fill the memory.
+fn read_line(r: &mut impl BufRead, buf: &mut Vec<u8>, line: usize) -> Result<usize, LayoutError> {
+    buf.clear();
+    let n = r
+        .by_ref()
+        .take(MAX_MAP_LINE as u64 + 1)
+        .read_until(b'\n', buf)
+        .map_err(|e| LayoutError {
+            line,
+            message: e.to_string(),
+        })?;
+    if n > MAX_MAP_LINE {
+        return Err(LayoutError {
+            line,
+            message: format!("longer than {MAX_MAP_LINE} bytes: not a line of a map"),
+        });
+    }
+    Ok(n)
+}
+
 /// Reads a map file: its `#` lines, its header and the byte span of every
 /// whole row; a row cut short at the end (a killed writer) is `partial`.
-/// A file that is not a map, or a row short of lines in the middle, is an
-/// error naming the line.
-pub fn read_layout(mut r: impl BufRead) -> Result<Layout, String> {
+/// A file that is not a map, a row short of lines in the middle, or a line
+/// that does not belong where it stands (another ω, an extra column, a
+/// status that is none) is an error at that line.
+pub fn read_layout(mut r: impl BufRead) -> Result<Layout, LayoutError> {
     let mut buf = Vec::new();
     let mut at = 0u64;
     let mut line_no = 0usize;
     let mut meta = Vec::new();
+    let fail = |line: usize, message: String| LayoutError { line, message };
     // the `#` lines and the header: whole lines only
     let header = loop {
-        buf.clear();
-        let n = r.read_until(b'\n', &mut buf).map_err(|e| e.to_string())?;
         line_no += 1;
+        let n = read_line(&mut r, &mut buf, line_no)?;
         if n == 0 || buf.last() != Some(&b'\n') {
-            return Err(format!("line {line_no}: ends before the column names"));
+            return Err(fail(line_no, "ends before the column names".into()));
         }
         at += n as u64;
         let text = std::str::from_utf8(&buf)
-            .map_err(|_| format!("line {line_no}: not UTF-8 text"))?
+            .map_err(|_| fail(line_no, "not UTF-8 text".into()))?
             .to_string();
         match text.strip_suffix('\n') {
             Some(l) if l.starts_with('#') => meta.push(l.to_string()),
@@ -221,17 +259,20 @@ pub fn read_layout(mut r: impl BufRead) -> Result<Layout, String> {
         .first()
         .is_some_and(|l| l.starts_with("# hypoid ") && l.ends_with(" map"))
     {
-        return Err("line 1: not a hypoid map (no `# hypoid … map` line)".into());
+        return Err(fail(
+            1,
+            "not a hypoid map (no `# hypoid … map` line)".into(),
+        ));
     }
-    let (axis, grid) = axes(&meta).map_err(|e| format!("not a readable map: {e}"))?;
-    let per_row = 2 * grid.len();
+    let (axis, grid) = axes(&meta).map_err(|e| fail(1, format!("not a readable map: {e}")))?;
+    let check = RowCheck::new(&header, axis, &grid);
+    let per_row = check.per_row();
     let mut rows = Vec::new();
     let mut open: Option<(String, Span)> = None;
     let mut complete = at;
     let mut last_whole = true;
     loop {
-        buf.clear();
-        let n = r.read_until(b'\n', &mut buf).map_err(|e| e.to_string())?;
+        let n = read_line(&mut r, &mut buf, line_no + 1)?;
         if n == 0 {
             break;
         }
@@ -241,20 +282,22 @@ pub fn read_layout(mut r: impl BufRead) -> Result<Layout, String> {
         let first = buf.split(|&b| b == b',').next().unwrap_or(&[]);
         let key = String::from_utf8_lossy(first).into_owned();
         let y = key.parse::<f64>().map_err(|_| {
-            format!(
-                "line {line_no}: `{key}` is not a value of {}",
-                axis.param.name()
+            fail(
+                line_no,
+                format!("`{key}` is not a value of {}", axis.param.name()),
             )
         })?;
         let same = matches!(&open, Some((k, s)) if *k == key && s.lines < per_row);
         if !same {
             if let Some((k, s)) = open.take() {
                 if s.lines < per_row {
-                    return Err(format!(
-                        "line {}: the row {} = {k} has {} of its {per_row} lines",
+                    return Err(fail(
                         line_no - 1,
-                        axis.param.name(),
-                        s.lines
+                        format!(
+                            "the row {} = {k} has {} of its {per_row} lines",
+                            axis.param.name(),
+                            s.lines
+                        ),
                     ));
                 }
                 rows.push(s);
@@ -269,6 +312,13 @@ pub fn read_layout(mut r: impl BufRead) -> Result<Layout, String> {
                     lines: 0,
                 },
             ));
+        }
+        if whole {
+            // (a last line cut short is an interrupted write, cut off anyway)
+            let k = open.as_ref().map_or(0, |(_, s)| s.lines);
+            let text =
+                std::str::from_utf8(&buf).map_err(|_| fail(line_no, "not UTF-8 text".into()))?;
+            check.check(text, k).map_err(|m| fail(line_no, m))?;
         }
         at += n as u64;
         if let Some((_, s)) = &mut open {

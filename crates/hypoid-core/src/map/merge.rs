@@ -1,7 +1,7 @@
 //! Which rows of which files make a whole map: the checks of `merge` and
 //! `--resume`, on the layouts of the files (no numerics, no I/O).
 
-use super::{Layout, SHARD_LINE, Span};
+use super::{Layout, SHARD_LINE, Shard, Span};
 
 /// Bytes `start..end` of file `file`: one row of the merged map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -16,25 +16,137 @@ fn shared(meta: &[String]) -> Vec<&String> {
     meta.iter().filter(|l| !l.starts_with(SHARD_LINE)).collect()
 }
 
-/// The first line where two files' `#` lines differ, for the message.
+/// The first line where two files' `#` lines differ, for the message: the
+/// key that differs and both values where the lines are JSON objects
+/// (`# settings: {...}`), else both lines, cut.
 fn first_difference(a: &[&String], b: &[&String]) -> String {
     let n = a.len().max(b.len());
     for i in 0..n {
         let (x, y) = (a.get(i), b.get(i));
         if x != y {
-            let show = |l: Option<&&String>| {
-                l.map_or("(nothing)".to_string(), |l| {
-                    let mut t: String = l.chars().take(100).collect();
-                    if l.chars().count() > 100 {
-                        t.push('…');
-                    }
-                    t
-                })
-            };
+            if let (Some(x), Some(y)) = (x, y)
+                && let Some(d) = json_difference(x, y)
+            {
+                return d;
+            }
+            let show = |l: Option<&&String>| l.map_or("(nothing)".to_string(), |l| cut(l, 100));
             return format!("`{}` against `{}`", show(x), show(y));
         }
     }
     String::new()
+}
+
+fn cut(text: &str, n: usize) -> String {
+    let mut t: String = text.chars().take(n).collect();
+    if text.chars().count() > n {
+        t.push('…');
+    }
+    t
+}
+
+/// `settings.tol.rtol: 1e-8 against 1e-9` for two `# key: {json}` lines
+/// with the same key.
+fn json_difference(a: &str, b: &str) -> Option<String> {
+    let (ka, ja) = a.strip_prefix("# ")?.split_once(": ")?;
+    let (kb, jb) = b.strip_prefix("# ")?.split_once(": ")?;
+    if ka != kb {
+        return None;
+    }
+    let (va, vb): (serde_json::Value, serde_json::Value) = (
+        serde_json::from_str(ja).ok()?,
+        serde_json::from_str(jb).ok()?,
+    );
+    let (path, x, y) = differing(ka.to_string(), &va, &vb)?;
+    let show = |v: Option<&serde_json::Value>| {
+        v.map_or("(nothing)".to_string(), |v| cut(&v.to_string(), 60))
+    };
+    Some(format!("{path} is {} against {}", show(x), show(y)))
+}
+
+type Difference<'a> = (
+    String,
+    Option<&'a serde_json::Value>,
+    Option<&'a serde_json::Value>,
+);
+
+/// The first key path where two JSON values differ.
+fn differing<'a>(
+    path: String,
+    a: &'a serde_json::Value,
+    b: &'a serde_json::Value,
+) -> Option<Difference<'a>> {
+    use serde_json::Value::Object;
+    match (a, b) {
+        _ if a == b => None,
+        (Object(x), Object(y)) => {
+            let only_y = y.keys().filter(|k| !x.contains_key(*k));
+            x.keys()
+                .chain(only_y)
+                .find_map(|k| match (x.get(k), y.get(k)) {
+                    (Some(p), Some(q)) => differing(format!("{path}.{k}"), p, q),
+                    (p, q) if p != q => Some((format!("{path}.{k}"), p, q)),
+                    _ => None,
+                })
+        }
+        _ => Some((path, Some(a), Some(b))),
+    }
+}
+
+/// The shard a file's `# shard: K/N` line names; `None` without one.
+fn shard_of(name: &str, l: &Layout) -> Result<Option<Shard>, String> {
+    let Some(line) = l.meta.iter().find_map(|m| m.strip_prefix(SHARD_LINE)) else {
+        return Ok(None);
+    };
+    Shard::parse(line)
+        .map(Some)
+        .map_err(|_| format!("{name}: its `{SHARD_LINE}{line}` line is not K/N with K < N"))
+}
+
+/// Every file is a shard of one count, each shard once, each holding only
+/// its own rows (a file whose shard line was changed or removed is refused).
+fn check_shards(names: &[String], layouts: &[Layout]) -> Result<(), String> {
+    if layouts.len() < 2 {
+        return Ok(());
+    }
+    let mut seen: Vec<(Shard, &String)> = Vec::new();
+    for (name, l) in names.iter().zip(layouts) {
+        let Some(s) = shard_of(name, l)? else {
+            return Err(format!(
+                "{name} has no `{SHARD_LINE}K/N` line: it is not a shard of a map (`hypoid map --shard K/N` writes one)"
+            ));
+        };
+        if let Some((first, other)) = seen.first()
+            && first.n != s.n
+        {
+            return Err(format!(
+                "{name} is shard {}/{} but {other} is one of {} shards",
+                s.k, s.n, first.n
+            ));
+        }
+        if let Some((_, other)) = seen.iter().find(|(t, _)| t.k == s.k) {
+            return Err(format!(
+                "the rows of shard {}/{} are doubled: in {other} and in {name}",
+                s.k, s.n
+            ));
+        }
+        for span in &l.rows {
+            if let Some(r) = l.axis.row_of(span.y)
+                && r % s.n != s.k
+            {
+                return Err(format!(
+                    "{name}: the row {} is not one of shard {}/{}'s (rows {}, {} + {}, …): was its `{SHARD_LINE}` line changed?",
+                    row_name(l, span.y),
+                    s.k,
+                    s.n,
+                    s.k,
+                    s.k,
+                    s.n
+                ));
+            }
+        }
+        seen.push((s, name));
+    }
+    Ok(())
 }
 
 fn row_name(l: &Layout, y: f64) -> String {
@@ -62,6 +174,7 @@ pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, St
             return Err(format!("{name} has other columns than {}", names[0]));
         }
     }
+    check_shards(names, layouts)?;
     let rows = first.axis.len();
     let mut at: Vec<Option<(usize, Span)>> = vec![None; rows];
     for (f, (name, l)) in names.iter().zip(layouts).enumerate() {
@@ -105,16 +218,18 @@ pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, St
         let whose = match n {
             Some(n) => {
                 let mut ks: Vec<usize> = missing.iter().map(|r| r % n).collect();
-                ks.dedup();
                 ks.sort_unstable();
                 ks.dedup();
-                let ks: Vec<String> = ks.iter().map(|k| format!("{k}/{n}")).collect();
-                format!("the rows of shard {}", ks.join(", "))
+                let list: Vec<String> = ks.iter().map(|k| format!("{k}/{n}")).collect();
+                match list.len() {
+                    1 => format!("is shard {}", list[0]),
+                    _ => format!("are shards {}", list.join(", ")),
+                }
             }
-            None => "a shard".into(),
+            None => "is a shard".into(),
         };
         return Err(format!(
-            "{} of {rows} rows are in no file ({} = {}{}): is {whose} missing or unfinished?",
+            "{} of {rows} rows are in no file ({} = {}{}): {whose} missing or unfinished?",
             missing.len(),
             first.axis.param.name(),
             some.join(", "),

@@ -8,10 +8,11 @@
 //! map of (program, axes, parameters, settings, shard): what `--resume`
 //! and `merge` check before they trust a file.
 
+mod check;
 mod file;
 mod merge;
 
-pub use file::{Layout, Span, read_layout};
+pub use file::{Layout, LayoutError, Span, read_layout};
 pub use merge::{Piece, plan_merge, resume_point};
 
 use crate::model::Params;

@@ -186,3 +186,18 @@ fn hysteresis_is_unknown_without_a_period_and_false_on_one_orbit() {
     failed.status = Status::Diverged;
     assert_eq!(differ(&failed, &up[0]), None);
 }
+
+#[test]
+fn shards_of_maps_with_other_settings_name_the_setting_and_both_values() {
+    let map = tiny();
+    let mut other = map.clone();
+    other.settings.tol.rtol = 1e-9;
+    let a = read_layout(text(&map, Shard { k: 0, n: 2 }).as_bytes()).unwrap();
+    let b = read_layout(text(&other, Shard { k: 1, n: 2 }).as_bytes()).unwrap();
+    let e = plan_merge(&["a.csv".into(), "b.csv".into()], &[a, b]).unwrap_err();
+    let default = SweepSettings::default().tol.rtol;
+    assert!(
+        e.contains("settings.tol.rtol is 1e-9 against") && e.contains(&format!("{default:e}")),
+        "{e}"
+    );
+}

@@ -167,7 +167,7 @@ impl Preset {
         }
         if let Some(t) = preset.mesh_table.clone() {
             let path = dir.map_or_else(|| Path::new(&t).to_path_buf(), |d| d.join(&t));
-            match read::read_text(&path, &t) {
+            match read::read_text(&path, &t, crate::input::Kind::MeshTable) {
                 Err(e) => push(
                     &[],
                     Violation::new("mesh_table", format!("mesh_table: {e}")),
@@ -238,7 +238,7 @@ impl Preset {
                     .to_string(),
             ));
         }
-        let text = read::read_text(path, name_or_path)?;
+        let text = read::read_text(path, name_or_path, crate::input::Kind::Preset)?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -286,7 +286,8 @@ pub fn files_in(dir: &Path) -> Vec<(String, Result<Preset, PresetError>)> {
             let origin = p.display().to_string();
             Some((
                 p.file_stem()?.to_string_lossy().into_owned(),
-                read::read_text(&p, &origin).and_then(|t| Preset::parse(&t, &origin)),
+                read::read_text(&p, &origin, crate::input::Kind::Preset)
+                    .and_then(|t| Preset::parse(&t, &origin)),
             ))
         })
         .collect();

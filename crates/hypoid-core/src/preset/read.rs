@@ -1,14 +1,18 @@
-//! Reading a preset file: only a regular file of a sane size, as UTF-8
+//! Reading a preset (or a file it names): only a regular file of a sane
+//! size (see [`crate::input`]), as UTF-8
 //! (a byte-order mark is skipped), with the position of the first byte that
 //! is not.
 
 use super::locate::line_col;
 use super::{PresetError, Problem};
-use std::io::Read;
+use crate::input::{self, Kind};
 use std::path::Path;
 
 /// Largest preset file read: a case is a few hundred bytes.
-pub const MAX_PRESET_BYTES: u64 = 1 << 20;
+pub const MAX_PRESET_BYTES: u64 = match Kind::Preset.limit() {
+    Some(l) => l,
+    None => u64::MAX,
+};
 
 fn problem(origin: &str, (line, col): (usize, usize), message: String) -> PresetError {
     PresetError {
@@ -17,23 +21,10 @@ fn problem(origin: &str, (line, col): (usize, usize), message: String) -> Preset
     }
 }
 
-/// The text of the preset file at `path`; `origin` names it in errors.
-pub fn read_text(path: &Path, origin: &str) -> Result<String, PresetError> {
-    let whole = |m: String| problem(origin, (0, 0), m);
-    let meta = std::fs::metadata(path).map_err(|e| whole(format!("cannot read: {e}")))?;
-    if !meta.is_file() {
-        return Err(whole("not a regular file (a preset is a RON file)".into()));
-    }
-    if meta.len() > MAX_PRESET_BYTES {
-        return Err(whole(format!(
-            "{} bytes, more than the limit of {MAX_PRESET_BYTES} for a preset",
-            meta.len()
-        )));
-    }
-    let mut bytes = Vec::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(MAX_PRESET_BYTES + 1).read_to_end(&mut bytes))
-        .map_err(|e| whole(format!("cannot read: {e}")))?;
+/// The text of the file at `path`, read as a `kind` (a preset, a mesh table,
+/// a config file: see [`crate::input`]); `origin` names it in errors.
+pub fn read_text(path: &Path, origin: &str, kind: Kind) -> Result<String, PresetError> {
+    let bytes = input::read(path, kind).map_err(|e| problem(origin, (0, 0), e.0))?;
     decode(&bytes, origin)
 }
 

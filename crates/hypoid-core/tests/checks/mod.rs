@@ -1,7 +1,10 @@
-//! What must hold for any input to the preset loader and the `--set`
-//! parser. The fuzz targets (`fuzz/`) call these on generated inputs, and
-//! `tests/fuzzed.rs` on the corpus they left behind.
+//! What must hold for any input to the preset loader, the `--set` parser
+//! and the map reader. The fuzz targets (`fuzz/`) call these on generated
+//! inputs, and `tests/fuzzed.rs` on the corpus they left behind.
 #![allow(dead_code)]
+
+mod map;
+pub use map::map_bytes;
 
 use hypoid_core::preset::{Preset, PresetError, decode};
 use hypoid_core::{ParamId, Params};
