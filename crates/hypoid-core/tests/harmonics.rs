@@ -227,6 +227,6 @@ fn a_mesh_table_gives_the_series_of_its_samples() {
     let e = hypoid_core::Preset::load(preset.to_str().unwrap())
         .unwrap_err()
         .to_string();
-    assert!(e.contains("lta.csv: line 3") && e.contains("`x`"), "{e}");
+    assert!(e.contains("lta.csv:3:1: column k1: `x`"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

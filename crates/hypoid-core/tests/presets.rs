@@ -138,3 +138,57 @@ fn preset_files_are_read_only_when_sane() {
     assert!(e.contains("limit of 1048576"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A value the model does not read is a warning at its place, the preset
+/// still loaded: rk and the coast side's column of a mesh table under
+/// `ltv`; the full model reads them all; the paper's
+/// presets have none.
+#[test]
+fn values_the_model_ignores_are_warned_of_at_their_place() {
+    use hypoid_core::preset::Warning;
+    let dir = std::env::temp_dir().join(format!("hypoid-ignored-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("t.csv"), "k1,k2\n1.0,2.0\n1.1,2.2\n0.9,1.8\n").unwrap();
+    let text = "(\n  title: \"x\",\n  params: (\n    model: ltv,\n    rk: 0.5,\n    tp: 0.4,\n  ),\n  mesh_table: \"t.csv\",\n)\n";
+    let preset = dir.join("ltv.ron");
+    std::fs::write(&preset, text).unwrap();
+    let origin = preset.to_str().unwrap();
+    let loaded = Preset::load_with_warnings(origin).unwrap_or_else(|e| panic!("{e}"));
+    let at = |origin: &str, line, col, message: &str| Warning {
+        origin: origin.to_string(),
+        line,
+        col,
+        message: message.to_string(),
+    };
+    let table = dir.join("t.csv").display().to_string();
+    assert_eq!(
+        loaded.warnings,
+        [
+            at(
+                origin,
+                5,
+                9,
+                "params rk = 0.5: the ltv model ignores this parameter"
+            ),
+            at(&table, 1, 4, "column k2: the ltv model ignores this column"),
+        ]
+    );
+    // still taken: k2/mean = 1, 1.1, 0.9 has a = (2/3)·|0.1·e^{i2π/3} −
+    // 0.1·e^{i4π/3}| = 0.2/√3
+    let p = &loaded.preset.params;
+    assert!(
+        (p.k2a - 0.2 / 3f64.sqrt()).abs() < 1e-12 && p.rk == 0.5,
+        "{p:?}"
+    );
+    assert_eq!(
+        loaded.warnings[0].to_string(),
+        format!("{origin}:5:9: params rk = 0.5: the ltv model ignores this parameter")
+    );
+    std::fs::write(&preset, text.replace("ltv", "full")).unwrap();
+    assert_eq!(Preset::load_with_warnings(origin).unwrap().warnings, []);
+    for (name, _) in embedded() {
+        let w = Preset::load_with_warnings(name).unwrap().warnings;
+        assert!(w.is_empty(), "{name}: {w:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,10 +1,13 @@
 //! Presets: RON files, one per paper case, embedded in the binary; a path to a
-//! RON file works too. Every error names its place as `file:line:col`.
+//! RON file works too. Every error names its place as `file:line:col`; so
+//! does every warning of a value the model does not read ([`Warning`]).
 
+mod ignored;
 mod locate;
 mod read;
 pub mod table;
 
+pub use ignored::Warning;
 pub use locate::value_position;
 pub use read::{MAX_PRESET_BYTES, decode, read_text};
 
@@ -46,6 +49,15 @@ pub struct Preset {
     /// the preset's folder): their series come from its Fourier series.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh_table: Option<String>,
+}
+
+/// A preset as loaded: its name (the file stem for a path), the preset,
+/// and what in it the model does not read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Loaded {
+    pub name: String,
+    pub preset: Preset,
+    pub warnings: Vec<Warning>,
 }
 
 /// One thing wrong, and where.
@@ -108,6 +120,15 @@ impl Preset {
 
     /// The same, a mesh table read relative to `dir`.
     pub fn parse_in(text: &str, origin: &str, dir: Option<&Path>) -> Result<Preset, PresetError> {
+        Preset::parse_with_warnings(text, origin, dir).map(|(p, _)| p)
+    }
+
+    /// The same, with what in it the model does not read.
+    pub fn parse_with_warnings(
+        text: &str,
+        origin: &str,
+        dir: Option<&Path>,
+    ) -> Result<(Preset, Vec<Warning>), PresetError> {
         // `gear: (…)`, not `gear: Some((…))`
         let options = ron::Options::default()
             .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
@@ -123,6 +144,7 @@ impl Preset {
             }
         })?;
         let mut problems = Vec::new();
+        let mut table_warnings = Vec::new();
         // at the value the violation is about, else at its section
         let mut push = |section: &[&str], v: Violation| {
             let at = |field: Option<&str>| {
@@ -173,9 +195,12 @@ impl Preset {
                     Violation::new("mesh_table", format!("mesh_table: {e}")),
                 ),
                 Ok(csv) => {
+                    // its places are shown as a path from here
+                    let shown = path.display().to_string();
+                    let cols = table::columns(&csv, &shown).unwrap_or_default();
+                    let given = |c: &&(&str, &str, &str)| cols.iter().any(|g| g.0 == c.0);
                     // a series the table gives is not also given by hand
-                    let cols = table::columns(&csv).unwrap_or_default();
-                    for (col, amp, phase) in table::COLUMNS.iter().filter(|c| cols.contains(&c.0)) {
+                    for (col, amp, phase) in table::COLUMNS.iter().filter(given) {
                         for field in [amp, phase] {
                             if locate::value_position(text, &["params", field]).is_some() {
                                 let Some(id) = crate::param::ParamId::parse(field) else {
@@ -188,8 +213,14 @@ impl Preset {
                             }
                         }
                     }
-                    if let Err(m) = table::apply(&mut preset.params, &csv, &t) {
-                        push(&[], Violation::new("mesh_table", format!("mesh_table {m}")));
+                    match table::apply(&mut preset.params, &csv, &shown) {
+                        Err(m) => {
+                            push(&[], Violation::new("mesh_table", format!("mesh_table {m}")))
+                        }
+                        Ok(()) => {
+                            let p = &preset.params;
+                            table_warnings = ignored::in_table(&csv, &shown, &cols, p);
+                        }
                     }
                 }
             }
@@ -207,7 +238,9 @@ impl Preset {
             }
         }
         if problems.is_empty() {
-            Ok(preset)
+            let mut warnings = ignored::in_params(text, origin, &preset.params);
+            warnings.append(&mut table_warnings);
+            Ok((preset, warnings))
         } else {
             Err(PresetError {
                 origin: origin.to_string(),
@@ -219,9 +252,20 @@ impl Preset {
     /// An embedded preset by name, or a RON file by path. Returns the name
     /// (the file stem for a path) with the preset.
     pub fn load(name_or_path: &str) -> Result<(String, Preset), PresetError> {
+        Preset::load_with_warnings(name_or_path).map(|l| (l.name, l.preset))
+    }
+
+    /// The same, with what in it the model does not read.
+    pub fn load_with_warnings(name_or_path: &str) -> Result<Loaded, PresetError> {
+        let loaded = |name: String, (preset, warnings): (Preset, Vec<Warning>)| Loaded {
+            name,
+            preset,
+            warnings,
+        };
         if let Some((name, text)) = EMBEDDED.iter().find(|(n, _)| *n == name_or_path) {
-            let p = Preset::parse(text, &format!("presets/{name}.ron"))?;
-            return Ok((name.to_string(), p));
+            let origin = format!("presets/{name}.ron");
+            let p = Preset::parse_with_warnings(text, &origin, None)?;
+            return Ok(loaded(name.to_string(), p));
         }
         let path = Path::new(name_or_path);
         let fail = |message: String| PresetError {
@@ -243,7 +287,8 @@ impl Preset {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| name_or_path.to_string());
-        Ok((name, Preset::parse_in(&text, name_or_path, path.parent())?))
+        let p = Preset::parse_with_warnings(&text, name_or_path, path.parent())?;
+        Ok(loaded(name, p))
     }
 
     /// The preset as RON text that [`Preset::parse`] reads back.

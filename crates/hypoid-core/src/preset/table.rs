@@ -4,7 +4,9 @@
 //! (each is divided by its mean, as λ̃ = λ/λm and k̃ = k/km); `e` is in units
 //! of b. Rows are equally spaced over one cycle, the cycle's end left out
 //! (a last row equal to the first, to 1e-9, is the cycle's end: dropped). Other columns (an angle, say)
-//! are ignored.
+//! are ignored; a column is given once. Every error names its place in the
+//! table as `table:line:col`: the cell, or the header of the column whose
+//! series is refused (by the parameters' own bounds).
 
 use crate::harmonics::MAX_HARMONIC;
 use crate::model::Params;
@@ -46,55 +48,126 @@ pub fn fourier(x: &[f64]) -> (f64, Vec<(f64, f64)>) {
     (mean, out)
 }
 
-/// The columns the table gives.
-pub fn columns(text: &str) -> Result<Vec<&'static str>, String> {
-    let mut r = csv::Reader::from_reader(text.as_bytes());
-    let head = r.headers().map_err(|e| format!("line 1: {e}"))?.clone();
-    Ok(COLUMNS
-        .iter()
-        .map(|c| c.0)
-        .filter(|c| head.iter().any(|h| h.trim() == *c))
-        .collect())
+/// A place in the table, as `name:line:col` (1-based, in characters).
+fn at(name: &str, text: &str, byte: usize) -> String {
+    let (line, col) = super::locate::line_col(text, byte);
+    format!("{name}:{line}:{col}")
 }
 
-/// Sets the series of every column the table `text` gives in `params`;
-/// `name` names the table in errors, with the line.
-pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> {
+/// Byte offsets of the fields of the record that starts at `start`: after
+/// its leading blanks, as the user sees where a value begins (quotes as
+/// CSV reads them, a doubled quote inside a quoted field kept in it).
+fn field_starts(text: &str, start: usize) -> Vec<usize> {
+    let b = text.as_bytes();
+    let blanks = |i: usize| {
+        i + b[i..]
+            .iter()
+            .take_while(|c| matches!(c, b' ' | b'\t'))
+            .count()
+    };
+    let mut starts = vec![blanks(start)];
+    let (mut i, mut quoted) = (start, false);
+    while i < b.len() {
+        match b[i] {
+            b'"' if quoted && b.get(i + 1) == Some(&b'"') => i += 1,
+            b'"' => quoted = !quoted,
+            b',' if !quoted => starts.push(blanks(i + 1)),
+            b'\n' | b'\r' if !quoted => break,
+            _ => {}
+        }
+        i += 1;
+    }
+    starts
+}
+
+/// A cell as the user wrote it, control characters escaped (a NUL shows as
+/// `\u{0}`, not as nothing).
+fn shown(cell: &str) -> String {
+    cell.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
+/// The columns the table gives, each with the byte offset of its header;
+/// `name` names the table in errors. A column given twice is refused at
+/// the second.
+pub fn columns(text: &str, name: &str) -> Result<Vec<(&'static str, usize)>, String> {
     let mut r = csv::Reader::from_reader(text.as_bytes());
     let head = r
         .headers()
-        .map_err(|e| format!("{name}: line 1: {e}"))?
+        .map_err(|e| format!("{}: {e}", at(name, text, 0)))?
         .clone();
-    let index: Vec<(usize, usize)> = COLUMNS
-        .iter()
-        .enumerate()
-        .filter_map(|(c, (col, _, _))| head.iter().position(|h| h.trim() == *col).map(|i| (c, i)))
-        .collect();
-    if index.is_empty() {
+    let starts = field_starts(text, 0);
+    let mut out: Vec<(&'static str, usize)> = Vec::new();
+    for (i, h) in head.iter().enumerate() {
+        let Some(&(col, _, _)) = COLUMNS.iter().find(|c| h.trim() == c.0) else {
+            continue;
+        };
+        let here = starts.get(i).copied().unwrap_or(0);
+        if let Some((_, first)) = out.iter().find(|(c, _)| *c == col) {
+            let (_, first_col) = super::locate::line_col(text, *first);
+            return Err(format!(
+                "{}: column {col} is given twice (first at column {first_col}): give it once",
+                at(name, text, here)
+            ));
+        }
+        out.push((col, here));
+    }
+    Ok(out)
+}
+
+/// Sets the series of every column the table `text` gives in `params`;
+/// `name` names the table in errors, with the line and column of the cell
+/// or the column's header.
+pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> {
+    let given = columns(text, name)?;
+    if given.is_empty() {
         return Err(format!(
-            "{name}: no column named lambda_p, lambda_g, e, k1 or k2"
+            "{}: no column named lambda_p, lambda_g, e, k1 or k2",
+            at(name, text, 0)
         ));
     }
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let head = r.headers().map_err(|e| e.to_string())?.clone();
+    // (column of COLUMNS, field index in a record, header offset)
+    let index: Vec<(usize, usize, usize)> = given
+        .iter()
+        .map(|&(col, byte)| {
+            let c = COLUMNS.iter().position(|x| x.0 == col).unwrap_or(0);
+            let i = head.iter().position(|h| h.trim() == col).unwrap_or(0);
+            (c, i, byte)
+        })
+        .collect();
     let mut samples: Vec<Vec<f64>> = vec![Vec::new(); COLUMNS.len()];
-    for (row, rec) in r.records().enumerate() {
-        let line = row + 2;
-        let rec = rec.map_err(|e| format!("{name}: line {line}: {e}"))?;
-        for &(c, i) in &index {
-            let cell = rec.get(i).unwrap_or("").trim();
-            let v = cell
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    format!(
-                        "{name}: line {line}: {} `{cell}` is not a finite number",
-                        COLUMNS[c].0
-                    )
-                })?;
+    for rec in r.records() {
+        let rec = rec.map_err(|e| {
+            let byte = e.position().map_or(0, |p| p.byte() as usize);
+            format!("{}: {e}", at(name, text, byte.min(text.len())))
+        })?;
+        let start = rec.position().map_or(0, |p| p.byte() as usize);
+        let starts = field_starts(text, start.min(text.len()));
+        for &(c, i, _) in &index {
+            let cell = rec.get(i).unwrap_or("");
+            let Some(v) = cell.trim().parse::<f64>().ok().filter(|v| v.is_finite()) else {
+                let byte = starts.get(i).copied().unwrap_or(start);
+                return Err(format!(
+                    "{}: column {}: `{}` is not a finite number",
+                    at(name, text, byte),
+                    COLUMNS[c].0,
+                    shown(cell)
+                ));
+            };
             samples[c].push(v);
         }
     }
-    for &(c, _) in &index {
+    for &(c, _, byte) in &index {
+        let here = at(name, text, byte);
         let mut x = std::mem::take(&mut samples[c]);
         // a closed cycle (its end equal to its start, to rounding) counts
         // the point once
@@ -102,36 +175,58 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> 
         if x.len() > 2 && (x[0] - x[x.len() - 1]).abs() <= 1e-9 * scale {
             x.pop();
         }
+        let col = COLUMNS[c].0;
         if x.len() < 3 {
             return Err(format!(
-                "{name}: {}: {} samples; one cycle needs at least 3",
-                COLUMNS[c].0,
+                "{here}: column {col}: {} samples; one cycle needs at least 3",
                 x.len()
             ));
         }
-        let (col, amp_field, phase_field) = COLUMNS[c];
         let (mean, mut h) = fourier(&x);
         if col != "e" {
-            if mean.abs() < 1e-300 {
+            // (a stiffness or a radius: divided by its mean, which is one)
+            if mean.is_nan() || mean <= 1e-300 {
                 return Err(format!(
-                    "{name}: {col}: its mean is 0; it cannot be normalized"
+                    "{here}: column {col}: its mean is {}; a stiffness or a radius has a mean > 0",
+                    crate::violation::short(mean)
                 ));
             }
             h.iter_mut().for_each(|(a, _)| *a /= mean);
         }
         let (a1, p1) = h.first().copied().unwrap_or((0.0, 0.0));
-        params.set_text(amp_field, &a1.to_string())?;
-        params.set_text(phase_field, &p1.to_string())?;
         let higher = h.get(1..).unwrap_or(&[]).to_vec();
-        let hs = &mut params.harmonics;
-        *match col {
-            "lambda_p" => &mut hs.lambda_p,
-            "lambda_g" => &mut hs.lambda_g,
-            "e" => &mut hs.e,
-            "k1" => &mut hs.k1,
-            _ => &mut hs.k2,
-        } = higher;
+        // what the column makes of the parameters, checked on their own
+        // bounds before they are taken
+        let mut probe = Params::default();
+        set_series(&mut probe, c, (a1, p1), &higher)?;
+        if let Err(v) = probe.validate() {
+            let why = crate::violation::Violation::joined(&v);
+            return Err(format!("{here}: column {col} gives {why}"));
+        }
+        set_series(params, c, (a1, p1), &higher)?;
     }
+    Ok(())
+}
+
+/// Sets column `c`'s series: j = 1 as its amplitude and phase fields, the
+/// higher ones as its harmonics.
+fn set_series(
+    params: &mut Params,
+    c: usize,
+    (a1, p1): (f64, f64),
+    higher: &[(f64, f64)],
+) -> Result<(), String> {
+    let (col, amp_field, phase_field) = COLUMNS[c];
+    params.set_text(amp_field, &a1.to_string())?;
+    params.set_text(phase_field, &p1.to_string())?;
+    let hs = &mut params.harmonics;
+    *match col {
+        "lambda_p" => &mut hs.lambda_p,
+        "lambda_g" => &mut hs.lambda_g,
+        "e" => &mut hs.e,
+        "k1" => &mut hs.k1,
+        _ => &mut hs.k2,
+    } = higher.to_vec();
     Ok(())
 }
 
