@@ -203,8 +203,12 @@ pub fn csv_with(meta: &export::Meta, on: bool, csv: String) -> String {
 
 /// The preset with `--set` overrides applied, validated.
 pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
-    let (name, mut preset) =
-        Preset::load(&case.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    let loaded =
+        Preset::load_with_warnings(&case.preset).map_err(|e| CliError::Input(e.to_string()))?;
+    for w in &loaded.warnings {
+        crate::out::stderr(&format!("warning: {w}"));
+    }
+    let (name, mut preset) = (loaded.name, loaded.preset);
     let mut given = Vec::new();
     for kv in &case.set {
         let id = preset

@@ -369,6 +369,77 @@ fn save_and_export_write_files_and_show_their_paths() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A name that is a folder is refused as one at Enter, before any question
+/// of replacing it (replacing a folder could only fail).
+#[test]
+fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
+    let dir = std::env::temp_dir().join(format!("hypoid-tui-folder-{}", std::process::id()));
+    let folder = dir.join("table1-heavy-modified.ron");
+    std::fs::create_dir_all(&folder).unwrap();
+    let mut app = app();
+    app.out_dir = dir.clone();
+    press(&mut app, KeyCode::Char('s'));
+    assert_eq!(
+        app.prompt.as_ref().unwrap().text,
+        "table1-heavy-modified.ron"
+    );
+    press(&mut app, KeyCode::Enter);
+    let msg = app.message.clone().unwrap();
+    assert!(msg.error, "{}", msg.text);
+    assert_eq!(
+        msg.text,
+        format!("{} is a folder: give a file name", folder.display())
+    );
+    let pr = app
+        .prompt
+        .as_ref()
+        .expect("the prompt stays open for another name");
+    assert!(!pr.replacing);
+    // y is a letter of the name now, not a yes: nothing replaces the folder
+    press(&mut app, KeyCode::Char('y'));
+    assert!(folder.is_dir());
+    assert_eq!(
+        app.prompt.as_ref().unwrap().text,
+        "table1-heavy-modified.rony"
+    );
+    // another name is written
+    press(&mut app, KeyCode::Backspace);
+    typed(&mut app, "2");
+    press(&mut app, KeyCode::Enter);
+    assert!(app.prompt.is_none());
+    assert!(dir.join("table1-heavy-modified.ron2").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A preset with a value its model does not read: loaded, with the warning
+/// at its place on the status line and in the messages, at start-up and
+/// from the picker.
+#[test]
+fn a_value_the_model_ignores_is_a_warning_when_the_preset_is_loaded() {
+    let dir = std::env::temp_dir().join(format!("hypoid-tui-ignored-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("ltv.ron");
+    let text = "(\n  title: \"x\",\n  params: (model: ltv, k2a: 0.2),\n)\n";
+    std::fs::write(&file, text).unwrap();
+    let path = file.to_str().unwrap();
+    let want =
+        format!("warning: {path}:3:29: params k2a = 0.2: the ltv model ignores this parameter");
+    let app = App::load(path).unwrap();
+    assert_eq!(app.setup.params.k2a, 0.2);
+    let msg = app.message.clone().unwrap();
+    assert_eq!((msg.text.as_str(), msg.error), (want.as_str(), true));
+    // from the picker's path: after "loaded", so the status line keeps it
+    let mut other = App::load("table1-heavy").unwrap();
+    other.load_preset(path);
+    assert_eq!(other.message.as_ref().unwrap().text, want);
+    let texts: Vec<&str> = other.history.iter().map(|m| m.text.as_str()).collect();
+    assert_eq!(texts[texts.len() - 2..], ["loaded ltv", want.as_str()]);
+    // nothing of the kind for a preset whose model reads all it gives
+    std::fs::write(&file, text.replace("ltv", "full")).unwrap();
+    assert!(App::load(path).unwrap().message.is_none());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn help_opens_and_closes_and_q_quits() {
     let mut app = app();

@@ -2,6 +2,7 @@
 //! view, with the preset's real sweeps (and its LTV counterpart's) and trace: the cost a key pays after
 //! its data are in (the solve is timed by `--latency`).
 
+use crate::cli::CliError;
 use crate::tui::app::{App, TraceState};
 use crate::tui::keys::Action;
 use crate::tui::term::Caps;
@@ -51,8 +52,13 @@ fn time(app: &App, theme: &Theme, (w, h): (u16, u16), repeat: u32) -> (f64, f64)
     (ms[ms.len() / 2], ms[ms.len() - 1])
 }
 
-pub fn run(preset: &str, repeat: u32, say: impl Fn(String)) -> Result<(), String> {
-    let mut app = solved(preset)?;
+/// `say` writes a line of the report; its error (a full disk) ends the run.
+pub fn run(
+    preset: &str,
+    repeat: u32,
+    say: impl Fn(String) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    let mut app = solved(preset).map_err(CliError::Input)?;
     let failed = app
         .main
         .points()
@@ -120,14 +126,14 @@ pub fn run(preset: &str, repeat: u32, say: impl Fn(String)) -> Result<(), String
     say(format!(
         "draw          {preset}: {failed} failed points; median / slowest of {} frames, ms",
         repeat.max(3)
-    ));
+    ))?;
     for (name, a, theme) in &views {
         let small = time(a, theme, (120, 40), repeat);
         let big = time(a, theme, (200, 60), repeat);
         say(format!(
             "  {name:<14} 120×40 {:.2} / {:.2}   200×60 {:.2} / {:.2}",
             small.0, small.1, big.0, big.1
-        ));
+        ))?;
     }
     Ok(())
 }

@@ -13,9 +13,10 @@ use std::time::Instant;
 
 type Result<T> = std::result::Result<T, CliError>;
 
-/// A line of the report; a reader that went away ends it quietly.
-fn say(line: String) {
-    let _ = crate::out::stdout(&(line + "\n"));
+/// A line of the report; a reader that went away ends it quietly, a full
+/// disk is an error (exit 1), as for every other output.
+fn say(line: String) -> Result<()> {
+    crate::out::stdout(&(line + "\n"))
 }
 
 #[derive(Args, Debug)]
@@ -68,48 +69,48 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
     let periods: u64 = points.iter().map(|p| p.periods as u64).sum();
     let failed = points.iter().filter(|p| p.status != Status::Ok).count();
     let unsettled = points.iter().filter(|p| p.period.is_none()).count();
-    say(format!("case          {name} ({})", preset.title));
+    say(format!("case          {name} ({})", preset.title))?;
     say(format!(
         "grid          ω {}..{} step {}, both directions: {} points",
         s.grid.from,
         s.grid.to,
         s.grid.step,
         points.len()
-    ));
+    ))?;
     say(format!(
         "wall (best of {}) {:.3} s on 2 threads",
         cmd.repeat.max(1),
         best
-    ));
+    ))?;
     say(format!(
         "rhs evals     {evals} ({:.0} per point)",
         evals as f64 / points.len() as f64
-    ));
+    ))?;
     say(format!(
         "periods       {periods} ({:.1} per point)",
         periods as f64 / points.len() as f64
-    ));
+    ))?;
     say(format!(
         "cpu per eval  {:.1} ns (wall × 2 threads / evals, upper bound)",
         best * 2.0 * 1e9 / evals as f64
-    ));
+    ))?;
     say(format!(
         "failed points {failed}, no period found {unsettled}"
-    ));
+    ))?;
     if cmd.continuation {
-        continuation(&preset.params, &s, cmd.repeat.max(1));
+        continuation(&preset.params, &s, cmd.repeat.max(1))?;
     }
     if cmd.latency {
-        latency(&preset.params, &s, cmd.repeat.max(1), false);
+        latency(&preset.params, &s, cmd.repeat.max(1), false)?;
         if cmd.continuation {
-            latency(&preset.params, &s, cmd.repeat.max(1), true);
+            latency(&preset.params, &s, cmd.repeat.max(1), true)?;
         }
     }
     if cmd.map {
-        map_latency(&cmd.case.preset, cmd.repeat.max(1));
+        map_latency(&cmd.case.preset, cmd.repeat.max(1))?;
     }
     if cmd.draw {
-        draw::run(&cmd.case.preset, cmd.repeat, say).map_err(CliError::Input)?;
+        draw::run(&cmd.case.preset, cmd.repeat, say)?;
     }
     if cmd.check {
         let mut tight = s.clone();
@@ -120,7 +121,7 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
         let (dev, at, compared) = agreement(&points, &reference);
         say(format!(
             "accuracy      max |ΔF rms|/F rms = {dev:.2e} at ω = {at} over {compared} points where up and down agree (reference: 100× tighter tolerances)"
-        ));
+        ))?;
     }
     Ok(())
 }
@@ -129,7 +130,7 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
 /// key would, from submission to the first point and to the last.
 /// With `branches`, every job also asks for the continued branches, as the
 /// explorer does while `C` shows them, and their arrival is timed too.
-fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
+fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> Result<()> {
     use crate::worker::{ContinuationJob, Curve, Report, SweepJob, Worker};
     let worker = Worker::spawn();
     let (mut first, mut whole, mut continued) = (Vec::new(), Vec::new(), Vec::new());
@@ -163,7 +164,7 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
                 Ok(Report::Finished { generation, .. }) if generation == g => finished += 1,
                 Ok(Report::Failed { generation, .. }) if generation == g => finished += 1,
                 Ok(_) => {}
-                Err(_) => return,
+                Err(_) => return Ok(()),
             }
         }
         first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
@@ -180,24 +181,24 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) {
         let (c_med, c_max) = stats(&mut continued);
         say(format!(
             "worker        with the branches: first point {f_med:.2} ms median, {f_max:.2} ms max; branches {c_med:.1} ms median, {c_max:.1} ms max, over {repeat} jobs"
-        ));
-        return;
+        ))?;
+        return Ok(());
     }
     let (w_med, w_max) = stats(&mut whole);
     say(format!(
         "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
-    ));
+    ))
 }
 
 /// The explorer's map: each job a ζ nudge with the rk map shown, its
 /// effects dispatched as the event loop does.
-fn map_latency(preset: &str, repeat: u32) {
+fn map_latency(preset: &str, repeat: u32) -> Result<()> {
     use crate::tui::app::App;
     use crate::tui::keys::Action;
     use crate::tui::rows::Row;
     use crate::worker::{Report, Worker};
     let Ok(mut app) = App::load(preset) else {
-        return;
+        return Ok(());
     };
     let worker = Worker::spawn();
     crate::tui::dispatch(&worker, app.restart());
@@ -239,7 +240,7 @@ fn map_latency(preset: &str, repeat: u32) {
                 Ok(r) => {
                     app.on_report(r);
                 }
-                Err(_) => return,
+                Err(_) => return Ok(()),
             }
         }
     }
@@ -252,7 +253,7 @@ fn map_latency(preset: &str, repeat: u32) {
     say(format!(
         "map           rk × ω, {} rows: coarse pass {c:.0} ms median, {c_max:.0} ms max; whole map {w:.0} ms median ({w_max:.0} max); with boundary curves {b:.0} ms median ({b_max:.0} max), over {repeat} keys",
         crate::tui::rows::MAP_ROWS
-    ));
+    ))
 }
 
 /// Largest relative F RMS deviation from a reference sweep, over the points
@@ -283,7 +284,7 @@ fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usiz
 }
 
 /// Times every branch through the grid's range in ω, best of `repeat`.
-fn continuation(params: &Params, s: &SweepSettings, repeat: u32) {
+fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
     use hypoid_core::{ContParam, ContinuationSettings, branches};
     let cs = ContinuationSettings {
         from: s.grid.from,
@@ -306,5 +307,5 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) {
         best * 1e3,
         bs.len(),
         work.rhs_evals
-    ));
+    ))
 }

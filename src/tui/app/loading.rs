@@ -6,6 +6,7 @@ use crate::tui::picker::Picked;
 use crate::tui::rows::{self, Setup};
 use crate::tui::sweeps::Sweeps;
 use crate::tui::theme::MarkerKind;
+use hypoid_core::preset::Warning;
 use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings};
 use std::path::PathBuf;
 
@@ -26,7 +27,8 @@ impl App {
     /// An explorer on a preset (embedded name or RON path); call
     /// [`App::restart`] to get its first sweep.
     pub fn load(source: &str) -> Result<App, String> {
-        let (name, preset) = Preset::load(source).map_err(|e| e.to_string())?;
+        let loaded = Preset::load_with_warnings(source).map_err(|e| e.to_string())?;
+        let preset = loaded.preset;
         let rows = rows::all(preset.gear.is_some());
         let steps = rows.iter().map(|r| r.default_step()).collect();
         let mut app = App {
@@ -73,8 +75,17 @@ impl App {
             out_dir: PathBuf::from("."),
             marker: MarkerKind::Braille,
         };
-        app.adopt(name, preset);
+        app.adopt(loaded.name, preset);
+        app.warn(&loaded.warnings);
         Ok(app)
+    }
+
+    /// What the preset gives that its model does not read, as messages
+    /// (the last on the status line, every one under `m`).
+    fn warn(&mut self, warnings: &[Warning]) {
+        for w in warnings {
+            self.error(format!("warning: {w}"));
+        }
     }
 
     /// Takes a freshly loaded preset over (keeps steps, focus, pins).
@@ -113,11 +124,12 @@ impl App {
 
     /// Loads a preset and starts its sweep; on failure the picker stays open.
     pub fn load_preset(&mut self, source: &str) -> Vec<Effect> {
-        match Preset::load(source) {
-            Ok((name, preset)) => {
+        match Preset::load_with_warnings(source) {
+            Ok(loaded) => {
                 self.picker = None;
-                self.adopt(name, preset);
+                self.adopt(loaded.name, loaded.preset);
                 self.info(format!("loaded {}", self.preset_name));
+                self.warn(&loaded.warnings);
                 self.restart()
             }
             Err(e) => {

@@ -70,9 +70,14 @@ impl App {
             }
             (Action::Confirm, false) => {
                 let text = pr.text.trim().to_string();
+                let target = self.target(&text);
                 if text.is_empty() {
                     self.error("give the file a name");
-                } else if self.target(&text).exists() {
+                } else if target.is_dir() {
+                    // (replacing it would only fail: a folder is not replaced)
+                    let shown = target.display();
+                    self.error(format!("{shown} is a folder: give a file name"));
+                } else if target.exists() {
                     let shown = self.target(&text).display().to_string();
                     if let Some(pr) = self.prompt.as_mut() {
                         pr.replacing = true;
