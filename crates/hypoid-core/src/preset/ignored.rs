@@ -65,14 +65,15 @@ pub fn in_params(text: &str, origin: &str, params: &Params) -> Vec<Warning> {
             warn(at, message);
         }
     }
-    if !ParamId::K2a.used_by(model) && !params.harmonics.k2.is_empty() {
-        if let Some(at) = locate::value_position(text, &["params", "harmonics", COAST_SERIES]) {
-            let message = format!(
-                "params harmonics {COAST_SERIES}: the {} model ignores this series",
-                model.name()
-            );
-            warn(at, message);
-        }
+    // (an empty series is Table 1's)
+    let read = ParamId::K2a.used_by(model) || params.harmonics.k2.is_empty();
+    let series = locate::value_position(text, &["params", "harmonics", COAST_SERIES]);
+    if let Some(at) = series.filter(|_| !read) {
+        let message = format!(
+            "params harmonics {COAST_SERIES}: the {} model ignores this series",
+            model.name()
+        );
+        warn(at, message);
     }
     out
 }
