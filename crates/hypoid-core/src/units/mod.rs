@@ -3,6 +3,8 @@
 //! dimensionless model is derived (ωn, the equivalent mass, η, rk, T̃p, ẽa),
 //! and the scales that turn results back into rpm, Hz, N and µm.
 
+mod derived;
+
 use crate::model::Params;
 use crate::violation::{self, Violation};
 use serde::{Deserialize, Serialize};
@@ -132,7 +134,8 @@ impl GearData {
         }
     }
 
-    /// Every quantity must be a positive finite number (ζ and ea may be 0).
+    /// Every quantity must be a positive finite number (ζ and ea may be 0),
+    /// and what they derive usable (`derived.rs`).
     pub fn validate(&self) -> Result<(), Vec<Violation>> {
         let mut errs = Vec::new();
         let positive = [
@@ -166,6 +169,9 @@ impl GearData {
                 "pinion_teeth",
                 "gear pinion_teeth = 0: a pinion has teeth",
             ));
+        }
+        if errs.is_empty() {
+            errs = self.derivation_violations();
         }
         violation::result(errs)
     }
@@ -218,7 +224,7 @@ mod tests {
 
     /// By hand: Ip = 2e-3, Ig = 8e-2, λpm = 0.025, λgm = 0.1, k1m = 3e8,
     /// k2m = 2.7e8, b = 50 µm, Tp = 200 N·m, ea = 10 µm, 11 teeth.
-    fn example() -> GearData {
+    pub(super) fn example() -> GearData {
         GearData {
             ip: 2e-3,
             ig: 8e-2,
