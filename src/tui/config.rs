@@ -5,6 +5,7 @@
 use super::term;
 use super::theme::{MarkerKind, Theme};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 /// How colour is chosen.
@@ -28,11 +29,15 @@ pub struct Config {
     /// Most redraws per second.
     pub fps: u32,
     pub marker: MarkerKind,
-    /// ASCII only (true), Unicode (false), or as the locale and TERM say.
+    /// ASCII only (true), Unicode (false), or as the locale and TERM say
+    /// (left out).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub ascii: Option<bool>,
     pub theme: ThemeChoice,
     /// Capture the mouse.
     pub mouse: bool,
+    /// Keys rebound: a binding's name (`save`, `picker.close`) to its keys.
+    pub keys: BTreeMap<String, String>,
 }
 
 impl Default for Config {
@@ -44,6 +49,7 @@ impl Default for Config {
             ascii: None,
             theme: ThemeChoice::Auto,
             mouse: false,
+            keys: BTreeMap::new(),
         }
     }
 }
@@ -96,6 +102,7 @@ impl Config {
             },
             theme: o.theme.unwrap_or(self.theme),
             mouse: o.mouse || self.mouse,
+            keys: self.keys,
         }
     }
 
@@ -115,7 +122,12 @@ impl Config {
         let cfg = ron::ser::PrettyConfig::new()
             .struct_names(false)
             .extensions(ron::extensions::Extensions::IMPLICIT_SOME);
-        ron::ser::to_string_pretty(self, cfg).unwrap_or_default()
+        let text = ron::ser::to_string_pretty(self, cfg).unwrap_or_default();
+        match self.ascii {
+            // (what "left out" means, said where it would be)
+            None => format!("// ascii: as the locale and TERM say\n{text}"),
+            Some(_) => text,
+        }
     }
 }
 
@@ -141,6 +153,10 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
             let at = e.span.start;
             format!("{origin}:{}:{}: {}", at.line, at.col, e.code)
         })?;
+    if let Err(r) = super::keymap::Keymap::with(&cfg.keys) {
+        let (line, col) = key_position(&text, &r.name).unwrap_or((1, 1));
+        return Err(format!("{origin}:{line}:{col}: keys: {}: {}", r.name, r.why));
+    }
     // the bounds the flag has (a preset is checked where it is loaded)
     if !(1..=240).contains(&cfg.fps) {
         let (line, col) = hypoid_core::preset::value_position(&text, &["fps"]).unwrap_or((1, 1));
@@ -150,6 +166,21 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
         ));
     }
     Ok(cfg)
+}
+
+/// Line and column of the value of entry `name` of the `keys` map.
+fn key_position(text: &str, name: &str) -> Option<(usize, usize)> {
+    let (line, col) = hypoid_core::preset::value_position(text, &["keys"])?;
+    let start: usize = text.split_inclusive('\n').take(line - 1).map(str::len).sum::<usize>()
+        + text.lines().nth(line - 1)?.chars().take(col - 1).map(char::len_utf8).sum::<usize>();
+    let quoted = format!("\"{name}\"");
+    let after = start + text[start..].find(&quoted)? + quoted.len();
+    let colon = after + text[after..].find(':')? + 1;
+    let value = colon + (text[colon..].len() - text[colon..].trim_start().len());
+    let before = &text[..value];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().unwrap_or("").chars().count() + 1;
+    Some((line, col))
 }
 
 /// The config file, where the preset to open was named there (not by
@@ -229,6 +260,18 @@ mod tests {
             "{e}"
         );
         assert_eq!(load(Some(&dir.join("none.ron"))), Ok(Config::default()));
+        // what is left as the locale says is not printed as `None`
+        assert!(!Config::default().to_ron().contains("None"));
+        // keys: rebound, read back; a clash is refused at its value
+        let rebound = Config {
+            keys: [("save".to_string(), "S".to_string())].into(),
+            ..Config::default()
+        };
+        std::fs::write(&f, rebound.to_ron()).unwrap();
+        assert_eq!(load(Some(&f)), Ok(rebound));
+        std::fs::write(&f, "(\n  keys: {\n    \"save\": \"S\",\n    \"pin\": \"s\",\n  },\n)\n").unwrap();
+        let e = load(Some(&f)).unwrap_err();
+        assert!(e.contains("config.ron:4:12: keys: pin: s is already save"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -1,5 +1,6 @@
 //! The one key table: input handling, the help overlay and the status-line
-//! hints all read [`BINDINGS`], so they cannot drift apart.
+//! hints all read [`BINDINGS`] (through a [`Keymap`](super::keymap::Keymap),
+//! which the config file may rebind), so they cannot drift apart.
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
@@ -65,6 +66,63 @@ pub enum Action {
     Filter,
     /// The trace panel's spectrum: of F, of p, or none.
     Spectrum,
+    /// Take back the last parameter change, or make it again.
+    Undo,
+    Redo,
+}
+
+impl Action {
+    /// The name the config file rebinds it by (`keys: {"save": "S"}`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Action::Quit => "quit",
+            Action::Help => "help",
+            Action::Close => "close",
+            Action::Up => "up",
+            Action::Down => "down",
+            Action::Left => "left",
+            Action::Right => "right",
+            Action::StepShrink => "step_shrink",
+            Action::StepGrow => "step_grow",
+            Action::Edit => "edit",
+            Action::Confirm => "confirm",
+            Action::Backspace => "backspace",
+            Action::Type(_) => "type",
+            Action::Restore => "restore",
+            Action::Focus => "focus",
+            Action::Branch => "branch",
+            Action::Picker => "picker",
+            Action::Save => "save",
+            Action::Export => "export",
+            Action::Pin => "pin",
+            Action::Ltv => "ltv",
+            Action::Continuation => "branches",
+            Action::Orbits => "orbits",
+            Action::Map => "map",
+            Action::Figure => "figure",
+            Action::Units => "units",
+            Action::Messages => "messages",
+            Action::Suspend => "suspend",
+            Action::Home => "home",
+            Action::End => "end",
+            Action::PageUp => "page_up",
+            Action::PageDown => "page_down",
+            Action::NextTrace => "next_trace",
+            Action::NextMetric => "next_metric",
+            Action::PinList => "pin_list",
+            Action::Remove => "remove",
+            Action::ZoomIn => "zoom_in",
+            Action::ZoomOut => "zoom_out",
+            Action::ZoomReset => "zoom_reset",
+            Action::PanLeft => "pan_left",
+            Action::PanRight => "pan_right",
+            Action::LogY => "log_y",
+            Action::Filter => "filter",
+            Action::Spectrum => "spectrum",
+            Action::Undo => "undo",
+            Action::Redo => "redo",
+        }
+    }
 }
 
 /// Which keys are live: the overlays take the keyboard while open.
@@ -95,6 +153,21 @@ impl Mode {
             Mode::Prompt => "Writing a file",
             Mode::Pins => "Pinned curves",
             Mode::Filter => "Filtering presets",
+        }
+    }
+
+    /// The prefix of its bindings' names in the config file (`picker.close`);
+    /// `None` for the explorer's own, which go by the action's name alone.
+    pub fn prefix(self) -> Option<&'static str> {
+        match self {
+            Mode::Normal => None,
+            Mode::Edit => Some("edit"),
+            Mode::Picker => Some("picker"),
+            Mode::Help => Some("help"),
+            Mode::Messages => Some("messages"),
+            Mode::Prompt => Some("prompt"),
+            Mode::Pins => Some("pins"),
+            Mode::Filter => Some("filter"),
         }
     }
 }
@@ -153,6 +226,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char(']')], "]", Action::StepGrow, "grow the step (×10)", Some("step")),
     b(Mode::Normal, &[Code(KeyCode::Enter)], "Enter", Action::Edit, "type an exact value", Some("type")),
     b(Mode::Normal, &[Char('r')], "r", Action::Restore, "restore the preset's value", Some("reset")),
+    b(Mode::Normal, &[Char('z')], "z", Action::Undo, "undo the last change", Some("undo")),
+    b(Mode::Normal, &[Char('Z')], "Z", Action::Redo, "redo what z undid", None),
     b(Mode::Normal, &[Char('b')], "b", Action::Branch, "trace the up / down branch", None),
     b(Mode::Normal, &[Char('p')], "p", Action::Picker, "pick a preset", Some("presets")),
     b(Mode::Normal, &[Char('s')], "s", Action::Save, "save as a RON preset", Some("save")),
@@ -225,7 +300,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Prompt, &[Ctrl('c')], "Ctrl-C", Action::Quit, "quit", None),
 ];
 
-fn matches(key: Key, ev: &KeyEvent) -> bool {
+/// Whether the key press `ev` is `key`.
+pub fn matches(key: Key, ev: &KeyEvent) -> bool {
     let ctrl = ev.modifiers.contains(KeyModifiers::CONTROL);
     match key {
         Code(c) => ev.code == c && !ctrl,
@@ -287,7 +363,7 @@ mod tests {
             action_for(Mode::Edit, &key(KeyCode::Char('q'))),
             Some(Action::Type('q'))
         );
-        assert_eq!(action_for(Mode::Normal, &key(KeyCode::Char('Z'))), None);
+        assert_eq!(action_for(Mode::Normal, &key(KeyCode::Char('X'))), None);
         for mode in [Mode::Edit, Mode::Picker, Mode::Help] {
             assert_eq!(action_for(mode, &ctrl_c), Some(Action::Quit), "{mode:?}");
         }

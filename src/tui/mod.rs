@@ -7,6 +7,7 @@ pub mod app;
 pub mod config;
 mod fault;
 pub mod files;
+pub mod keymap;
 pub mod keys;
 pub mod picker;
 pub mod rows;
@@ -164,6 +165,7 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
     }
     let mut app = App::load(&opts.preset)?;
     app.marker = opts.marker;
+    app.keys = keymap::Keymap::with(&opts.keys).map_err(|r| format!("keys: {}: {}", r.name, r.why))?;
     let theme = opts.theme();
     install_panic_hook();
     let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;
@@ -220,7 +222,7 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
             },
             recv(frame_tick) -> _ => {
                 // the elapsed times in the status line advance while solving
-                if dirty || app.is_solving() {
+                if dirty || app.is_busy() {
                     terminal.draw(|f| ui::draw(f, &app, &theme)).map_err(draw_fail)?;
                     dirty = false;
                 }

@@ -178,6 +178,100 @@ impl Theme {
     }
 }
 
+/// A curve of the response chart. Each has a style of its own in every
+/// theme: its colour, or without colour its stroke (how its line is cut).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Series {
+    Up,
+    Down,
+    Ltv,
+    /// A continued branch's stable parts, and its unstable ones.
+    Branch,
+    Unstable,
+}
+
+pub const SERIES: [Series; 5] = [
+    Series::Up,
+    Series::Down,
+    Series::Ltv,
+    Series::Branch,
+    Series::Unstable,
+];
+
+/// How a series' line is cut on the chart (in segments between points).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    /// `on` segments drawn, `off` left out, in turn.
+    Dashes { on: usize, off: usize },
+    /// Every other point alone.
+    Dots,
+}
+
+impl Theme {
+    pub fn series(&self, s: Series) -> Style {
+        match s {
+            Series::Up => self.up,
+            Series::Down => self.down,
+            Series::Ltv => self.ltv,
+            Series::Branch => self.branch,
+            Series::Unstable => self.branch_unstable,
+        }
+    }
+
+    /// How the series is drawn: in colour the colours tell them apart; the
+    /// down sweep's dashes scale with `dash` (segments, about four cells).
+    pub fn stroke(&self, s: Series, dash: usize) -> Stroke {
+        let dash = dash.max(2);
+        match (self.mono, s) {
+            (_, Series::Up) => Stroke::Solid,
+            (false, Series::Down | Series::Branch) => Stroke::Solid,
+            (false, Series::Ltv) | (true, Series::Down) => Stroke::Dashes {
+                on: dash,
+                off: 2 * dash,
+            },
+            (false, Series::Unstable) => Stroke::Dashes { on: 2, off: 4 },
+            (true, Series::Ltv) => Stroke::Dashes { on: 1, off: 1 },
+            (true, Series::Branch) => Stroke::Dashes { on: 3, off: 1 },
+            (true, Series::Unstable) => Stroke::Dots,
+        }
+    }
+
+    /// The series' sign in the legend, drawn as its line is.
+    pub fn sign(&self, s: Series) -> &'static str {
+        let i = SERIES.iter().position(|x| *x == s).unwrap_or(0);
+        match (self.ascii, self.mono) {
+            (true, _) => ["=", "-", ":", "#", "."][i],
+            (false, true) => ["━", "╌", "┄", "┅", "┈"][i],
+            (false, false) => ["━", "━", "╌", "━", "╌"][i],
+        }
+    }
+
+    /// `text` as this theme writes it: in ASCII the arrows, ± and the like
+    /// spelled out (`->`, `+/-`), where one character for one would read
+    /// as another key or sign.
+    pub fn spell(&self, text: &str) -> String {
+        if !self.ascii {
+            return text.to_string();
+        }
+        let mut out = String::with_capacity(text.len());
+        for c in text.chars() {
+            match c {
+                '→' => out.push_str("->"),
+                '←' => out.push_str("<-"),
+                '±' => out.push_str("+/-"),
+                '≠' => out.push_str("!="),
+                '≥' => out.push_str(">="),
+                '≤' => out.push_str("<="),
+                '≈' => out.push_str("~="),
+                '×' => out.push('x'),
+                _ => out.push(c),
+            }
+        }
+        out
+    }
+}
+
 /// How chart lines are drawn; `dot` and `halfblock` are fallbacks for fonts
 /// without braille.
 #[derive(

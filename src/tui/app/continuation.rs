@@ -25,6 +25,7 @@ impl App {
             return None;
         }
         self.continuation = Continuation::Pending;
+        self.began.branches = Some(std::time::Instant::now());
         Some(Effect::Continuation(ContinuationJob {
             generation: self.generation,
             params: self.setup.params.clone(),

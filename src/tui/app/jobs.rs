@@ -8,6 +8,7 @@ use crate::tui::sweeps::Sweeps;
 use crate::worker::{Curve, Report, SweepJob, TraceJob};
 use hypoid_core::Status;
 use hypoid_core::names::Named;
+use std::time::Instant;
 
 impl App {
     /// A new generation of every curve: the running jobs are abandoned.
@@ -65,6 +66,7 @@ impl App {
         }
         self.trace_key = Some(key);
         self.trace_generation += 1;
+        self.began.trace = Some(Instant::now());
         self.trace = TraceState::Pending {
             omega: point.omega,
             direction: self.branch,
@@ -169,5 +171,80 @@ impl App {
                 (Vec::new(), true)
             }
         }
+    }
+}
+
+/// When each background job that has no count of its own began, for the
+/// elapsed times of the status line.
+#[derive(Clone, Debug, Default)]
+pub struct Began {
+    pub branches: Option<Instant>,
+    pub orbits: Option<Instant>,
+    pub map: Option<Instant>,
+    pub boundaries: Option<Instant>,
+    pub trace: Option<Instant>,
+}
+
+/// A background job while it runs, as the status line shows it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Job {
+    pub what: &'static str,
+    /// How much of it is done: (done, of).
+    pub count: Option<(usize, usize)>,
+    /// Seconds since it began; `None`: waiting for the sweeps.
+    pub secs: Option<f64>,
+}
+
+impl App {
+    /// Every job but the sweeps that is running or waiting: the continued
+    /// branches, the orbit diagram, the map's rows, its boundary curves and
+    /// the trace.
+    pub fn background(&self) -> Vec<Job> {
+        let secs = |t: Option<Instant>| t.map(|t| t.elapsed().as_secs_f64());
+        let mut jobs = Vec::new();
+        if self.continuation == super::Continuation::Pending {
+            jobs.push(Job {
+                what: "branches",
+                count: None,
+                secs: secs(self.began.branches),
+            });
+        }
+        if self.orbits == super::Orbits::Pending {
+            let sweeps_done = self.progress.complete(Curve::Main);
+            jobs.push(Job {
+                what: "orbits",
+                count: None,
+                secs: secs(self.began.orbits.filter(|_| sweeps_done)),
+            });
+        }
+        if let Some(v) = &self.map_view {
+            let solved = v.rows.iter().filter(|r| r.is_some()).count();
+            if v.done_ms.is_none() {
+                jobs.push(Job {
+                    what: "map rows",
+                    count: Some((solved, v.rows.len())),
+                    secs: secs(self.began.map),
+                });
+            } else if v.boundaries.is_none() {
+                jobs.push(Job {
+                    what: "fold/PD/grazing curves",
+                    count: None,
+                    secs: secs(self.began.boundaries),
+                });
+            }
+        }
+        if matches!(self.trace, TraceState::Pending { .. }) {
+            jobs.push(Job {
+                what: "trace",
+                count: None,
+                secs: secs(self.began.trace),
+            });
+        }
+        jobs
+    }
+
+    /// Anything at all running: the sweeps or a background job.
+    pub fn is_busy(&self) -> bool {
+        self.is_solving() || !self.background().is_empty()
     }
 }

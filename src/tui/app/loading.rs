@@ -72,6 +72,9 @@ impl App {
             suspend: false,
             out_dir: PathBuf::from("."),
             marker: MarkerKind::Braille,
+            keys: Default::default(),
+            changes: Default::default(),
+            began: Default::default(),
         };
         app.adopt(name, preset);
         Ok(app)
@@ -80,6 +83,8 @@ impl App {
     /// Takes a freshly loaded preset over (keeps steps, focus, pins).
     fn adopt(&mut self, name: String, preset: Preset) {
         self.preset_name = name;
+        // (the changes were of the old case)
+        self.changes.clear();
         self.original = setup_of(&preset);
         self.setup = self.original.clone();
         // (the map, if shown, is of the old case)

@@ -126,6 +126,7 @@ impl App {
             return None;
         }
         self.map_generation += 1;
+        self.began.map = Some(std::time::Instant::now());
         let n = map.y.len();
         let (order, coarse) = fill_order(n);
         self.map_view = Some(MapView {
@@ -179,6 +180,7 @@ impl App {
             Some(v) if v.generation == generation => {
                 v.coarse_ms = Some(coarse_ms);
                 v.done_ms = Some(done_ms);
+                self.began.boundaries = Some(std::time::Instant::now());
                 true
             }
             _ => false,

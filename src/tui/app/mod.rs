@@ -17,11 +17,13 @@ mod orbits;
 mod outputs;
 mod pins;
 mod prompt;
+mod undo;
 mod zoom;
 
 use loading::nearest_index;
 
-use super::keys::{self, Action, Mode};
+use super::keymap::Keymap;
+use super::keys::{Action, Mode};
 use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
@@ -36,6 +38,8 @@ pub use mouse::Hits;
 pub use orbits::Orbits;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
+pub use jobs::{Began, Job};
+pub use undo::Changes;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
 pub use zoom::Window;
@@ -137,6 +141,12 @@ pub struct App {
     /// Where `s` and `e` write.
     pub out_dir: PathBuf,
     pub marker: MarkerKind,
+    /// The key table in effect (the config file may rebind keys).
+    pub keys: Keymap,
+    /// The parameter changes `z` undoes and `Z` redoes.
+    pub changes: Changes,
+    /// When the background jobs the status line times began.
+    pub began: Began,
 }
 
 impl App {
@@ -221,7 +231,7 @@ impl App {
             let plain = KeyEvent::new(ev.code, ev.modifiers - KeyModifiers::ALT);
             return self.on_key(&plain);
         }
-        match keys::action_for(self.mode(), ev) {
+        match self.keys.action_for(self.mode(), ev) {
             Some(a) => self.update(a),
             None => Vec::new(),
         }
@@ -371,6 +381,8 @@ impl App {
             Action::PanRight => self.pan(1),
             Action::LogY => self.toggle_log_y(),
             Action::Spectrum => self.cycle_spectrum(),
+            Action::Undo => return self.undo(),
+            Action::Redo => return self.redo(),
             Action::Remove | Action::Filter => {}
             Action::Ltv => {
                 self.show_ltv = !self.show_ltv;
@@ -384,29 +396,18 @@ impl App {
         Vec::new()
     }
 
-    fn nudge(&mut self, dir: i32) -> Vec<Effect> {
-        self.nudge_row(self.row(), dir, self.step())
-    }
-
-    /// `row` moved by `dir` steps of `step`, said and applied, or refused.
-    fn nudge_row(&mut self, row: Row, dir: i32, step: f64) -> Vec<Effect> {
-        match row.nudge(&self.setup, dir, step) {
-            Ok(next) => {
-                self.info(row.message(&next));
-                self.apply(row, next)
-            }
-            Err(e) => {
-                self.error(format!("refused: {e}"));
-                Vec::new()
-            }
-        }
-    }
-
-    /// Takes an accepted setup; a change that affects the solution resweeps.
+    /// Takes an accepted setup, undoably; a change that affects the solution
+    /// resweeps.
     fn apply(&mut self, row: Row, next: Setup) -> Vec<Effect> {
         if next == self.setup {
             return Vec::new();
         }
+        self.changes.record(row, self.setup.clone());
+        self.take(row, next)
+    }
+
+    /// Takes a setup that `row` changed, as `apply` does, but not undoably.
+    fn take(&mut self, row: Row, next: Setup) -> Vec<Effect> {
         let omega = self.cursor_omega();
         let grid_changed = next.settings.grid != self.setup.settings.grid;
         self.setup = next;

@@ -83,4 +83,22 @@ impl App {
     pub(super) fn next_metric(&mut self) -> Vec<Effect> {
         self.nudge_row(Row::Metric, 1, 1.0)
     }
+
+    pub(super) fn nudge(&mut self, dir: i32) -> Vec<Effect> {
+        self.nudge_row(self.row(), dir, self.step())
+    }
+
+    /// `row` moved by `dir` steps of `step`, said and applied, or refused.
+    pub(super) fn nudge_row(&mut self, row: Row, dir: i32, step: f64) -> Vec<Effect> {
+        match row.nudge(&self.setup, dir, step) {
+            Ok(next) => {
+                self.info(row.message(&next));
+                self.apply(row, next)
+            }
+            Err(e) => {
+                self.error(format!("refused: {e}"));
+                Vec::new()
+            }
+        }
+    }
 }

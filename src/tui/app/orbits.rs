@@ -36,6 +36,7 @@ impl App {
         if self.orbits != Orbits::Pending || !self.progress.complete(Curve::Main) {
             return None;
         }
+        self.began.orbits = Some(std::time::Instant::now());
         Some(Effect::Strobe(StrobeJob {
             generation: self.generation,
             params: self.setup.params.clone(),

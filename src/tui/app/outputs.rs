@@ -6,6 +6,15 @@ use crate::tui::files;
 
 impl App {
     pub(super) fn save(&mut self) {
+        // an unchanged case is the preset itself: its own name and title
+        if !self.is_modified() {
+            let preset = hypoid_core::Preset {
+                compare_ltv: self.show_ltv,
+                ..self.preset.clone()
+            };
+            let path = self.out_dir.join(format!("{}.ron", self.preset_name));
+            return self.ask((path, preset.to_ron().into_bytes()), "saved");
+        }
         let file = files::save_preset(
             &self.out_dir,
             &self.preset_name,

@@ -5,6 +5,7 @@
 use super::{App, Sweeps};
 use crate::tui::keys::Action;
 use crate::tui::rows::Row;
+use hypoid_core::units::Scales;
 use hypoid_core::{Direction, Metric};
 
 /// Most pins at once: each gets its own style and digit.
@@ -15,6 +16,9 @@ pub const MAX_PINS: usize = 4;
 pub struct Pin {
     pub label: String,
     pub sweeps: Sweeps,
+    /// Its case's way to SI (from its gear section): its curve keeps its own
+    /// N and rpm whatever case is loaded after it. `None`: model units only.
+    pub scales: Option<Scales>,
 }
 
 impl Pin {
@@ -68,6 +72,7 @@ impl App {
         self.pins.push(Pin {
             label: label.clone(),
             sweeps: self.main.clone(),
+            scales: self.setup.gear.as_ref().map(|g| g.scales()),
         });
         self.info(format!(
             "pin {}: {label} (P lists the pins)",

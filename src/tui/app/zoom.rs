@@ -49,8 +49,21 @@ impl App {
         let frac = (self.cursor - w.lo) as f64 / span.max(1) as f64;
         let lo = self.cursor as f64 - frac * new_span as f64;
         self.set_window(lo.round() as i64, new_span);
+        self.say_window("zoom");
+    }
+
+    /// The window as the chart's x axis draws it (its ends are the axis's).
+    fn say_window(&mut self, what: &str) {
         let (a, b) = self.omega_window();
-        self.info(format!("zoom: ω {a:.3} to {b:.3} (0 resets)"));
+        let reset = self.key_label(crate::tui::keys::Action::ZoomReset);
+        let span = match self.setup.gear.as_ref().filter(|_| self.si) {
+            Some(g) => {
+                let s = g.scales();
+                format!("{:.0} to {:.0} rpm", s.pinion_rpm(a), s.pinion_rpm(b))
+            }
+            None => format!("ω {a:.3} to {b:.3}"),
+        };
+        self.info(format!("{what}: {span} ({reset} resets)"));
     }
 
     /// Moves the window by half its width (`dir` ±1), the cursor with it.
@@ -63,6 +76,7 @@ impl App {
         self.set_window(w.lo as i64 + by, span);
         let w = self.window();
         self.cursor = self.cursor.clamp(w.lo, w.hi);
+        self.say_window("pan");
     }
 
     pub(super) fn zoom_reset(&mut self) {

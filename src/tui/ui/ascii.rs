@@ -13,7 +13,7 @@ pub fn char_of(c: char) -> char {
         return braille(dots);
     }
     match c {
-        '─' | '━' | '╌' | '╍' | '┄' | '═' | '—' | '–' | '−' => '-',
+        '─' | '━' | '╌' | '╍' | '┄' | '┅' | '┈' | '═' | '—' | '–' | '−' => '-',
         '│' | '┃' | '║' | '╎' | '▏' => '|',
         '┌' | '┐' | '└' | '┘' | '├' | '┤' | '┬' | '┴' | '┼' | '╭' | '╮' | '╯' | '╰' => {
             '+'
@@ -88,7 +88,7 @@ mod tests {
     #[test]
     fn every_glyph_the_explorer_draws_has_an_ascii_stand_in() {
         // the non-ASCII characters in the explorer's source, by hand
-        for c in "─│┌┐└┘┼━╌▏↑↓←→ωπζηλφµμ·□■○▽●◆•×±≠≥≈÷…⌫▀—–−".chars()
+        for c in "─│┌┐└┘┼┴━╌╍┄┅┈▏↑↓←→ωπζηλφµμ·□■○▽●◆•×±≠≥≈÷…⌫▀—–−".chars()
         {
             let a = char_of(c);
             assert!(a.is_ascii() && a != '?', "{c} has no stand-in");

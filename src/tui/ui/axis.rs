@@ -115,36 +115,46 @@ fn corner(buf: &ratatui::buffer::Buffer, chart: ratatui::layout::Rect) -> Option
     Some((x, axis_y))
 }
 
+/// Where the canvas draws `v` of `[lo, hi]` across `cells` columns with
+/// `dots` dots a column (braille 2, else 1), in columns from the left edge:
+/// the middle of the dot it lights (ratatui rounds to the nearest dot).
+pub fn column_of(v: f64, (lo, hi): (f64, f64), cells: u16, dots: u16) -> f64 {
+    let resolution = (cells * dots) as f64;
+    let dot = ((v - lo) / (hi - lo) * (resolution - 1.0)).round();
+    (dot + 0.5) / dots as f64
+}
+
 /// Draws the x labels of a chart rendered into `chart` (an area whose last
-/// row is the axis line), one row below it, each centred on the column its
-/// value is drawn at: ratatui left-aligns them in equal slots instead, so
-/// that "1.75" stood at ω ≈ 1.59. The plot's left edge is the axis corner
-/// the chart drew (`corner`).
+/// row is the axis line), one row below it, each centred within half a
+/// column of where its value is drawn: ratatui left-aligns them in equal
+/// slots instead, so that "1.75" stood at ω ≈ 1.59. The plot's left edge is
+/// the axis corner the chart drew (`corner`); labels may run on to `limit`
+/// (the chart leaves room there, so that the last tick keeps its label).
 fn x_labels(
     buf: &mut ratatui::buffer::Buffer,
-    (chart, (corner, axis_y)): (ratatui::layout::Rect, (u16, u16)),
+    (chart, (corner, axis_y), limit): (ratatui::layout::Rect, (u16, u16), u16),
     (lo, hi): (f64, f64),
-    ticks_max: usize,
+    (ticks_max, dots): (usize, u16),
     style: Style,
 ) {
     let row_y = axis_y + 1;
     if row_y >= buf.area.y + buf.area.height {
         return;
     }
-    let (left, right) = (corner + 1, chart.x + chart.width - 1);
-    if right <= left || hi <= lo {
+    let left = corner + 1;
+    if chart.right() <= left + 1 || hi <= lo {
         return;
     }
-    let width = (right - left) as f64;
+    let cells = chart.right() - left;
     let mut free = chart.x;
     for (v, text) in labelled(lo, hi, ticks_max)
         .iter()
         .filter(|l| within(l.0, lo, hi))
     {
         let n = text.chars().count() as u16;
-        let col = left + ((v - lo) / (hi - lo) * width).round() as u16;
-        let start = col.saturating_sub((n.saturating_sub(1)) / 2).max(chart.x);
-        if start < free || start + n > chart.x + chart.width {
+        let at = left as f64 + column_of(*v, (lo, hi), cells, dots);
+        let start = (at - n as f64 / 2.0).round().max(chart.x as f64) as u16;
+        if start < free || start + n > limit {
             continue;
         }
         buf.set_string(start, row_y, text, style);
@@ -197,47 +207,71 @@ pub struct Scale<'a> {
 }
 
 impl Scale<'_> {
-    /// The bounds the axis gets: its outer ticks.
+    /// The bounds a y axis gets: its outer ticks.
     pub fn bounds(&self) -> (f64, f64) {
         let t = ticks(self.lo, self.hi, self.ticks);
         (t[0], t[t.len() - 1])
     }
+
+    /// The bounds an x axis gets: the data's own range, so that no width
+    /// is spent left of the first point or right of the last.
+    pub fn x_bounds(&self) -> (f64, f64) {
+        if self.hi > self.lo && self.lo.is_finite() && self.hi.is_finite() {
+            (self.lo, self.hi)
+        } else {
+            self.bounds()
+        }
+    }
 }
 
-/// Renders `chart` in `block` on `area` with these axes, and every tick
-/// label on the row or column its value is drawn at. Returns where the
-/// data went: the cells inside the axes, and the x range they span.
+/// Renders `chart` in `block` on `area` with these axes, drawn with
+/// `marker`, and every tick label on the row or column its value is drawn
+/// at. Returns where the data went: the cells inside the axes, and the x
+/// range they span.
 pub fn render_chart(
     frame: &mut ratatui::Frame,
     area: ratatui::layout::Rect,
-    block: ratatui::widgets::Block,
-    chart: ratatui::widgets::Chart,
+    (block, chart): (ratatui::widgets::Block, ratatui::widgets::Chart),
     (x, y): (Scale, Scale),
+    marker: ratatui::symbols::Marker,
     style: Style,
 ) -> Option<(ratatui::layout::Rect, (f64, f64))> {
     let inner = block.inner(area);
     frame.render_widget(block, area);
-    let x_axis =
-        axis(x.title, x.lo, x.hi, x.ticks, style).labels(vec![Line::from(""), Line::from("")]);
+    let (x_lo, x_hi) = x.x_bounds();
+    let x_axis = axis(x.title, x.lo, x.hi, x.ticks, style)
+        .bounds([x_lo, x_hi])
+        .labels(vec![Line::from(""), Line::from("")]);
     // (room for the labels that y_labels draws: those of the bounds)
     let (y_lo, y_hi) = y.bounds();
     let y_axis =
         axis(y.title, y.lo, y.hi, y.ticks, style).labels(blank_y_labels(y_lo, y_hi, y.ticks));
-    frame.render_widget(chart.x_axis(x_axis).y_axis(y_axis), inner);
+    // half the widest x label of room right of the plot: the last tick's
+    // label centred on its column
+    let pad = (widest(&labelled(x_lo, x_hi, x.ticks)) as u16).div_ceil(2);
+    let drawn = ratatui::layout::Rect {
+        width: inner.width.saturating_sub(pad).max(1),
+        ..inner
+    };
+    frame.render_widget(chart.x_axis(x_axis).y_axis(y_axis), drawn);
     // (the chart above its label row)
     let plot = ratatui::layout::Rect::new(
-        inner.x,
-        inner.y,
-        inner.width,
-        inner.height.saturating_sub(1),
+        drawn.x,
+        drawn.y,
+        drawn.width,
+        drawn.height.saturating_sub(1),
     );
     // (the corner the chart drew places both axes' labels and the data)
     let (cx, cy) = corner(frame.buffer_mut(), plot)?;
+    let dots = match marker {
+        ratatui::symbols::Marker::Braille => 2,
+        _ => 1,
+    };
     x_labels(
         frame.buffer_mut(),
-        (plot, (cx, cy)),
-        x.bounds(),
-        x.ticks,
+        (plot, (cx, cy), inner.right()),
+        (x_lo, x_hi),
+        (x.ticks, dots),
         style,
     );
     y_labels(
@@ -253,7 +287,7 @@ pub fn render_chart(
         (plot.right()).checked_sub(cx + 1)?,
         cy - plot.y,
     );
-    Some((data, x.bounds()))
+    Some((data, (x_lo, x_hi)))
 }
 
 /// Min and max of finite values, if there are any.

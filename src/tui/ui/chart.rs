@@ -3,11 +3,11 @@
 //! curve faint, and the frequency cursor with its readout.
 
 use super::super::app::{App, DIRECTIONS, Focus};
-use super::super::theme::{Theme, arrow, impact_glyph};
+use super::super::theme::{Series, Stroke, Theme, arrow, impact_glyph};
 use super::axis;
 use super::layers::{
-    BIFURCATION_GLYPH, CLASSES, class_points, dash_dots, event_glyph, events, line,
-    near_bifurcation, runs,
+    BIFURCATION_GLYPH, CLASSES, class_points, event_glyph, events, line, near_bifurcation, runs,
+    stroked,
 };
 use super::pins::{emptier_corner, pin_digit, pin_values};
 use super::view::View;
@@ -60,25 +60,26 @@ fn value_span(
 
 fn legend(theme: &Theme, show_ltv: bool, branches: bool) -> Line<'static> {
     let mut spans = Vec::new();
-    for dir in DIRECTIONS {
+    for (dir, series) in [(Direction::Up, Series::Up), (Direction::Down, Series::Down)] {
         let glyphs: String = CLASSES.iter().map(|c| impact_glyph(dir, *c)).collect();
-        let stroke = if theme.mono && dir == Direction::Down {
-            '╌'
-        } else {
-            '━'
-        };
         spans.push(Span::styled(
-            format!(" {stroke}{} ", dir.name()),
+            format!(" {}{} ", theme.sign(series), dir.name()),
             theme.sweep(dir),
         ));
         spans.push(Span::styled(glyphs, theme.sweep(dir)));
     }
+    let mut sign = |series: Series, name: &str| {
+        spans.push(Span::styled(
+            format!(" {}{name}", theme.sign(series)),
+            theme.series(series),
+        ))
+    };
     if show_ltv {
-        spans.push(Span::styled(" ╌LTV", theme.ltv));
+        sign(Series::Ltv, "LTV");
     }
     if branches {
-        spans.push(Span::styled(" ━branch", theme.branch));
-        spans.push(Span::styled(" ╌unstable", theme.branch_unstable));
+        sign(Series::Branch, "branch");
+        sign(Series::Unstable, "unstable");
     }
     spans.push(Span::raw(" "));
     Line::from(spans).right_aligned()
@@ -190,11 +191,20 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else {
         Vec::new()
     };
+    // each pin in its own case's units (none in SI without a gear section)
     let pins: Vec<(usize, Vec<(f64, f64)>)> = app
         .pins
         .iter()
         .enumerate()
-        .flat_map(|(k, p)| DIRECTIONS.map(|d| (k, line(p.sweeps.get(d), metric))))
+        .filter_map(|(k, p)| Some((k, p, View::of_pin(&view, p, metric)?)))
+        .flat_map(|(k, p, own)| {
+            DIRECTIONS.map(|d| {
+                let mut l = line(p.sweeps.get(d), metric);
+                own.scale(&mut l);
+                y_axis(&mut l, app.log_y);
+                (k, l)
+            })
+        })
         .collect();
     let near: Vec<_> = DIRECTIONS
         .iter()
@@ -218,13 +228,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .collect();
 
     // in the view's units, and log10 where asked, from here on
-    let (mut main, mut ltv, mut pins, mut near, mut markers) = (main, ltv, pins, near, markers);
+    let (mut main, mut ltv, mut near, mut markers) = (main, ltv, near, markers);
     let (mut branch_runs, mut branch_events) = (branch_runs, branch_events);
     let lists = main
         .iter_mut()
         .map(|(_, l)| l)
         .chain(ltv.iter_mut())
-        .chain(pins.iter_mut().map(|(_, l)| l))
         .chain(near.iter_mut())
         .chain(markers.iter_mut().map(|(_, _, l)| l))
         .chain(branch_runs.iter_mut().map(|(_, r)| r));
@@ -243,11 +252,17 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
     // dashed curves as one scatter of dots each: a dataset per dash would
     // cost a canvas layer each, up to 10× the frame (BENCHMARKS.md)
-    let ltv_dashes: Vec<_> = ltv.iter().map(|l| dash_dots(l, stride.max(2))).collect();
-    let unstable_dashes: Vec<_> = branch_runs
+    let stroke = |series| theme.stroke(series, stride);
+    let ltv_dashes: Vec<_> = ltv
         .iter()
-        .filter(|(stable, _)| !stable)
-        .map(|(_, r)| dash_dots(r, 2))
+        .filter_map(|l| stroked(l, stroke(Series::Ltv)))
+        .collect();
+    let branch_dashes: Vec<_> = branch_runs
+        .iter()
+        .filter_map(|(stable, r)| {
+            let series = if *stable { Series::Branch } else { Series::Unstable };
+            Some((series, stroked(r, stroke(series))?))
+        })
         .collect();
     // each pin's digit along its curve, about every twelfth cell
     let pin_marks: Vec<(usize, Vec<(f64, f64)>)> = pins
@@ -327,28 +342,31 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }));
     sets.extend(ltv_dashes.iter().map(|l| dots(l, theme.ltv)));
     sets.extend(
-        unstable_dashes
+        branch_dashes
             .iter()
-            .map(|l| dots(l, theme.branch_unstable)),
+            .map(|(series, l)| dots(l, theme.series(*series))),
     );
     sets.extend(
         branch_runs
             .iter()
-            .filter(|(stable, _)| *stable)
+            .filter(|(stable, _)| stroke(Series::Branch) == Stroke::Solid && *stable)
             .map(|(_, r)| line_set(r, theme.branch)),
     );
     // without colour the down sweep is dashed, so the two stay apart
-    let down_dashes: Vec<_> = main
+    let sweep_series = |d: Direction| match d {
+        Direction::Up => Series::Up,
+        Direction::Down => Series::Down,
+    };
+    let sweep_dashes: Vec<_> = main
         .iter()
-        .filter(|(d, _)| theme.mono && *d == Direction::Down)
-        .map(|(_, l)| dash_dots(l, stride.max(2)))
+        .filter_map(|(d, l)| Some((*d, stroked(l, stroke(sweep_series(*d)))?)))
         .collect();
     sets.extend(
         main.iter()
-            .filter(|(d, _)| !(theme.mono && *d == Direction::Down))
+            .filter(|(d, _)| stroke(sweep_series(*d)) == Stroke::Solid)
             .map(|(d, l)| line_set(l, theme.sweep(*d))),
     );
-    sets.extend(down_dashes.iter().map(|l| dots(l, theme.down)));
+    sets.extend(sweep_dashes.iter().map(|(d, l)| dots(l, theme.sweep(*d))));
     sets.extend(
         pin_marks
             .iter()
@@ -397,7 +415,18 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         hi: yhi,
         ticks: y_max,
     };
-    let data = axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
+    let data = axis::render_chart(frame, area, (block, chart), (x, y), marker, theme.axis);
+    // the cursor's mark on the x axis too: the line is beneath the curves,
+    // so where one crosses it the mark still tells where the cursor is
+    if let Some((r, bounds)) = data {
+        let dots = if marker == Marker::Braille { 2 } else { 1 };
+        let col = r.x + axis::column_of(omega * view.sx, bounds, r.width, dots) as u16;
+        if col < r.right() && (bounds.0..=bounds.1).contains(&(omega * view.sx)) {
+            frame.buffer_mut()[(col, r.bottom())]
+                .set_char('┴')
+                .set_style(cursor_style);
+        }
+    }
     // (for the mouse: where a click falls, in ω)
     app.hits
         .chart

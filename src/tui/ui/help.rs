@@ -2,7 +2,8 @@
 //! columns the lines flow through, so that it fits an 80×24 terminal.
 
 use super::super::app::App;
-use super::super::keys::{Action, BINDINGS, Binding, Mode};
+use super::super::keymap::Bound;
+use super::super::keys::{Action, Mode};
 use super::super::theme::{Theme, impact_glyph};
 use super::centered;
 use hypoid_core::names::Named;
@@ -12,20 +13,25 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph};
 
-fn section(mode: Mode, theme: &Theme) -> Vec<Line<'static>> {
+/// A binding's line: its keys, what it does.
+fn binding_line(b: &Bound, theme: &Theme) -> Line<'static> {
+    Line::from(vec![
+        Span::styled(format!(" {:<9} ", theme.spell(&b.label)), theme.key),
+        Span::raw(theme.spell(b.what)),
+    ])
+}
+
+fn section(app: &App, mode: Mode, theme: &Theme) -> Vec<Line<'static>> {
     let mut lines = vec![Line::styled(mode.title(), theme.title)];
     // the overlays' own Ctrl-C bindings are one footer line
     // the overlays' Ctrl-C and the Ctrl-Z binding are footer lines
-    let shown = |b: &&Binding| {
+    let shown = |b: &&Bound| {
         b.mode == mode
             && (mode == Mode::Normal || b.action != Action::Quit)
             && b.action != Action::Suspend
     };
-    for b in BINDINGS.iter().filter(shown) {
-        lines.push(Line::from(vec![
-            Span::styled(format!(" {:<9} ", b.label), theme.key),
-            Span::raw(b.what),
-        ]));
+    for b in app.keys.bindings().iter().filter(shown) {
+        lines.push(binding_line(b, theme));
     }
     lines
 }
@@ -67,15 +73,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Mode::Pins,
     ]
     .into_iter()
-    .map(|m| section(m, theme))
+    .map(|m| section(app, m, theme))
     .collect();
     sections.push(symbols(theme));
     let mut footer = vec![Line::styled("Ctrl-C quits from anywhere", theme.dim)];
-    for b in BINDINGS.iter().filter(|b| b.action == Action::Suspend) {
-        footer.push(Line::from(vec![
-            Span::styled(format!(" {:<9} ", b.label), theme.key),
-            Span::raw(b.what),
-        ]));
+    for b in app.keys.bindings().iter().filter(|b| b.action == Action::Suspend) {
+        footer.push(binding_line(b, theme));
     }
     sections.push(footer);
     // two columns, the lines flowing from the left one into the right one;
@@ -103,7 +106,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let right = lines.split_off(per_column.min(lines.len()));
     let left = lines;
     let title = if pages > 1 {
-        format!(" Help, page {}/{pages} (→ ← pages, Esc closes) ", page + 1)
+        theme.spell(&format!(" Help, page {}/{pages} (→ ← pages, Esc closes) ", page + 1))
     } else {
         " Help (Esc closes) ".to_string()
     };

@@ -2,6 +2,7 @@
 //! its impact classes thinned to symbols, points near a bifurcation, and
 //! continued branches cut by stability.
 
+use super::super::theme::Stroke;
 use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
 
 pub const CLASSES: [Impact; 3] = [Impact::None, Impact::Single, Impact::Double];
@@ -64,14 +65,22 @@ pub fn class_points(
     out
 }
 
-/// Dashes of `dash` segments with gaps twice as long, as dots in one list:
-/// each "on" segment sampled at 16 points, close enough that braille draws
-/// them as a line (dots spill into the gaps' cells, hence the longer gaps).
-pub fn dash_dots(pts: &[(f64, f64)], dash: usize) -> Vec<(f64, f64)> {
+/// Dashes of `on` segments and gaps of `off`, as dots in one list: each
+/// drawn segment sampled at 16 points, close enough that braille draws them
+/// as a line (dots spill into the gaps' cells, hence long gaps). The
+/// segments beside the highest and the lowest point are always drawn: a
+/// sharp peak must not fall into a gap.
+pub fn dashes(pts: &[(f64, f64)], on: usize, off: usize) -> Vec<(f64, f64)> {
     const PER_SEGMENT: usize = 16;
+    let period = (on + off).max(1);
+    let by_y = |a: &&(usize, &(f64, f64)), b: &&(usize, &(f64, f64))| a.1.1.total_cmp(&b.1.1);
+    let indexed: Vec<(usize, &(f64, f64))> = pts.iter().enumerate().collect();
+    let top = indexed.iter().max_by(by_y).map(|p| p.0);
+    let bottom = indexed.iter().min_by(by_y).map(|p| p.0);
+    let beside = |i: usize| [top, bottom].iter().flatten().any(|&k| k == i || k == i + 1);
     pts.windows(2)
         .enumerate()
-        .filter(|(i, _)| i % (3 * dash) < dash)
+        .filter(|(i, _)| i % period < on || beside(*i))
         .flat_map(|(_, w)| {
             let (a, b) = (w[0], w[1]);
             (0..=PER_SEGMENT).map(move |k| {
@@ -80,6 +89,15 @@ pub fn dash_dots(pts: &[(f64, f64)], dash: usize) -> Vec<(f64, f64)> {
             })
         })
         .collect()
+}
+
+/// The dots that draw `pts` with `stroke`; `None`: draw it as a line.
+pub fn stroked(pts: &[(f64, f64)], stroke: Stroke) -> Option<Vec<(f64, f64)>> {
+    match stroke {
+        Stroke::Solid => None,
+        Stroke::Dashes { on, off } => Some(dashes(pts, on, off)),
+        Stroke::Dots => Some(pts.iter().copied().step_by(2).collect()),
+    }
 }
 
 /// The letter drawn at an event of a continued branch.
@@ -119,4 +137,23 @@ pub fn events(b: &Branch, metric: Metric) -> Vec<(Event, (f64, f64))> {
         .filter(|e| e.event != Event::End)
         .filter_map(|e| Some((e.event, (e.mu, metric.of(&b.points.get(e.index)?.metrics)))))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_peak_in_a_gap_of_the_dashes_is_still_drawn() {
+        // a sharp peak at point 4: with 2 on and 4 off, segments 3 and 4
+        // (beside it) would both fall in a gap
+        let pts: Vec<(f64, f64)> = (0..20)
+            .map(|i| (i as f64, if i == 4 { 10.0 } else { 1.0 }))
+            .collect();
+        let drawn = dashes(&pts, 2, 4);
+        let top = drawn.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert_eq!(top, 10.0);
+        // and the gaps are still there
+        assert!(!drawn.iter().any(|p| (p.0 - 2.5).abs() < 1e-9), "{drawn:?}");
+    }
 }

@@ -387,7 +387,8 @@ fn legend(theme: &Theme, width: u16) -> Line<'static> {
         }
     };
     let hyst = if glyphs(theme) {
-        "CAPS=up≠down "
+        // (the no-impact class has no capital: its hysteresis glyph is `:`)
+        "CAPS :=up≠down "
     } else {
         "×up≠down "
     };

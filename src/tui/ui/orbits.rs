@@ -138,9 +138,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     axis::render_chart(
         frame,
         area,
-        block.title_bottom(Line::from(readout)),
-        chart,
+        (block.title_bottom(Line::from(readout)), chart),
         (x, y),
+        app.marker.marker(),
         theme.axis,
     );
 }

@@ -36,7 +36,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else if row.ignored(&app.setup) {
         format!("ignored by {}", app.setup.params.model.name())
     } else if row.is_choice() {
-        "←/→ choose".to_string()
+        theme.spell("←/→ choose")
     } else {
         format!("step {}", rows::num(app.step()))
     };

@@ -13,7 +13,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, LegendPosition, List, ListItem, ListState};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let widest = app.pins.iter().map(|p| p.label.chars().count()).max();
+    let widest = app.pins.iter().map(|p| p.label.chars().count() + 37).max();
     let w = (widest.unwrap_or(20) as u16 + 10).clamp(40, area.width.saturating_sub(4).max(20));
     let rect = centered(area, w, (app.pins.len() as u16 + 2).max(3));
     let items: Vec<ListItem> = if app.pins.is_empty() {
@@ -26,9 +26,14 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .iter()
             .enumerate()
             .map(|(k, p)| {
+                let units = match p.scales {
+                    None => " (no gear section: model units only)",
+                    Some(_) => "",
+                };
                 ListItem::new(Line::from(vec![
                     Span::styled(format!(" {} ━ ", k + 1), theme.pin(k)),
-                    Span::raw(p.label.clone()),
+                    Span::raw(theme.spell(&p.label)),
+                    Span::styled(units, theme.dim),
                 ]))
             })
             .collect()
@@ -56,20 +61,26 @@ pub(super) fn pin_digit(k: usize) -> char {
     char::from_digit(k as u32 + 1, 10).unwrap_or('#')
 }
 
-/// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871".
+/// Every pin's value at the cursor, for the readout: " 1:3.052 2:2.871",
+/// each in its own case's units (at the cursor's rpm in SI); a pin without
+/// a gear section says that it has no SI.
 pub(super) fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
     let (omega, metric) = (app.cursor_omega(), app.setup.metric);
     app.pins
         .iter()
         .enumerate()
         .map(|(k, pin)| {
+            let Some(own) = View::of_pin(view, pin, metric) else {
+                return Span::styled(format!(" {}:model units only", pin_digit(k)), theme.pin(k));
+            };
+            let omega = omega * view.sx / own.sx;
             let up = pin.value_at(Direction::Up, omega, metric);
             let down = pin.value_at(Direction::Down, omega, metric);
             let text = match (up, down) {
                 (Some(u), Some(d)) if (u - d).abs() > 1e-3 * u.abs().max(1e-12) => {
-                    format!("{}/{}", view.y_text(u), view.y_text(d))
+                    format!("{}/{}", own.y_text(u), own.y_text(d))
                 }
-                (Some(v), _) | (None, Some(v)) => view.y_text(v),
+                (Some(v), _) | (None, Some(v)) => own.y_text(v),
                 (None, None) => "…".into(),
             };
             Span::styled(format!(" {}:{text}", pin_digit(k)), theme.pin(k))

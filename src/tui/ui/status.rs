@@ -1,9 +1,9 @@
 //! The status line: preset and whether it is modified, each sweep's
-//! progress, the solver state and the last message; below it the key hints
+//! progress, every other job while it runs, the solver state and the last
+//! message; below it the key hints
 //! of the current mode, from the key table.
 
 use super::super::app::{App, DIRECTIONS, RunState};
-use super::super::keys;
 use super::super::theme::{Theme, arrow};
 use crate::worker::Curve;
 use ratatui::Frame;
@@ -46,9 +46,19 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         top.push(Span::styled("LTV ", theme.ltv));
         top.extend(progress_spans(app, Curve::Ltv, theme));
     }
+    // the other jobs while they run, as the sweeps show theirs
+    let jobs = app.background();
+    for job in &jobs {
+        let how = match (job.count, job.secs) {
+            (Some((done, of)), _) => format!("{done}/{of}"),
+            (None, Some(s)) => format!("{s:.0}s"),
+            (None, None) => "after the sweeps".into(),
+        };
+        top.push(Span::styled(format!("{} {how}… ", job.what), theme.changed));
+    }
     let (state, style) = if app.board().any_failed() {
         ("solver error", theme.error)
-    } else if app.is_solving() {
+    } else if app.is_solving() || !jobs.is_empty() {
         ("solving…", theme.changed)
     } else {
         ("done", theme.ok)
@@ -60,12 +70,13 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut below = None;
     if let Some(m) = &app.message {
         let style = if m.error { theme.error } else { theme.dim };
+        let said = theme.spell(&m.text);
         let w = area.width as usize;
-        if used + 2 + m.text.chars().count() <= w {
-            top.push(Span::styled(format!("  {}", m.text), style));
+        if used + 2 + said.chars().count() <= w {
+            top.push(Span::styled(format!("  {said}"), style));
         } else {
-            let mut text: String = m.text.chars().take(w.saturating_sub(1)).collect();
-            if m.text.chars().count() > w.saturating_sub(1) {
+            let mut text: String = said.chars().take(w.saturating_sub(1)).collect();
+            if said.chars().count() > w.saturating_sub(1) {
                 text.pop();
                 text.push('…');
             }
@@ -77,7 +88,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut hints = Vec::new();
     let mut width = 0;
     let chart = app.focus == super::super::app::Focus::Chart;
-    for (key, what) in keys::hints_for(app.mode(), chart) {
+    for (key, what) in app.keys.hints_for(app.mode(), chart) {
+        let key = theme.spell(key);
         let w = key.chars().count() + what.chars().count() + 3;
         if width + w > area.width as usize + 2 {
             break;

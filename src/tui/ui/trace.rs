@@ -138,7 +138,10 @@ fn stability_line(p: &SweepPoint, theme: &Theme) -> Line<'static> {
             theme.error,
         )
     } else if im != 0.0 {
-        (format!(" μ {re:.2}±{:.2}i stable", im.abs()), theme.dim)
+        (
+            theme.spell(&format!(" μ {re:.2}±{:.2}i stable", im.abs())),
+            theme.dim,
+        )
     } else {
         (format!(" μ {re:.2}, {re2:.2} stable"), theme.dim)
     };
@@ -184,7 +187,7 @@ fn render_time(
     let block = Block::bordered()
         .border_style(theme.dim)
         .title(Line::styled(title.to_string(), theme.title))
-        .title(Line::styled(" ─±d ", theme.contact).right_aligned())
+        .title(Line::styled(theme.spell(" ─±d "), theme.contact).right_aligned())
         .title_bottom(stability);
     let chart = with_walls(&walls, &pts, marker, theme);
     let x = axis::Scale {
@@ -199,7 +202,7 @@ fn render_time(
         hi,
         ticks: y_max,
     };
-    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
+    axis::render_chart(frame, area, (block, chart), (x, y), marker, theme.axis);
 }
 
 /// The trajectory over the contact surfaces.
@@ -258,7 +261,7 @@ fn render_phase(
         hi: vhi,
         ticks: v_ticks_max,
     };
-    axis::render_chart(frame, area, block, chart, (x, y), theme.axis);
+    axis::render_chart(frame, area, (block, chart), (x, y), marker, theme.axis);
 }
 
 /// The surfaces within a quarter of the data's span of it.

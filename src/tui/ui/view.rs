@@ -1,7 +1,8 @@
 //! How the response chart's axes read: the model's units, or SI.
 
-use super::super::app::App;
+use super::super::app::{App, Pin};
 use hypoid_core::Metric;
+use hypoid_core::units::Scales;
 
 /// How the chart's axes read: the model's units, or SI (`u`, with a gear
 /// section): ω as pinion rpm, forces in N, displacements in µm. Linear, so
@@ -15,27 +16,45 @@ pub struct View {
 
 impl View {
     pub fn of(app: &App, metric: Metric) -> View {
-        match (&app.setup.gear, app.si) {
-            (Some(g), true) => {
-                let s = g.scales();
-                View {
-                    sx: s.pinion_rpm(1.0),
-                    sy: if metric.is_force() {
-                        s.force
-                    } else {
-                        s.length * 1e6
-                    },
-                    x_name: "rpm",
-                    y_unit: if metric.is_force() { "N" } else { "µm" }.into(),
-                }
-            }
-            _ => View {
+        let si = app.setup.gear.as_ref().filter(|_| app.si);
+        View::new(si.map(|g| g.scales()), metric)
+    }
+
+    /// The view of pin `pin` beside the chart's `main` one: in SI by the
+    /// pin's own gear, so that its N are its case's; `None` where the chart
+    /// is in SI and the pin's case had no gear section.
+    pub fn of_pin(main: &View, pin: &Pin, metric: Metric) -> Option<View> {
+        match (main.is_si(), pin.scales) {
+            (false, _) => Some(View::new(None, metric)),
+            (true, Some(s)) => Some(View::new(Some(s), metric)),
+            (true, None) => None,
+        }
+    }
+
+    /// In SI by `scales`, else in the model's units.
+    pub fn new(scales: Option<Scales>, metric: Metric) -> View {
+        match scales {
+            Some(s) => View {
+                sx: s.pinion_rpm(1.0),
+                sy: if metric.is_force() {
+                    s.force
+                } else {
+                    s.length * 1e6
+                },
+                x_name: "rpm",
+                y_unit: if metric.is_force() { "N" } else { "µm" }.into(),
+            },
+            None => View {
                 sx: 1.0,
                 sy: 1.0,
                 x_name: "ω",
                 y_unit: metric.unit().into(),
             },
         }
+    }
+
+    pub fn is_si(&self) -> bool {
+        self.x_name == "rpm"
     }
 
     pub fn scale(&self, pts: &mut [(f64, f64)]) {
