@@ -96,7 +96,8 @@ fn the_x_axis_spans_the_grid_and_its_labels_sit_within_half_a_column() {
             let last: f64 = labels.split_whitespace().last().unwrap().parse().unwrap();
             assert_eq!(last, grid.to, "{w}×{h}: {labels}");
             let texts = [format!("{target:.2}"), format!("{target:.1}")];
-            let Some((start, text)) = texts.iter().find_map(|t| {
+            let texts = texts.iter().filter(|t| t.parse::<f64>() == Ok(target));
+            let Some((start, text)) = texts.into_iter().find_map(|t| {
                 let i = labels.find(&format!(" {t}"))?;
                 Some((labels[..i + 1].chars().count(), t))
             }) else {
