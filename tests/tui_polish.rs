@@ -70,7 +70,9 @@ fn cursor_and_labels(buf: &Buffer) -> (f64, String) {
         }
     }
     // the label row: below the axis line with the cursor's mark ┴ on it
-    let axis = (0..h).find(|&y| r[y][best.1] == "┴").expect("the cursor's mark");
+    let axis = (0..h)
+        .find(|&y| r[y][best.1] == "┴")
+        .expect("the cursor's mark");
     // (the chart's block only: between the last two borders)
     let row = r[axis + 1].concat();
     let labels = row.trim_end_matches('│').rsplit('│').next().unwrap();
@@ -138,7 +140,10 @@ fn a_pin_keeps_its_own_units_and_one_without_a_gear_says_so() {
     // the list says which pin has no SI
     app.update(Action::PinList);
     let screen = text(&render(&app, &Theme::color(), 120, 40));
-    assert!(screen.contains("no gear section: model units only"), "{screen}");
+    assert!(
+        screen.contains("no gear section: model units only"),
+        "{screen}"
+    );
     app.update(Action::Close);
     // in the model's units both are shown as pinned
     app.update(Action::Units);
@@ -202,7 +207,13 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
     });
     assert!(!status(&app, 120, 40).contains("curves"));
     assert!(app.background().is_empty());
-    assert_eq!(app.continuation, Continuation::Ready { branches: Vec::new(), elapsed_ms: 5 });
+    assert_eq!(
+        app.continuation,
+        Continuation::Ready {
+            branches: Vec::new(),
+            elapsed_ms: 5
+        }
+    );
 }
 
 #[test]
@@ -219,15 +230,25 @@ fn a_sharp_ltv_peak_at_the_cursor_is_drawn_over_it() {
         });
         let buf = render(&app, &Theme::color(), w, h);
         let top_of = |c: Color| {
-            (0..h).find(|&y| (0..w).any(|x| {
-                let cell = &buf[(x, y)];
-                cell.fg == c && cell.symbol().chars().all(|s| ('\u{2801}'..='\u{28ff}').contains(&s))
-            }))
+            (0..h).find(|&y| {
+                (0..w).any(|x| {
+                    let cell = &buf[(x, y)];
+                    cell.fg == c
+                        && cell
+                            .symbol()
+                            .chars()
+                            .all(|s| ('\u{2801}'..='\u{28ff}').contains(&s))
+                })
+            })
         };
         let ltv = top_of(Color::Yellow).expect("the LTV curve");
         // (both sweeps alike: the down one is drawn over the up one)
         let up = top_of(Color::LightMagenta).expect("the sweeps");
-        assert!(ltv + 2 < up, "{w}×{h}: the peak's top at row {ltv}, the sweep's at {up}\n{}", text(&buf));
+        assert!(
+            ltv + 2 < up,
+            "{w}×{h}: the peak's top at row {ltv}, the sweep's at {up}\n{}",
+            text(&buf)
+        );
     }
 }
 
@@ -267,7 +288,10 @@ fn zoom_and_pan_say_the_window_drawn_and_the_cursor_stays_in_it() {
                 "{w}×{h} after {a:?}: said {a_lo} to {a_hi}, drawn {lo} to {hi}"
             );
             let c = app.cursor_omega();
-            assert!(lo - 1e-9 <= c && c <= hi + 1e-9, "{a:?}: cursor {c} outside {lo}..{hi}");
+            assert!(
+                lo - 1e-9 <= c && c <= hi + 1e-9,
+                "{a:?}: cursor {c} outside {lo}..{hi}"
+            );
         }
         app.update(Action::ZoomReset);
     }
@@ -299,7 +323,10 @@ fn no_two_series_share_a_style_in_any_theme() {
     }
     let app = screen::solved_app();
     let screen = text(&render(&app, &Theme::mono(), 120, 40));
-    assert!(screen.contains("━up") && screen.contains("╌down"), "{screen}");
+    assert!(
+        screen.contains("━up") && screen.contains("╌down"),
+        "{screen}"
+    );
     // ASCII spells the arrows and ± out: → is not the pan key >
     let screen = text(&render(&app, &ascii(Theme::color()), 120, 40));
     let hints = screen.lines().last().unwrap();
@@ -320,10 +347,17 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     app.update(Action::Right);
     let third = app.setup.clone();
     assert!(first != second && second != third);
-    let z = |app: &mut App, c: char| app.on_key(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    let z =
+        |app: &mut App, c: char| app.on_key(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     assert!(!z(&mut app, 'z').is_empty(), "an undo sweeps again");
     assert_eq!(app.setup, second);
-    assert!(app.message.as_ref().unwrap().text.starts_with("undone: rk back to"));
+    assert!(
+        app.message
+            .as_ref()
+            .unwrap()
+            .text
+            .starts_with("undone: rk back to")
+    );
     z(&mut app, 'z');
     assert_eq!(app.setup, first);
     z(&mut app, 'z');
@@ -334,7 +368,13 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     app.update(Action::Left);
     assert_eq!(app.setup, first);
     z(&mut app, 'Z');
-    assert!(app.message.as_ref().unwrap().text.contains("nothing to redo"));
+    assert!(
+        app.message
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("nothing to redo")
+    );
     z(&mut app, 'z');
     assert_eq!(app.setup, second);
     // `r` is undone like any change; a new preset starts afresh
@@ -357,12 +397,18 @@ fn a_rebound_key_acts_and_help_and_hints_follow_it() {
         let screen = text(&render(&app, &Theme::color(), w, h));
         let hints = screen.lines().last().unwrap().to_string();
         if w >= 120 {
-            assert!(hints.contains("S save") && hints.contains("s pin"), "{hints}");
+            assert!(
+                hints.contains("S save") && hints.contains("s pin"),
+                "{hints}"
+            );
         }
     }
     app.update(Action::Help);
     let screen = text(&render(&app, &Theme::color(), 200, 60));
-    assert!(screen.contains(" S         save as a RON preset"), "{screen}");
+    assert!(
+        screen.contains(" S         save as a RON preset"),
+        "{screen}"
+    );
     assert!(screen.contains(" s         pin the curve"), "{screen}");
     app.update(Action::Close);
     let press = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
@@ -376,7 +422,10 @@ fn a_rebound_key_acts_and_help_and_hints_follow_it() {
 fn the_picker_fits_long_names_and_cuts_long_titles_with_an_ellipsis() {
     let mut app = App::load("fig03").unwrap();
     app.update(Action::Picker);
-    let title = hypoid_core::Preset::load("automotive-heavy").unwrap().1.title;
+    let title = hypoid_core::Preset::load("automotive-heavy")
+        .unwrap()
+        .1
+        .title;
     for (w, h) in SIZES {
         app.picker.as_mut().unwrap().selected = 0;
         let screen = text(&render(&app, &Theme::color(), w, h));
@@ -386,7 +435,8 @@ fn the_picker_fits_long_names_and_cuts_long_titles_with_an_ellipsis() {
         let after = line.split("automotive-heavy ").nth(1).unwrap();
         let shown = after.trim_start().trim_end_matches(['│', ' ']);
         assert!(
-            title.starts_with(shown) || shown.ends_with('…') && title.starts_with(shown.trim_end_matches('…')),
+            title.starts_with(shown)
+                || shown.ends_with('…') && title.starts_with(shown.trim_end_matches('…')),
             "{w}×{h}: {line:?}"
         );
         if title.chars().count() > w as usize {
@@ -404,7 +454,9 @@ fn s_on_an_unchanged_preset_saves_it_under_its_own_name_and_title() {
     app.update(Action::Save);
     assert_eq!(app.prompt.as_ref().unwrap().text, "fig03.ron");
     app.update(Action::Confirm);
-    let saved = hypoid_core::Preset::load(dir.join("fig03.ron").to_str().unwrap()).unwrap().1;
+    let saved = hypoid_core::Preset::load(dir.join("fig03.ron").to_str().unwrap())
+        .unwrap()
+        .1;
     let preset = hypoid_core::Preset::load("fig03").unwrap().1;
     assert_eq!(saved.title, preset.title);
     assert_eq!(saved.params, preset.params);
@@ -425,7 +477,10 @@ fn print_config_shows_no_none_and_reads_back() {
         .output()
         .unwrap();
     let printed = String::from_utf8(out.stdout).unwrap();
-    assert!(out.status.success() && !printed.contains("None"), "{printed}");
+    assert!(
+        out.status.success() && !printed.contains("None"),
+        "{printed}"
+    );
     assert!(printed.contains("keys: {}"), "{printed}");
     std::fs::write(dir.join("hypoid/config.ron"), &printed).unwrap();
     let again = std::process::Command::new(env!("CARGO_BIN_EXE_hypoid"))
@@ -435,7 +490,10 @@ fn print_config_shows_no_none_and_reads_back() {
         .unwrap();
     // (but the first line, which says where the options came from)
     let body = |t: &str| t.lines().skip(1).collect::<Vec<_>>().join("\n");
-    assert_eq!(body(&String::from_utf8(again.stdout).unwrap()), body(&printed));
+    assert_eq!(
+        body(&String::from_utf8(again.stdout).unwrap()),
+        body(&printed)
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -155,7 +155,10 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
         })?;
     if let Err(r) = super::keymap::Keymap::with(&cfg.keys) {
         let (line, col) = key_position(&text, &r.name).unwrap_or((1, 1));
-        return Err(format!("{origin}:{line}:{col}: keys: {}: {}", r.name, r.why));
+        return Err(format!(
+            "{origin}:{line}:{col}: keys: {}: {}",
+            r.name, r.why
+        ));
     }
     // the bounds the flag has (a preset is checked where it is loaded)
     if !(1..=240).contains(&cfg.fps) {
@@ -171,8 +174,18 @@ pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
 /// Line and column of the value of entry `name` of the `keys` map.
 fn key_position(text: &str, name: &str) -> Option<(usize, usize)> {
     let (line, col) = hypoid_core::preset::value_position(text, &["keys"])?;
-    let start: usize = text.split_inclusive('\n').take(line - 1).map(str::len).sum::<usize>()
-        + text.lines().nth(line - 1)?.chars().take(col - 1).map(char::len_utf8).sum::<usize>();
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line - 1)
+        .map(str::len)
+        .sum::<usize>()
+        + text
+            .lines()
+            .nth(line - 1)?
+            .chars()
+            .take(col - 1)
+            .map(char::len_utf8)
+            .sum::<usize>();
     let quoted = format!("\"{name}\"");
     let after = start + text[start..].find(&quoted)? + quoted.len();
     let colon = after + text[after..].find(':')? + 1;
@@ -269,9 +282,16 @@ mod tests {
         };
         std::fs::write(&f, rebound.to_ron()).unwrap();
         assert_eq!(load(Some(&f)), Ok(rebound));
-        std::fs::write(&f, "(\n  keys: {\n    \"save\": \"S\",\n    \"pin\": \"s\",\n  },\n)\n").unwrap();
+        std::fs::write(
+            &f,
+            "(\n  keys: {\n    \"save\": \"S\",\n    \"pin\": \"e\",\n  },\n)\n",
+        )
+        .unwrap();
         let e = load(Some(&f)).unwrap_err();
-        assert!(e.contains("config.ron:4:12: keys: pin: s is already save"), "{e}");
+        assert!(
+            e.contains("config.ron:4:12: keys: pin: e is already export"),
+            "{e}"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -88,7 +88,11 @@ impl Keymap {
             if parsed.is_empty() {
                 return Err(refuse("no key given".into()));
             }
-            b.label = parsed.iter().map(|k| label(*k)).collect::<Vec<_>>().join(" ");
+            b.label = parsed
+                .iter()
+                .map(|k| label(*k))
+                .collect::<Vec<_>>()
+                .join(" ");
             b.keys = parsed;
         }
         map.clash(keys).map(|()| map)
@@ -100,7 +104,8 @@ impl Keymap {
         for (i, a) in self.0.iter().enumerate() {
             for b in self.0[i + 1..].iter().filter(|b| b.mode == a.mode) {
                 let typing = |x: &Bound, y: &Bound| {
-                    x.keys.contains(&Key::Printable) && y.keys.iter().any(|k| matches!(k, Key::Char(_)))
+                    x.keys.contains(&Key::Printable)
+                        && y.keys.iter().any(|k| matches!(k, Key::Char(_)))
                 };
                 let shared = a.keys.iter().find(|k| b.keys.contains(k));
                 if shared.is_none() && !typing(a, b) && !typing(b, a) {
@@ -269,18 +274,30 @@ mod tests {
     #[test]
     fn a_rebound_key_acts_and_is_written_in_help_and_hints() {
         let map = rebind(&[("save", "S ctrl-w"), ("pin", "s")]).unwrap();
-        assert_eq!(map.action_for(Mode::Normal, &press('S')), Some(Action::Save));
+        assert_eq!(
+            map.action_for(Mode::Normal, &press('S')),
+            Some(Action::Save)
+        );
         assert_eq!(map.action_for(Mode::Normal, &press('s')), Some(Action::Pin));
         let ctrl_w = KeyEvent::new(KeyCode::Char('w'), KeyModifiers::CONTROL);
         assert_eq!(map.action_for(Mode::Normal, &ctrl_w), Some(Action::Save));
-        assert!(map.hints_for(Mode::Normal, false).any(|h| h == ("S Ctrl-W", "save")));
-        assert!(map.hints_for(Mode::Normal, false).any(|h| h == ("s", "pin")));
+        assert!(
+            map.hints_for(Mode::Normal, false)
+                .any(|h| h == ("S Ctrl-W", "save"))
+        );
+        assert!(
+            map.hints_for(Mode::Normal, false)
+                .any(|h| h == ("s", "pin"))
+        );
         let picker = rebind(&[("picker.down", "F3 n")]).unwrap();
         let f3 = KeyEvent::new(KeyCode::F(3), KeyModifiers::NONE);
         assert_eq!(picker.action_for(Mode::Picker, &f3), Some(Action::Down));
         assert_eq!(picker.action_for(Mode::Picker, &press('j')), None);
         // the same name in another mode is another binding
-        assert_eq!(picker.action_for(Mode::Normal, &press('j')), Some(Action::Down));
+        assert_eq!(
+            picker.action_for(Mode::Normal, &press('j')),
+            Some(Action::Down)
+        );
     }
 
     #[test]

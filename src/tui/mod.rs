@@ -165,7 +165,8 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
     }
     let mut app = App::load(&opts.preset)?;
     app.marker = opts.marker;
-    app.keys = keymap::Keymap::with(&opts.keys).map_err(|r| format!("keys: {}: {}", r.name, r.why))?;
+    app.keys =
+        keymap::Keymap::with(&opts.keys).map_err(|r| format!("keys: {}: {}", r.name, r.why))?;
     let theme = opts.theme();
     install_panic_hook();
     let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;

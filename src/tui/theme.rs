@@ -203,7 +203,10 @@ pub const SERIES: [Series; 5] = [
 pub enum Stroke {
     Solid,
     /// `on` segments drawn, `off` left out, in turn.
-    Dashes { on: usize, off: usize },
+    Dashes {
+        on: usize,
+        off: usize,
+    },
     /// Every other point alone.
     Dots,
 }

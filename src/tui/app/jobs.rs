@@ -217,7 +217,8 @@ impl App {
                 secs: secs(self.began.orbits.filter(|_| sweeps_done)),
             });
         }
-        if let Some(v) = &self.map_view {
+        // (a map that failed has its boundaries, an error, and no end)
+        if let Some(v) = self.map_view.as_ref().filter(|v| v.boundaries.is_none()) {
             let solved = v.rows.iter().filter(|r| r.is_some()).count();
             if v.done_ms.is_none() {
                 jobs.push(Job {
@@ -225,7 +226,7 @@ impl App {
                     count: Some((solved, v.rows.len())),
                     secs: secs(self.began.map),
                 });
-            } else if v.boundaries.is_none() {
+            } else {
                 jobs.push(Job {
                     what: "fold/PD/grazing curves",
                     count: None,

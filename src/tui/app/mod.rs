@@ -33,15 +33,15 @@ pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
+pub use jobs::{Began, Job};
 pub use map::{MapRow, MapView, fill_order};
 pub use mouse::Hits;
 pub use orbits::Orbits;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
-pub use jobs::{Began, Job};
-pub use undo::Changes;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
+pub use undo::Changes;
 pub use zoom::Window;
 
 /// Periods and samples per period of the trace panel.

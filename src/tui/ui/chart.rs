@@ -260,7 +260,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let branch_dashes: Vec<_> = branch_runs
         .iter()
         .filter_map(|(stable, r)| {
-            let series = if *stable { Series::Branch } else { Series::Unstable };
+            let series = if *stable {
+                Series::Branch
+            } else {
+                Series::Unstable
+            };
             Some((series, stroked(r, stroke(series))?))
         })
         .collect();

@@ -77,7 +77,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     .collect();
     sections.push(symbols(theme));
     let mut footer = vec![Line::styled("Ctrl-C quits from anywhere", theme.dim)];
-    for b in app.keys.bindings().iter().filter(|b| b.action == Action::Suspend) {
+    for b in app
+        .keys
+        .bindings()
+        .iter()
+        .filter(|b| b.action == Action::Suspend)
+    {
         footer.push(binding_line(b, theme));
     }
     sections.push(footer);
@@ -106,7 +111,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let right = lines.split_off(per_column.min(lines.len()));
     let left = lines;
     let title = if pages > 1 {
-        theme.spell(&format!(" Help, page {}/{pages} (→ ← pages, Esc closes) ", page + 1))
+        theme.spell(&format!(
+            " Help, page {}/{pages} (→ ← pages, Esc closes) ",
+            page + 1
+        ))
     } else {
         " Help (Esc closes) ".to_string()
     };

@@ -77,7 +77,12 @@ pub fn dashes(pts: &[(f64, f64)], on: usize, off: usize) -> Vec<(f64, f64)> {
     let indexed: Vec<(usize, &(f64, f64))> = pts.iter().enumerate().collect();
     let top = indexed.iter().max_by(by_y).map(|p| p.0);
     let bottom = indexed.iter().min_by(by_y).map(|p| p.0);
-    let beside = |i: usize| [top, bottom].iter().flatten().any(|&k| k == i || k == i + 1);
+    let beside = |i: usize| {
+        [top, bottom]
+            .iter()
+            .flatten()
+            .any(|&k| k == i || k == i + 1)
+    };
     pts.windows(2)
         .enumerate()
         .filter(|(i, _)| i % period < on || beside(*i))

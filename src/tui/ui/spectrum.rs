@@ -69,5 +69,12 @@ pub fn render(
         ticks: axis::fit_y(inner.height.saturating_sub(2), 4),
     };
     let chart = Chart::new(sets).legend_position(None);
-    axis::render_chart(frame, area, (block, chart), (x, y), ratatui::symbols::Marker::Braille, theme.axis);
+    axis::render_chart(
+        frame,
+        area,
+        (block, chart),
+        (x, y),
+        ratatui::symbols::Marker::Braille,
+        theme.axis,
+    );
 }
