@@ -51,7 +51,7 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
         }
         if w >= 80 {
             assert!(
-                screen.contains("-up *.+") && screen.contains("-down #oV"),
+                screen.contains("=up *.+") && screen.contains("-down #oV"),
                 "{screen}"
             );
         }

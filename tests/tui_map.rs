@@ -279,7 +279,7 @@ fn every_cell_shows_the_class_of_the_data_it_maps_to_at_two_sizes_with_and_witho
             }
             if theme.mono {
                 let all: String = buf.content.iter().map(|c| c.symbol()).collect();
-                assert!(all.contains("CAPS=up≠down"), "legend");
+                assert!(all.contains("CAPS :=up≠down"), "legend");
                 assert!(
                     buf.content
                         .iter()

@@ -272,7 +272,8 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
     render(&app, &Theme::color(), 120, 40);
     let (params, _) = app.hits.params.get().expect("the parameters were drawn");
     let (plot, (lo, hi)) = app.hits.chart.get().expect("the chart was drawn");
-    assert_eq!((lo, hi), (0.0, 2.0), "fig03's ω axis");
+    // (the axis spans the grid, 0.2 to 2)
+    assert_eq!((lo, hi), (0.2, 2.0), "fig03's ω axis");
     // the 5th row (rk) is at the panel's top + 1 + 4
     let click = MouseEventKind::Down(MouseButton::Left);
     app.on_mouse(&mouse(click, params.x + 3, params.y + 5));
@@ -283,13 +284,13 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
         "{}",
         app.setup.params.rk
     );
-    // the middle of the plot is ω = 1
+    // the middle of the plot is ω = 1.1
     let mid = plot.x + (plot.width - 1) / 2;
     app.on_mouse(&mouse(click, mid, plot.y + 2));
     assert_eq!(app.focus, Focus::Chart);
-    let half_cell = 2.0 / (plot.width - 1) as f64;
+    let half_cell = 1.8 / (plot.width - 1) as f64;
     assert!(
-        (app.cursor_omega() - 1.0).abs() <= half_cell,
+        (app.cursor_omega() - 1.1).abs() <= half_cell,
         "{}",
         app.cursor_omega()
     );
