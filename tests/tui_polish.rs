@@ -57,19 +57,20 @@ fn fill(app: &mut App, curve: Curve, f: impl Fn(f64) -> f64) {
 /// left dots: a quarter into the cell) or ⢸ (the right: three quarters).
 fn cursor_and_labels(buf: &Buffer) -> (f64, String) {
     let r = rows(buf);
-    let (w, h) = (buf.area.width as usize, buf.area.height as usize);
+    let w = buf.area.width as usize;
     let mut best = (0, 0, 0.0);
     for x in 30..w {
         for (glyph, at) in [("⡇", 0.25), ("⢸", 0.75)] {
-            let n = (0..h).filter(|&y| r[y][x] == glyph).count();
+            let n = r.iter().filter(|row| row[x] == glyph).count();
             if n > best.0 {
                 best = (n, x, at);
             }
         }
     }
     // the label row: below the axis line with the cursor's mark ┴ on it
-    let axis = (0..h)
-        .find(|&y| r[y][best.1] == "┴")
+    let axis = r
+        .iter()
+        .position(|row| row[best.1] == "┴")
         .expect("the cursor's mark");
     // (the chart's block only: between the last two borders)
     let row = r[axis + 1].concat();

@@ -205,10 +205,10 @@ pub fn parse(text: &str) -> Result<Key, String> {
     if lower == "space" {
         return Ok(Key::Char(' '));
     }
-    if let Some(n) = lower.strip_prefix('f').and_then(|n| n.parse::<u8>().ok()) {
-        if (1..=12).contains(&n) {
-            return Ok(Key::Code(KeyCode::F(n)));
-        }
+    if let Some(n) = lower.strip_prefix('f').and_then(|n| n.parse::<u8>().ok())
+        && (1..=12).contains(&n)
+    {
+        return Ok(Key::Code(KeyCode::F(n)));
     }
     NAMED
         .iter()
