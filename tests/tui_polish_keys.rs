@@ -122,6 +122,12 @@ fn the_picker_fits_long_names_and_cuts_long_titles_with_an_ellipsis() {
         if title.chars().count() > w as usize {
             assert!(shown.ends_with('…'), "{w}×{h}: {line:?}");
         }
+        // every title starts in one column, past the longest name
+        let column = |l: &str, t: &str| l.find(t).map(|i| l[..i].chars().count());
+        let fig = screen.lines().find_map(|l| column(l, "Fig. 2(a)"));
+        if let Some(fig) = fig {
+            assert_eq!(column(line, "Automotive"), Some(fig), "{w}×{h}\n{screen}");
+        }
     }
 }
 
