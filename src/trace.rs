@@ -170,7 +170,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
                 &|| false,
             )
             .map_err(failed)?;
-            emit(&cmd.output, &export::trace_json(&tr, &meta))?;
+            emit(&cmd.output, &export::trace_json(&tr, &meta, units.as_ref()))?;
             point
         }
     };

@@ -242,11 +242,12 @@ fn json_carries_the_axes_the_parameters_and_every_cell() {
     let (code, err) = map_to(&d.join("m.json"), &["-f", "json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&read(&d.join("m.json"))).unwrap();
-    assert_eq!(v["y"]["name"], "rk");
-    assert_eq!(v["y"]["values"].as_array().unwrap().len(), 5);
-    assert_eq!(v["omega"]["values"].as_array().unwrap().len(), 21);
-    assert_eq!(v["params"]["tp"], 0.4);
-    let cells = v["cells"].as_array().unwrap();
+    let meta = &v["meta"];
+    assert_eq!(meta["y"]["name"], "rk");
+    assert_eq!(meta["y"]["values"].as_array().unwrap().len(), 5);
+    assert_eq!(meta["omega"]["values"].as_array().unwrap().len(), 21);
+    assert_eq!(meta["params"]["tp"], 0.4);
+    let cells = v["points"].as_array().unwrap();
     assert_eq!(cells.len(), 5 * 42);
     assert_eq!(cells[42]["rk"], 0.75);
     // the CSV's cells, the same numbers
@@ -295,5 +296,5 @@ fn meta_lines_say_what_made_a_csv_and_readers_skip_them() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&js).unwrap();
     assert_eq!(v["meta"]["extra"]["periods"], 3);
-    assert!(v["trace"]["t"].as_array().unwrap().len() > 100);
+    assert!(v["points"].as_array().unwrap().len() > 100);
 }

@@ -22,11 +22,14 @@ fn the_streamed_csv_holds_the_samples_the_collected_json_holds() {
     let (code, json, err) = hypoid(&[&args[..], &["-f", "json"]].concat());
     assert_eq!(code, 0, "{err}");
     let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let points = doc["points"]
+        .as_array()
+        .unwrap_or_else(|| panic!("no points: {doc}"));
     let col = |k: &str| -> Vec<f64> {
-        let a = doc["trace"][k]
-            .as_array()
-            .unwrap_or_else(|| panic!("no {k}: {doc}"));
-        a.iter().map(|x| x.as_f64().unwrap()).collect()
+        let column = points.iter().map(|p| p[k].as_f64());
+        column
+            .map(|x| x.unwrap_or_else(|| panic!("no {k}")))
+            .collect()
     };
     let (t, p, v, f) = (col("t"), col("p"), col("v"), col("f"));
     let mut lines = csv.lines();

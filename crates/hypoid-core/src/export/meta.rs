@@ -52,14 +52,15 @@ impl Meta {
         out
     }
 
-    /// A JSON document: `{"meta": …, key: body}`, pretty, with a line end.
-    pub fn document(&self, key: &str, body: Value) -> String {
+    /// A JSON document, the one shape of every command's:
+    /// `{"meta": …, "points": [rows]}`, pretty, with a line end.
+    pub fn document(&self, points: Value) -> String {
         let mut doc = serde_json::Map::new();
         doc.insert(
             "meta".into(),
             serde_json::to_value(self).expect("meta serializes"),
         );
-        doc.insert(key.into(), body);
+        doc.insert("points".into(), points);
         let mut s =
             serde_json::to_string_pretty(&Value::Object(doc)).expect("a document serializes");
         s.push('\n');

@@ -94,10 +94,7 @@ pub fn csv_units(points: &[SweepPoint], units: Option<&Scales>) -> String {
 /// The same rows in a JSON document: `{"meta": …, "points": [rows]}`.
 pub fn json(points: &[SweepPoint], meta: &Meta, units: Option<&Scales>) -> String {
     let rows: Vec<_> = points.iter().map(|p| Row(p, units)).collect();
-    meta.document(
-        "points",
-        serde_json::to_value(rows).expect("rows serialize"),
-    )
+    meta.document(serde_json::to_value(rows).expect("rows serialize"))
 }
 
 /// The metrics of the side-by-side table.
@@ -178,10 +175,7 @@ pub fn strobe_csv(rows: &[StrobeRow]) -> String {
 }
 
 pub fn strobe_json(rows: &[StrobeRow], meta: &Meta) -> String {
-    meta.document(
-        "points",
-        serde_json::to_value(rows).expect("rows serialize"),
-    )
+    meta.document(serde_json::to_value(rows).expect("rows serialize"))
 }
 
 /// One sample of a trace, and in SI (seconds, µm, m/s, N) when asked.
@@ -210,16 +204,20 @@ impl Serialize for TraceRow<'_> {
 
 /// A trace as CSV: t, p, v, F, then t_s, p_um, v_m_s, f_n with `units`.
 pub fn trace_csv(tr: &Trace, units: Option<&Scales>) -> String {
-    let sample = |i: usize| Sample {
-        t: tr.t[i],
-        p: tr.p[i],
-        v: tr.v[i],
-        f: tr.f[i],
-    };
-    csv_of((0..tr.t.len()).map(|i| TraceRow {
-        s: sample(i),
+    csv_of(trace_rows(tr, units))
+}
+
+/// A trace's samples as rows.
+fn trace_rows<'a>(tr: &'a Trace, units: Option<&'a Scales>) -> impl Iterator<Item = TraceRow<'a>> {
+    (0..tr.t.len()).map(move |i| TraceRow {
+        s: Sample {
+            t: tr.t[i],
+            p: tr.p[i],
+            v: tr.v[i],
+            f: tr.f[i],
+        },
         units,
-    }))
+    })
 }
 
 /// The same CSV written a row at a time, as the samples are made.
@@ -252,11 +250,17 @@ impl<'w> TraceCsv<'w> {
     }
 }
 
-pub fn trace_json(tr: &Trace, meta: &Meta) -> String {
-    let v = serde_json::json!({
-        "omega": tr.omega, "d": tr.d, "t": tr.t, "p": tr.p, "v": tr.v, "f": tr.f,
-    });
-    meta.document("trace", v)
+/// A trace as a JSON document, `{"meta": …, "points": [rows]}`, the rows
+/// the CSV's (t, p, v, f, and in SI with `units`); the meta's `extra` adds
+/// the backlash half-width `d` the contact surfaces p = ±d are at.
+pub fn trace_json(tr: &Trace, meta: &Meta, units: Option<&Scales>) -> String {
+    let mut meta = meta.clone();
+    let extra = meta.extra.get_or_insert_with(|| serde_json::json!({}));
+    if let Some(e) = extra.as_object_mut() {
+        e.insert("d".into(), tr.d.into());
+    }
+    let rows: Vec<_> = trace_rows(tr, units).collect();
+    meta.document(serde_json::to_value(rows).expect("rows serialize"))
 }
 
 #[cfg(test)]

@@ -112,7 +112,7 @@ pub fn row_csv(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> S
 }
 
 /// Row `r` as JSON objects, each on a line of its own, separated by commas
-/// (the caller puts the comma between rows).
+/// (the caller puts the comma between rows): the `points` of the document.
 pub fn row_json(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> String {
     let objects: Vec<String> = row_lines(map, r, up, down)
         .iter()
@@ -121,11 +121,13 @@ pub fn row_json(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> 
     objects.join(",\n")
 }
 
-/// The JSON document up to its cells: the axes with every value, the
-/// parameters and the settings. The cells and `]}` follow.
+/// The JSON document up to its points, in the shape of every other
+/// command's, `{"meta": …, "points": [`: the meta holds the axes with
+/// every value, the parameters and the settings. The rows and `]}` follow,
+/// so the document streams row by row.
 pub fn json_head(map: &Map) -> String {
     let g = map.settings.grid;
-    let head = serde_json::json!({
+    let mut meta = serde_json::json!({
         "program": format!("hypoid {}", env!("CARGO_PKG_VERSION")),
         "title": map.title,
         "y": {
@@ -139,9 +141,15 @@ pub fn json_head(map: &Map) -> String {
         "params": map.params,
         "settings": map.settings,
     });
-    let mut text = serde_json::to_string(&head).expect("the head serializes");
-    text.pop(); // the closing brace: the cells follow
-    text + ",\"cells\":[\n"
+    if let Some(u) = &map.units {
+        // what the SI columns were scaled by, as the CSV's `# units:` line
+        meta["units"] = serde_json::json!({
+            "system": "si", "omega_n_rad_s": u.omega_n, "force_n": u.force,
+            "length_m": u.length, "pinion_teeth": u.teeth,
+        });
+    }
+    let meta = serde_json::to_string(&meta).expect("the meta serializes");
+    format!("{{\"meta\":{meta},\"points\":[\n")
 }
 
 /// Lines `start..end` (bytes) of a file that are one row.
