@@ -10,6 +10,8 @@ use hypoid::map::{self, MapCmd, MergeCmd};
 use hypoid::trace::{self as trace_cmd, TraceCmd};
 use hypoid::tui::TuiOptions;
 
+mod man;
+
 #[derive(Parser, Debug)]
 #[command(
     name = "hypoid",
@@ -99,6 +101,11 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
             None => e.to_string(),
         })
     })?;
+    // Before any escape code: without a terminal there is nothing to draw on.
+    use std::io::IsTerminal;
+    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
+        return Err(CliError::Other(no_terminal()));
+    }
     match hypoid::tui::run(cfg).map_err(CliError::Other)? {
         // ended by a signal, the terminal restored and the workers stopped
         Some(signal) => std::process::exit(128 + signal),
@@ -106,29 +113,46 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     }
 }
 
+/// Why the explorer does not start here, and what works instead: the
+/// subcommands that need no terminal, from the command definitions.
+fn no_terminal() -> String {
+    // (the explorer itself, and the ones that print the shell's and man's files)
+    let interactive = ["tui", "completions", "man", "help"];
+    let headless: Vec<String> = Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .filter(|n| !interactive.contains(&n.as_str()))
+        .collect();
+    format!(
+        "the explorer needs a terminal, and standard input or output is not one; \
+         the headless commands work anywhere: hypoid {} (hypoid --help)",
+        headless.join(", ")
+    )
+}
+
 /// The manual page, roff, on standard output; or every page into `dir`.
 fn man_page(dir: Option<&std::path::Path>) -> Result<(), CliError> {
-    let render = |cmd: clap::Command| -> Result<Vec<u8>, CliError> {
-        let mut out = Vec::new();
-        clap_mangen::Man::new(cmd)
-            .render(&mut out)
-            .map_err(|e| CliError::Other(format!("cannot render the manual: {e}")))?;
-        Ok(out)
-    };
+    let failed = |e: std::io::Error| CliError::Other(format!("cannot render the manual: {e}"));
     let top = Cli::command();
     let Some(dir) = dir else {
-        return cli::emit(&None, &String::from_utf8_lossy(&render(top)?));
+        return cli::emit(&None, &man::page(top).map_err(failed)?);
     };
-    let mut pages = vec![("hypoid".to_string(), top.clone())];
+    let mut pages = vec![(
+        "hypoid".to_string(),
+        man::page(top.clone()).map_err(failed)?,
+    )];
     for sub in top.get_subcommands() {
         let name = format!("hypoid-{}", sub.get_name());
         // (clap names a command with a &'static str; a few, once, in a process that ends)
         let name: &'static str = Box::leak(name.into_boxed_str());
-        pages.push((name.to_string(), sub.clone().name(name)));
+        pages.push((
+            name.to_string(),
+            man::subpage(sub.clone().name(name)).map_err(failed)?,
+        ));
     }
-    for (name, cmd) in pages {
+    for (name, page) in pages {
         let path = dir.join(format!("{name}.1"));
-        hypoid_core::export::atomic_write(&path, &render(cmd)?)
+        hypoid_core::export::atomic_write(&path, page.as_bytes())
             .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
     }
     Ok(())
