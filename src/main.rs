@@ -116,46 +116,18 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
 /// Why the explorer does not start here, and what works instead: the
 /// subcommands that need no terminal, from the command definitions.
 fn no_terminal() -> String {
-    // (the explorer itself, and the ones that print the shell's and man's files)
-    let interactive = ["tui", "completions", "man", "help"];
+    // (the explorer itself, and the ones that print files for the shell)
+    let other = ["tui", "completions", "man", "help"];
     let headless: Vec<String> = Cli::command()
         .get_subcommands()
         .map(|c| c.get_name().to_string())
-        .filter(|n| !interactive.contains(&n.as_str()))
+        .filter(|n| !other.contains(&n.as_str()))
         .collect();
     format!(
         "the explorer needs a terminal, and standard input or output is not one; \
          the headless commands work anywhere: hypoid {} (hypoid --help)",
         headless.join(", ")
     )
-}
-
-/// The manual page, roff, on standard output; or every page into `dir`.
-fn man_page(dir: Option<&std::path::Path>) -> Result<(), CliError> {
-    let failed = |e: std::io::Error| CliError::Other(format!("cannot render the manual: {e}"));
-    let top = Cli::command();
-    let Some(dir) = dir else {
-        return cli::emit(&None, &man::page(top).map_err(failed)?);
-    };
-    let mut pages = vec![(
-        "hypoid".to_string(),
-        man::page(top.clone()).map_err(failed)?,
-    )];
-    for sub in top.get_subcommands() {
-        let name = format!("hypoid-{}", sub.get_name());
-        // (clap names a command with a &'static str; a few, once, in a process that ends)
-        let name: &'static str = Box::leak(name.into_boxed_str());
-        pages.push((
-            name.to_string(),
-            man::subpage(sub.clone().name(name)).map_err(failed)?,
-        ));
-    }
-    for (name, page) in pages {
-        let path = dir.join(format!("{name}.1"));
-        hypoid_core::export::atomic_write(&path, page.as_bytes())
-            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
-    }
-    Ok(())
 }
 
 /// The headless commands end on SIGTERM, SIGINT, SIGHUP or SIGQUIT with
@@ -203,7 +175,7 @@ fn main() {
             clap_complete::generate(*shell, &mut Cli::command(), "hypoid", &mut out);
             cli::emit(&None, &String::from_utf8_lossy(&out))
         }
-        Some(Command::Man { dir }) => man_page(dir.as_deref()),
+        Some(Command::Man { dir }) => man::write(Cli::command(), dir.as_deref()),
     };
     if let Err(e) = result {
         hypoid::out::stderr(&format!("hypoid: {}", e.message()));

@@ -2,9 +2,12 @@
 //! subcommands from the argument definitions; the sections it cannot know
 //! are composed here: the explorer's keys (from the one key table), exit
 //! status, environment, files, and examples (from the README's shell blocks).
+//! `hypoid man` prints the top page, or writes it and a page per subcommand
+//! into a folder.
 
 use clap_mangen::Man;
 use clap_mangen::roff::{Roff, bold, italic, roman};
+use hypoid::cli::{self, CliError};
 use hypoid::tui::keys::{BINDINGS, Mode};
 use std::io;
 
@@ -286,4 +289,28 @@ pub fn subpage(cmd: clap::Command) -> io::Result<String> {
     roff.text([roman("hypoid(1)")]);
     page.roff(&roff);
     Ok(page.text)
+}
+
+/// The manual page, roff, on standard output; or every page into `dir`.
+pub fn write(top: clap::Command, dir: Option<&std::path::Path>) -> Result<(), CliError> {
+    let failed = |e: std::io::Error| CliError::Other(format!("cannot render the manual: {e}"));
+    let Some(dir) = dir else {
+        return cli::emit(&None, &page(top).map_err(failed)?);
+    };
+    let mut pages = vec![("hypoid".to_string(), page(top.clone()).map_err(failed)?)];
+    for sub in top.get_subcommands() {
+        let name = format!("hypoid-{}", sub.get_name());
+        // (clap names a command with a &'static str; a few, once, in a process that ends)
+        let name: &'static str = Box::leak(name.into_boxed_str());
+        pages.push((
+            name.to_string(),
+            subpage(sub.clone().name(name)).map_err(failed)?,
+        ));
+    }
+    for (name, page) in pages {
+        let path = dir.join(format!("{name}.1"));
+        hypoid_core::export::atomic_write(&path, page.as_bytes())
+            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+    }
+    Ok(())
 }
