@@ -59,7 +59,7 @@ pub fn branches_csv(branches: &[Branch], units: Option<&Scales>) -> String {
 
 pub fn branches_json(branches: &[Branch], meta: &super::Meta, units: Option<&Scales>) -> String {
     let rows: Vec<_> = rows(branches, units).collect();
-    meta.document(serde_json::to_value(rows).expect("rows serialize"))
+    meta.document(rows)
 }
 
 /// Aligned columns; unstable points and events stand out.
@@ -138,5 +138,5 @@ pub fn boundaries_csv(curves: &[Boundary]) -> String {
 
 pub fn boundaries_json(curves: &[Boundary], meta: &super::Meta) -> String {
     let rows: Vec<_> = boundary_rows(curves).collect();
-    meta.document(serde_json::to_value(rows).expect("rows serialize"))
+    meta.document(rows)
 }

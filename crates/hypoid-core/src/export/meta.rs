@@ -53,16 +53,17 @@ impl Meta {
     }
 
     /// A JSON document, the one shape of every command's:
-    /// `{"meta": …, "points": [rows]}`, pretty, with a line end.
-    pub fn document(&self, points: Value) -> String {
-        let mut doc = serde_json::Map::new();
-        doc.insert(
-            "meta".into(),
-            serde_json::to_value(self).expect("meta serializes"),
-        );
-        doc.insert("points".into(), points);
-        let mut s =
-            serde_json::to_string_pretty(&Value::Object(doc)).expect("a document serializes");
+    /// `{"meta": …, "points": [rows]}`, pretty, with a line end. The rows
+    /// are written as they serialize, with no tree of values between (a
+    /// trace's may be millions).
+    pub fn document(&self, points: impl Serialize) -> String {
+        #[derive(Serialize)]
+        struct Document<'a, P> {
+            meta: &'a Meta,
+            points: P,
+        }
+        let doc = Document { meta: self, points };
+        let mut s = serde_json::to_string_pretty(&doc).expect("a document serializes");
         s.push('\n');
         s
     }

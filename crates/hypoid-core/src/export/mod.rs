@@ -94,7 +94,7 @@ pub fn csv_units(points: &[SweepPoint], units: Option<&Scales>) -> String {
 /// The same rows in a JSON document: `{"meta": …, "points": [rows]}`.
 pub fn json(points: &[SweepPoint], meta: &Meta, units: Option<&Scales>) -> String {
     let rows: Vec<_> = points.iter().map(|p| Row(p, units)).collect();
-    meta.document(serde_json::to_value(rows).expect("rows serialize"))
+    meta.document(rows)
 }
 
 /// The metrics of the side-by-side table.
@@ -175,7 +175,7 @@ pub fn strobe_csv(rows: &[StrobeRow]) -> String {
 }
 
 pub fn strobe_json(rows: &[StrobeRow], meta: &Meta) -> String {
-    meta.document(serde_json::to_value(rows).expect("rows serialize"))
+    meta.document(rows)
 }
 
 /// One sample of a trace, and in SI (seconds, µm, m/s, N) when asked.
@@ -205,6 +205,15 @@ impl Serialize for TraceRow<'_> {
 /// A trace as CSV: t, p, v, F, then t_s, p_um, v_m_s, f_n with `units`.
 pub fn trace_csv(tr: &Trace, units: Option<&Scales>) -> String {
     csv_of(trace_rows(tr, units))
+}
+
+/// A trace's rows, serialized one after the other, none held.
+struct TraceRows<'a>(&'a Trace, Option<&'a Scales>);
+
+impl Serialize for TraceRows<'_> {
+    fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        ser.collect_seq(trace_rows(self.0, self.1))
+    }
 }
 
 /// A trace's samples as rows.
@@ -259,8 +268,7 @@ pub fn trace_json(tr: &Trace, meta: &Meta, units: Option<&Scales>) -> String {
     if let Some(e) = extra.as_object_mut() {
         e.insert("d".into(), tr.d.into());
     }
-    let rows: Vec<_> = trace_rows(tr, units).collect();
-    meta.document(serde_json::to_value(rows).expect("rows serialize"))
+    meta.document(TraceRows(tr, units))
 }
 
 #[cfg(test)]
