@@ -1,14 +1,19 @@
-//! Where a figure is drawn: an SVG string or an RGB buffer encoded as PNG,
-//! chosen by the file's extension, then written atomically. Text is set in
-//! the embedded DejaVu Sans (`assets/fonts`, Bitstream Vera licence), so no
-//! system font library is needed, as compute hosts have none.
+//! Where a figure is drawn: an SVG string, an RGB buffer encoded as PNG
+//! (with its resolution recorded), or a PDF page; chosen by the file's
+//! extension or `--format`, then written atomically. Bitmap text is set in
+//! the embedded DejaVu Sans (`assets/fonts`, Bitstream Vera licence) by
+//! `glyphs`, PDF text in the standard Helvetica, so no system font library
+//! is needed, as compute hosts have none.
 
+use super::glyphs::Glyphs;
+use super::pdf::Pdf;
+use super::style::{BASE_DPI, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
 
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+pub static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// The family every text of a figure is set in.
 pub const FAMILY: &str = "sans-serif";
@@ -32,22 +37,42 @@ fn register_font() {
 pub enum Kind {
     Svg,
     Png,
+    Pdf,
 }
 
 impl Kind {
-    pub fn of(path: &Path) -> Result<Kind, String> {
-        match path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase)
-        {
-            Some(e) if e == "svg" => Ok(Kind::Svg),
-            Some(e) if e == "png" => Ok(Kind::Png),
-            _ => Err(format!(
-                "{}: a figure is .svg or .png (the extension says which)",
-                path.display()
-            )),
+    pub const NAMES: &'static str = "svg, png, pdf";
+
+    pub fn parse(s: &str) -> Result<Kind, String> {
+        match s {
+            "svg" => Ok(Kind::Svg),
+            "png" => Ok(Kind::Png),
+            "pdf" => Ok(Kind::Pdf),
+            _ => Err(format!("`{s}`: expected {}", Kind::NAMES)),
         }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Svg => "svg",
+            Kind::Png => "png",
+            Kind::Pdf => "pdf",
+        }
+    }
+
+    /// The kind the file's extension says, if it says one.
+    pub fn by_extension(path: &Path) -> Option<Kind> {
+        let e = path.extension()?.to_str()?.to_ascii_lowercase();
+        Kind::parse(&e).ok()
+    }
+
+    pub fn of(path: &Path) -> Result<Kind, String> {
+        Kind::by_extension(path).ok_or_else(|| {
+            format!(
+                "{}: a figure is .svg, .png or .pdf (the extension says which, or --format)",
+                path.display()
+            )
+        })
     }
 }
 
@@ -63,39 +88,97 @@ pub fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("drawing failed: {e:?}")
 }
 
-/// A figure: what it draws on any backend.
+/// A figure: what it draws on any backend, and the data it draws.
 pub trait Painter {
-    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String>;
+    fn paint<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        style: &Style,
+    ) -> Result<(), String>;
+    /// What `--data` writes: the series as drawn, and how to draw them again.
+    fn sketch(&self) -> super::data::Sketch;
 }
 
-/// Paints `p` on a `w`×`h` canvas of `kind`; the file's bytes.
-pub fn render<P: Painter>(kind: Kind, (w, h): (u32, u32), p: &P) -> Result<Vec<u8>, String> {
+/// Paints `p` on a `w`×`h` canvas of `kind` in the default style; the file's bytes.
+pub fn render<P: Painter>(kind: Kind, size: (u32, u32), p: &P) -> Result<Vec<u8>, String> {
+    render_with(kind, size, &Style::default(), p)
+}
+
+/// Paints `p` on a `w`×`h` canvas (in figure pixels: a PNG has `style.scale`
+/// times as many) of `kind`; the file's bytes.
+pub fn render_with<P: Painter>(
+    kind: Kind,
+    (w, h): (u32, u32),
+    style: &Style,
+    p: &P,
+) -> Result<Vec<u8>, String> {
     register_font();
     match kind {
         Kind::Svg => {
+            let style = Style {
+                scale: 1.0,
+                ..*style
+            };
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
                 root.fill(&WHITE).map_err(err)?;
-                p.paint(&root)?;
+                p.paint(&root, &style)?;
                 root.present().map_err(err)?;
             }
             Ok(text.into_bytes())
         }
-        Kind::Png => {
-            let mut rgb = vec![255u8; (w * h * 3) as usize];
+        Kind::Pdf => {
+            let style = Style {
+                scale: 1.0,
+                ..*style
+            };
+            let mut pdf = Pdf::new((w, h));
             {
-                let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+                let root = (&mut pdf).into_drawing_area();
                 root.fill(&WHITE).map_err(err)?;
-                p.paint(&root)?;
+                p.paint(&root, &style)?;
                 root.present().map_err(err)?;
             }
-            let img =
-                image::RgbImage::from_raw(w, h, rgb).ok_or("the bitmap has the wrong size")?;
-            let mut png = std::io::Cursor::new(Vec::new());
-            img.write_to(&mut png, image::ImageOutputFormat::Png)
-                .map_err(|e| format!("cannot encode the PNG: {e}"))?;
-            Ok(png.into_inner())
+            Ok(pdf.finish())
+        }
+        Kind::Png => {
+            let (w, h) = (
+                (f64::from(w) * style.scale).round() as u32,
+                (f64::from(h) * style.scale).round() as u32,
+            );
+            let mut rgb = vec![255u8; (w as usize) * (h as usize) * 3];
+            {
+                let inner = BitMapBackend::with_buffer(&mut rgb, (w, h));
+                let root = Glyphs::new(inner).into_drawing_area();
+                root.fill(&WHITE).map_err(err)?;
+                p.paint(&root, style)?;
+                root.present().map_err(err)?;
+            }
+            let dpi = (style.scale * f64::from(BASE_DPI)).round();
+            png_bytes(w, h, &rgb, dpi)
         }
     }
+}
+
+/// An RGB buffer as PNG, its resolution recorded (pHYs, in pixels a metre).
+fn png_bytes(w: u32, h: u32, rgb: &[u8], dpi: f64) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let per_metre = (dpi / 0.0254).round() as u32;
+        enc.set_pixel_dims(Some(png::PixelDimensions {
+            xppu: per_metre,
+            yppu: per_metre,
+            unit: png::Unit::Meter,
+        }));
+        let mut wr = enc
+            .write_header()
+            .map_err(|e| format!("cannot encode the PNG: {e}"))?;
+        wr.write_image_data(rgb)
+            .map_err(|e| format!("cannot encode the PNG: {e}"))?;
+    }
+    Ok(out)
 }

@@ -1,27 +1,40 @@
-//! `hypoid figure`: paper-style figures as SVG or PNG. The frequency
+//! `hypoid figure`: paper-style figures as SVG, PNG or PDF. The frequency
 //! response of a case, or of every panel of a paper figure in one grid,
 //! optionally with its continued branches; a steady state's time history
-//! and phase portrait (`--trace`); a map's heat map (`--map`).
+//! and phase portrait (`--trace`); the orbit diagram (`--orbits`); a map's
+//! heat map (`--map`). This module holds the command's arguments; `run`
+//! checks them and draws.
 
+mod axes;
 mod canvas;
+pub mod data;
+mod glyphs;
 mod heat;
 mod history;
+pub mod legend;
+pub mod letters;
 mod orbits;
+mod pdf;
+mod pdf_font;
 pub mod response;
+mod response_data;
+mod run;
+pub mod style;
 
-pub use canvas::{Kind, Painter, render};
+pub use canvas::{FONT, Kind, Painter, render, render_with};
+pub use glyphs::{layout as glyph_layout, measure as glyph_measure};
 pub use heat::Heat;
 pub use history::History;
 pub use orbits::Orbits;
 pub use response::{Panel, Response};
+pub use run::run_figure;
+pub use style::{Place, Style};
 
-use crate::cli::{CaseArgs, CliError, GridArgs, SolveArgs, load_case, settings};
+use crate::cli::{CaseArgs, GridArgs, SolveArgs, Units};
 use clap::Args;
-use hypoid_core::map::{Axis, Map};
-use hypoid_core::names::Named;
+use hypoid_core::map::Axis;
 use hypoid_core::{
-    ContParam, ContinuationSettings, Metric, Preset, SweepSettings, branches, collect_both, export,
-    preset, short,
+    ContParam, ContinuationSettings, Metric, Preset, SweepSettings, branches, collect_both, preset,
 };
 use std::path::PathBuf;
 
@@ -36,9 +49,12 @@ pub struct FigureCmd {
     pub grid: GridArgs,
     #[command(flatten)]
     pub solve: SolveArgs,
-    /// The file to write: `.svg` or `.png`.
+    /// The file to write: `.svg`, `.png` or `.pdf` (or as --format says).
     #[arg(long, short = 'o')]
     pub output: PathBuf,
+    /// The file's format, where its extension does not say it: svg, png, pdf.
+    #[arg(long, value_parser = Kind::parse)]
+    pub format: Option<Kind>,
     /// Draw the continued branches too: stable solid, unstable dotted,
     /// events lettered (F fold, D period doubling, G grazing).
     #[arg(long)]
@@ -53,9 +69,42 @@ pub struct FigureCmd {
     /// Draw the map over ω and this parameter instead (NAME=FROM:TO:STEP).
     #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = Axis::parse, allow_hyphen_values = true)]
     pub map: Option<Axis>,
-    /// Size of one panel in pixels, WIDTHxHEIGHT.
+    /// Size of one panel in pixels, WIDTHxHEIGHT (at 100 dpi: 8 × 5.6 in).
     #[arg(long, default_value = "800x560", value_parser = size)]
     pub size: (u32, u32),
+    /// The response's metric (default f_rms): any column of `sweep`.
+    #[arg(long, value_parser = metric)]
+    pub metric: Option<Metric>,
+    /// `si`: the response in pinion rpm and N (or µm), for a preset with a
+    /// gear section, as `sweep --units si`.
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    /// A PNG's resolution: the figure drawn DPI/100 times finer (default 100).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(50..=1200))]
+    pub dpi: Option<u32>,
+    /// The tick labels' size in pixels at 100 dpi (default 13); titles,
+    /// axis names and the legend are set relative to it.
+    #[arg(long, value_name = "PX", value_parser = font_size)]
+    pub font_size: Option<f64>,
+    /// Where the legend goes: auto (a corner where it covers nothing, else
+    /// outside), top-right, top-left, bottom-right, bottom-left, outside, none.
+    #[arg(long, value_name = "PLACE", value_parser = Place::parse)]
+    pub legend: Option<Place>,
+    /// Also write the plotted series as CSV files into DIR, beside
+    /// `figure.py`, a matplotlib script that draws the figure from them.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+}
+
+fn metric(s: &str) -> Result<Metric, String> {
+    Metric::parse(s).ok_or_else(|| format!("`{s}`: expected {}", Metric::names()))
+}
+
+fn font_size(s: &str) -> Result<f64, String> {
+    s.parse::<f64>()
+        .ok()
+        .filter(|v| (6.0..=40.0).contains(v))
+        .ok_or_else(|| format!("`{s}`: expected a size from 6 to 40 pixels"))
 }
 
 fn size(s: &str) -> Result<(u32, u32), String> {
@@ -118,108 +167,4 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
 /// A preset's title up to its first `;` (the paper's panel captions run on).
 pub fn short_title(title: &str) -> &str {
     title.split(';').next().unwrap_or(title).trim()
-}
-
-fn write(cmd: &FigureCmd, bytes: Vec<u8>) -> Result<(), CliError> {
-    export::atomic_write(&cmd.output, &bytes)
-        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", cmd.output.display())))
-}
-
-pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
-    let kind = Kind::of(&cmd.output).map_err(CliError::Input)?;
-    let (w, h) = cmd.size;
-    if let Some(fig) = &cmd.figure {
-        let names = panels_of(fig);
-        if names.is_empty() {
-            return Err(CliError::Input(format!(
-                "`{fig}`: no figure of that name (the paper's are fig02 … fig12: see `hypoid presets`)"
-            )));
-        }
-        let mut panels = Vec::new();
-        for name in &names {
-            crate::out::stderr(&format!("solving {name}"));
-            let case = CaseArgs {
-                preset: name.to_string(),
-                set: cmd.case.set.clone(),
-            };
-            let (_, preset) = load_case(&case)?;
-            let s = settings(&preset, &cmd.grid, &cmd.solve)?;
-            panels.push(panel(&preset.title, &preset, &s, cmd.branches));
-        }
-        let cols = if panels.len() > 3 { 2 } else { panels.len() };
-        let rows = panels.len().div_ceil(cols) as u32;
-        let fig = Response { panels, cols };
-        let bytes = render(kind, (w * cols as u32, h * rows), &fig).map_err(CliError::Other)?;
-        return write(cmd, bytes);
-    }
-    let (_, preset) = load_case(&cmd.case)?;
-    let s = settings(&preset, &cmd.grid, &cmd.solve)?;
-    if let Some(omega) = cmd.trace {
-        if !(omega.is_finite() && omega > 0.0) {
-            return Err(CliError::Input(format!(
-                "--trace {}: ω must be > 0",
-                short(omega)
-            )));
-        }
-        let (_, tr) = hypoid_core::trace(&preset.params, &s, omega, None, 4, 400, &|| false)
-            .map_err(|st| {
-                CliError::Other(format!(
-                    "ω = {}: the solution failed ({})",
-                    short(omega),
-                    st.name()
-                ))
-            })?;
-        let fig = history::History {
-            title: format!("{}: steady state at ω = {omega}", preset.title),
-            trace: tr,
-        };
-        let bytes = render(kind, (w * 3 / 2, h), &fig).map_err(CliError::Other)?;
-        return write(cmd, bytes);
-    }
-    if cmd.orbits {
-        let (up, down) = collect_both(&preset.params, &s);
-        let dots = up
-            .iter()
-            .chain(&down)
-            .filter_map(|p| {
-                let xs = hypoid_core::strobe(&preset.params, &s, p, 64).ok()?;
-                Some((p.direction, p.omega, xs.iter().map(|x| x[0]).collect()))
-            })
-            .collect();
-        let fig = orbits::Orbits {
-            title: format!("{}: orbit diagram", short_title(&preset.title)),
-            dots,
-        };
-        let bytes = render(kind, (w, h), &fig).map_err(CliError::Other)?;
-        return write(cmd, bytes);
-    }
-    if let Some(y) = cmd.map {
-        let map = Map {
-            title: preset.title.clone(),
-            params: preset.params.clone(),
-            settings: s,
-            y,
-            units: None,
-        };
-        map.y
-            .validate(&map.params)
-            .map_err(|e| CliError::Input(format!("--map {e}")))?;
-        map.validate().map_err(CliError::Input)?;
-        let rows: Vec<usize> = (0..map.y.len()).collect();
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let mut solved = Vec::with_capacity(rows.len());
-        crate::map::pool::solve_rows(&map, &rows, threads, &|| false, &mut |_, row| {
-            solved.push(row);
-            std::ops::ControlFlow::Continue(())
-        });
-        let fig = heat::Heat { map, rows: solved };
-        let bytes = render(kind, (w + 190, h), &fig).map_err(CliError::Other)?;
-        return write(cmd, bytes);
-    }
-    let fig = Response {
-        panels: vec![panel(&preset.title, &preset, &s, cmd.branches)],
-        cols: 1,
-    };
-    let bytes = render(kind, (w, h), &fig).map_err(CliError::Other)?;
-    write(cmd, bytes)
 }

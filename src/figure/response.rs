@@ -1,10 +1,15 @@
 //! The frequency response as the paper draws it: the metric against ω, the
 //! increasing sweep solid, the decreasing one dashed, every point marked by
 //! its impact class; optionally the continued branches (stable solid,
-//! unstable dotted) with their events. Panels of one paper figure share a
-//! grid.
+//! unstable dotted) with their events lettered. Panels of one paper figure
+//! share a grid; each panel's legend names everything it draws.
 
-use super::canvas::{FAMILY, Painter, err};
+use super::axes;
+use super::canvas::{Painter, err};
+use super::data::Sketch;
+use super::legend::{Entry, Ink, Key, Swatch};
+use super::letters;
+use super::style::Style;
 use hypoid_core::names::Named;
 use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
 use plotters::coord::Shift;
@@ -13,7 +18,11 @@ use plotters::prelude::*;
 /// The sweeps' colours: also what the tests look for in the SVG.
 pub const UP: RGBColor = RGBColor(31, 119, 180);
 pub const DOWN: RGBColor = RGBColor(214, 39, 40);
-const BRANCH: RGBColor = RGBColor(60, 60, 60);
+pub const BRANCH: RGBColor = RGBColor(60, 60, 60);
+pub(super) const GREY: RGBColor = RGBColor(110, 110, 110);
+/// The down sweep's dashes and the unstable branches' dots (on, off).
+pub(super) const DASHED: (f64, f64) = (7.0, 5.0);
+pub(super) const DOTTED: (f64, f64) = (2.0, 3.0);
 
 /// One panel: a case's two sweeps and, if asked, its branches.
 #[derive(Clone)]
@@ -37,19 +46,61 @@ pub struct Response {
 }
 
 impl Painter for Response {
-    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        style: &Style,
+    ) -> Result<(), String> {
         let cols = self.cols.clamp(1, self.panels.len().max(1));
         let rows = self.panels.len().div_ceil(cols);
         let cells = area.split_evenly((rows, cols));
         for (panel, cell) in self.panels.iter().zip(&cells) {
-            panel.paint(cell)?;
+            panel.paint(cell, style)?;
         }
         Ok(())
+    }
+
+    fn sketch(&self) -> Sketch {
+        let many = self.panels.len() > 1;
+        let axes = self
+            .panels
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let prefix = if many {
+                    format!("{}-", (b'a' + (i % 26) as u8) as char)
+                } else {
+                    String::new()
+                };
+                p.data(&prefix)
+            })
+            .collect();
+        Sketch {
+            title: None,
+            cols: self.cols,
+            axes,
+        }
     }
 }
 
 fn ok(p: &SweepPoint) -> bool {
     p.status == Status::Ok && p.metrics.f_rms.is_finite()
+}
+
+/// The classes marked, and how: single-sided circles, double-sided triangles.
+const MARKED: [Impact; 2] = [Impact::Single, Impact::Double];
+
+/// Everything a panel draws, in axis coordinates.
+pub(super) struct Drawn {
+    pub(super) up: Vec<(f64, f64)>,
+    pub(super) down: Vec<(f64, f64)>,
+    pub(super) ltv: Vec<(f64, f64)>,
+    /// Runs of one stability: stable or not, the run.
+    pub(super) runs: Vec<(bool, Vec<(f64, f64)>)>,
+    /// Markers: sweep, class, where.
+    pub(super) marks: Vec<(Direction, Impact, Vec<(f64, f64)>)>,
+    pub(super) unmarked: bool,
+    pub(super) events: Vec<(Event, (f64, f64))>,
 }
 
 impl Panel {
@@ -68,11 +119,14 @@ impl Panel {
         }
     }
 
-    fn series(&self, dir: Direction) -> Vec<(f64, f64)> {
-        let pts = match dir {
+    fn points(&self, dir: Direction) -> &[SweepPoint] {
+        match dir {
             Direction::Up => &self.up,
             Direction::Down => &self.down,
-        };
+        }
+    }
+
+    fn line(&self, pts: &[SweepPoint]) -> Vec<(f64, f64)> {
         let mut xy: Vec<(f64, f64)> = pts
             .iter()
             .filter(|p| ok(p))
@@ -82,197 +136,245 @@ impl Panel {
         xy
     }
 
-    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        let (up, down) = (self.series(Direction::Up), self.series(Direction::Down));
-        let ltv: Vec<(f64, f64)> = self
-            .ltv
-            .iter()
-            .filter(|p| ok(p))
-            .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
-            .collect();
-        let all = up.iter().chain(&down).chain(&ltv);
-        let (mut x0, mut x1, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
-        for &(x, y) in all {
-            (x0, x1, y1) = (x0.min(x), x1.max(x), y1.max(y));
-        }
-        let y0 = up
-            .iter()
-            .chain(&down)
-            .chain(&ltv)
-            .map(|p| p.1)
-            .fold(0.0f64, f64::min);
-        if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
-            (x0, x1) = (0.0, 1.0);
-        }
-        let y1 = if y1 > y0 { y1 * 1.08 } else { y0 + 1.0 };
-        let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, (FAMILY, 17))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(58)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        let (x_desc, unit) = match (&self.units, self.metric.is_force()) {
-            (None, _) => ("ω (excitation / natural frequency)", self.metric.unit()),
-            (Some(_), true) => ("pinion speed [rpm]", "N"),
-            (Some(_), false) => ("pinion speed [rpm]", "µm"),
-        };
-        let y_desc = format!("{} [{}]", self.metric.label(), unit);
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(x_desc)
-            .x_label_formatter(&|v| super::canvas::tick(*v))
-            .y_label_formatter(&|v| super::canvas::tick(*v))
-            .y_desc(y_desc)
-            .label_style((FAMILY, 13))
-            .axis_desc_style((FAMILY, 15))
-            .draw()
-            .map_err(err)?;
-        for (stable, run) in self.branch_runs() {
-            let style = BRANCH.stroke_width(1);
-            if stable {
-                chart
-                    .draw_series(LineSeries::new(run, style))
-                    .map_err(err)?;
-            } else {
-                chart
-                    .draw_series(DashedLineSeries::new(run, 2, 3, style))
-                    .map_err(err)?;
-            }
-        }
-        if !ltv.is_empty() {
-            let grey = RGBColor(110, 110, 110);
-            chart
-                .draw_series(DashedLineSeries::new(ltv, 3, 3, grey.stroke_width(1)))
-                .map_err(err)?
-                .label("LTV counterpart")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 6, y)], grey));
-        }
-        chart
-            .draw_series(LineSeries::new(up.clone(), UP.stroke_width(2)))
-            .map_err(err)?
-            .label("increasing ω")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], UP.stroke_width(2)));
-        chart
-            .draw_series(DashedLineSeries::new(
-                down.clone(),
-                7,
-                5,
-                DOWN.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label("decreasing ω (dashed)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 10, y)], DOWN.stroke_width(2)));
-        for (dir, color) in [(Direction::Up, UP), (Direction::Down, DOWN)] {
-            let pts = match dir {
-                Direction::Up => &self.up,
-                Direction::Down => &self.down,
-            };
-            for class in [Impact::Single, Impact::Double] {
-                let all: Vec<(f64, f64)> = pts
+    pub(super) fn drawn(&self) -> Drawn {
+        let mut marks = Vec::new();
+        for dir in [Direction::Up, Direction::Down] {
+            for class in MARKED {
+                let all: Vec<(f64, f64)> = self
+                    .points(dir)
                     .iter()
                     .filter(|p| ok(p) && p.impact == class)
                     .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
                     .collect();
                 // at most about 60 markers a series, so that dense grids stay legible
                 let every = all.len().div_ceil(60).max(1);
-                let at: Vec<(f64, f64)> = all.into_iter().step_by(every).collect();
-                let filled = dir == Direction::Up;
-                let style = if filled {
-                    color.filled()
-                } else {
-                    color.stroke_width(1)
-                };
-                let series = chart
-                    .draw_series(at.iter().map(|&c| marker(class, c, style)))
-                    .map_err(err)?;
-                if dir == Direction::Up {
-                    series
-                        .label(format!("{} impact", class.name()))
-                        .legend(move |(x, y)| marker_at(class, (x + 12, y), BLACK.filled()));
-                }
+                marks.push((dir, class, all.into_iter().step_by(every).collect()));
             }
         }
-        // the unmarked class, named in the legend
-        chart
-            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-            .map_err(err)?
-            .label("unmarked: no impact")
-            .legend(|(x, y)| Circle::new((x + 12, y), 0, WHITE.filled()));
         let mut events = Vec::new();
         for b in &self.branches {
             for e in &b.events {
-                if let Some(p) = b.points.get(e.index) {
+                if let Some(p) = b.points.get(e.index)
+                    && letters::letter(e.event).is_some()
+                {
                     events.push((e.event, self.xy(e.mu, self.metric.of(&p.metrics))));
                 }
             }
         }
+        Drawn {
+            up: self.line(&self.up),
+            down: self.line(&self.down),
+            ltv: self.line(&self.ltv),
+            runs: self.branch_runs(),
+            marks,
+            unmarked: self
+                .up
+                .iter()
+                .chain(&self.down)
+                .any(|p| ok(p) && !MARKED.contains(&p.impact)),
+            events,
+        }
+    }
+
+    /// The branches cut into runs of one stability; neighbouring runs share
+    /// their boundary point, so that each branch stays one curve.
+    fn branch_runs(&self) -> Vec<(bool, Vec<(f64, f64)>)> {
+        let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+        for b in &self.branches {
+            let mut last: Option<(bool, (f64, f64))> = None;
+            for p in &b.points {
+                let xy = self.xy(p.mu, self.metric.of(&p.metrics));
+                match last {
+                    Some((s, _)) if s == p.stable() => {
+                        if let Some(r) = runs.last_mut() {
+                            r.1.push(xy);
+                        }
+                    }
+                    Some((_, prev)) => runs.push((p.stable(), vec![prev, xy])),
+                    None => runs.push((p.stable(), vec![xy])),
+                }
+                last = Some((p.stable(), xy));
+            }
+        }
+        runs
+    }
+
+    /// The legend: one entry for each kind of thing drawn.
+    fn entries(d: &Drawn) -> Vec<Entry> {
+        let mut e = vec![Entry::new(Swatch::Line(UP, 2.0, None), "increasing ω")];
+        e.push(Entry::new(
+            Swatch::Line(DOWN, 2.0, Some(DASHED)),
+            "decreasing ω (dashed)",
+        ));
+        if !d.ltv.is_empty() {
+            e.push(Entry::new(
+                Swatch::Line(GREY, 1.0, Some((3.0, 3.0))),
+                "LTV counterpart",
+            ));
+        }
+        if d.runs.iter().any(|r| r.0) {
+            e.push(Entry::new(Swatch::Line(BRANCH, 1.0, None), "stable branch"));
+        }
+        if d.runs.iter().any(|r| !r.0) {
+            e.push(Entry::new(
+                Swatch::Line(BRANCH, 1.0, Some(DOTTED)),
+                "unstable branch (dotted)",
+            ));
+        }
+        for class in MARKED {
+            if d.marks.iter().any(|m| m.1 == class && !m.2.is_empty()) {
+                let s = match class {
+                    Impact::Double => Swatch::Triangle(BLACK, true),
+                    _ => Swatch::Dot(BLACK, 3.0, true),
+                };
+                e.push(Entry::new(s, format!("{} impact", class.name())));
+            }
+        }
+        if d.unmarked {
+            e.push(Entry::new(
+                Swatch::Dot(WHITE, 1.0, true),
+                "unmarked: no impact",
+            ));
+        }
+        for ev in [
+            Event::Fold,
+            Event::PeriodDoubling,
+            Event::NeimarkSacker,
+            Event::Grazing,
+            Event::BranchPoint,
+        ] {
+            if let (Some(l), true) = (letters::letter(ev), d.events.iter().any(|x| x.0 == ev)) {
+                e.push(Entry::new(Swatch::Letter(l), letters::meaning(ev)));
+            }
+        }
+        e
+    }
+
+    /// The y axis's name and the x axis's.
+    pub(super) fn descs(&self) -> (String, &'static str) {
+        let (x_desc, unit) = match (&self.units, self.metric.is_force()) {
+            (None, _) => ("ω (excitation / natural frequency)", self.metric.unit()),
+            (Some(_), true) => ("pinion speed [rpm]", "N"),
+            (Some(_), false) => ("pinion speed [rpm]", "µm"),
+        };
+        (format!("{} [{}]", self.metric.label(), unit), x_desc)
+    }
+
+    fn paint<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        style: &Style,
+    ) -> Result<(), String> {
+        let d = self.drawn();
+        let (x, y) = bounds(&d);
+        let area = area.titled(&self.title, style.title()).map_err(err)?;
+        let entries = Self::entries(&d);
+        let key = Key::new(&area, &entries, style)?;
+        let cell = letters::cell(&area, style)?;
+        let lettered = |c: &axes::Chart<'_, DB>| {
+            let at: Vec<_> = d
+                .events
+                .iter()
+                .filter_map(|(e, p)| Some((letters::letter(*e)?, axes::px(c, *p))))
+                .collect();
+            letters::place(&at, cell)
+        };
+        let ink = |c: &axes::Chart<'_, DB>| {
+            let line = |pts: &[(f64, f64)]| pts.iter().map(|&p| axes::px(c, p)).collect();
+            let mut ink = Ink::default();
+            ink.lines = [&d.up, &d.down, &d.ltv].iter().map(|l| line(l)).collect();
+            ink.lines.extend(d.runs.iter().map(|r| line(&r.1)));
+            ink.dots = d
+                .marks
+                .iter()
+                .flat_map(|m| m.2.iter().map(|&p| axes::px(c, p)))
+                .collect();
+            ink.boxes = lettered(c).iter().map(|p| p.cell).collect();
+            ink
+        };
+        let (plot_area, spot) = axes::layout(&area, &key, (x.clone(), y.clone()), style, ink)?;
+        let mut chart = axes::build(&plot_area, x, y, style)?;
+        let (y_desc, x_desc) = self.descs();
+        axes::mesh(&mut chart, x_desc, &y_desc, style)?;
+        for (stable, run) in &d.runs {
+            let s = style.stroke(BRANCH, 1.0);
+            if *stable {
+                chart
+                    .draw_series(LineSeries::new(run.clone(), s))
+                    .map_err(err)?;
+            } else {
+                let (on, off) = (style.px(DOTTED.0) as u32, style.px(DOTTED.1) as u32);
+                chart
+                    .draw_series(DashedLineSeries::new(run.clone(), on, off, s))
+                    .map_err(err)?;
+            }
+        }
+        if !d.ltv.is_empty() {
+            let (on, off) = (style.px(3.0) as u32, style.px(3.0) as u32);
+            let s = style.stroke(GREY, 1.0);
+            chart
+                .draw_series(DashedLineSeries::new(d.ltv.clone(), on, off, s))
+                .map_err(err)?;
+        }
         chart
-            .draw_series(events.iter().map(|(k, c)| {
-                Text::new(event_letter(*k), *c, (FAMILY, 14).into_font().color(&BLACK))
-            }))
+            .draw_series(LineSeries::new(d.up.clone(), style.stroke(UP, 2.0)))
             .map_err(err)?;
+        let (on, off) = (style.px(DASHED.0) as u32, style.px(DASHED.1) as u32);
         chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FAMILY, 12))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
+            .draw_series(DashedLineSeries::new(
+                d.down.clone(),
+                on,
+                off,
+                style.stroke(DOWN, 2.0),
+            ))
             .map_err(err)?;
-        Ok(())
+        for (dir, class, at) in &d.marks {
+            let (color, filled) = match dir {
+                Direction::Up => (UP, true),
+                Direction::Down => (DOWN, false),
+            };
+            let s = if filled {
+                color.filled()
+            } else {
+                style.stroke(color, 1.0)
+            };
+            chart
+                .draw_series(at.iter().map(|&c| marker(*class, c, s, style)))
+                .map_err(err)?;
+        }
+        letters::draw(&area, &lettered(&chart), style)?;
+        axes::legend(&area, &key, &spot, &chart, style)
     }
 }
 
-/// The paper's event letters: F fold, D period doubling, G grazing.
-fn event_letter(e: Event) -> &'static str {
-    match e {
-        Event::Fold => "F",
-        Event::PeriodDoubling => "D",
-        Event::Grazing => "G",
-        _ => "·",
+/// The axes' ranges: every curve in view, y from 0 (or below, if a metric is).
+fn bounds(d: &Drawn) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+    let all = || d.up.iter().chain(&d.down).chain(&d.ltv);
+    let (mut x0, mut x1, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for &(x, y) in all() {
+        (x0, x1, y1) = (x0.min(x), x1.max(x), y1.max(y));
     }
+    let y0 = all().map(|p| p.1).fold(0.0f64, f64::min);
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
+        (x0, x1) = (0.0, 1.0);
+    }
+    let y1 = if y1 > y0 {
+        y1 + 0.08 * (y1 - y0)
+    } else {
+        y0 + 1.0
+    };
+    (x0..x1, y0..y1)
 }
 
 /// Single-sided impacts are circles, double-sided triangles.
 fn marker<'a, DB: DrawingBackend>(
     class: Impact,
     c: (f64, f64),
-    style: ShapeStyle,
+    s: ShapeStyle,
+    style: &Style,
 ) -> DynElement<'a, DB, (f64, f64)> {
     match class {
-        Impact::Double => TriangleMarker::new(c, 5, style).into_dyn(),
-        _ => Circle::new(c, 2, style).into_dyn(),
-    }
-}
-
-fn marker_at<'a, DB: DrawingBackend>(
-    class: Impact,
-    c: (i32, i32),
-    style: ShapeStyle,
-) -> DynElement<'a, DB, (i32, i32)> {
-    match class {
-        Impact::Double => TriangleMarker::new(c, 5, style).into_dyn(),
-        _ => Circle::new(c, 3, style).into_dyn(),
-    }
-}
-
-impl Panel {
-    /// The branches cut into runs of one stability.
-    fn branch_runs(&self) -> Vec<(bool, Vec<(f64, f64)>)> {
-        let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
-        for b in &self.branches {
-            let mut last: Option<bool> = None;
-            for p in &b.points {
-                let xy = self.xy(p.mu, self.metric.of(&p.metrics));
-                match runs.last_mut() {
-                    Some((s, r)) if last == Some(p.stable()) && *s == p.stable() => r.push(xy),
-                    _ => runs.push((p.stable(), vec![xy])),
-                }
-                last = Some(p.stable());
-            }
-        }
-        runs
+        Impact::Double => TriangleMarker::new(c, style.px(5.0), s).into_dyn(),
+        _ => Circle::new(c, style.px(2.0), s).into_dyn(),
     }
 }

@@ -1,0 +1,226 @@
+//! `--data DIR`: the series a figure plots, one CSV each, beside a short
+//! matplotlib script (`figure.py`) that draws the figure again from them.
+//! The script needs only matplotlib and Python's own `csv` module.
+
+use plotters::style::RGBColor;
+use std::fmt::Write;
+use std::path::Path;
+
+/// How a series is drawn.
+#[derive(Clone, Debug)]
+pub enum Look {
+    /// A line: width, dash (on, off) or solid. A first column `run` splits
+    /// it into pieces.
+    Line(RGBColor, f64, Option<(f64, f64)>),
+    /// Markers: `o` circle, `^` triangle; filled or outlined.
+    Dots(RGBColor, char, bool),
+    /// Event letters: columns x, y, letter.
+    Letters,
+    /// Map cells: columns x, y, colour.
+    Cells,
+}
+
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// The CSV's name, without the extension.
+    pub name: String,
+    pub label: Option<String>,
+    pub look: Look,
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Series {
+    /// A series of (x, y) points with these column names.
+    pub fn xy(
+        name: &str,
+        label: Option<&str>,
+        look: Look,
+        header: [&str; 2],
+        pts: &[(f64, f64)],
+    ) -> Series {
+        Series {
+            name: name.into(),
+            label: label.map(str::to_string),
+            look,
+            header: header.iter().map(|h| h.to_string()).collect(),
+            rows: pts.iter().map(|&(x, y)| vec![num(x), num(y)]).collect(),
+        }
+    }
+}
+
+/// A number as the CSV writes it: shortest round-trip form.
+pub fn num(v: f64) -> String {
+    format!("{v}")
+}
+
+/// One pair of axes.
+#[derive(Clone, Debug, Default)]
+pub struct Axes {
+    pub title: String,
+    pub x: String,
+    pub y: String,
+    pub series: Vec<Series>,
+}
+
+/// A figure's data: its axes in a grid of `cols` columns.
+#[derive(Clone, Debug, Default)]
+pub struct Sketch {
+    pub title: Option<String>,
+    pub cols: usize,
+    pub axes: Vec<Axes>,
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.into()
+    }
+}
+
+/// A Python string literal (JSON's escapes are Python's too).
+fn py(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into())
+}
+
+fn hex(c: RGBColor) -> String {
+    format!("\"#{:02x}{:02x}{:02x}\"", c.0, c.1, c.2)
+}
+
+const PRELUDE: &str = r#"import csv
+import os
+
+import matplotlib.pyplot as plt
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def load(name):
+    with open(os.path.join(HERE, name + ".csv"), newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def line(ax, name, **kw):
+    head, rows = load(name)
+    runs = {}
+    for r in rows:
+        runs.setdefault(r[0] if head[0] == "run" else "", []).append(r[-2:])
+    for piece in runs.values():
+        ax.plot([float(r[0]) for r in piece], [float(r[1]) for r in piece], **kw)
+        kw.pop("label", None)
+
+
+def dots(ax, name, **kw):
+    _, rows = load(name)
+    ax.scatter([float(r[0]) for r in rows], [float(r[1]) for r in rows], **kw)
+
+
+def letters(ax, name):
+    _, rows = load(name)
+    for x, y, letter in rows:
+        ax.plot(float(x), float(y), "k.", markersize=4)
+        ax.annotate(letter, (float(x), float(y)), xytext=(4, 4), textcoords="offset points")
+
+
+def cells(ax, name):
+    _, rows = load(name)
+    ax.scatter([float(r[0]) for r in rows], [float(r[1]) for r in rows],
+               c=[r[2] for r in rows], marker="s", s=30, linewidths=0)
+
+"#;
+
+impl Sketch {
+    /// The script that draws the sketch from its CSVs, `w`×`h` pixels at 100 dpi.
+    pub fn script(&self, (w, h): (u32, u32)) -> String {
+        let cols = self.cols.clamp(1, self.axes.len().max(1));
+        let rows = self.axes.len().div_ceil(cols).max(1);
+        let mut s = String::from(
+            "\"\"\"Draws the figure again from the CSV files beside this script\n(written by `hypoid figure --data`); it needs matplotlib.\"\"\"\n\n",
+        );
+        s += PRELUDE;
+        let _ = writeln!(
+            s,
+            "fig, grid = plt.subplots({rows}, {cols}, figsize=({:.2}, {:.2}), squeeze=False)",
+            f64::from(w) / 100.0,
+            f64::from(h) / 100.0
+        );
+        if let Some(t) = &self.title {
+            let _ = writeln!(s, "fig.suptitle({})", py(t));
+        }
+        for (i, a) in self.axes.iter().enumerate() {
+            let _ = writeln!(s, "\nax = grid[{}][{}]", i / cols, i % cols);
+            let _ = writeln!(s, "ax.set_title({}, fontsize=10)", py(&a.title));
+            let _ = writeln!(s, "ax.set_xlabel({})", py(&a.x));
+            let _ = writeln!(s, "ax.set_ylabel({})", py(&a.y));
+            for se in &a.series {
+                let label = se
+                    .label
+                    .as_ref()
+                    .map_or(String::new(), |l| format!(", label={}", py(l)));
+                let n = py(&se.name);
+                let _ = match &se.look {
+                    Look::Line(c, width, dash) => {
+                        let ls = dash.map_or("\"-\"".into(), |(a, b)| format!("(0, ({a}, {b}))"));
+                        writeln!(
+                            s,
+                            "line(ax, {n}, color={}, linewidth={width}, linestyle={ls}{label})",
+                            hex(*c)
+                        )
+                    }
+                    Look::Dots(c, m, filled) => {
+                        let face = if *filled { hex(*c) } else { "\"none\"".into() };
+                        writeln!(
+                            s,
+                            "dots(ax, {n}, marker=\"{m}\", s=12, facecolors={face}, edgecolors={}{label})",
+                            hex(*c)
+                        )
+                    }
+                    Look::Letters => writeln!(s, "letters(ax, {n})"),
+                    Look::Cells => writeln!(s, "cells(ax, {n})"),
+                };
+            }
+            if a.series.iter().any(|x| x.label.is_some()) {
+                s += "ax.legend(loc=\"best\", fontsize=8)\n";
+            }
+        }
+        s += "\nfig.tight_layout()\nfig.savefig(os.path.join(HERE, \"figure.png\"), dpi=200)\n";
+        s
+    }
+
+    /// Writes every series as `<name>.csv` and the script as `figure.py`
+    /// into `dir` (made if missing); the files written.
+    pub fn write(&self, dir: &Path, size: (u32, u32)) -> Result<Vec<String>, String> {
+        if dir.exists() && !dir.is_dir() {
+            return Err(format!("--data {}: not a directory", dir.display()));
+        }
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("--data {}: cannot make the directory: {e}", dir.display()))?;
+        let mut files = Vec::new();
+        let put = |name: &str, text: &str| {
+            let p = dir.join(name);
+            hypoid_core::export::atomic_write(&p, text.as_bytes())
+                .map_err(|e| format!("cannot write {}: {e}", p.display()))
+        };
+        for se in self.axes.iter().flat_map(|a| &a.series) {
+            let mut text = se
+                .header
+                .iter()
+                .map(|h| csv_field(h))
+                .collect::<Vec<_>>()
+                .join(",");
+            text.push('\n');
+            for r in &se.rows {
+                text += &r.iter().map(|f| csv_field(f)).collect::<Vec<_>>().join(",");
+                text.push('\n');
+            }
+            let name = format!("{}.csv", se.name);
+            put(&name, &text)?;
+            files.push(name);
+        }
+        put("figure.py", &self.script(size))?;
+        files.push("figure.py".into());
+        Ok(files)
+    }
+}
