@@ -116,7 +116,15 @@ fn a_paper_figure_has_every_panel_and_a_png_is_drawn_with_the_embedded_font() {
     );
     // with a gear section: the axes in pinion rpm and newtons
     let auto = d.join("auto.svg");
-    let (code, _, err) = hypoid(&["figure", "--preset", "automotive-light", "-o", s(&auto)]);
+    let (code, _, err) = hypoid(&[
+        "figure",
+        "--preset",
+        "automotive-light",
+        "--units",
+        "si",
+        "-o",
+        s(&auto),
+    ]);
     assert_eq!(code, 0, "{err}");
     let si = parse(&std::fs::read_to_string(&auto).unwrap());
     assert!(
@@ -225,8 +233,8 @@ fn a_trace_shows_the_contact_surfaces_and_a_map_its_classes() {
 fn a_bad_figure_request_exits_2() {
     for (args, said) in [
         (
-            &["figure", "--preset", "fig03", "-o", "x.pdf"][..],
-            ".svg or .png",
+            &["figure", "--preset", "fig03", "-o", "x.txt"][..],
+            ".svg, .png or .pdf",
         ),
         (
             &["figure", "fig99", "-o", "x.svg"][..],

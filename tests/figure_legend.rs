@@ -21,7 +21,9 @@ struct Drawn {
 }
 
 fn f(n: roxmltree::Node, a: &str) -> f64 {
-    n.attribute(a).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
+    n.attribute(a)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN)
 }
 
 fn points(s: &str) -> Vec<(f64, f64)> {
@@ -62,7 +64,10 @@ fn read(path: &std::path::Path) -> Drawn {
         }
         match name {
             "polyline" | "polygon" => d.lines.push((
-                n.attribute("stroke").or(n.attribute("fill")).unwrap_or("").into(),
+                n.attribute("stroke")
+                    .or(n.attribute("fill"))
+                    .unwrap_or("")
+                    .into(),
                 points(n.attribute("points").unwrap_or("")),
             )),
             "circle" => d.dots.push((f(n, "cx"), f(n, "cy"))),
@@ -86,7 +91,10 @@ fn inside((x, y): (f64, f64), l: (f64, f64, f64, f64)) -> bool {
 fn covers_nothing(d: &Drawn, what: &str) {
     let l = d.legend.unwrap_or_else(|| panic!("{what}: no legend"));
     for &p in &d.dots {
-        assert!(!inside(p, l), "{what}: the legend {l:?} covers the dot {p:?}");
+        assert!(
+            !inside(p, l),
+            "{what}: the legend {l:?} covers the dot {p:?}"
+        );
     }
     for (stroke, pts) in &d.lines {
         for w in pts.windows(2) {
@@ -95,12 +103,18 @@ fn covers_nothing(d: &Drawn, what: &str) {
             for k in 0..=n {
                 let t = k as f64 / n as f64;
                 let p = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
-                assert!(!inside(p, l), "{what}: the legend {l:?} covers a {stroke} line at {p:?}");
+                assert!(
+                    !inside(p, l),
+                    "{what}: the legend {l:?} covers a {stroke} line at {p:?}"
+                );
             }
         }
     }
     for (p, t, _) in &d.texts {
-        assert!(!inside(*p, l), "{what}: the legend {l:?} covers the text {t:?}");
+        assert!(
+            !inside(*p, l),
+            "{what}: the legend {l:?} covers the text {t:?}"
+        );
     }
 }
 
@@ -145,7 +159,11 @@ fn the_branches_legend_explains_every_line_marker_and_letter_and_no_letters_coll
         .collect();
     assert!(grey.iter().any(|&n| n > 2), "a solid run");
     assert!(grey.iter().filter(|&&n| n == 2).count() > 20, "dotted runs");
-    assert!(has("stable branch") && has("unstable branch (dotted)"), "{:?}", d.entries);
+    assert!(
+        has("stable branch") && has("unstable branch (dotted)"),
+        "{:?}",
+        d.entries
+    );
     let letters: Vec<_> = d
         .texts
         .iter()
@@ -160,7 +178,12 @@ fn the_branches_legend_explains_every_line_marker_and_letter_and_no_letters_coll
         ("Neimark–Sacker", "N"),
     ] {
         let drawn = letters.iter().any(|l| l.1 == letter);
-        assert_eq!(has(name), drawn, "{letter} drawn: {drawn}, legend {:?}", d.entries);
+        assert_eq!(
+            has(name),
+            drawn,
+            "{letter} drawn: {drawn}, legend {:?}",
+            d.entries
+        );
     }
     for m in ["increasing ω", "decreasing ω (dashed)", "double impact"] {
         assert!(has(m), "{m}: {:?}", d.entries);
@@ -170,7 +193,11 @@ fn the_branches_legend_explains_every_line_marker_and_letter_and_no_letters_coll
         for b in &letters[i + 1..] {
             let size = a.2.max(b.2);
             let apart = (a.0.0 - b.0.0).abs() >= 0.8 * size || (a.0.1 - b.0.1).abs() >= 0.8 * size;
-            assert!(apart, "{} at {:?} and {} at {:?} overlap", a.1, a.0, b.1, b.0);
+            assert!(
+                apart,
+                "{} at {:?} and {} at {:?} overlap",
+                a.1, a.0, b.1, b.0
+            );
         }
     }
 }
@@ -179,19 +206,33 @@ fn the_branches_legend_explains_every_line_marker_and_letter_and_no_letters_coll
 fn a_legend_goes_where_it_is_asked_or_nowhere() {
     let plot = |d: &Drawn| {
         // the plotting area: the y axis's line and the x axis's
-        let xs: Vec<f64> = d.lines.iter().flat_map(|l| l.1.iter().map(|p| p.0)).collect();
+        let xs: Vec<f64> = d
+            .lines
+            .iter()
+            .flat_map(|l| l.1.iter().map(|p| p.0))
+            .collect();
         xs.iter().copied().fold(f64::INFINITY, f64::min)
     };
     let tl = svg(&["--preset", "fig03", "--legend", "top-left"], "legend-tl");
-    let br = svg(&["--preset", "fig03", "--legend", "bottom-right"], "legend-br");
+    let br = svg(
+        &["--preset", "fig03", "--legend", "bottom-right"],
+        "legend-br",
+    );
     let (a, b) = (tl.legend.unwrap(), br.legend.unwrap());
     assert!(a.0 < 200.0 && a.1 < 100.0, "top-left: {a:?}");
     assert!(b.2 > 600.0 && b.3 > 400.0, "bottom-right: {b:?}");
     assert!(a.0 > plot(&tl), "inside the axes");
     let out = svg(&["--preset", "fig03", "--legend", "outside"], "legend-out");
     let o = out.legend.unwrap();
-    let right = out.lines.iter().flat_map(|l| l.1.iter().map(|p| p.0)).fold(0.0f64, f64::max);
-    assert!(o.0 > right, "beside the axes: {o:?}, the axes end at {right}");
+    let right = out
+        .lines
+        .iter()
+        .flat_map(|l| l.1.iter().map(|p| p.0))
+        .fold(0.0f64, f64::max);
+    assert!(
+        o.0 > right,
+        "beside the axes: {o:?}, the axes end at {right}"
+    );
     let none = svg(&["--preset", "fig03", "--legend", "none"], "legend-none");
     assert!(none.legend.is_none());
 }

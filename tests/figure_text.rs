@@ -14,7 +14,11 @@ const SIZE: f64 = 48.0;
 struct Words(&'static str);
 
 impl Painter for Words {
-    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, _: &Style) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        _: &Style,
+    ) -> Result<(), String> {
         let font = ("sans-serif", SIZE).into_font().color(&BLACK);
         area.draw(&Text::new(self.0, (20, 20), font))
             .map_err(|e| format!("{e:?}"))
@@ -82,7 +86,11 @@ fn glyphs_are_spaced_by_the_fonts_advances_and_kerning() {
     for text in ["time histories", "F rms [k·b]", "p max"] {
         let runs = ink_runs(&draw(text));
         let want = font_gaps(text);
-        assert_eq!(runs.len(), want.len() + 1, "{text}: one run of ink per glyph: {runs:?}");
+        assert_eq!(
+            runs.len(),
+            want.len() + 1,
+            "{text}: one run of ink per glyph: {runs:?}"
+        );
         for (i, (w, g)) in runs.windows(2).zip(&want).enumerate() {
             // the blank columns between two glyphs' ink
             let gap = (w[1].0 - w[0].1 - 1) as f32;
@@ -106,6 +114,9 @@ fn kerned_pairs_close_up_as_the_fonts_kerning_table_says() {
         let (first, last) = (ink[0], ink[ink.len() - 1]);
         let want = (last.0 + last.2) - (first.0 + first.1);
         let got = (r - l + 1) as f32;
-        assert!((got - want).abs() <= 1.5, "{text}: {got} px of ink, the font says {want:.2}");
+        assert!(
+            (got - want).abs() <= 1.5,
+            "{text}: {got} px of ink, the font says {want:.2}"
+        );
     }
 }
