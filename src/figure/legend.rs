@@ -265,3 +265,30 @@ fn swatch<DB: DrawingBackend>(
         Swatch::Letter(l) => super::letters::draw_one(area, l, (mid, y), style),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_segment_through_a_box_covers_it_though_both_ends_lie_outside() {
+        let r = Rect(10, 10, 20, 20);
+        assert!(r.crossed((0, 15), (30, 15)), "straight through");
+        assert!(r.crossed((0, 0), (30, 30)), "corner to corner");
+        assert!(!r.crossed((0, 0), (30, 0)), "above it");
+        assert!(!r.crossed((0, 30), (5, 40)), "below and left");
+        let ink = Ink {
+            lines: vec![vec![(0, 15), (100, 15)], vec![(50, 50)]],
+            dots: vec![(60, 60)],
+            boxes: vec![Rect(70, 70, 80, 80)],
+        };
+        assert_eq!(ink.covered(&Rect(40, 5, 60, 25)), 1, "the line");
+        assert_eq!(
+            ink.covered(&Rect(45, 45, 65, 65)),
+            2,
+            "a one-point line and a dot"
+        );
+        assert_eq!(ink.covered(&Rect(75, 75, 90, 90)), 1, "a letter's box");
+        assert_eq!(ink.covered(&Rect(200, 200, 210, 210)), 0);
+    }
+}

@@ -22,7 +22,6 @@ mod run;
 pub mod style;
 
 pub use canvas::{FONT, Kind, Painter, render, render_with};
-pub use glyphs::{layout as glyph_layout, measure as glyph_measure};
 pub use heat::Heat;
 pub use history::History;
 pub use orbits::Orbits;

@@ -90,6 +90,9 @@ fn ok(p: &SweepPoint) -> bool {
 /// The classes marked, and how: single-sided circles, double-sided triangles.
 const MARKED: [Impact; 2] = [Impact::Single, Impact::Double];
 
+/// One sweep's markers of one class: the sweep, the class, where.
+pub(super) type Marks = (Direction, Impact, Vec<(f64, f64)>);
+
 /// Everything a panel draws, in axis coordinates.
 pub(super) struct Drawn {
     pub(super) up: Vec<(f64, f64)>,
@@ -98,7 +101,7 @@ pub(super) struct Drawn {
     /// Runs of one stability: stable or not, the run.
     pub(super) runs: Vec<(bool, Vec<(f64, f64)>)>,
     /// Markers: sweep, class, where.
-    pub(super) marks: Vec<(Direction, Impact, Vec<(f64, f64)>)>,
+    pub(super) marks: Vec<Marks>,
     pub(super) unmarked: bool,
     pub(super) events: Vec<(Event, (f64, f64))>,
 }
@@ -281,16 +284,19 @@ impl Panel {
         };
         let ink = |c: &axes::Chart<'_, DB>| {
             let line = |pts: &[(f64, f64)]| pts.iter().map(|&p| axes::px(c, p)).collect();
-            let mut ink = Ink::default();
-            ink.lines = [&d.up, &d.down, &d.ltv].iter().map(|l| line(l)).collect();
-            ink.lines.extend(d.runs.iter().map(|r| line(&r.1)));
-            ink.dots = d
-                .marks
-                .iter()
-                .flat_map(|m| m.2.iter().map(|&p| axes::px(c, p)))
-                .collect();
-            ink.boxes = lettered(c).iter().map(|p| p.cell).collect();
-            ink
+            let curves = [&d.up, &d.down, &d.ltv].into_iter();
+            Ink {
+                lines: curves
+                    .chain(d.runs.iter().map(|r| &r.1))
+                    .map(|l| line(l))
+                    .collect(),
+                dots: d
+                    .marks
+                    .iter()
+                    .flat_map(|m| m.2.iter().map(|&p| axes::px(c, p)))
+                    .collect(),
+                boxes: lettered(c).iter().map(|p| p.cell).collect(),
+            }
         };
         let (plot_area, spot) = axes::layout(&area, &key, (x.clone(), y.clone()), style, ink)?;
         let mut chart = axes::build(&plot_area, x, y, style)?;
