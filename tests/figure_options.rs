@@ -377,6 +377,10 @@ fn two_modes_or_an_option_the_mode_ignores_are_refused() {
             "--legend with --map",
         ),
         (&["--legend", "middle"][..], "--legend"),
+        (
+            &["--trace", "1", "--step", "0.1"][..],
+            "--step 0.1 with --trace",
+        ),
     ] {
         let mut all = vec!["figure", "--preset", "automotive-light", "-o", "x.svg"];
         all.extend_from_slice(args);

@@ -65,6 +65,19 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
             );
         }
     }
+    if let Mode::Trace(_) = mode {
+        let grid = [
+            ("--from", cmd.grid.from),
+            ("--to", cmd.grid.to),
+            ("--step", cmd.grid.step),
+        ];
+        if let Some((flag, Some(v))) = grid.into_iter().find(|g| g.1.is_some()) {
+            return refuse(
+                &format!("{flag} {}", short(v)),
+                "the time history is of one ω, not a grid",
+            );
+        }
+    }
     if matches!(mode, Mode::Map(_)) && cmd.legend.is_some() {
         return refuse("--legend", "the map's key is always beside it");
     }
