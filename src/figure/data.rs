@@ -118,10 +118,23 @@ def dots(ax, name, **kw):
 
 
 def letters(ax, name):
+    # one letter for an event found twice at one place; letters that would
+    # touch are stacked upwards (display pixels)
     _, rows = load(name)
+    ax.autoscale_view()
+    placed = []
     for x, y, letter in rows:
-        ax.plot(float(x), float(y), "k.", markersize=4)
-        ax.annotate(letter, (float(x), float(y)), xytext=(4, 4), textcoords="offset points")
+        x, y = float(x), float(y)
+        px, py = ax.transData.transform((x, y))
+        if any(p[0] == letter and abs(p[1] - px) <= 3 and abs(p[2] - py) <= 3 for p in placed):
+            continue
+        ax.plot(x, y, "k.", markersize=4)
+        dy = 4
+        while any(abs(p[1] - px) < 10 and abs(p[3] - (py + dy)) < 12 for p in placed):
+            dy += 12
+        placed.append((letter, px, py, py + dy))
+        points = 72 / ax.figure.dpi
+        ax.annotate(letter, (x, y), xytext=(4 * points, dy * points), textcoords="offset points")
 
 
 def cells(ax, name):
@@ -170,12 +183,13 @@ impl Sketch {
                         )
                     }
                     Look::Dots(c, m, filled) => {
-                        let face = if *filled { hex(*c) } else { "\"none\"".into() };
-                        writeln!(
-                            s,
-                            "dots(ax, {n}, marker=\"{m}\", s=12, facecolors={face}, edgecolors={}{label})",
-                            hex(*c)
-                        )
+                        // a cross has no face: its colour is its stroke
+                        let colours = match (*m, *filled) {
+                            ('x', _) => format!("color={}", hex(*c)),
+                            (_, true) => format!("facecolors={0}, edgecolors={0}", hex(*c)),
+                            (_, false) => format!("facecolors=\"none\", edgecolors={}", hex(*c)),
+                        };
+                        writeln!(s, "dots(ax, {n}, marker=\"{m}\", s=12, {colours}{label})")
                     }
                     Look::Letters => writeln!(s, "letters(ax, {n})"),
                     Look::Cells => writeln!(s, "cells(ax, {n})"),

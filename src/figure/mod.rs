@@ -55,7 +55,8 @@ pub struct FigureCmd {
     #[arg(long, value_parser = Kind::parse)]
     pub format: Option<Kind>,
     /// Draw the continued branches too: stable solid, unstable dotted,
-    /// events lettered (F fold, D period doubling, G grazing).
+    /// events lettered (F fold, D period doubling, N Neimark–Sacker,
+    /// G grazing, B branch point); the legend names those drawn.
     #[arg(long)]
     pub branches: bool,
     /// Draw the time history and phase portrait at this ω instead.
@@ -71,7 +72,8 @@ pub struct FigureCmd {
     /// Size of one panel in pixels, WIDTHxHEIGHT (at 100 dpi: 8 × 5.6 in).
     #[arg(long, default_value = "800x560", value_parser = size)]
     pub size: (u32, u32),
-    /// The response's metric (default f_rms): any column of `sweep`.
+    /// The response's metric (default f_rms): any metric column of `sweep`
+    /// (f_rms, f_mean, f_max, f_min, p_rms, p_mean, p_max, p_min).
     #[arg(long, value_parser = metric)]
     pub metric: Option<Metric>,
     /// `si`: the response in pinion rpm and N (or µm), for a preset with a
