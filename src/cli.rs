@@ -52,23 +52,23 @@ pub struct CaseArgs {
 #[derive(Args, Debug, Clone)]
 pub struct SolveArgs {
     /// Settling: `auto` (until the stroboscopic map converges) or a number of periods.
-    #[arg(long, default_value = "auto", value_parser = parse_settle)]
+    #[arg(long, default_value = "auto", value_parser = parse_settle, allow_hyphen_values = true)]
     pub settle: Settle,
     /// Periods the first point of a sweep settles (at least), in both modes.
-    #[arg(long, default_value_t = SweepSettings::default().settle_first)]
+    #[arg(long, default_value_t = SweepSettings::default().settle_first, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
     pub settle_first: u32,
     /// Convergence tolerance of the stroboscopic map in auto mode.
-    #[arg(long, default_value_t = SweepSettings::default().settle_tol)]
+    #[arg(long, default_value_t = SweepSettings::default().settle_tol, allow_hyphen_values = true)]
     pub settle_tol: f64,
     /// Cap on settling periods per point in auto mode.
-    #[arg(long, default_value_t = SweepSettings::default().max_periods)]
+    #[arg(long, default_value_t = SweepSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
     pub max_periods: u32,
     /// Cap on periods per point with --method shoot where no periodic orbit
     /// was found (chaotic bands).
-    #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods)]
+    #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
     pub shoot_max_periods: u32,
     /// Periods measured, 1 to 10000 (rounded up to a multiple of the detected period).
-    #[arg(long, default_value_t = SweepSettings::default().measure, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    #[arg(long, default_value_t = SweepSettings::default().measure, value_parser = clap::value_parser!(u32).range(1..=10_000), allow_hyphen_values = true)]
     pub measure: u32,
     /// How each point reaches its steady state: `shoot` (Newton on the period
     /// map, checked against marching; reports Floquet stability) or `march`
@@ -77,12 +77,22 @@ pub struct SolveArgs {
     pub method: Method,
     /// Most right-hand-side evaluations per point (about a second of work);
     /// a point that needs more is flagged `over_budget` in `status`.
-    #[arg(long, default_value_t = SweepSettings::default().max_evals, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = SweepSettings::default().max_evals, value_parser = at_least::<1>, allow_hyphen_values = true)]
     pub max_evals: u64,
     /// Relative and absolute local error tolerance of the integrator
     /// (1e-14 to 1e-3).
-    #[arg(long, default_value_t = SweepSettings::default().tol.rtol)]
+    #[arg(long, default_value_t = SweepSettings::default().tol.rtol, allow_hyphen_values = true)]
     pub rtol: f64,
+}
+
+/// A whole number of at least `LO`: a negative one is refused in words
+/// (clap's own u64 parser says "invalid digit").
+pub fn at_least<const LO: u64>(s: &str) -> std::result::Result<u64, String> {
+    match s.trim().parse::<i128>() {
+        Ok(v) if (LO as i128..=u64::MAX as i128).contains(&v) => Ok(v as u64),
+        Ok(v) => Err(format!("{v} is not in {LO}..={}", u64::MAX)),
+        Err(e) => Err(format!("`{s}` is not a whole number: {e}")),
+    }
 }
 
 /// A core enum from its serde name (`shoot`, `up`), listing the names when wrong.
@@ -102,13 +112,13 @@ fn parse_settle(s: &str) -> std::result::Result<Settle, String> {
 #[derive(Args, Debug, Clone)]
 pub struct GridArgs {
     /// Lowest ω of the grid (default: the preset's).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub from: Option<f64>,
     /// Highest ω of the grid (default: the preset's).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub to: Option<f64>,
     /// Grid step in ω (default: the preset's).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub step: Option<f64>,
 }
 
@@ -188,8 +198,8 @@ pub struct SweepCmd {
     /// Write the orbit diagram instead: the stroboscopic points p(kT),
     /// v(kT) of every steady state, one row each (its m points for a
     /// period-m orbit, N where no period was found; N ≤ 1000).
-    #[arg(long, value_name = "N")]
-    pub strobe: Option<usize>,
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=MAX_STROBE as i64), allow_hyphen_values = true)]
+    pub strobe: Option<u32>,
     /// Write to this file instead of standard output (`-`: standard output);
     /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
@@ -211,6 +221,9 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
             .params
             .assign(kv)
             .map_err(|e| CliError::Input(format!("--set {kv}: {e}")))?;
+        if let Some(id) = id {
+            derived_here(&preset, id).map_err(|e| CliError::Input(format!("--set {kv}: {e}")))?;
+        }
         given.extend(id);
     }
     preset
@@ -227,6 +240,32 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
         ));
     }
     Ok((name, preset))
+}
+
+/// Refuses a parameter the preset's gear section derives (ζ, η, rk, Tp,
+/// ea), naming the gear quantities that decide it, as the explorer and the
+/// preset loader do: set on its own it would silently disagree with them.
+pub fn derived_here(preset: &Preset, id: core::ParamId) -> std::result::Result<(), String> {
+    match hypoid_core::units::derived_by(id.name()).filter(|_| preset.gear.is_some()) {
+        Some(by) => Err(format!(
+            "{} is derived from the preset's gear section: change {by} there instead",
+            id.name()
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Violations as one bad-input error, each after the flag and value that
+/// gave it (`--rtol 0: integration tolerance …`) where `flag` knows one.
+pub fn refused(errs: &[Violation], flag: impl Fn(&str) -> Option<String>) -> CliError {
+    let parts: Vec<String> = errs
+        .iter()
+        .map(|v| match v.fields.iter().find_map(|f| flag(f)) {
+            Some(given) => format!("{given}: {}", v.message),
+            None => v.message.clone(),
+        })
+        .collect();
+    CliError::Input(parts.join("; "))
 }
 
 pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<SweepSettings> {
@@ -250,8 +289,18 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         },
         ..SweepSettings::default()
     };
-    s.validate()
-        .map_err(|e| CliError::Input(format!("invalid settings: {}", Violation::joined(&e))))?;
+    let given = |flag: &str, v: Option<f64>| v.map(|v| format!("{flag} {}", core::short(v)));
+    s.validate().map_err(|e| {
+        let e = refused(&e, |field| match field {
+            "from" => given("--from", grid.from),
+            "to" => given("--to", grid.to),
+            "step" => given("--step", grid.step),
+            "settle_tol" => given("--settle-tol", Some(solve.settle_tol)),
+            "rtol" => given("--rtol", Some(solve.rtol)),
+            _ => None,
+        });
+        CliError::Input(format!("invalid settings: {}", e.message()))
+    })?;
     Ok(s)
 }
 
@@ -276,27 +325,20 @@ pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<Swe
 }
 
 /// Most strobe points per steady state.
-const MAX_STROBE: usize = 1000;
+const MAX_STROBE: u32 = 1000;
 
 pub fn run_sweep(cmd: &SweepCmd) -> Result<()> {
     let (_, preset) = load_case(&cmd.case)?;
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
     let meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
     let units = scales(&preset, cmd.units)?;
-    if let Some(n) = cmd.strobe
-        && !(1..=MAX_STROBE).contains(&n)
-    {
-        return Err(CliError::Input(format!(
-            "--strobe {n}: give 1 to {MAX_STROBE} points"
-        )));
-    }
     if cmd.strobe.is_some() && cmd.format == Format::Table {
         return Err(CliError::Input(
             "--strobe writes csv or json, not a table".into(),
         ));
     }
     let points = solve_sweeps(&preset.params, &s, cmd.direction);
-    if let Some(n) = cmd.strobe {
+    if let Some(n) = cmd.strobe.map(|n| n as usize) {
         let rows: Vec<export::StrobeRow> = points
             .iter()
             .flat_map(|p| {

@@ -18,14 +18,14 @@ pub struct TraceCmd {
     #[command(flatten)]
     pub solve: SolveArgs,
     /// Excitation frequency ω (dimensionless).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub omega: f64,
     /// Periods to record after settling (1 to 100000).
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100_000), allow_hyphen_values = true)]
     pub periods: u32,
     /// Samples per period, 1 to 100000 (switching points are added); at most
     /// 10 million samples in all.
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000), allow_hyphen_values = true)]
     pub samples: u32,
     /// Reach ω along a sweep (`up` from the grid's lowest ω, `down` from its
     /// highest) instead of settling from rest: picks a branch where the

@@ -27,7 +27,7 @@ pub struct BenchCmd {
     #[command(flatten)]
     pub grid: GridArgs,
     /// Runs to time, 1 to 1000; the fastest is reported.
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000), allow_hyphen_values = true)]
     pub repeat: u32,
     /// Also solve at a 100× tighter tolerance and report the F RMS deviation
     /// where the up and down sweeps agree.

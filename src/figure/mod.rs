@@ -44,7 +44,7 @@ pub struct FigureCmd {
     #[arg(long)]
     pub branches: bool,
     /// Draw the time history and phase portrait at this ω instead.
-    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    #[arg(long, value_name = "OMEGA", allow_hyphen_values = true)]
     pub trace: Option<f64>,
     /// Draw the orbit diagram instead: the stroboscopic points p(kT) of
     /// every steady state of both sweeps (at most 64 each).

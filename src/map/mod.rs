@@ -24,6 +24,10 @@ fn omega_axis(s: &str) -> Result<GridArgs, String> {
     if name != "omega" {
         return Err(format!("`{s}`: the x axis is omega (omega=FROM:TO:STEP)"));
     }
+    // (checked here, so that the message names --x, not --from)
+    hypoid_core::Grid { from, to, step }
+        .validate()
+        .map_err(|e| hypoid_core::Violation::joined(&e))?;
     Ok(GridArgs {
         from: Some(from),
         to: Some(to),
@@ -67,7 +71,7 @@ pub struct MapCmd {
     pub solve: SolveArgs,
     /// Threads solving rows (default: every core). The output does not
     /// depend on it.
-    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024), allow_hyphen_values = true)]
     pub threads: Option<u16>,
     /// Compute only rows K, K+N, K+2N, … (0 <= K < N): one part of a map
     /// for `hypoid merge`.
@@ -94,6 +98,8 @@ pub struct MapCmd {
 
 pub fn build(cmd: &MapCmd) -> Result<Map, CliError> {
     let (name, preset) = load_case(&cmd.case)?;
+    crate::cli::derived_here(&preset, cmd.y.param)
+        .map_err(|e| CliError::Input(format!("--y {}=…: {e}", cmd.y.param.name())))?;
     let grid = cmd.x.clone().unwrap_or(GridArgs {
         from: None,
         to: None,

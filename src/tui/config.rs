@@ -56,7 +56,7 @@ pub struct TuiOptions {
     #[arg(long, short = 'p')]
     pub preset: Option<String>,
     /// Most redraws per second (lower it over slow SSH links) [default: 20].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=240))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=240), allow_hyphen_values = true)]
     pub fps: Option<u32>,
     /// Chart marker: braille (finest), dot or halfblock for fonts without
     /// braille [default: braille].

@@ -38,7 +38,8 @@ pub mod preset;
 /// Continuation of periodic orbits in ω or a parameter.
 pub use branch::{
     Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, ContinuationSettings, End, Event,
-    EventAt, Seed, boundaries, boundary, branches, continue_from, stable_orbits_at,
+    EventAt, MAX_BRANCH_POINTS, MAX_EVALS, Seed, boundaries, boundaries_within, boundary, branches,
+    continue_from, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, State, Tolerances, Work};

@@ -54,6 +54,19 @@ pub const FIELDS: [(&str, &str, &str); 11] = [
 /// What the gear section decides of the dimensionless model, by field name.
 pub const DERIVED: [&str; 5] = ["zeta", "eta", "rk", "tp", "ea"];
 
+/// What decides a parameter of [`DERIVED`]: the gear quantities to change
+/// instead (as the gear section names them); `None` for any other name.
+pub fn derived_by(param: &str) -> Option<&'static str> {
+    match param {
+        "rk" => Some("k2m or k1m"),
+        "eta" => Some("ig, ip, lambda_pm or lambda_gm"),
+        "tp" => Some("the torque tp (N·m), b or the inertias"),
+        "ea" => Some("the gear's ea (m) or b"),
+        "zeta" => Some("the gear's zeta"),
+        _ => None,
+    }
+}
+
 impl GearData {
     /// Equivalent mass at the mean radii, m_em = 1/(λpm²/Ip + λgm²/Ig) [kg].
     pub fn mass(&self) -> f64 {
@@ -214,6 +227,19 @@ impl Scales {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn every_derived_parameter_says_what_decides_it_and_no_other_does() {
+        for id in crate::ParamId::ALL {
+            let derived = super::DERIVED.contains(&id.name());
+            assert_eq!(
+                super::derived_by(id.name()).is_some(),
+                derived,
+                "{}",
+                id.name()
+            );
+        }
+    }
+
     use super::*;
 
     /// By hand: Ip = 2e-3, Ig = 8e-2, λpm = 0.025, λgm = 0.1, k1m = 3e8,

@@ -5,7 +5,7 @@
 
 use super::{Setup, check, num};
 use hypoid_core::ParamId;
-use hypoid_core::units::{DERIVED, FIELDS};
+use hypoid_core::units::{self, FIELDS};
 
 /// Default relative step of a quantity: 1 %.
 pub const STEP: f64 = 0.01;
@@ -60,17 +60,9 @@ pub fn nudge(s: &Setup, i: usize, dir: i32, step: f64) -> Result<Setup, String> 
 
 /// Why a parameter cannot be changed on its own: the gear section decides it.
 pub fn decided(s: &Setup, p: ParamId) -> Option<String> {
-    (s.gear.is_some() && DERIVED.contains(&p.name())).then(|| {
-        format!(
-            "{} is derived from the gear section here: change {}",
-            p.spec().label,
-            match p.name() {
-                "rk" => "k2m or k1m",
-                "eta" => "Ig, Ip, λpm or λgm",
-                "tp" => "Tp (in N·m), b or the inertias",
-                "ea" => "ea (in m) or b",
-                _ => "ζ in the gear rows",
-            }
-        )
-    })
+    let by = units::derived_by(p.name()).filter(|_| s.gear.is_some())?;
+    Some(format!(
+        "{} is derived from the gear section here: change {by}",
+        p.spec().label
+    ))
 }

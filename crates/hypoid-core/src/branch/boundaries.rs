@@ -16,41 +16,62 @@ pub fn boundaries(
     params: &Params,
     id: ParamId,
     kinds: &[Event],
-    (from, to): (f64, f64),
+    range: (f64, f64),
     omega: (f64, f64),
     max_step: f64,
     cancel: &dyn Fn() -> bool,
 ) -> Vec<Boundary> {
-    let mut params = params.clone();
-    params.set(id, from);
     let s = ContinuationSettings {
-        from: omega.0,
-        to: omega.1,
         max_step,
         ..ContinuationSettings::default()
     };
-    let (found, _) = branches(
+    boundaries_within(params, id, kinds, range, omega, &s, cancel).0
+}
+
+/// [`boundaries`] with the largest step, the cap on points per curve, the
+/// tolerances and the run's budget of `s` (its range is replaced by the
+/// ω range and the `id` range), and the work it took.
+pub fn boundaries_within(
+    params: &Params,
+    id: ParamId,
+    kinds: &[Event],
+    (from, to): (f64, f64),
+    omega: (f64, f64),
+    s: &ContinuationSettings,
+    cancel: &dyn Fn() -> bool,
+) -> (Vec<Boundary>, Work) {
+    let mut params = params.clone();
+    params.set(id, from);
+    let in_omega = ContinuationSettings {
+        from: omega.0,
+        to: omega.1,
+        initial_step: s.initial_step.min(s.max_step),
+        ..*s
+    };
+    let (found, mut work) = branches(
         &params,
         ContParam::Omega,
         1.0,
-        &s,
-        &SweepSettings::default(),
+        &in_omega,
+        &SweepSettings {
+            tol: s.tol,
+            ..SweepSettings::default()
+        },
         &[],
         cancel,
     );
     let along = ContinuationSettings {
         from,
         to,
-        initial_step: 0.02,
-        max_step,
-        ..ContinuationSettings::default()
+        initial_step: 0.02f64.min(s.max_step),
+        ..*s
     };
     let mut curves = Vec::new();
     let mut started: Vec<(Event, f64)> = Vec::new();
     for b in &found {
         for e in b.events.iter().filter(|e| kinds.contains(&e.event)) {
-            if cancel() {
-                return curves;
+            if cancel() || s.spent(&work) {
+                return (curves, work);
             }
             // a period-m branch passes its events once per phase copy
             if started
@@ -61,7 +82,6 @@ pub fn boundaries(
             }
             started.push((e.event, e.mu));
             let q = &b.points[e.index];
-            let mut work = Work::default();
             curves.push(boundary(
                 &params,
                 id,
@@ -74,5 +94,5 @@ pub fn boundaries(
             ));
         }
     }
-    curves
+    (curves, work)
 }

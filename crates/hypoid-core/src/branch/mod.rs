@@ -17,8 +17,10 @@ mod locate;
 mod starts;
 mod two;
 
-pub use arclength::{ContinuationSettings, continue_from, stable_orbits_at};
-pub use boundaries::boundaries;
+pub use arclength::{
+    ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS, continue_from, stable_orbits_at,
+};
+pub use boundaries::{boundaries, boundaries_within};
 pub use events::{Event, EventAt};
 pub use starts::{Seed, branches};
 pub use two::{Boundary, BoundaryPoint, boundary};
@@ -120,6 +122,8 @@ pub enum End {
     Rejoined,
     /// Cancelled by the caller.
     Cancelled,
+    /// The run's budget of evaluations (`max_evals`) was spent.
+    Budget,
 }
 
 /// A continued branch: its points in arclength order, its events, and why

@@ -5,7 +5,7 @@
 use super::arclength::{ContinuationSettings, continue_from};
 use super::corrector::Problem;
 use super::events::{Event, EventAt};
-use super::{Branch, BranchPoint, ContParam};
+use super::{Branch, BranchPoint, ContParam, End};
 use crate::integrate::Work;
 use crate::model::Params;
 use crate::sweep::point::march_periods;
@@ -66,10 +66,24 @@ fn both_ways(
     cancel: &dyn Fn() -> bool,
 ) -> Branch {
     let start = (seed.x, seed.mu, seed.m);
-    let up = continue_from(params, param, omega, start, 1.0, s, work, cancel);
-    let down = continue_from(params, param, omega, start, -1.0, s, work, cancel);
-    if down.points.len() < 2 {
+    // the two halves share their start and the cap on points: the first
+    // gets half, the second what the first left
+    let half = ContinuationSettings {
+        max_points: s.max_points.div_ceil(2).max(2),
+        ..*s
+    };
+    let up = continue_from(params, param, omega, start, 1.0, &half, work, cancel);
+    let rest = ContinuationSettings {
+        max_points: (s.max_points + 1).saturating_sub(up.points.len().max(1)),
+        ..*s
+    };
+    if rest.max_points < 2 {
         return up;
+    }
+    let down = continue_from(params, param, omega, start, -1.0, &rest, work, cancel);
+    let end = ends(up.end, down.end);
+    if down.points.len() < 2 {
+        return Branch { end, ..up };
     }
     // down's points reversed, then up's after their shared start
     let back = down.points.len() - 1;
@@ -102,8 +116,14 @@ fn both_ways(
         param,
         points,
         events,
-        end: up.end,
+        end,
     }
+}
+
+/// Why a branch traced both ways ended: leaving the range is the ordinary
+/// end, so the other half's reason, if it has another, is the one to tell.
+fn ends(up: End, down: End) -> End {
+    if up == End::Range { down } else { up }
 }
 
 /// Every branch through the range that the steady states at its two ends
@@ -132,7 +152,7 @@ pub fn branches(
         settle_tol: s.settle_tol,
     };
     for (mu, direction) in [(s.from, 1.0), (s.to, -1.0)] {
-        if cancel() {
+        if cancel() || s.spent(&work) {
             break;
         }
         let (gp, w) = match param {
@@ -169,7 +189,7 @@ pub fn branches(
     let mut doubled = 0;
     let mut next = 0;
     while next < queue.len() || doubled < out.len() {
-        if cancel() {
+        if cancel() || s.spent(&work) {
             break;
         }
         if next == queue.len() {
@@ -252,3 +272,96 @@ fn switch(problem: &Problem, b: &Branch, e: &EventAt, work: &mut Work) -> Option
 /// How far from a period doubling the doubled branch is started, relative
 /// to the state.
 const SWITCH_STEP: f64 = 1e-2;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::preset::Preset;
+
+    /// The periodic orbit of `preset` at ω from rest, as a seed.
+    fn seed(preset: &str, omega: f64) -> (Params, Seed) {
+        let params = Preset::load(preset).unwrap().1.params;
+        let s = SweepSettings::default();
+        let p = solve_point(&params, &s, (0, Direction::Up, omega), Start::Rest, &|| {
+            false
+        });
+        let m = p.period.expect("a periodic orbit") as usize;
+        let x = [p.end.p, p.end.v];
+        (params, Seed { x, mu: omega, m })
+    }
+
+    /// `--max-points` is the most points of a branch: a seed in the middle
+    /// of the range, traced both ways, gives at most that many, and says it
+    /// stopped at the cap.
+    #[test]
+    fn a_branch_traced_both_ways_keeps_to_its_cap_on_points() {
+        let (params, seed) = seed("table1-heavy", 1.0);
+        for cap in [2, 7, 30] {
+            let s = ContinuationSettings {
+                max_points: cap,
+                max_step: 0.01,
+                ..ContinuationSettings::default()
+            };
+            let b = both_ways(
+                &params,
+                ContParam::Omega,
+                1.0,
+                seed,
+                &s,
+                &mut Work::default(),
+                &|| false,
+            );
+            assert!(
+                b.points.len() <= cap,
+                "cap {cap}: {} points",
+                b.points.len()
+            );
+            assert_eq!(b.end, End::MaxPoints, "cap {cap}");
+            // and the seed lies inside it: both halves were traced
+            if cap > 2 {
+                let (lo, hi) = b
+                    .points
+                    .iter()
+                    .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.mu), h.max(p.mu)));
+                assert!(lo < 1.0 && hi > 1.0, "cap {cap}: {lo} to {hi}");
+            }
+        }
+    }
+
+    /// The half that leaves the range is the ordinary end: the other's
+    /// reason is told.
+    #[test]
+    fn the_end_told_is_the_one_that_is_not_the_range() {
+        assert_eq!(ends(End::Range, End::MaxPoints), End::MaxPoints);
+        assert_eq!(ends(End::Diverged, End::Range), End::Diverged);
+        assert_eq!(ends(End::Range, End::Range), End::Range);
+    }
+
+    /// A run's budget stops every branch: past it no other is started and
+    /// the one being traced says why it ended.
+    #[test]
+    fn the_budget_ends_the_run() {
+        let params = Preset::load("fig03").unwrap().1.params;
+        let s = ContinuationSettings {
+            max_evals: 1,
+            ..ContinuationSettings::default()
+        };
+        let (found, work) = branches(
+            &params,
+            ContParam::Omega,
+            1.0,
+            &s,
+            &SweepSettings::default(),
+            &[],
+            &|| false,
+        );
+        // the first start is solved and its branch ends at its first step
+        assert_eq!(found.len(), 1);
+        assert!(
+            found
+                .iter()
+                .all(|b| b.end == End::Budget && b.points.len() == 1)
+        );
+        assert!(work.rhs_evals >= 1);
+    }
+}

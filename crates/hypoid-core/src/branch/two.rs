@@ -40,6 +40,9 @@ pub struct Boundary {
     pub kind: Event,
     pub param: ParamId,
     pub period: usize,
+    /// The ω the event was located at on the ω-branch, at the first μ: the
+    /// curve's start, also when not one point of it could be corrected.
+    pub located: f64,
     pub points: Vec<BoundaryPoint>,
     pub end: End,
 }
@@ -226,6 +229,7 @@ pub fn boundary(
         kind,
         param,
         period: m,
+        located: omega,
         points: Vec::new(),
         end: End::Range,
     };
@@ -274,9 +278,17 @@ pub fn boundary(
     out.points.push(first.0);
     let mut h = s.initial_step;
     let (lo, hi) = (s.from.min(s.to), s.from.max(s.to));
-    while out.points.len() < s.max_points {
+    loop {
+        if out.points.len() >= s.max_points {
+            out.end = End::MaxPoints;
+            break;
+        }
         if cancel() {
             out.end = End::Cancelled;
+            break;
+        }
+        if s.spent(work) {
+            out.end = End::Budget;
             break;
         }
         let pred = [0, 1, 2, 3].map(|i| z[i] + h * t[i]);
@@ -307,4 +319,54 @@ pub fn boundary(
         h = (h * 1.5).min(s.max_step);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::branch::{ContParam, branches};
+    use crate::sweep::SweepSettings;
+
+    /// A curve cut by the cap on points says so, and where it started.
+    #[test]
+    fn a_curve_at_its_cap_on_points_says_so() {
+        let mut params = crate::preset::Preset::load("fig02c").unwrap().1.params;
+        params.rk = 0.25;
+        let s = ContinuationSettings::default();
+        let (bs, _) = branches(
+            &params,
+            ContParam::Omega,
+            1.0,
+            &s,
+            &SweepSettings::default(),
+            &[],
+            &|| false,
+        );
+        let (b, e) = bs
+            .iter()
+            .flat_map(|b| b.events.iter().map(move |e| (b, e)))
+            .find(|(_, e)| e.event == Event::Fold)
+            .expect("fig02c has folds");
+        let q = &b.points[e.index];
+        let along = ContinuationSettings {
+            from: 0.25,
+            to: 2.0,
+            initial_step: 0.02,
+            max_points: 3,
+            ..ContinuationSettings::default()
+        };
+        let curve = boundary(
+            &params,
+            ParamId::Rk,
+            Event::Fold,
+            (q.x, e.mu, q.period),
+            (0.2, 2.0),
+            &along,
+            &mut Work::default(),
+            &|| false,
+        );
+        assert_eq!(curve.points.len(), 3);
+        assert_eq!(curve.end, End::MaxPoints);
+        assert_eq!(curve.located, e.mu);
+    }
 }

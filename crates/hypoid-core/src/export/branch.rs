@@ -1,8 +1,11 @@
-//! Writers for continued branches: one row per branch point.
+//! Writers for continued branches: one row per branch point. A CSV of no
+//! rows still has its header, so that a reader sees the columns.
 
 use super::{csv_of, finite};
-use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam};
-use crate::metric::Metric;
+use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, End, Event};
+use crate::metric::{Metric, Metrics};
+use crate::param::ParamId;
+use crate::sweep::{Floquet, Impact};
 use crate::units::Scales;
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
@@ -23,7 +26,7 @@ impl Serialize for Row<'_> {
         let mut s = ser.serialize_struct("BranchRow", Metric::ALL.len() + 8 + super::SI_FIELDS)?;
         s.serialize_field("branch", &self.branch)?;
         s.serialize_field("index", &self.index)?;
-        s.serialize_field(self.param.name(), &p.mu)?;
+        s.serialize_field(self.param.name(), &tidy(p.mu))?;
         for &m in Metric::ALL {
             s.serialize_field(m.name(), &finite(m.of(&p.metrics)))?;
         }
@@ -52,8 +55,54 @@ fn rows<'a>(branches: &'a [Branch], units: Option<&'a Scales>) -> impl Iterator<
     })
 }
 
-/// With `units`, the SI columns follow (rpm and Hz where the parameter is ω).
-pub fn branches_csv(branches: &[Branch], units: Option<&Scales>) -> String {
+/// The parameter's value as written: the shortest decimal within two ulps
+/// of it, so that a value reached by adding decimal steps (0.1 + 0.02)
+/// reads as the decimal the steps mean (0.12, not 0.12000000000000001), as
+/// a sweep's frequencies do; any other value exactly as it is.
+fn tidy(x: f64) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    let ulp = f64::from_bits(x.abs().to_bits() + 1) - x.abs();
+    (0..15)
+        .filter_map(|digits| format!("{x:.digits$e}").parse::<f64>().ok())
+        .find(|y| (y - x).abs() <= 2.0 * ulp)
+        .unwrap_or(x)
+}
+
+/// The header line of a CSV of `T` rows, from one placeholder row.
+fn header_of<T: Serialize>(row: T) -> String {
+    let text = csv_of([row]);
+    text.lines()
+        .next()
+        .map_or(String::new(), |h| h.to_string() + "\n")
+}
+
+/// A point of no branch: its row gives the columns.
+const PLACEHOLDER: BranchPoint = BranchPoint {
+    mu: f64::NAN,
+    x: [f64::NAN; 2],
+    period: 1,
+    metrics: Metrics::NAN,
+    impact: Impact::None,
+    floquet: Floquet {
+        multipliers: [(f64::NAN, f64::NAN); 2],
+    },
+    event: None,
+};
+
+/// Branches continued in `param`; with `units`, the SI columns follow (rpm
+/// and Hz where the parameter is ω).
+pub fn branches_csv(param: ContParam, branches: &[Branch], units: Option<&Scales>) -> String {
+    if branches.iter().all(|b| b.points.is_empty()) {
+        return header_of(Row {
+            branch: 0,
+            index: 0,
+            param,
+            point: &PLACEHOLDER,
+            units,
+        });
+    }
     csv_of(rows(branches, units))
 }
 
@@ -118,7 +167,7 @@ impl Serialize for BoundaryRow<'_> {
         s.serialize_field("curve", &self.curve)?;
         s.serialize_field("kind", &self.b.kind)?;
         s.serialize_field("omega", &self.p.omega)?;
-        s.serialize_field(self.b.param.name(), &self.p.mu)?;
+        s.serialize_field(self.b.param.name(), &tidy(self.p.mu))?;
         s.serialize_field("p_min", &self.p.p_min)?;
         s.serialize_field("other_multiplier", &self.p.other_multiplier)?;
         // the multiplier that does not cross is inside the unit circle: the
@@ -135,7 +184,30 @@ fn boundary_rows(curves: &[Boundary]) -> impl Iterator<Item = BoundaryRow<'_>> {
         .flat_map(|(curve, b)| b.points.iter().map(move |p| BoundaryRow { curve, b, p }))
 }
 
-pub fn boundaries_csv(curves: &[Boundary]) -> String {
+/// Boundary curves in the (ω, `param`) plane.
+pub fn boundaries_csv(param: ParamId, curves: &[Boundary]) -> String {
+    if curves.iter().all(|c| c.points.is_empty()) {
+        let p = BoundaryPoint {
+            omega: f64::NAN,
+            mu: f64::NAN,
+            x: [f64::NAN; 2],
+            p_min: f64::NAN,
+            other_multiplier: f64::NAN,
+        };
+        let b = Boundary {
+            kind: Event::Fold,
+            param,
+            period: 1,
+            located: f64::NAN,
+            points: Vec::new(),
+            end: End::Range,
+        };
+        return header_of(BoundaryRow {
+            curve: 0,
+            b: &b,
+            p: &p,
+        });
+    }
     csv_of(boundary_rows(curves))
 }
 
@@ -145,4 +217,41 @@ pub fn boundaries_json(curves: &[Boundary], meta: &super::Meta) -> String {
         "points",
         serde_json::to_value(rows).expect("rows serialize"),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sum_of_decimal_steps_prints_as_its_decimal_and_other_values_exactly() {
+        assert_eq!(0.1 + 0.2, 0.30000000000000004);
+        assert_eq!(tidy(0.1 + 0.2), 0.3);
+        assert_eq!(tidy(0.1 + 0.02), 0.12);
+        assert_eq!(tidy(0.1 + 0.02 + 0.03), 0.15);
+        // values that are no short decimal stay as they are, to the bit
+        for x in [
+            0.10174573529414639,
+            1.0 / 3.0,
+            std::f64::consts::PI,
+            -2.0f64.sqrt(),
+            1e-300,
+        ] {
+            assert_eq!(tidy(x).to_bits(), x.to_bits(), "{x}");
+        }
+        assert!(tidy(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn no_rows_still_give_the_header() {
+        let csv = branches_csv(ContParam::Param(ParamId::Rk), &[], None);
+        assert!(csv.starts_with("branch,index,rk,"), "{csv}");
+        assert_eq!(csv.lines().count(), 1);
+        assert!(csv.trim_end().ends_with(",event"), "{csv}");
+        let csv = boundaries_csv(ParamId::Tp, &[]);
+        assert_eq!(
+            csv,
+            "curve,kind,omega,tp,p_min,other_multiplier,joins_stable\n"
+        );
+    }
 }

@@ -176,20 +176,26 @@ impl SweepSettings {
                 format!("settle tolerance = {}: must be > 0", self.settle_tol),
             ));
         }
-        // beyond these the double's precision, or the step control, fails
-        let tol_ok = |x: f64| (MIN_TOL..=MAX_TOL).contains(&x);
-        if !(tol_ok(self.tol.rtol) && tol_ok(self.tol.atol)) {
-            errs.push(Violation::new(
-                "rtol",
-                format!(
-                    "integration tolerance rtol = {}, atol = {}: each must be from {MIN_TOL:e} to {MAX_TOL:e}",
-                    violation::short(self.tol.rtol),
-                    violation::short(self.tol.atol)
-                ),
-            ));
-        }
+        errs.extend(tolerance_violation(self.tol));
         violation::result(errs)
     }
+}
+
+/// The integration tolerances out of their bounds, if they are: beyond them
+/// the double's precision, or the step control, fails. Every command that
+/// takes a tolerance checks it here.
+pub fn tolerance_violation(tol: Tolerances) -> Option<Violation> {
+    let tol_ok = |x: f64| (MIN_TOL..=MAX_TOL).contains(&x);
+    (!(tol_ok(tol.rtol) && tol_ok(tol.atol))).then(|| {
+        Violation::new(
+            "rtol",
+            format!(
+                "integration tolerance rtol = {}, atol = {}: each must be from {MIN_TOL:e} to {MAX_TOL:e}",
+                violation::short(tol.rtol),
+                violation::short(tol.atol)
+            ),
+        )
+    })
 }
 
 /// Whether a point was solved.

@@ -1,0 +1,191 @@
+//! `hypoid boundaries`: the folds, period doublings and grazings of the
+//! ω-branches continued in a second parameter.
+
+use super::{
+    BUDGET_HELP, Given, check, check_param, check_range, either, max_step, over_budget, param,
+    progress,
+};
+use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
+use clap::Args;
+use hypoid_core::names::Named;
+use hypoid_core::{
+    Boundary, ContParam, ContinuationSettings, Event, MAX_EVALS, ParamId, SweepSettings, export,
+    short,
+};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct BoundariesCmd {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The second parameter (rk, tp, k1a, …): the events of the ω-branches
+    /// at --from are continued in it up to --to.
+    #[arg(long, value_parser = param)]
+    pub param: ContParam,
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: f64,
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: f64,
+    /// Which events: fold, period_doubling, grazing (comma-separated).
+    #[arg(long, default_value = "fold,period_doubling,grazing", value_delimiter = ',', value_parser = crate::cli::named::<Event>)]
+    pub kinds: Vec<Event>,
+    /// Largest arclength step in (p, v, ω, parameter), at least a millionth
+    /// of the parameter's range [default: 0.5, or a millionth of the range
+    /// where more].
+    #[arg(long, allow_hyphen_values = true)]
+    pub max_step: Option<f64>,
+    #[arg(long, default_value_t = MAX_EVALS, value_parser = crate::cli::at_least::<1>, allow_hyphen_values = true, help = BUDGET_HELP)]
+    pub max_evals: u64,
+    /// CSV: begin with `# key: value` lines saying what made it (program,
+    /// preset, every parameter, grid, method, tolerances); JSON always
+    /// carries them as `meta`. pandas reads it with `comment="#"`.
+    #[arg(long)]
+    pub meta: bool,
+    /// One row per curve point (csv, json). No event to continue writes the
+    /// header (csv) or no points (json), says why, and exits 1.
+    #[arg(long, short = 'f', value_enum, default_value = "csv")]
+    pub format: Format,
+    /// Write to this file instead of standard output (`-`: standard output);
+    /// a regular file is replaced atomically, a device written in place.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
+    let (_, preset) = load_case(&cmd.case)?;
+    let bad = |m: String| Err(CliError::Input(m));
+    let Some(id) = cmd.param.param_id() else {
+        return bad("--param: a model parameter (rk, tp, …); ω is the curves' other axis".into());
+    };
+    if !(cmd.from.is_finite() && cmd.to.is_finite() && cmd.from != cmd.to) {
+        return bad(format!(
+            "--from {} --to {}: need two values",
+            short(cmd.from),
+            short(cmd.to)
+        ));
+    }
+    if cmd
+        .kinds
+        .iter()
+        .any(|k| matches!(k, Event::End | Event::NeimarkSacker | Event::BranchPoint))
+    {
+        return bad("--kinds: fold, period_doubling or grazing".into());
+    }
+    check_param(&preset, id)?;
+    let params = preset.params.clone();
+    check_range(&params, id, (cmd.from, cmd.to))?;
+    let step = max_step(cmd.max_step, (cmd.from, cmd.to));
+    let s = ContinuationSettings {
+        from: cmd.from,
+        to: cmd.to,
+        max_step: step,
+        max_evals: cmd.max_evals,
+        ..ContinuationSettings::default()
+    };
+    let given = Given {
+        max_step: step,
+        max_points: None,
+        rtol: None,
+        max_evals: cmd.max_evals,
+    };
+    check(&s, &given)?;
+    let grid = preset.grid;
+    let mut meta = export::Meta::new(
+        &cmd.case.preset,
+        &preset.title,
+        &params,
+        &SweepSettings::default(),
+    );
+    let kinds: Vec<&str> = cmd.kinds.iter().map(|k| k.name()).collect();
+    meta.extra = Some(serde_json::json!({
+        "param": id.name(), "from": cmd.from, "to": cmd.to, "kinds": kinds,
+        "max_step": step, "omega": [grid.from, grid.to], "max_evals": cmd.max_evals,
+    }));
+    let bar = progress("boundaries");
+    let tick = || {
+        bar.inc(1);
+        false
+    };
+    let (curves, work) = hypoid_core::boundaries_within(
+        &params,
+        id,
+        &cmd.kinds,
+        (cmd.from, cmd.to),
+        (grid.from, grid.to),
+        &s,
+        &tick,
+    );
+    bar.finish_and_clear();
+    for (i, c) in curves.iter().enumerate() {
+        crate::out::stderr(&summary(i, c, id, cmd.from));
+    }
+    let text = match cmd.format {
+        Format::Json => export::boundaries_json(&curves, &meta),
+        _ => crate::cli::csv_with(&meta, cmd.meta, export::boundaries_csv(id, &curves)),
+    };
+    emit(&cmd.output, &text)?;
+    if let Some(e) = over_budget(&work, &s) {
+        return Err(e);
+    }
+    if curves.iter().all(|c| c.points.is_empty()) {
+        return Err(CliError::Other(format!(
+            "no event to continue: {} at {} = {} (ω from {} to {}); nothing to continue",
+            if curves.is_empty() {
+                format!("the ω-branches have no {}", either(&kinds))
+            } else {
+                format!(
+                    "none of the {} event(s) found could be corrected",
+                    curves.len()
+                )
+            },
+            id.name(),
+            short(cmd.from),
+            short(grid.from),
+            short(grid.to)
+        )));
+    }
+    Ok(())
+}
+
+/// A curve on standard error: where it starts, its points, why it ended.
+fn summary(i: usize, c: &Boundary, id: ParamId, from: f64) -> String {
+    let (kind, at) = (c.kind.name(), format!("{} = {}", id.name(), short(from)));
+    match c.points.first() {
+        Some(p) => format!(
+            "curve {i}: {kind} from ω = {:.6} at {at}: {} points, ended: {}",
+            p.omega,
+            c.points.len(),
+            c.end.name()
+        ),
+        None => format!(
+            "curve {i}: {kind} located at ω = {:.6} at {at}, not continued: ended: {}",
+            c.located,
+            c.end.name()
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hypoid_core::End;
+
+    /// A curve that could not be corrected at its start says where its
+    /// event was located, never "from ω = NaN".
+    #[test]
+    fn a_curve_of_no_points_says_where_its_event_was() {
+        let c = Boundary {
+            kind: Event::Fold,
+            param: ParamId::Rk,
+            period: 1,
+            located: 0.8123456,
+            points: Vec::new(),
+            end: End::NewtonFailed,
+        };
+        let line = summary(2, &c, ParamId::Rk, 0.3);
+        assert_eq!(
+            line,
+            "curve 2: fold located at ω = 0.812346 at rk = 0.3, not continued: ended: newton_failed"
+        );
+    }
+}
