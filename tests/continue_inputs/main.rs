@@ -1,134 +1,14 @@
 //! The inputs of `continue`, `boundaries` and every numeric option of every
 //! subcommand: each refused with its own check naming the flag, derived
 //! parameters refused, nothing to continue said and exit 1, end reasons
-//! that are true, a budget that stops a run, options a mode ignores refused.
+//! that are true, a budget that stops a run, options a mode ignores refused,
+//! progress on a terminal.
 
+mod options;
+mod progress;
+#[path = "../run/mod.rs"]
 mod run;
-use clap::Args;
-use run::{hypoid, scratch};
-use std::any::TypeId;
-
-/// Every subcommand's arguments, as the binary builds them (its `Cli` puts
-/// these structs under these names).
-fn commands() -> Vec<clap::Command> {
-    use hypoid::{bench, cli, continuation, figure, map, reproduce, trace, tui};
-    let named =
-        |name: &'static str, f: fn(clap::Command) -> clap::Command| f(clap::Command::new(name));
-    vec![
-        named("tui", tui::TuiOptions::augment_args),
-        named("sweep", cli::SweepCmd::augment_args),
-        named("continue", continuation::ContinueCmd::augment_args),
-        named("boundaries", continuation::BoundariesCmd::augment_args),
-        named("map", map::MapCmd::augment_args),
-        named("merge", map::MergeCmd::augment_args),
-        named("figure", figure::FigureCmd::augment_args),
-        named("trace", trace::TraceCmd::augment_args),
-        named("bench", bench::BenchCmd::augment_args),
-        named("reproduce", reproduce::ReproduceCmd::augment_args),
-    ]
-}
-
-/// Subcommands with no options of their own beyond these (no numbers).
-const WITHOUT_NUMBERS: [&str; 4] = ["presets", "completions", "man", "help"];
-
-/// Whether an argument's value is a number (its parser's type; `--settle`
-/// is `auto` or a number).
-fn takes_a_number(arg: &clap::Arg) -> bool {
-    let t = arg.get_value_parser().type_id();
-    [
-        TypeId::of::<f64>(),
-        TypeId::of::<u8>(),
-        TypeId::of::<u16>(),
-        TypeId::of::<u32>(),
-        TypeId::of::<u64>(),
-        TypeId::of::<usize>(),
-        TypeId::of::<i64>(),
-        TypeId::of::<hypoid_core::Settle>(),
-    ]
-    .iter()
-    .any(|id| t == *id)
-}
-
-/// What a subcommand needs besides the flag under test to reach its checks.
-fn required(sub: &str, out: &str) -> Vec<String> {
-    let v: &[&str] = match sub {
-        "trace" => &["--omega", "0.8"],
-        "boundaries" => &["--param", "rk", "--from", "0.3", "--to", "1"],
-        "map" => &["--y", "rk=1:1.1:0.1"],
-        "figure" | "reproduce" => &["-o", out],
-        _ => &[],
-    };
-    v.iter().map(|s| s.to_string()).collect()
-}
-
-/// Every option of every subcommand that takes a number takes `-1` and
-/// `-1e-8` as its value (never clap's "unexpected argument '-1' found") and
-/// refuses them with exit 2 and a message that names the flag.
-#[test]
-fn every_numeric_option_takes_a_negative_number_and_refuses_it_by_name() {
-    let dir = scratch("negative");
-    let out = dir.join("out.svg");
-    let out = out.to_str().unwrap();
-    // the binary's subcommands are all walked here
-    let (_, help, _) = hypoid(&["--help"]);
-    let listed: Vec<&str> = help
-        .split("Commands:")
-        .nth(1)
-        .unwrap()
-        .split("Options:")
-        .next()
-        .unwrap()
-        .lines()
-        .filter_map(|l| l.split_whitespace().next())
-        .collect();
-    let walked: Vec<clap::Command> = commands();
-    for name in &listed {
-        assert!(
-            walked.iter().any(|c| c.get_name() == *name) || WITHOUT_NUMBERS.contains(name),
-            "subcommand {name} is not walked"
-        );
-    }
-    let mut checked = 0;
-    for cmd in &walked {
-        let sub = cmd.get_name();
-        for arg in cmd.get_arguments().filter(|a| takes_a_number(a)) {
-            let long = format!("--{}", arg.get_long().expect("numeric options are long"));
-            let mut args: Vec<String> = vec![sub.to_string()];
-            let req = required(sub, out);
-            // (a required flag under test is given -1 instead)
-            let mut i = 0;
-            while i < req.len() {
-                if req[i] == long {
-                    i += 2;
-                    continue;
-                }
-                args.push(req[i].clone());
-                i += 1;
-            }
-            for v in ["-1", "-1e-8"] {
-                let mut args = args.clone();
-                args.extend([long.clone(), v.into()]);
-                let a: Vec<&str> = args.iter().map(String::as_str).collect();
-                let (code, _, err) = hypoid(&a);
-                assert!(!err.contains("unexpected argument"), "{a:?}: {err}");
-                assert_eq!(code, 2, "{a:?}: {err}");
-                assert!(err.contains(&long), "{a:?} does not name {long}: {err}");
-            }
-            checked += 1;
-        }
-    }
-    // the explorer's options also stand without a subcommand
-    let (code, _, err) = hypoid(&["--fps", "-1"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--fps"), "{err}");
-    assert!(!out_exists(out), "nothing is written");
-    // every subcommand has a few: sweep alone has 13
-    assert!(checked > 40, "{checked} options checked");
-}
-
-fn out_exists(p: &str) -> bool {
-    std::path::Path::new(p).exists()
-}
+use run::hypoid;
 
 /// The sweep's tolerance bounds hold for `continue` too: 0, NaN, 1 and
 /// 1e-15 are refused naming --rtol and the bounds.
@@ -457,51 +337,4 @@ fn boundary_rows_print_the_parameters_decimals() {
         .collect();
     assert_eq!(&rk[..3], ["0.1", "0.12", "0.15"], "{out}");
     assert!(rk.iter().all(|v| !v.contains("0000000")), "{rk:?}");
-}
-
-/// Progress goes to standard error where it is a terminal (a pseudo-terminal
-/// here), and the summary after it; elsewhere only the summary.
-#[test]
-fn progress_shows_on_a_terminal_only() {
-    use portable_pty::{CommandBuilder, PtySize, native_pty_system};
-    use std::io::Read;
-    let dir = scratch("progress");
-    let file = dir.join("fig03.csv");
-    let args = ["continue", "-p", "fig03", "-o", file.to_str().unwrap()];
-    let pty = native_pty_system()
-        .openpty(PtySize {
-            rows: 24,
-            cols: 120,
-            pixel_width: 0,
-            pixel_height: 0,
-        })
-        .unwrap();
-    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_hypoid"));
-    cmd.args(args);
-    cmd.env("TERM", "xterm-256color");
-    let mut child = pty.slave.spawn_command(cmd).unwrap();
-    drop(pty.slave);
-    let mut reader = pty.master.try_clone_reader().unwrap();
-    let seen = std::thread::spawn(move || {
-        let mut all = Vec::new();
-        let mut buf = [0u8; 4096];
-        while let Ok(n) = reader.read(&mut buf) {
-            if n == 0 {
-                break;
-            }
-            all.extend_from_slice(&buf[..n]);
-        }
-        String::from_utf8_lossy(&all).into_owned()
-    });
-    let status = child.wait().unwrap();
-    drop(pty.master);
-    let seen = seen.join().unwrap();
-    assert_eq!(status.exit_code(), 0, "{seen}");
-    assert!(seen.contains("continue"), "{seen}");
-    assert!(seen.contains(" points, "), "no progress line: {seen}");
-    assert!(seen.contains("branch 0: "), "{seen}");
-    // not a terminal: the summary alone
-    let (code, _, err) = hypoid(&args);
-    assert_eq!(code, 0);
-    assert!(err.lines().all(|l| l.starts_with("branch ")), "{err}");
 }
