@@ -21,7 +21,8 @@ fn param(s: &str) -> Result<ContParam, String> {
 
 /// The help of both commands' `--max-evals`.
 const BUDGET_HELP: &str = "Most right-hand-side evaluations of the whole run, every branch \
-together (default 2e10, about 15 minutes; no run of the embedded presets comes near it). A run \
+together (default 2e10, about 15 minutes: ten times what the longest runs of the paper's presets \
+take, under 2e9). A run \
 that reaches it stops there: what was traced is written, the branch cut there ends `budget`, \
 standard error says so, and the exit code is 1.";
 

@@ -40,7 +40,8 @@ pub const MAX_BRANCH_POINTS: usize = 100_000;
 /// all coincide.
 pub const MIN_STEP_OF_RANGE: f64 = 1e-6;
 /// The default total budget: about 15 minutes of work, ten times what the
-/// longest run of the paper's presets takes.
+/// longest runs of the paper's presets take (fig05d's and fig02c's
+/// boundaries in rk, under 2e9).
 pub const MAX_EVALS: u64 = 20_000_000_000;
 
 impl ContinuationSettings {
