@@ -374,15 +374,13 @@ fn save_and_export_write_files_and_show_their_paths() {
 #[test]
 fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
     let dir = std::env::temp_dir().join(format!("hypoid-tui-folder-{}", std::process::id()));
-    let folder = dir.join("table1-heavy-modified.ron");
+    // (an unchanged preset is proposed under its own name)
+    let folder = dir.join("table1-heavy.ron");
     std::fs::create_dir_all(&folder).unwrap();
     let mut app = app();
     app.out_dir = dir.clone();
     press(&mut app, KeyCode::Char('s'));
-    assert_eq!(
-        app.prompt.as_ref().unwrap().text,
-        "table1-heavy-modified.ron"
-    );
+    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy.ron");
     press(&mut app, KeyCode::Enter);
     let msg = app.message.clone().unwrap();
     assert!(msg.error, "{}", msg.text);
@@ -398,16 +396,13 @@ fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
     // y is a letter of the name now, not a yes: nothing replaces the folder
     press(&mut app, KeyCode::Char('y'));
     assert!(folder.is_dir());
-    assert_eq!(
-        app.prompt.as_ref().unwrap().text,
-        "table1-heavy-modified.rony"
-    );
+    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy.rony");
     // another name is written
     press(&mut app, KeyCode::Backspace);
     typed(&mut app, "2");
     press(&mut app, KeyCode::Enter);
     assert!(app.prompt.is_none());
-    assert!(dir.join("table1-heavy-modified.ron2").is_file());
+    assert!(dir.join("table1-heavy.ron2").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -81,11 +81,11 @@ pub struct FigureCmd {
     #[arg(long, value_enum)]
     pub units: Option<Units>,
     /// A PNG's resolution: the figure drawn DPI/100 times finer (default 100).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(50..=1200))]
+    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(50..=1200))]
     pub dpi: Option<u32>,
     /// The tick labels' size in pixels at 100 dpi (default 13); titles,
     /// axis names and the legend are set relative to it.
-    #[arg(long, value_name = "PX", value_parser = font_size)]
+    #[arg(long, value_name = "PX", allow_hyphen_values = true, value_parser = font_size)]
     pub font_size: Option<f64>,
     /// Where the legend goes: auto (a corner where it covers nothing, else
     /// outside), top-right, top-left, bottom-right, bottom-left, outside, none.

@@ -2,7 +2,7 @@
 //! hints all read [`BINDINGS`] (through a [`Keymap`](super::keymap::Keymap),
 //! which the config file may rebind), so they cannot drift apart.
 
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// What a key asks for; what it means may depend on the focused panel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -311,21 +311,6 @@ pub fn matches(key: Key, ev: &KeyEvent) -> bool {
     }
 }
 
-/// The action a key press asks for in `mode`.
-pub fn action_for(mode: Mode, ev: &KeyEvent) -> Option<Action> {
-    if ev.kind == KeyEventKind::Release {
-        return None;
-    }
-    let binding = BINDINGS
-        .iter()
-        .filter(|b| b.mode == mode)
-        .find(|b| b.keys.iter().any(|&k| matches(k, ev)))?;
-    Some(match (binding.action, ev.code) {
-        (Action::Type(_), KeyCode::Char(c)) => Action::Type(c),
-        (a, _) => a,
-    })
-}
-
 /// The status-line hints of a mode, as (keys, short name).
 pub fn hints(mode: Mode) -> impl Iterator<Item = (&'static str, &'static str)> {
     hints_for(mode, false)
@@ -346,6 +331,11 @@ pub fn hints_for(mode: Mode, chart: bool) -> impl Iterator<Item = (&'static str,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The default key table's answer (the one in effect is `Keymap`'s).
+    fn action_for(mode: Mode, ev: &KeyEvent) -> Option<Action> {
+        crate::tui::keymap::Keymap::default().action_for(mode, ev)
+    }
 
     fn key(c: KeyCode) -> KeyEvent {
         KeyEvent::new(c, KeyModifiers::NONE)
