@@ -44,5 +44,5 @@ fn every_kept_set_input_holds() {
 fn every_kept_map_input_holds() {
     // shards, whole and partial maps, and ones tampered with, then what
     // fuzzing kept
-    assert!(each("map", checks::map_bytes) >= 8);
+    assert!(each("map", checks::map_bytes) >= 500);
 }
