@@ -32,7 +32,8 @@ fn the_top_says_the_rust_version_the_build_and_how_to_install() {
         .trim_matches('"');
     assert!(top.contains(&format!("Rust {version}")), "{top}");
     assert!(top.contains("cargo install --path ."), "{top}");
-    assert!(top.contains("Build:"), "{top}");
+    // the expected build time, in minutes
+    assert!(top.contains("Build:") && top.contains("minutes"), "{top}");
 }
 
 /// The names in the first column of the README's presets table, each range
