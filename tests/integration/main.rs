@@ -37,6 +37,7 @@ mod tui_polish;
 mod tui_polish_keys;
 mod tui_render;
 mod tui_sizes;
+mod tui_snapshots;
 mod tui_status;
 mod tui_ticks;
 mod tui_units;

@@ -72,7 +72,7 @@ fn row_of(r: usize, n: usize, grid: hypoid_core::Grid) -> MapRow {
 }
 
 /// table1-heavy with the rk map shown and every row solved synthetically.
-fn mapped() -> App {
+pub(crate) fn mapped() -> App {
     let mut app = App::load("table1-heavy").unwrap();
     app.restart();
     select(&mut app, Row::Param(ParamId::Rk));
