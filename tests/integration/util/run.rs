@@ -18,9 +18,18 @@ pub fn hypoid(args: &[&str]) -> (i32, String, String) {
     )
 }
 
-/// An empty folder of this test process's own.
+/// An empty folder of this test process's own, named after the calling
+/// module too: all modules share one process, and `units` and
+/// `figure_options` both ask for "units".
+#[track_caller]
 pub fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("hypoid-{}-{name}", std::process::id()));
+    let file = std::panic::Location::caller().file();
+    let module = file
+        .rsplit_once("integration/")
+        .map_or(file, |(_, m)| m)
+        .trim_end_matches(".rs")
+        .replace('/', "-");
+    let d = std::env::temp_dir().join(format!("hypoid-{}-{module}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
