@@ -117,10 +117,7 @@ fn event_glyphs() -> Vec<(Event, char)> {
         ..Default::default()
     };
     let (branches, _) = hypoid_core::branches(
-        &app.setup.params,
-        hypoid_core::ContParam::Omega,
-        1.0,
-        &s,
+        &hypoid_core::Family::in_omega(&app.setup.params, s),
         &app.setup.settings,
         &[],
         &|| false,

@@ -172,10 +172,7 @@ fn continued_branches_are_drawn_with_their_events() {
         ..Default::default()
     };
     let (branches, _) = hypoid_core::branches(
-        &app.setup.params,
-        hypoid_core::ContParam::Omega,
-        1.0,
-        &s,
+        &hypoid_core::Family::in_omega(&app.setup.params, s),
         &app.setup.settings,
         &[],
         &|| false,

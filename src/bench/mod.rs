@@ -285,7 +285,7 @@ fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usiz
 
 /// Times every branch through the grid's range in ω, best of `repeat`.
 fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
-    use hypoid_core::{ContParam, ContinuationSettings, branches};
+    use hypoid_core::{ContinuationSettings, Family, branches};
     let cs = ContinuationSettings {
         from: s.grid.from,
         to: s.grid.to,
@@ -296,7 +296,7 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
     let mut found = (Vec::new(), Default::default());
     for _ in 0..repeat {
         let t0 = Instant::now();
-        found = branches(params, ContParam::Omega, 1.0, &cs, s, &[], &|| false);
+        found = branches(&Family::in_omega(params, cs), s, &[], &|| false);
         best = best.min(t0.elapsed().as_secs_f64());
     }
     let (bs, work) = found;

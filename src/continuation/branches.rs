@@ -8,8 +8,8 @@ use crate::cli::{CaseArgs, CliError, Format, Units, emit, load_case};
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Grid, MAX_BRANCH_POINTS, MAX_EVALS, Seed, Status,
-    SweepSettings, Tolerances, branches, collect_both, export, short,
+    Branch, ContParam, ContinuationSettings, Family, Grid, MAX_BRANCH_POINTS, MAX_EVALS, Seed,
+    Status, SweepSettings, Tolerances, branches, collect_both, export, short,
 };
 use std::path::PathBuf;
 
@@ -170,7 +170,13 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         bar.inc(1);
         false
     };
-    let (found, work) = branches(&preset.params, cmd.param, omega, &s, &sweep, &seeds, &tick);
+    let family = Family {
+        params: &preset.params,
+        param: cmd.param,
+        omega,
+        settings: s,
+    };
+    let (found, work) = branches(&family, &sweep, &seeds, &tick);
     bar.finish_and_clear();
     for (i, b) in found.iter().enumerate() {
         crate::out::stderr(&summary(i, b, cmd.param));

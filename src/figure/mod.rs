@@ -33,7 +33,7 @@ use crate::cli::{CaseArgs, GridArgs, SolveArgs, Units};
 use clap::Args;
 use hypoid_core::map::Axis;
 use hypoid_core::{
-    ContParam, ContinuationSettings, Metric, Preset, SweepSettings, branches, collect_both, preset,
+    ContinuationSettings, Family, Metric, Preset, SweepSettings, branches, collect_both, preset,
 };
 use std::path::PathBuf;
 
@@ -137,10 +137,7 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
             tol: s.tol,
             ..ContinuationSettings::default()
         };
-        branches(&preset.params, ContParam::Omega, 1.0, &cs, s, &[], &|| {
-            false
-        })
-        .0
+        branches(&Family::in_omega(&preset.params, cs), s, &[], &|| false).0
     } else {
         Vec::new()
     };

@@ -15,7 +15,7 @@ use hypoid_core::Params;
 use hypoid_core::State;
 use hypoid_core::names::Named;
 use hypoid_core::{
-    self as core, Boundary, Branch, ContParam, ContinuationSettings, Direction, SweepPoint,
+    self as core, Boundary, Branch, ContinuationSettings, Direction, Family, SweepPoint,
     SweepSettings, branches,
 };
 use hypoid_core::{Trace, strobe, trace};
@@ -390,16 +390,7 @@ fn continuation_job(g: u64, job: ContinuationJob, stale: &dyn Fn() -> bool, out:
         ..ContinuationSettings::default()
     };
     let Some(run) = caught("continuation", stale, || {
-        branches(
-            &job.params,
-            ContParam::Omega,
-            1.0,
-            &s,
-            &job.settings,
-            &[],
-            stale,
-        )
-        .0
+        branches(&Family::in_omega(&job.params, s), &job.settings, &[], stale).0
     }) else {
         return;
     };

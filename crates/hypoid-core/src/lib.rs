@@ -22,6 +22,7 @@
 mod branch;
 pub mod harmonics;
 mod integrate;
+mod linalg;
 mod metric;
 mod model;
 pub mod names;
@@ -29,6 +30,7 @@ mod param;
 pub mod spectrum;
 mod sweep;
 pub mod units;
+mod variant;
 mod violation;
 
 pub mod export;
@@ -38,21 +40,21 @@ pub mod preset;
 
 /// Continuation of periodic orbits in ω or a parameter.
 pub use branch::{
-    Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, ContinuationSettings, End, Event,
-    EventAt, MAX_BRANCH_POINTS, MAX_EVALS, Seed, boundaries, boundaries_within, boundary, branches,
-    continue_from, stable_orbits_at,
+    Boundary, BoundaryPoint, BoundaryStart, Branch, BranchPoint, ContParam, ContinuationSettings,
+    Continuer, End, Event, EventAt, Family, MAX_BRANCH_POINTS, MAX_EVALS, Seed, boundaries,
+    boundaries_within, boundary, branches, continue_from, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
-pub use integrate::{Failure, State, Tolerances, Work};
+pub use integrate::{Failure, FailureKind, State, Tolerances, Work};
 /// The typed registry of what is measured of a steady state.
 pub use metric::Metric;
 /// The model: parameters, variants, and the equation of motion at one frequency.
 pub use model::{Gear, Mode, Params, Variant};
 /// The typed registry of the numeric parameters.
-pub use param::{Bound, ParamId, Spec};
+pub use param::{Bound, ParamId, SetError, Spec};
 pub use preset::Preset;
 /// The m-period map with its monodromy matrix (Newton shooting's building block).
-pub use sweep::shoot::{PeriodMap, period_map};
+pub use sweep::period::{PeriodMap, period_map};
 /// Time histories of a steady state.
 pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.

@@ -4,8 +4,8 @@
 //! value and its description. Everything else reads them from here.
 
 use crate::harmonics::Harmonics;
-use crate::model::Variant;
 use crate::names::Named;
+use crate::variant::Variant;
 use crate::violation::{self, Violation};
 use serde::{Deserialize, Serialize};
 
@@ -170,42 +170,53 @@ impl ParamId {
 /// The name of the variant field in files and `--set`.
 pub const MODEL_FIELD: &str = "model";
 
+/// Why a parameter could not be set from text.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SetError {
+    #[error("model: unknown variant `{0}` (expected {choices})", choices = Variant::choices())]
+    UnknownVariant(String),
+    #[error("unknown parameter `{0}` (expected {MODEL_FIELD} or one of {names})", names = ParamId::names())]
+    UnknownParam(String),
+    #[error("{name}: `{text}` is not a number")]
+    NotANumber { name: String, text: String },
+    /// `--set` without its `=`.
+    #[error("expected KEY=VALUE")]
+    NoEquals,
+}
+
+/// Where a message is all the caller keeps.
+impl From<SetError> for String {
+    fn from(e: SetError) -> String {
+        e.to_string()
+    }
+}
+
 impl Params {
     pub fn set(&mut self, id: ParamId, value: f64) {
         *self.get_mut(id) = value;
     }
 
     /// Sets a parameter (or `model`) from text, as `--set key=value` gives it.
-    pub fn set_text(&mut self, name: &str, text: &str) -> Result<(), String> {
+    pub fn set_text(&mut self, name: &str, text: &str) -> Result<(), SetError> {
         let text = text.trim();
         if name == MODEL_FIELD {
-            self.model = Variant::parse(text).ok_or_else(|| {
-                format!(
-                    "model: unknown variant `{text}` (expected {})",
-                    Variant::choices()
-                )
-            })?;
+            self.model =
+                Variant::parse(text).ok_or_else(|| SetError::UnknownVariant(text.into()))?;
             return Ok(());
         }
-        let id = ParamId::parse(name).ok_or_else(|| {
-            format!(
-                "unknown parameter `{name}` (expected {MODEL_FIELD} or one of {})",
-                ParamId::names()
-            )
+        let id = ParamId::parse(name).ok_or_else(|| SetError::UnknownParam(name.into()))?;
+        let v = text.parse::<f64>().map_err(|_| SetError::NotANumber {
+            name: name.into(),
+            text: text.into(),
         })?;
-        let v = text
-            .parse::<f64>()
-            .map_err(|_| format!("{name}: `{text}` is not a number"))?;
         self.set(id, v);
         Ok(())
     }
 
     /// Applies one `KEY=VALUE` of `--set`; the parameter it set, if not
     /// `model`.
-    pub fn assign(&mut self, kv: &str) -> Result<Option<ParamId>, String> {
-        let (k, v) = kv
-            .split_once('=')
-            .ok_or_else(|| "expected KEY=VALUE".to_string())?;
+    pub fn assign(&mut self, kv: &str) -> Result<Option<ParamId>, SetError> {
+        let (k, v) = kv.split_once('=').ok_or(SetError::NoEquals)?;
         self.set_text(k.trim(), v)?;
         Ok(ParamId::parse(k.trim()))
     }
@@ -283,9 +294,46 @@ mod tests {
         p.set_text("model", "ltv").unwrap();
         assert_eq!(p.model, Variant::Ltv);
         let e = p.set_text("rkk", "1").unwrap_err();
+        assert_eq!(e, SetError::UnknownParam("rkk".into()));
+        let e = e.to_string();
         assert!(e.contains("rkk") && e.contains("lambda_pa"), "{e}");
-        assert!(p.set_text("rk", "x").unwrap_err().contains("rk"));
-        assert!(p.set_text("model", "spur").unwrap_err().contains("spur"));
+        assert!(
+            p.set_text("rk", "x")
+                .unwrap_err()
+                .to_string()
+                .contains("rk")
+        );
+        let e = p.set_text("model", "spur").unwrap_err();
+        assert_eq!(e, SetError::UnknownVariant("spur".into()));
+        assert!(e.to_string().contains("spur"));
+    }
+
+    /// The typed errors say what the strings before them said, to the byte.
+    #[test]
+    fn set_errors_keep_their_messages() {
+        let mut p = Params::default();
+        assert_eq!(
+            p.set_text("rk", " x ").unwrap_err().to_string(),
+            "rk: `x` is not a number"
+        );
+        assert_eq!(
+            p.assign("rk").unwrap_err().to_string(),
+            "expected KEY=VALUE"
+        );
+        assert_eq!(
+            p.set_text("model", "spur").unwrap_err().to_string(),
+            format!(
+                "model: unknown variant `spur` (expected {})",
+                Variant::choices()
+            )
+        );
+        assert_eq!(
+            p.set_text("rkk", "1").unwrap_err().to_string(),
+            format!(
+                "unknown parameter `rkk` (expected model or one of {})",
+                ParamId::names()
+            )
+        );
     }
 
     #[test]

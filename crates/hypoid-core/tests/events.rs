@@ -4,8 +4,8 @@
 mod common;
 use common::*;
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Direction, Event, Grid, Params, Status, SweepPoint,
-    SweepSettings, branches, collect, stable_orbits_at,
+    Branch, ContParam, ContinuationSettings, Direction, Event, Family, Grid, Params, Status,
+    SweepPoint, SweepSettings, branches, collect, stable_orbits_at,
 };
 
 fn events_of(params: &Params, max_step: f64) -> Vec<(Event, f64)> {
@@ -14,10 +14,7 @@ fn events_of(params: &Params, max_step: f64) -> Vec<(Event, f64)> {
         ..ContinuationSettings::default()
     };
     let (bs, _) = branches(
-        params,
-        ContParam::Omega,
-        1.0,
-        &s,
+        &Family::in_omega(params, s),
         &SweepSettings::default(),
         &[],
         &|| false,
@@ -143,10 +140,7 @@ fn a_fold_curve_in_rk_is_made_of_folds() {
     params.rk = 0.25;
     let s = ContinuationSettings::default();
     let bs = branches(
-        &params,
-        ContParam::Omega,
-        1.0,
-        &s,
+        &Family::in_omega(&params, s),
         &SweepSettings::default(),
         &[],
         &|| false,
@@ -167,16 +161,16 @@ fn a_fold_curve_in_rk_is_made_of_folds() {
         ..ContinuationSettings::default()
     };
     let mut work = hypoid_core::Work::default();
-    let curve = hypoid_core::boundary(
-        &params,
-        hypoid_core::ParamId::Rk,
-        Event::Fold,
-        (q.x, e.mu, q.period),
-        (0.2, 2.0),
-        &along,
-        &mut work,
-        &|| false,
-    );
+    let start = hypoid_core::BoundaryStart {
+        param: hypoid_core::ParamId::Rk,
+        kind: Event::Fold,
+        orbit: hypoid_core::Seed {
+            x: q.x,
+            mu: e.mu,
+            m: q.period,
+        },
+    };
+    let curve = hypoid_core::boundary(&params, start, (0.2, 2.0), &along, &mut work, &|| false);
     assert!(curve.points.len() >= 5, "{} points", curve.points.len());
     let last = curve.points.last().unwrap();
     assert!(last.mu > 1.5, "the curve stopped at rk = {}", last.mu);
@@ -215,7 +209,7 @@ fn fold_locations_converge_with_the_tolerances() {
             tol,
             ..SweepSettings::default()
         };
-        folds(&branches(&params, ContParam::Omega, 1.0, &s, &sweep, &[], &|| false).0)
+        folds(&branches(&Family::in_omega(&params, s), &sweep, &[], &|| false).0)
     };
     let (coarse, fine) = (at(1e-8), at(1e-9));
     assert_eq!(coarse.len(), fine.len(), "{coarse:?} {fine:?}");
@@ -314,7 +308,7 @@ fn the_period_two_band_of_fig05d_is_a_branch_born_at_a_period_doubling() {
         })
         .collect();
     let cs = ContinuationSettings::default();
-    let (bs, _) = branches(&params, ContParam::Omega, 1.0, &cs, &s, &seeds, &|| false);
+    let (bs, _) = branches(&Family::in_omega(&params, cs), &s, &seeds, &|| false);
     let p2: Vec<&SweepPoint> = up
         .iter()
         .chain(&down)

@@ -3,110 +3,15 @@
 //! shrinks where it struggles or the branch turns. Folds are passed like any
 //! other point: the tangent turns back in μ there.
 
+use std::collections::VecDeque;
+use std::ops::ControlFlow::{self, Break, Continue};
+
 use super::corrector::{Linear, Problem};
 use super::events::{Event, EventAt, between};
 use super::locate::locate;
-use super::{Branch, BranchPoint, ContParam, End};
-use crate::integrate::{Tolerances, Work};
+use super::{Branch, BranchPoint, ContinuationSettings, End, Family, Seed};
+use crate::integrate::Work;
 use crate::model::Params;
-use crate::sweep::measure::Measure;
-use crate::sweep::point::march_periods;
-use crate::sweep::{Floquet, Impact};
-use crate::violation::{Violation, short};
-
-/// The range and the steps of a continuation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ContinuationSettings {
-    /// The parameter's range.
-    pub from: f64,
-    pub to: f64,
-    /// Arclength steps in (p, v, μ).
-    pub initial_step: f64,
-    pub max_step: f64,
-    pub min_step: f64,
-    pub max_points: usize,
-    pub tol: Tolerances,
-    pub settle_tol: f64,
-    /// Right-hand-side evaluations of the whole run (every branch, and
-    /// every boundary curve, shares one count); past it the branch being
-    /// traced ends with [`End::Budget`] and no other starts.
-    pub max_evals: u64,
-}
-
-/// Most points a branch may be given.
-pub const MAX_BRANCH_POINTS: usize = 100_000;
-/// The largest step must be at least this fraction of the range (and the
-/// smallest step): below it a branch cannot get anywhere and its points
-/// all coincide.
-pub const MIN_STEP_OF_RANGE: f64 = 1e-6;
-/// The default total budget: about 15 minutes of work, ten times what the
-/// longest runs of the paper's presets take (fig05d's and fig02c's
-/// boundaries in rk, under 2e9).
-pub const MAX_EVALS: u64 = 20_000_000_000;
-
-impl ContinuationSettings {
-    /// The smallest `max_step` these settings accept.
-    pub fn least_max_step(&self) -> f64 {
-        (MIN_STEP_OF_RANGE * (self.to - self.from).abs()).max(self.min_step)
-    }
-
-    /// Every setting out of its bounds, by field: `max_step`, `max_points`,
-    /// `rtol`, `max_evals` (the range is the caller's: each command has its
-    /// own).
-    pub fn validate(&self) -> Result<(), Vec<Violation>> {
-        let mut errs = Vec::new();
-        let least = self.least_max_step();
-        if !(self.max_step.is_finite() && self.max_step >= least) {
-            errs.push(Violation::new(
-                "max_step",
-                format!(
-                    "largest step = {}: must be finite and at least {} (a millionth of the range, and no less than the smallest step, {})",
-                    short(self.max_step),
-                    short(least),
-                    short(self.min_step)
-                ),
-            ));
-        }
-        if !(2..=MAX_BRANCH_POINTS).contains(&self.max_points) {
-            errs.push(Violation::new(
-                "max_points",
-                format!(
-                    "points per branch = {}: must be from 2 to {MAX_BRANCH_POINTS}",
-                    self.max_points
-                ),
-            ));
-        }
-        errs.extend(crate::sweep::tolerance_violation(self.tol));
-        if self.max_evals == 0 {
-            errs.push(Violation::new(
-                "max_evals",
-                "evaluation budget = 0: must be at least 1",
-            ));
-        }
-        crate::violation::result(errs)
-    }
-
-    /// Whether `work` has spent the run's budget.
-    pub(crate) fn spent(&self, work: &Work) -> bool {
-        work.rhs_evals >= self.max_evals
-    }
-}
-
-impl Default for ContinuationSettings {
-    fn default() -> Self {
-        ContinuationSettings {
-            from: 0.2,
-            to: 2.0,
-            initial_step: 0.01,
-            max_step: 0.5,
-            min_step: 1e-6,
-            max_points: 5_000,
-            tol: Tolerances::default(),
-            settle_tol: 1e-8,
-            max_evals: MAX_EVALS,
-        }
-    }
-}
 
 /// Newton converging this fast lets the step grow; this slow makes it shrink.
 const FAST: usize = 2;
@@ -121,185 +26,193 @@ const UNBOUNDED: f64 = 100.0;
 /// Points over which a branch that hardly moves is given up.
 const STALL_POINTS: usize = 50;
 
-/// Measures the orbit at a converged u.
-pub(crate) fn measured(
-    problem: &Problem,
-    lin: &Linear,
-    work: &mut Work,
-) -> Result<BranchPoint, crate::integrate::Failure> {
-    let [p, v, mu] = lin.u;
-    let gear = problem.param.gear(problem.params, problem.omega, mu);
-    let metrics = match lin.metrics {
-        Some(m) => m,
-        None => {
-            let mut meas = Measure::new(&gear, &problem.params_at(mu));
-            march_periods(&gear, problem.tol, ([p, v], problem.m), &mut meas, work)?;
-            meas.metrics()
-        }
-    };
-    Ok(BranchPoint {
-        mu,
-        x: [p, v],
-        period: problem.m,
-        metrics,
-        impact: Impact::classify(metrics.p_min, gear.d),
-        floquet: Floquet::from_monodromy(lin.phi),
-        event: None,
-    })
+/// One branch being traced: the corrected point it is at, its tangent and
+/// step, and the points so far. Each [`Continuer::step`] takes one
+/// arclength step (or shortens a step that failed) and says whether the
+/// branch goes on.
+pub struct Continuer<'a> {
+    problem: Problem<'a>,
+    s: ContinuationSettings,
+    /// The switching surfaces grazings are tested against, if any.
+    surfaces: Option<f64>,
+    branch: Branch,
+    here: Linear,
+    /// The unit tangent at `here`, oriented the way the branch is traced.
+    t: [f64; 3],
+    h: f64,
+    /// The last steps taken, for the stall test.
+    recent: VecDeque<f64>,
 }
 
-/// Continues the orbit through `start` = (x, μ) of period `m`, first
-/// toward increasing μ if `direction` > 0, until it leaves the range or
-/// another end comes. `cancel` is asked at every point.
-#[allow(clippy::too_many_arguments)]
-pub fn continue_from(
-    params: &Params,
-    param: ContParam,
-    omega: f64,
-    (x, mu, m): ([f64; 2], f64, usize),
-    direction: f64,
-    s: &ContinuationSettings,
-    work: &mut Work,
-    cancel: &dyn Fn() -> bool,
-) -> Branch {
-    let problem = Problem {
-        params,
-        param,
-        omega,
-        m,
-        tol: s.tol,
-        settle_tol: s.settle_tol,
-    };
-    let mut branch = Branch {
-        param,
-        points: Vec::new(),
-        events: Vec::new(),
-        end: End::Range,
-    };
-    let gear = param.gear(params, omega, mu);
-    let surfaces = (!gear.symmetric_without_backlash()).then_some(gear.d);
-    // the start, corrected at its own μ
-    let first = match problem.correct([x[0], x[1], mu], [0.0, 0.0, 1.0], work) {
-        Ok(Some((lin, _))) => lin,
-        Ok(None) => {
-            return Branch {
-                end: End::NewtonFailed,
-                ..branch
-            };
+impl<'a> Continuer<'a> {
+    /// Corrects `seed` at its own μ and sets out from it, first toward
+    /// increasing μ if `direction` > 0; the end if it cannot.
+    pub fn new(
+        family: &Family<'a>,
+        seed: Seed,
+        direction: f64,
+        work: &mut Work,
+    ) -> Result<Self, End> {
+        let problem = family.problem(seed.m);
+        let gear = family.param.gear(family.params, family.omega, seed.mu);
+        let surfaces = (!gear.symmetric_without_backlash()).then_some(gear.d);
+        let first = match problem.correct([seed.x[0], seed.x[1], seed.mu], [0.0, 0.0, 1.0], work) {
+            Ok(Some((lin, _))) => lin,
+            Ok(None) => return Err(End::NewtonFailed),
+            Err(_) => return Err(End::Diverged),
+        };
+        let mut t = first.tangent();
+        if t[2] * direction < 0.0 {
+            t = t.map(|c| -c);
         }
-        Err(_) => {
-            return Branch {
-                end: End::Diverged,
-                ..branch
-            };
-        }
-    };
-    let mut t = first.tangent();
-    if t[2] * direction < 0.0 {
-        t = t.map(|c| -c);
+        let p0 = problem.measured(&first, work).map_err(|_| End::Diverged)?;
+        Ok(Continuer {
+            problem,
+            s: family.settings,
+            surfaces,
+            branch: Branch {
+                param: family.param,
+                points: vec![p0],
+                events: Vec::new(),
+                end: End::Range,
+            },
+            here: first,
+            t,
+            h: family.settings.initial_step,
+            recent: VecDeque::with_capacity(STALL_POINTS + 1),
+        })
     }
-    let Ok(p0) = measured(&problem, &first, work) else {
-        return Branch {
-            end: End::Diverged,
-            ..branch
+
+    /// One step along the branch: `Break` with the reason it ends.
+    pub fn step(&mut self, work: &mut Work) -> ControlFlow<End> {
+        if self.branch.points.len() >= self.s.max_points {
+            return Break(End::MaxPoints);
+        }
+        if self.s.spent(work) {
+            return Break(End::Budget);
+        }
+        let Some((lin, iterations, tn)) = self.corrected(work)? else {
+            self.h *= SHRINK;
+            return if self.h < self.s.min_step {
+                Break(End::NewtonFailed)
+            } else {
+                Continue(())
+            };
         };
-    };
-    branch.points.push(p0);
-    let (mut here, mut h) = (first, s.initial_step);
-    let mut recent: Vec<f64> = Vec::with_capacity(STALL_POINTS + 1);
-    let inside = |mu: f64| mu >= s.from.min(s.to) && mu <= s.from.max(s.to);
-    loop {
-        if cancel() {
-            branch.end = End::Cancelled;
-            break;
+        let (lin, leaving) = self.within_range(lin, work)?;
+        self.add_point(&lin, work)?;
+        if leaving {
+            return Break(End::Range);
         }
-        if branch.points.len() >= s.max_points {
-            branch.end = End::MaxPoints;
-            break;
+        self.closed_or_stalled(&lin)?;
+        self.here = lin;
+        self.t = tn;
+        self.h = if iterations <= FAST {
+            (self.h * GROW).min(self.s.max_step)
+        } else if iterations >= SLOW {
+            self.h * SHRINK
+        } else {
+            self.h
+        };
+        Continue(())
+    }
+
+    /// The branch, ended for `end`: its last point marked as the end.
+    pub fn finish(mut self, end: End) -> Branch {
+        self.branch.end = end;
+        if let Some(last) = self.branch.points.last_mut() {
+            last.event.get_or_insert(Event::End);
         }
-        if s.spent(work) {
-            branch.end = End::Budget;
-            break;
-        }
+        self.branch
+    }
+
+    /// The predictor corrected onto the branch, with the new tangent
+    /// oriented along the old one and the iterations Newton took; `None`
+    /// where Newton failed or the tangent turned so sharply that the step
+    /// was too long for the predictor.
+    fn corrected(&self, work: &mut Work) -> ControlFlow<End, Option<(Linear, usize, [f64; 3])>> {
+        let (here, t, h) = (&self.here, self.t, self.h);
         let pred = [0, 1, 2].map(|i| here.u[i] + h * t[i]);
-        let next = match problem.correct(pred, t, work) {
-            Ok(r) => r,
-            Err(_) => {
-                branch.end = End::Diverged;
-                break;
-            }
+        let Ok(next) = self.problem.correct(pred, t, work) else {
+            return Break(End::Diverged);
         };
-        // the new tangent, oriented along the old one; a sharp turn means
-        // the step was too long for the predictor
-        let accepted = next.and_then(|(lin, iterations)| {
+        Continue(next.and_then(|(lin, iterations)| {
             let tn = lin.tangent();
             let dot: f64 = (0..3).map(|i| tn[i] * t[i]).sum();
             let tn = if dot < 0.0 { tn.map(|c| -c) } else { tn };
-            (dot.abs() >= TURN || h <= s.min_step).then_some((lin, iterations, tn))
-        });
-        let Some((lin, iterations, tn)) = accepted else {
-            h *= SHRINK;
-            if h < s.min_step {
-                branch.end = End::NewtonFailed;
-                break;
-            }
-            continue;
+            (dot.abs() >= TURN || h <= self.s.min_step).then_some((lin, iterations, tn))
+        }))
+    }
+
+    /// `lin`, or past the range the orbit at its end (and `true`: the last
+    /// point).
+    fn within_range(&self, lin: Linear, work: &mut Work) -> ControlFlow<End, (Linear, bool)> {
+        let (lo, hi) = (self.s.from.min(self.s.to), self.s.from.max(self.s.to));
+        if lin.u[2] >= lo && lin.u[2] <= hi {
+            return Continue((lin, false));
+        }
+        let here = &self.here;
+        let bound = if lin.u[2] > hi { hi } else { lo };
+        let f = (bound - here.u[2]) / (lin.u[2] - here.u[2]);
+        let pred = [0, 1, 2].map(|i| here.u[i] + f * (lin.u[i] - here.u[i]));
+        match self
+            .problem
+            .correct([pred[0], pred[1], bound], [0.0, 0.0, 1.0], work)
+        {
+            Ok(Some((at_end, _))) => Continue((at_end, true)),
+            _ => Break(End::Range),
+        }
+    }
+
+    /// Measures the orbit at `lin` and adds it with the events located
+    /// since the last point; the end if it is unbounded or back on the
+    /// branch of a shorter period.
+    fn add_point(&mut self, lin: &Linear, work: &mut Work) -> ControlFlow<End> {
+        let Ok(mut point) = self.problem.measured(lin, work) else {
+            return Break(End::Diverged);
         };
-        // past the range: the last point is the orbit at its end
-        let (lin, leaving) = if inside(lin.u[2]) {
-            (lin, false)
-        } else {
-            let bound = if lin.u[2] > s.from.max(s.to) {
-                s.from.max(s.to)
-            } else {
-                s.from.min(s.to)
-            };
-            let f = (bound - here.u[2]) / (lin.u[2] - here.u[2]);
-            let pred = [0, 1, 2].map(|i| here.u[i] + f * (lin.u[i] - here.u[i]));
-            match problem.correct([pred[0], pred[1], bound], [0.0, 0.0, 1.0], work) {
-                Ok(Some((at_end, _))) => (at_end, true),
-                _ => {
-                    branch.end = End::Range;
-                    break;
-                }
-            }
-        };
-        let Ok(mut point) = measured(&problem, &lin, work) else {
-            branch.end = End::Diverged;
-            break;
-        };
+        let index = self.branch.points.len();
         // back on the branch of a shorter period: a branch point, and the end
-        if lin.least < problem.m {
+        if lin.least < self.problem.m {
             point.event = Some(Event::BranchPoint);
-            branch.events.push(EventAt {
+            self.branch.events.push(EventAt {
                 event: Event::BranchPoint,
                 mu: lin.u[2],
-                index: branch.points.len(),
+                index,
             });
-            branch.points.push(point);
-            branch.end = End::Rejoined;
-            break;
+            self.branch.points.push(point);
+            return Break(End::Rejoined);
         }
         // a response growing without bound (toward a parametric resonance
         // of the linear part) is not followed to the cap on points
         if point.metrics.p_max.abs().max(point.metrics.p_min.abs()) > UNBOUNDED {
-            branch.end = End::Diverged;
-            break;
+            return Break(End::Diverged);
         }
-        let index = branch.points.len();
-        let prev = branch.points[index - 1];
-        for (event, guess) in between((&prev, here.phi), (&point, lin.phi), surfaces) {
-            let mu = locate(&problem, event, (&here, t), &lin, surfaces, guess, work);
-            branch.events.push(EventAt { event, mu, index });
+        let prev = self.branch.points[index - 1];
+        let (here, t) = (&self.here, self.t);
+        for (event, guess) in between((&prev, here.phi), (&point, lin.phi), self.surfaces) {
+            let mu = locate(
+                &self.problem,
+                event,
+                (here, t),
+                lin,
+                self.surfaces,
+                guess,
+                work,
+            );
+            self.branch.events.push(EventAt { event, mu, index });
             point.event.get_or_insert(event);
         }
-        branch.points.push(point);
-        if leaving {
-            branch.end = End::Range;
-            break;
-        }
-        // back where it started: a closed curve
-        let start = &branch.points[0];
+        self.branch.points.push(point);
+        Continue(())
+    }
+
+    /// The end if the branch is back where it started (a closed curve) or
+    /// creeping: its last `STALL_POINTS` steps together shorter than a
+    /// tenth of the largest step.
+    fn closed_or_stalled(&mut self, lin: &Linear) -> ControlFlow<End> {
+        let index = self.branch.points.len() - 1;
+        let start = &self.branch.points[0];
         let gap = [
             lin.u[0] - start.x[0],
             lin.u[1] - start.x[1],
@@ -307,34 +220,50 @@ pub fn continue_from(
         ]
         .iter()
         .fold(0.0f64, |g, c| g.max(c.abs()));
-        if index > 10 && gap < 0.5 * h {
-            branch.end = End::Closed;
-            break;
+        if index > 10 && gap < 0.5 * self.h {
+            return Break(End::Closed);
         }
-        // creeping: the last STALL_POINTS steps together shorter than a
-        // tenth of the largest step
-        recent.push(h);
-        if recent.len() > STALL_POINTS {
-            recent.remove(0);
-            if recent.iter().sum::<f64>() < 0.1 * s.max_step {
-                branch.end = End::Stalled;
-                break;
+        self.recent.push_back(self.h);
+        if self.recent.len() > STALL_POINTS {
+            self.recent.pop_front();
+            if self.recent.iter().sum::<f64>() < 0.1 * self.s.max_step {
+                return Break(End::Stalled);
             }
         }
-        here = lin;
-        t = tn;
-        h = if iterations <= FAST {
-            (h * GROW).min(s.max_step)
-        } else if iterations >= SLOW {
-            h * SHRINK
-        } else {
-            h
-        };
+        Continue(())
     }
-    if let Some(last) = branch.points.last_mut() {
-        last.event.get_or_insert(Event::End);
-    }
-    branch
+}
+
+/// Continues the orbit `seed` of `family`, first toward increasing μ if
+/// `direction` > 0, until it leaves the range or another end comes.
+/// `cancel` is asked at every point.
+pub fn continue_from(
+    family: &Family,
+    seed: Seed,
+    direction: f64,
+    work: &mut Work,
+    cancel: &dyn Fn() -> bool,
+) -> Branch {
+    let mut c = match Continuer::new(family, seed, direction, work) {
+        Ok(c) => c,
+        Err(end) => {
+            return Branch {
+                param: family.param,
+                points: Vec::new(),
+                events: Vec::new(),
+                end,
+            };
+        }
+    };
+    let end = loop {
+        if cancel() {
+            break End::Cancelled;
+        }
+        if let Break(end) = c.step(work) {
+            break end;
+        }
+    };
+    c.finish(end)
 }
 
 /// The orbits on the stable parts of `b` at parameter value `mu`: each
@@ -371,7 +300,7 @@ pub fn stable_orbits_at(
         for x in [chord, stable_end] {
             if let Ok(Some((lin, _))) =
                 problem.correct([x[0], x[1], mu], [0.0, 0.0, 1.0], &mut work)
-                && let Ok(p) = measured(&problem, &lin, &mut work)
+                && let Ok(p) = problem.measured(&lin, &mut work)
                 && p.stable()
             {
                 out.push(p);

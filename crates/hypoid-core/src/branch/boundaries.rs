@@ -2,8 +2,8 @@
 //! ω-branches at its first value, each continued through the range. What
 //! `hypoid boundaries` writes and the explorer's map draws.
 
-use super::two::{Boundary, boundary};
-use super::{ContParam, ContinuationSettings, Event, branches};
+use super::two::{Boundary, BoundaryStart, boundary};
+use super::{ContParam, ContinuationSettings, Event, Family, Seed, branches};
 use crate::integrate::Work;
 use crate::model::Params;
 use crate::param::ParamId;
@@ -48,11 +48,14 @@ pub fn boundaries_within(
         initial_step: s.initial_step.min(s.max_step),
         ..*s
     };
+    let family = Family {
+        params: &params,
+        param: ContParam::Omega,
+        omega: 1.0,
+        settings: in_omega,
+    };
     let (found, mut work) = branches(
-        &params,
-        ContParam::Omega,
-        1.0,
-        &in_omega,
+        &family,
         &SweepSettings {
             tol: s.tol,
             ..SweepSettings::default()
@@ -82,16 +85,16 @@ pub fn boundaries_within(
             }
             started.push((e.event, e.mu));
             let q = &b.points[e.index];
-            curves.push(boundary(
-                &params,
-                id,
-                e.event,
-                (q.x, e.mu, q.period),
-                omega,
-                &along,
-                &mut work,
-                cancel,
-            ));
+            let start = BoundaryStart {
+                param: id,
+                kind: e.event,
+                orbit: Seed {
+                    x: q.x,
+                    mu: e.mu,
+                    m: q.period,
+                },
+            };
+            curves.push(boundary(&params, start, omega, &along, &mut work, cancel));
         }
     }
     (curves, work)

@@ -4,13 +4,15 @@
 //! the saltation matrix at every contact switch; ∂G/∂μ from a central
 //! difference of the plain map.
 
-use super::ContParam;
+use super::{BranchPoint, ContParam, Family};
 use crate::integrate::{Failure, Tolerances, Work};
+use crate::linalg::{Mat2, Mat2Ops};
 use crate::metric::Metrics;
 use crate::model::Params;
 use crate::sweep::measure::Measure;
-use crate::sweep::point::march_periods;
-use crate::sweep::shoot::period_map;
+use crate::sweep::period::march_periods;
+use crate::sweep::period::period_map;
+use crate::sweep::{Floquet, Impact};
 
 /// Relative step of the difference quotient in μ, one-sided from the map the
 /// variational equations rode along (its state is the plain map's: the
@@ -41,13 +43,27 @@ pub(crate) struct Problem<'a> {
     pub settle_tol: f64,
 }
 
+impl<'a> Family<'a> {
+    /// The orbit problem of period `m` in this family.
+    pub(crate) fn problem(&self, m: usize) -> Problem<'a> {
+        Problem {
+            params: self.params,
+            param: self.param,
+            omega: self.omega,
+            m,
+            tol: self.settings.tol,
+            settle_tol: self.settings.settle_tol,
+        }
+    }
+}
+
 /// G and its Jacobian at one u.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Linear {
     pub u: [f64; 3],
     pub g: [f64; 2],
     /// Φ of the m-period map.
-    pub phi: [[f64; 2]; 2],
+    pub phi: Mat2,
     /// ∂P/∂μ.
     pub dmu: [f64; 2],
     /// The orbit's metrics, when this map was measured.
@@ -60,8 +76,8 @@ pub(crate) struct Linear {
 impl Linear {
     /// The unit null vector of [Φ − I | ∂P/∂μ]: the branch's direction.
     pub fn tangent(&self) -> [f64; 3] {
-        let r0 = [self.phi[0][0] - 1.0, self.phi[0][1], self.dmu[0]];
-        let r1 = [self.phi[1][0], self.phi[1][1] - 1.0, self.dmu[1]];
+        let [a0, a1] = self.phi.shifted(-1.0);
+        let (r0, r1) = ([a0[0], a0[1], self.dmu[0]], [a1[0], a1[1], self.dmu[1]]);
         let t = [
             r0[1] * r1[2] - r0[2] * r1[1],
             r0[2] * r1[0] - r0[0] * r1[2],
@@ -77,6 +93,29 @@ fn scale(x: [f64; 2]) -> f64 {
 }
 
 impl Problem<'_> {
+    /// Measures the orbit at a converged u.
+    pub fn measured(&self, lin: &Linear, work: &mut Work) -> Result<BranchPoint, Failure> {
+        let [p, v, mu] = lin.u;
+        let gear = self.param.gear(self.params, self.omega, mu);
+        let metrics = match lin.metrics {
+            Some(m) => m,
+            None => {
+                let mut meas = Measure::new(&gear, &self.params_at(mu));
+                march_periods(&gear, self.tol, ([p, v], self.m), &mut meas, work)?;
+                meas.metrics()
+            }
+        };
+        Ok(BranchPoint {
+            mu,
+            x: [p, v],
+            period: self.m,
+            metrics,
+            impact: Impact::classify(metrics.p_min, gear.d),
+            floquet: Floquet::from_monodromy(lin.phi),
+            event: None,
+        })
+    }
+
     /// The plain m-period map, for the difference quotient.
     fn state_map(&self, x: [f64; 2], mu: f64, work: &mut Work) -> Result<[f64; 2], Failure> {
         let gear = self.param.gear(self.params, self.omega, mu);
@@ -151,11 +190,8 @@ impl Problem<'_> {
             }
             last = residual;
             let along: f64 = (0..3).map(|i| t[i] * (u[i] - pred[i])).sum();
-            let a = [
-                [lin.phi[0][0] - 1.0, lin.phi[0][1], lin.dmu[0]],
-                [lin.phi[1][0], lin.phi[1][1] - 1.0, lin.dmu[1]],
-                t,
-            ];
+            let [a0, a1] = lin.phi.shifted(-1.0);
+            let a = [[a0[0], a0[1], lin.dmu[0]], [a1[0], a1[1], lin.dmu[1]], t];
             let Some(d) = solve3(a, [-lin.g[0], -lin.g[1], -along]) else {
                 return Ok(None);
             };

@@ -8,6 +8,7 @@
 //!   class and the contact sequence change.
 
 use super::BranchPoint;
+use crate::linalg::{Mat2, Mat2Ops};
 use crate::sweep::Impact;
 use serde::{Deserialize, Serialize};
 
@@ -36,9 +37,8 @@ pub struct EventAt {
 
 /// The test functions of a point's period map: fold, period doubling,
 /// Neimark–Sacker (`None` while the multipliers are real).
-fn tests(phi: [[f64; 2]; 2]) -> (f64, f64, Option<f64>) {
-    let tr = phi[0][0] + phi[1][1];
-    let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+fn tests(phi: Mat2) -> (f64, f64, Option<f64>) {
+    let (tr, det) = (phi.trace(), phi.det());
     let complex = tr * tr < 4.0 * det;
     (1.0 - tr + det, 1.0 + tr + det, complex.then_some(det - 1.0))
 }
@@ -62,7 +62,7 @@ fn surface(a: Impact, b: Impact, d: f64) -> f64 {
 /// separates, from `surfaces`).
 pub(crate) fn test_value(
     event: Event,
-    phi: [[f64; 2]; 2],
+    phi: Mat2,
     p_min: f64,
     surfaces: Option<f64>,
 ) -> Option<f64> {
@@ -88,8 +88,8 @@ pub(crate) fn test_value(
 /// `surfaces`: the contact surfaces' half-spacing d, or `None` where the
 /// law does not switch (the linear model), so that no grazing is reported.
 pub(crate) fn between(
-    a: (&BranchPoint, [[f64; 2]; 2]),
-    b: (&BranchPoint, [[f64; 2]; 2]),
+    a: (&BranchPoint, Mat2),
+    b: (&BranchPoint, Mat2),
     surfaces: Option<f64>,
 ) -> Vec<(Event, f64)> {
     let ((pa, phia), (pb, phib)) = (a, b);

@@ -2,7 +2,6 @@
 //! the arclength between the two points that bracket its sign change, each
 //! trial point corrected onto the branch, until μ moves less than `MU_TOL`.
 
-use super::arclength::measured;
 use super::corrector::{Linear, Problem};
 use super::events::{Event, test_value};
 use crate::integrate::Work;
@@ -21,7 +20,7 @@ fn value(
     work: &mut Work,
 ) -> Option<f64> {
     let p_min = match event {
-        Event::Grazing => measured(problem, lin, work).ok()?.metrics.p_min,
+        Event::Grazing => problem.measured(lin, work).ok()?.metrics.p_min,
         _ => f64::NAN,
     };
     test_value(event, lin.phi, p_min, surfaces)

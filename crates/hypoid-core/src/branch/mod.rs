@@ -6,7 +6,9 @@
 //! - `corrector.rs`: Newton on G(x, μ) = P^m(x; μ) − x with the
 //!   pseudo-arclength condition, from the variational equations (saltation
 //!   at every contact switch) and a difference quotient in μ;
-//! - `arclength.rs`: the tangent predictor and the step control;
+//! - `arclength.rs`: the tangent predictor and the step control, as a
+//!   [`Continuer`] that takes one step at a time;
+//! - `settings.rs`: the range, steps, caps and budget, and their bounds;
 //! - `events.rs`: the test functions between neighbouring points.
 
 mod arclength;
@@ -14,16 +16,16 @@ mod boundaries;
 mod corrector;
 mod events;
 mod locate;
+mod settings;
 mod starts;
 mod two;
 
-pub use arclength::{
-    ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS, continue_from, stable_orbits_at,
-};
+pub use arclength::{Continuer, continue_from, stable_orbits_at};
 pub use boundaries::{boundaries, boundaries_within};
 pub use events::{Event, EventAt};
-pub use starts::{Seed, branches};
-pub use two::{Boundary, BoundaryPoint, boundary};
+pub use settings::{ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS};
+pub use starts::branches;
+pub use two::{Boundary, BoundaryPoint, BoundaryStart, boundary};
 
 use crate::metric::Metrics;
 use crate::model::{Gear, Params};
@@ -76,6 +78,37 @@ impl ContParam {
             }
         }
     }
+}
+
+/// A one-parameter family of periodic orbits to continue: the case, the
+/// parameter it is continued in, the fixed frequency when that is not ω,
+/// and the range and steps.
+#[derive(Clone, Copy, Debug)]
+pub struct Family<'a> {
+    pub params: &'a Params,
+    pub param: ContParam,
+    pub omega: f64,
+    pub settings: ContinuationSettings,
+}
+
+impl<'a> Family<'a> {
+    /// The orbits of `params` continued in ω.
+    pub fn in_omega(params: &'a Params, settings: ContinuationSettings) -> Self {
+        Family {
+            params,
+            param: ContParam::Omega,
+            omega: 1.0,
+            settings,
+        }
+    }
+}
+
+/// A known periodic orbit to continue from: state, parameter, period.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seed {
+    pub x: [f64; 2],
+    pub mu: f64,
+    pub m: usize,
 }
 
 /// One periodic orbit on a branch.

@@ -2,13 +2,13 @@
 //! periodic points of the sweeps, each continued unless a branch already
 //! traced passes through it.
 
-use super::arclength::{ContinuationSettings, continue_from};
+use super::arclength::continue_from;
 use super::corrector::Problem;
 use super::events::{Event, EventAt};
-use super::{Branch, BranchPoint, ContParam, End};
+use super::{Branch, BranchPoint, ContParam, ContinuationSettings, End, Family, Seed};
 use crate::integrate::Work;
-use crate::model::Params;
-use crate::sweep::point::march_periods;
+use crate::linalg::Mat2Ops;
+use crate::sweep::period::march_periods;
 use crate::sweep::{Direction, Start, Status, SweepSettings, solve_point};
 
 /// A point lies on the arc between two neighbouring branch points when its
@@ -46,41 +46,27 @@ fn phase_copies(problem: &Problem, seed: Seed, work: &mut Work) -> Vec<[f64; 2]>
     out
 }
 
-/// A known periodic orbit to continue from: state, parameter, period.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Seed {
-    pub x: [f64; 2],
-    pub mu: f64,
-    pub m: usize,
-}
-
 /// Both ways from a seed inside the range, joined into one branch.
-#[allow(clippy::too_many_arguments)]
-fn both_ways(
-    params: &Params,
-    param: ContParam,
-    omega: f64,
-    seed: Seed,
-    s: &ContinuationSettings,
-    work: &mut Work,
-    cancel: &dyn Fn() -> bool,
-) -> Branch {
-    let start = (seed.x, seed.mu, seed.m);
+fn both_ways(family: &Family, seed: Seed, work: &mut Work, cancel: &dyn Fn() -> bool) -> Branch {
+    let s = &family.settings;
     // the two halves share their start and the cap on points: the first
     // gets half, the second what the first left
-    let half = ContinuationSettings {
-        max_points: s.max_points.div_ceil(2).max(2),
-        ..*s
+    let with_cap = |max_points| Family {
+        settings: ContinuationSettings { max_points, ..*s },
+        ..*family
     };
-    let up = continue_from(params, param, omega, start, 1.0, &half, work, cancel);
-    let rest = ContinuationSettings {
-        max_points: (s.max_points + 1).saturating_sub(up.points.len().max(1)),
-        ..*s
-    };
-    if rest.max_points < 2 {
+    let up = continue_from(
+        &with_cap(s.max_points.div_ceil(2).max(2)),
+        seed,
+        1.0,
+        work,
+        cancel,
+    );
+    let rest = (s.max_points + 1).saturating_sub(up.points.len().max(1));
+    if rest < 2 {
         return up;
     }
-    let down = continue_from(params, param, omega, start, -1.0, &rest, work, cancel);
+    let down = continue_from(&with_cap(rest), seed, -1.0, work, cancel);
     let end = ends(up.end, down.end);
     if down.points.len() < 2 {
         return Branch { end, ..up };
@@ -113,7 +99,7 @@ fn both_ways(
     }));
     events.sort_by_key(|e| e.index);
     Branch {
-        param,
+        param: family.param,
         points,
         events,
         end,
@@ -131,31 +117,20 @@ fn ends(up: End, down: End) -> End {
 /// inward), then through every `seed` not on a branch already found
 /// (continued both ways): the periodic points of the two sweeps find the
 /// isolated branches of a hysteresis region.
-#[allow(clippy::too_many_arguments)]
 pub fn branches(
-    params: &Params,
-    param: ContParam,
-    omega: f64,
-    s: &ContinuationSettings,
+    family: &Family,
     sweep: &SweepSettings,
     seeds: &[Seed],
     cancel: &dyn Fn() -> bool,
 ) -> (Vec<Branch>, Work) {
     let mut work = Work::default();
     let mut out: Vec<Branch> = Vec::new();
-    let problem = |m| Problem {
-        params,
-        param,
-        omega,
-        m,
-        tol: s.tol,
-        settle_tol: s.settle_tol,
-    };
+    let (params, omega, s) = (family.params, family.omega, &family.settings);
     for (mu, direction) in [(s.from, 1.0), (s.to, -1.0)] {
         if cancel() || s.spent(&work) {
             break;
         }
-        let (gp, w) = match param {
+        let (gp, w) = match family.param {
             ContParam::Omega => (params.clone(), mu),
             ContParam::Param(id) => {
                 let mut p = params.clone();
@@ -172,17 +147,12 @@ pub fn branches(
         if out.iter().any(|b| lies_on(b, m as usize, (x, mu))) {
             continue;
         }
-        let b = continue_from(
-            params,
-            param,
-            omega,
-            (x, mu, m as usize),
-            direction,
-            s,
-            &mut work,
-            cancel,
-        );
-        out.push(b);
+        let seed = Seed {
+            x,
+            mu,
+            m: m as usize,
+        };
+        out.push(continue_from(family, seed, direction, &mut work, cancel));
     }
     // the sweeps' orbits, then the doubled branches born at period doublings
     let mut queue: Vec<Seed> = seeds.to_vec();
@@ -202,13 +172,15 @@ pub fn branches(
                         e.event == Event::PeriodDoubling
                             && 2 * b.points[e.index].period <= MAX_PERIOD
                     })
-                    .filter_map(|e| switch(&problem(b.points[e.index].period), b, e, &mut work)),
+                    .filter_map(|e| {
+                        switch(&family.problem(b.points[e.index].period), b, e, &mut work)
+                    }),
             );
             continue;
         }
         let seed = queue[next];
         next += 1;
-        let pr = problem(seed.m);
+        let pr = family.problem(seed.m);
         // a period-m orbit is m fixed points of P^m: any of them may be on a branch
         let copies = phase_copies(&pr, seed, &mut work);
         if copies
@@ -217,7 +189,7 @@ pub fn branches(
         {
             continue;
         }
-        out.push(both_ways(params, param, omega, seed, s, &mut work, cancel));
+        out.push(both_ways(family, seed, &mut work, cancel));
     }
     (out, work)
 }
@@ -240,7 +212,7 @@ fn switch(problem: &Problem, b: &Branch, e: &EventAt, work: &mut Work) -> Option
         .ok()??;
     let phi = at.phi;
     // (Φ + I)·v = 0, from the larger of its two rows
-    let (r0, r1) = ([phi[0][0] + 1.0, phi[0][1]], [phi[1][0], phi[1][1] + 1.0]);
+    let [r0, r1] = phi.shifted(1.0);
     let r = if r0[0].hypot(r0[1]) >= r1[0].hypot(r1[1]) {
         r0
     } else {
@@ -276,6 +248,7 @@ const SWITCH_STEP: f64 = 1e-2;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Params;
     use crate::preset::Preset;
 
     /// The periodic orbit of `preset` at ω from rest, as a seed.
@@ -302,15 +275,13 @@ mod tests {
                 max_step: 0.01,
                 ..ContinuationSettings::default()
             };
-            let b = both_ways(
-                &params,
-                ContParam::Omega,
-                1.0,
-                seed,
-                &s,
-                &mut Work::default(),
-                &|| false,
-            );
+            let family = Family {
+                params: &params,
+                param: ContParam::Omega,
+                omega: 1.0,
+                settings: s,
+            };
+            let b = both_ways(&family, seed, &mut Work::default(), &|| false);
             assert!(
                 b.points.len() <= cap,
                 "cap {cap}: {} points",
@@ -346,15 +317,13 @@ mod tests {
             max_evals: 1,
             ..ContinuationSettings::default()
         };
-        let (found, work) = branches(
-            &params,
-            ContParam::Omega,
-            1.0,
-            &s,
-            &SweepSettings::default(),
-            &[],
-            &|| false,
-        );
+        let family = Family {
+            params: &params,
+            param: ContParam::Omega,
+            omega: 1.0,
+            settings: s,
+        };
+        let (found, work) = branches(&family, &SweepSettings::default(), &[], &|| false);
         // the first start is solved and its branch ends at its first step
         assert_eq!(found.len(), 1);
         assert!(

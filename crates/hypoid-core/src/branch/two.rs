@@ -6,13 +6,14 @@
 //! ∇τ by one-sided differences (the solution is G = 0, τ = 0 regardless).
 
 use super::events::{Event, test_value};
-use super::{ContinuationSettings, End};
+use super::{ContinuationSettings, End, Seed};
 use crate::integrate::{Failure, Work};
+use crate::linalg::{Mat2, Mat2Ops};
 use crate::model::{Gear, Params};
 use crate::param::ParamId;
 use crate::sweep::measure::Measure;
-use crate::sweep::point::march_periods;
-use crate::sweep::shoot::period_map;
+use crate::sweep::period::march_periods;
+use crate::sweep::period::period_map;
 
 /// Difference step, relative.
 const H: f64 = 1e-5;
@@ -47,6 +48,16 @@ pub struct Boundary {
     pub end: End,
 }
 
+/// An event of an ω-branch to continue in a second parameter: the
+/// parameter, the event's kind, and the orbit it was located at (its μ is
+/// the ω there).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundaryStart {
+    pub param: ParamId,
+    pub kind: Event,
+    pub orbit: Seed,
+}
+
 struct System<'a> {
     params: &'a Params,
     param: ParamId,
@@ -62,7 +73,7 @@ type Jacobian = [[f64; 4]; 3];
 
 struct Value {
     g: [f64; 2],
-    phi: [[f64; 2]; 2],
+    phi: Mat2,
     tau: f64,
     p_min: f64,
 }
@@ -102,10 +113,9 @@ impl System<'_> {
     fn jacobian(&self, z: &[f64; 4], v: &Value, work: &mut Work) -> Result<Jacobian, Failure> {
         let end = [v.g[0] + z[0], v.g[1] + z[1]];
         let mut j = [[0.0; 4]; 3];
-        j[0][0] = v.phi[0][0] - 1.0;
-        j[0][1] = v.phi[0][1];
-        j[1][0] = v.phi[1][0];
-        j[1][1] = v.phi[1][1] - 1.0;
+        let a = v.phi.shifted(-1.0);
+        j[0][..2].copy_from_slice(&a[0]);
+        j[1][..2].copy_from_slice(&a[1]);
         for k in 2..4 {
             let h = H * z[k].abs().max(1.0);
             let mut zk = *z;
@@ -143,7 +153,7 @@ impl System<'_> {
             let small_g = v.g[0].abs().max(v.g[1].abs()) / scale <= self.s.settle_tol;
             let step = d.iter().fold(0.0f64, |m, c| m.max(c.abs()));
             if small_g && (v.tau.abs() <= TAU_TOL || step <= STEP_TOL) {
-                let det = v.phi[0][0] * v.phi[1][1] - v.phi[0][1] * v.phi[1][0];
+                let det = v.phi.det();
                 // the multiplier that does not cross: the product over the crossing one
                 let crossing = if self.kind == Event::PeriodDoubling {
                     -1.0
@@ -211,20 +221,19 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
     Some(x)
 }
 
-/// Continues the event `kind` found on an ω-branch at (x, ω) of period m,
-/// at μ = `s.from` of `param`, through μ up to `s.to` (and ω within
-/// `omega_range`).
-#[allow(clippy::too_many_arguments)]
+/// Continues the event `start.kind` found on an ω-branch at the orbit
+/// (x, ω) of period m, at μ = `s.from` of `start.param`, through μ up to
+/// `s.to` (and ω within `omega_range`).
 pub fn boundary(
     params: &Params,
-    param: ParamId,
-    kind: Event,
-    (x, omega, m): ([f64; 2], f64, usize),
+    start: BoundaryStart,
     omega_range: (f64, f64),
     s: &ContinuationSettings,
     work: &mut Work,
     cancel: &dyn Fn() -> bool,
 ) -> Boundary {
+    let BoundaryStart { param, kind, orbit } = start;
+    let (x, omega, m) = (orbit.x, orbit.mu, orbit.m);
     let mut out = Boundary {
         kind,
         param,
@@ -324,7 +333,7 @@ pub fn boundary(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::branch::{ContParam, branches};
+    use crate::branch::{ContParam, Family, branches};
     use crate::sweep::SweepSettings;
 
     /// A curve cut by the cap on points says so, and where it started.
@@ -333,15 +342,13 @@ mod tests {
         let mut params = crate::preset::Preset::load("fig02c").unwrap().1.params;
         params.rk = 0.25;
         let s = ContinuationSettings::default();
-        let (bs, _) = branches(
-            &params,
-            ContParam::Omega,
-            1.0,
-            &s,
-            &SweepSettings::default(),
-            &[],
-            &|| false,
-        );
+        let family = Family {
+            params: &params,
+            param: ContParam::Omega,
+            omega: 1.0,
+            settings: s,
+        };
+        let (bs, _) = branches(&family, &SweepSettings::default(), &[], &|| false);
         let (b, e) = bs
             .iter()
             .flat_map(|b| b.events.iter().map(move |e| (b, e)))
@@ -355,11 +362,18 @@ mod tests {
             max_points: 3,
             ..ContinuationSettings::default()
         };
+        let start = BoundaryStart {
+            param: ParamId::Rk,
+            kind: Event::Fold,
+            orbit: Seed {
+                x: q.x,
+                mu: e.mu,
+                m: q.period,
+            },
+        };
         let curve = boundary(
             &params,
-            ParamId::Rk,
-            Event::Fold,
-            (q.x, e.mu, q.period),
+            start,
             (0.2, 2.0),
             &along,
             &mut Work::default(),

@@ -41,13 +41,21 @@ pub struct State {
     pub mode: Mode,
 }
 
-/// Why an integration gave up.
+/// How an integration gave up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Failure {
+pub enum FailureKind {
     /// The state became non-finite or grew without bound.
     Diverged,
     /// The step size collapsed, or the number of steps exploded.
     StepCollapse,
+}
+
+/// Why an integration gave up, and where: the time it had reached (on the
+/// clock of the call, which a period map restarts at 0 each period).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Failure {
+    pub kind: FailureKind,
+    pub t: f64,
 }
 
 /// Receives every accepted piece of trajectory, already cut at switching events.
@@ -121,8 +129,14 @@ pub fn advance(
     h0: f64,
     obs: &mut impl Observer<2>,
 ) -> Result<(State, Work), (Failure, Work)> {
-    let (y, mode, work) =
-        advance_system(gear, tol, t, t_end, [state.p, state.v], state.mode, h0, obs)?;
+    let (y, mode, work) = advance_system(
+        gear,
+        tol,
+        Span { t, t_end, h0 },
+        [state.p, state.v],
+        state.mode,
+        obs,
+    )?;
     Ok((
         State {
             p: y[0],
@@ -133,18 +147,24 @@ pub fn advance(
     ))
 }
 
+/// What one call integrates over: from `t` to `t_end`, trying `h0` first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub t: f64,
+    pub t_end: f64,
+    pub h0: f64,
+}
+
 /// [`advance`] for any [`System`]: components 0 and 1 are p and v.
-#[allow(clippy::too_many_arguments)]
 pub fn advance_system<const N: usize, S: System<N>>(
     sys: &S,
     tol: Tolerances,
-    mut t: f64,
-    t_end: f64,
+    span: Span,
     mut y: [f64; N],
     mut mode: Mode,
-    h0: f64,
     obs: &mut impl Observer<N>,
 ) -> Result<([f64; N], Mode, Work), (Failure, Work)> {
+    let Span { mut t, t_end, h0 } = span;
     let gear = sys.gear();
     let mut work = Work::default();
     let mut h = h0.min(t_end - t);
@@ -167,7 +187,13 @@ pub fn advance_system<const N: usize, S: System<N>>(
 
     while t < t_end {
         if work.steps + work.rejected > MAX_STEPS {
-            return Err((Failure::StepCollapse, work));
+            return Err((
+                Failure {
+                    kind: FailureKind::StepCollapse,
+                    t,
+                },
+                work,
+            ));
         }
         let last = t + h >= t_end;
         let hh = if last { t_end - t } else { h };
@@ -177,7 +203,13 @@ pub fn advance_system<const N: usize, S: System<N>>(
         let err = s.error_norm_of(S::CONTROLLED, tol.atol, tol.rtol);
         if !err.is_finite() || !s.y1.iter().all(|x| x.abs() < BLOWUP) {
             if hh <= h_min || !y.iter().all(|x| x.is_finite()) {
-                return Err((Failure::Diverged, work));
+                return Err((
+                    Failure {
+                        kind: FailureKind::Diverged,
+                        t,
+                    },
+                    work,
+                ));
             }
             h = control.blew_up(hh);
             work.rejected += 1;
@@ -187,7 +219,13 @@ pub fn advance_system<const N: usize, S: System<N>>(
             h = control.rejected(hh, err);
             work.rejected += 1;
             if h < h_min {
-                return Err((Failure::StepCollapse, work));
+                return Err((
+                    Failure {
+                        kind: FailureKind::StepCollapse,
+                        t,
+                    },
+                    work,
+                ));
             }
             continue;
         }
@@ -217,7 +255,13 @@ pub fn advance_system<const N: usize, S: System<N>>(
                 if th * hh < h_min {
                     zero_events += 1;
                     if zero_events > 50 {
-                        return Err((Failure::StepCollapse, work));
+                        return Err((
+                            Failure {
+                                kind: FailureKind::StepCollapse,
+                                t,
+                            },
+                            work,
+                        ));
                     }
                 } else {
                     zero_events = 0;
@@ -246,6 +290,27 @@ mod tests {
 
     /// Free vibration of a time-invariant piecewise-linear oscillator: every
     /// segment has a closed form, so the switching times are known exactly.
+    /// A failure says when it happened: a state that is not finite fails
+    /// before its first step, at the time the call started from.
+    #[test]
+    fn a_failure_records_its_time() {
+        let gear = Gear::new(&Params::default(), 1.0);
+        let start = State {
+            p: f64::NAN,
+            v: 0.0,
+            mode: Mode::Free,
+        };
+        let (f, _) =
+            advance(&gear, Tolerances::default(), 2.5, 4.0, start, 0.1, &mut ()).unwrap_err();
+        assert_eq!(
+            f,
+            Failure {
+                kind: FailureKind::Diverged,
+                t: 2.5
+            }
+        );
+    }
+
     #[test]
     fn locates_contact_events_at_their_exact_times() {
         let zeta: f64 = 0.05;

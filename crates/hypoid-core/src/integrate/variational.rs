@@ -5,6 +5,7 @@
 //! Layout: [p, v, Φ11, Φ21, Φ12, Φ22] (Φ column by column).
 
 use super::System;
+use crate::linalg::Mat2;
 use crate::model::{Gear, Mode, Phase};
 
 pub struct Variational<'a> {
@@ -20,7 +21,7 @@ pub fn start(x: [f64; 2]) -> [f64; 6] {
 }
 
 /// Φ as rows.
-pub fn matrix(y: &[f64; 6]) -> [[f64; 2]; 2] {
+pub fn matrix(y: &[f64; 6]) -> Mat2 {
     [[y[2], y[4]], [y[3], y[5]]]
 }
 

@@ -10,6 +10,7 @@
 
 use crate::harmonics::MAX_HARMONIC;
 use crate::model::Params;
+use crate::param::ParamId;
 
 /// (amplitude field, phase field) of j = 1 for each column.
 pub const COLUMNS: [(&str, &str, &str); 5] = [
@@ -52,6 +53,23 @@ pub fn fourier(x: &[f64]) -> (f64, Vec<(f64, f64)>) {
 fn at(name: &str, text: &str, byte: usize) -> String {
     let (line, col) = super::locate::line_col(text, byte);
     format!("{name}:{line}:{col}")
+}
+
+/// Why a table was refused, and where: `table:line:col` of the cell or of
+/// the header of the column refused.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{place}: {why}")]
+pub struct TableError {
+    pub place: String,
+    pub why: String,
+}
+
+/// The table `name` refused at byte `byte` of its `text`.
+fn refused(name: &str, text: &str, byte: usize, why: impl Into<String>) -> TableError {
+    TableError {
+        place: at(name, text, byte),
+        why: why.into(),
+    }
 }
 
 /// Byte offsets of the fields of the record that starts at `start`: after
@@ -97,11 +115,11 @@ fn shown(cell: &str) -> String {
 /// The columns the table gives, each with the byte offset of its header;
 /// `name` names the table in errors. A column given twice is refused at
 /// the second.
-pub fn columns(text: &str, name: &str) -> Result<Vec<(&'static str, usize)>, String> {
+pub fn columns(text: &str, name: &str) -> Result<Vec<(&'static str, usize)>, TableError> {
     let mut r = csv::Reader::from_reader(text.as_bytes());
     let head = r
         .headers()
-        .map_err(|e| format!("{}: {e}", at(name, text, 0)))?
+        .map_err(|e| refused(name, text, 0, e.to_string()))?
         .clone();
     let starts = field_starts(text, 0);
     let mut out: Vec<(&'static str, usize)> = Vec::new();
@@ -112,9 +130,11 @@ pub fn columns(text: &str, name: &str) -> Result<Vec<(&'static str, usize)>, Str
         let here = starts.get(i).copied().unwrap_or(0);
         if let Some((_, first)) = out.iter().find(|(c, _)| *c == col) {
             let (_, first_col) = super::locate::line_col(text, *first);
-            return Err(format!(
-                "{}: column {col} is given twice (first at column {first_col}): give it once",
-                at(name, text, here)
+            return Err(refused(
+                name,
+                text,
+                here,
+                format!("column {col} is given twice (first at column {first_col}): give it once"),
             ));
         }
         out.push((col, here));
@@ -125,16 +145,22 @@ pub fn columns(text: &str, name: &str) -> Result<Vec<(&'static str, usize)>, Str
 /// Sets the series of every column the table `text` gives in `params`;
 /// `name` names the table in errors, with the line and column of the cell
 /// or the column's header.
-pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> {
+pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), TableError> {
     let given = columns(text, name)?;
     if given.is_empty() {
-        return Err(format!(
-            "{}: no column named lambda_p, lambda_g, e, k1 or k2",
-            at(name, text, 0)
+        return Err(refused(
+            name,
+            text,
+            0,
+            "no column named lambda_p, lambda_g, e, k1 or k2",
         ));
     }
     let mut r = csv::Reader::from_reader(text.as_bytes());
-    let head = r.headers().map_err(|e| e.to_string())?.clone();
+    // (read once already by `columns`)
+    let head = r
+        .headers()
+        .map_err(|e| refused(name, text, 0, e.to_string()))?
+        .clone();
     // (column of COLUMNS, field index in a record, header offset)
     let index: Vec<(usize, usize, usize)> = given
         .iter()
@@ -148,7 +174,7 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> 
     for rec in r.records() {
         let rec = rec.map_err(|e| {
             let byte = e.position().map_or(0, |p| p.byte() as usize);
-            format!("{}: {e}", at(name, text, byte.min(text.len())))
+            refused(name, text, byte.min(text.len()), e.to_string())
         })?;
         let start = rec.position().map_or(0, |p| p.byte() as usize);
         let starts = field_starts(text, start.min(text.len()));
@@ -156,18 +182,22 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> 
             let cell = rec.get(i).unwrap_or("");
             let Some(v) = cell.trim().parse::<f64>().ok().filter(|v| v.is_finite()) else {
                 let byte = starts.get(i).copied().unwrap_or(start);
-                return Err(format!(
-                    "{}: column {}: `{}` is not a finite number",
-                    at(name, text, byte),
-                    COLUMNS[c].0,
-                    shown(cell)
+                return Err(refused(
+                    name,
+                    text,
+                    byte,
+                    format!(
+                        "column {}: `{}` is not a finite number",
+                        COLUMNS[c].0,
+                        shown(cell)
+                    ),
                 ));
             };
             samples[c].push(v);
         }
     }
     for &(c, _, byte) in &index {
-        let here = at(name, text, byte);
+        let here = |why: String| refused(name, text, byte, why);
         let mut x = std::mem::take(&mut samples[c]);
         // a closed cycle (its end equal to its start, to rounding) counts
         // the point once
@@ -177,19 +207,19 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> 
         }
         let col = COLUMNS[c].0;
         if x.len() < 3 {
-            return Err(format!(
-                "{here}: column {col}: {} samples; one cycle needs at least 3",
+            return Err(here(format!(
+                "column {col}: {} samples; one cycle needs at least 3",
                 x.len()
-            ));
+            )));
         }
         let (mean, mut h) = fourier(&x);
         if col != "e" {
             // (a stiffness or a radius: divided by its mean, which is one)
             if mean.is_nan() || mean <= 1e-300 {
-                return Err(format!(
-                    "{here}: column {col}: its mean is {}; a stiffness or a radius has a mean > 0",
+                return Err(here(format!(
+                    "column {col}: its mean is {}; a stiffness or a radius has a mean > 0",
                     crate::violation::short(mean)
-                ));
+                )));
             }
             h.iter_mut().for_each(|(a, _)| *a /= mean);
         }
@@ -198,27 +228,26 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), String> 
         // what the column makes of the parameters, checked on their own
         // bounds before they are taken
         let mut probe = Params::default();
-        set_series(&mut probe, c, (a1, p1), &higher)?;
+        set_series(&mut probe, c, (a1, p1), &higher);
         if let Err(v) = probe.validate() {
             let why = crate::violation::Violation::joined(&v);
-            return Err(format!("{here}: column {col} gives {why}"));
+            return Err(here(format!("column {col} gives {why}")));
         }
-        set_series(params, c, (a1, p1), &higher)?;
+        set_series(params, c, (a1, p1), &higher);
     }
     Ok(())
 }
 
 /// Sets column `c`'s series: j = 1 as its amplitude and phase fields, the
 /// higher ones as its harmonics.
-fn set_series(
-    params: &mut Params,
-    c: usize,
-    (a1, p1): (f64, f64),
-    higher: &[(f64, f64)],
-) -> Result<(), String> {
+fn set_series(params: &mut Params, c: usize, (a1, p1): (f64, f64), higher: &[(f64, f64)]) {
     let (col, amp_field, phase_field) = COLUMNS[c];
-    params.set_text(amp_field, &a1.to_string())?;
-    params.set_text(phase_field, &p1.to_string())?;
+    for (field, v) in [(amp_field, a1), (phase_field, p1)] {
+        // (every field of COLUMNS is a parameter: tested below)
+        if let Some(id) = ParamId::parse(field) {
+            params.set(id, v);
+        }
+    }
     let hs = &mut params.harmonics;
     *match col {
         "lambda_p" => &mut hs.lambda_p,
@@ -227,12 +256,33 @@ fn set_series(
         "k1" => &mut hs.k1,
         _ => &mut hs.k2,
     } = higher.to_vec();
-    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A column sets the j = 1 amplitude and phase of a series of the
+    /// model (docs/MODEL.md): each is a parameter.
+    #[test]
+    fn every_column_names_two_parameters() {
+        for (col, amp, phase) in COLUMNS {
+            assert!(ParamId::parse(amp).is_some(), "{col}: {amp}");
+            assert!(ParamId::parse(phase).is_some(), "{col}: {phase}");
+        }
+    }
+
+    /// A refusal says where, then why, as the strings before it did.
+    #[test]
+    fn a_refused_table_names_the_cell() {
+        let text = "k1,k2\n1,2\n1,x\n1,2\n";
+        let e = apply(&mut Params::default(), text, "t.csv").unwrap_err();
+        assert_eq!(e.place, "t.csv:3:3");
+        assert_eq!(
+            e.to_string(),
+            "t.csv:3:3: column k2: `x` is not a finite number"
+        );
+    }
 
     #[test]
     fn a_direct_dft_recovers_known_harmonics() {

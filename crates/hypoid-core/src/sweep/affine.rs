@@ -75,7 +75,8 @@ impl Recorder {
 mod tests {
     use super::*;
     use crate::integrate::{Tolerances, Work};
-    use crate::sweep::shoot::{newton_step, period_map};
+    use crate::sweep::period::period_map;
+    use crate::sweep::shoot::newton_step;
 
     /// The orbit measured by superposition against the orbit integrated
     /// afresh from x0 + δ and measured on its own steps.

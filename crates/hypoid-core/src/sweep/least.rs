@@ -6,8 +6,9 @@
 //! period m its multipliers would be the d-map's to the power m/d, and the
 //! two sweeps would disagree about one and the same orbit.
 
+use super::period::PeriodMap;
 use super::settle::dist;
-use super::shoot::PeriodMap;
+use crate::linalg::Mat2;
 
 /// How much closer than the convergence tolerance a shorter map must close:
 /// the same slack as the stroboscopic test of marching.
@@ -22,7 +23,7 @@ pub(super) fn least_period(
     x: [f64; 2],
     shift: [f64; 2],
     tol: f64,
-) -> (usize, [[f64; 2]; 2]) {
+) -> (usize, Mat2) {
     let m = pm.strobe.len();
     let start = [x[0] + shift[0], x[1] + shift[1]];
     for d in (1..m).filter(|d| m.is_multiple_of(*d)) {
@@ -42,7 +43,7 @@ pub(super) fn least_period(
 mod tests {
     use super::*;
 
-    fn map(strobe: Vec<([f64; 2], [[f64; 2]; 2])>) -> PeriodMap {
+    fn map(strobe: Vec<([f64; 2], Mat2)>) -> PeriodMap {
         let (end, phi) = *strobe.last().unwrap();
         PeriodMap { end, phi, strobe }
     }

@@ -12,17 +12,20 @@ mod affine;
 pub mod grid;
 mod least;
 pub mod measure;
+pub(crate) mod period;
 pub(crate) mod point;
 pub mod settle;
 pub mod shoot;
+mod solve;
 pub mod trace;
 
 pub use grid::{Direction, Grid};
 pub use measure::{Impact, Metrics};
 
-pub use point::{Start, solve_point};
+pub use solve::{Start, solve_point};
 
-use crate::integrate::{Failure, State, Tolerances, Work};
+use crate::integrate::{Failure, FailureKind, State, Tolerances, Work};
+use crate::linalg::{Mat2, Mat2Ops};
 use crate::model::{Gear, Params};
 use crate::violation::{self, Violation};
 use serde::{Deserialize, Serialize};
@@ -76,9 +79,8 @@ pub struct Floquet {
 }
 
 impl Floquet {
-    pub fn from_monodromy(phi: [[f64; 2]; 2]) -> Floquet {
-        let tr = phi[0][0] + phi[1][1];
-        let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+    pub fn from_monodromy(phi: Mat2) -> Floquet {
+        let (tr, det) = (phi.trace(), phi.det());
         let disc = tr * tr - 4.0 * det;
         let multipliers = if disc >= 0.0 {
             let r = disc.sqrt();
@@ -216,9 +218,9 @@ pub enum Status {
 
 impl From<Failure> for Status {
     fn from(f: Failure) -> Status {
-        match f {
-            Failure::Diverged => Status::Diverged,
-            Failure::StepCollapse => Status::StepCollapse,
+        match f.kind {
+            FailureKind::Diverged => Status::Diverged,
+            FailureKind::StepCollapse => Status::StepCollapse,
         }
     }
 }

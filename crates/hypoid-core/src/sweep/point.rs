@@ -1,55 +1,13 @@
-//! One frequency point: settle by marching (or shooting), detect the period,
-//! measure the steady state.
+//! The solver of one frequency point: its state, budget and cancellation,
+//! marching to a steady state, detecting the period, measuring; and the
+//! marching way to solve a point (`shoot.rs` is the other).
 
 use super::measure::Measure;
+use super::period::one_period;
 use super::settle::Strobe;
-use super::{
-    Direction, Impact, Method, Metrics, Settle, SolvedBy, Status, SweepPoint, SweepSettings, shoot,
-};
-use crate::integrate::{self, Failure, Observer, State, Work};
+use super::{Metrics, Settle, SolvedBy, SweepSettings};
+use crate::integrate::{Failure, Observer, State, Work};
 use crate::model::{Gear, Params};
-
-/// Initial step of every period: fixed per frequency so that the period map is
-/// a deterministic, smooth function of the state.
-pub(crate) fn initial_step(gear: &Gear) -> f64 {
-    gear.period().min(2.0 * std::f64::consts::PI) / 64.0
-}
-
-/// One period from phase 0 to phase 0 (time restarts at 0 each period: every
-/// coefficient is T-periodic, and small t keeps full precision).
-pub(crate) fn one_period(
-    gear: &Gear,
-    tol: integrate::Tolerances,
-    x: State,
-    obs: &mut impl Observer,
-) -> Result<(State, Work), (Failure, Work)> {
-    integrate::advance(gear, tol, 0.0, gear.period(), x, initial_step(gear), obs)
-}
-
-/// `m` periods from the state x, the work added to `work`: the plain
-/// m-period map, with `obs` watching.
-pub(crate) fn march_periods(
-    gear: &Gear,
-    tol: integrate::Tolerances,
-    (x, m): ([f64; 2], usize),
-    obs: &mut impl Observer,
-    work: &mut Work,
-) -> Result<[f64; 2], Failure> {
-    let mut s = State {
-        p: x[0],
-        v: x[1],
-        mode: gear.mode_of(x[0], x[1]),
-    };
-    for _ in 0..m {
-        let (ns, w) = one_period(gear, tol, s, obs).map_err(|(f, w)| {
-            *work += w;
-            f
-        })?;
-        *work += w;
-        s = ns;
-    }
-    Ok([s.p, s.v])
-}
 
 /// Why a point stopped before it was measured.
 pub(super) enum Stop {
@@ -186,81 +144,6 @@ pub(super) struct Outcome {
     pub solved_by: SolvedBy,
     pub newton_iterations: u32,
     pub floquet: Option<super::Floquet>,
-}
-
-/// Where a point starts.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Start {
-    /// At rest at the static deflection: the first point of a sweep.
-    Rest,
-    /// From the previous point's final state, whose period is a hint for
-    /// the branch being continued.
-    Continue { state: State, period: Option<u32> },
-}
-
-/// Solves one frequency point: settle, detect the period, measure.
-/// `index` and `direction` only label the result.
-pub fn solve_point(
-    params: &Params,
-    settings: &SweepSettings,
-    (index, direction, omega): (usize, Direction, f64),
-    start: Start,
-    cancel: &dyn Fn() -> bool,
-) -> SweepPoint {
-    let (state, first, hint) = match start {
-        Start::Rest => (
-            super::static_state(params, &Gear::new(params, omega)),
-            true,
-            None,
-        ),
-        Start::Continue { state, period } => (state, false, period),
-    };
-    let mut ps = PointSolver::new(params, settings, omega, state, cancel);
-    ps.period_hint = hint.map(|m| m as usize);
-    // The first point of a sweep comes from rest: marching settles it.
-    // A fixed number of settling periods is a marching request.
-    let shooting = settings.method == Method::Shoot && settings.settle == Settle::Auto;
-    let result = match (shooting, first) {
-        (true, true) => shoot::solve_from_rest(&mut ps),
-        (true, false) => shoot::solve(&mut ps),
-        (false, _) => march_point(&mut ps, first),
-    }
-    .and_then(|o| {
-        // A period-m orbit ends on the point of its cycle that a whole number
-        // of cycles from the start reaches: the next point's start, and so
-        // its branch, does not depend on how many periods this one took.
-        if let Some(m) = o.period {
-            while !ps.phase.is_multiple_of(m as u32) {
-                ps.period(&mut ())?;
-            }
-        }
-        Ok(o)
-    });
-    let (metrics, status, o) = match result {
-        Ok(o) => (o.metrics, Status::Ok, Some(o)),
-        Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),
-        Err(Stop::OverBudget) => (Metrics::NAN, Status::OverBudget, None),
-        Err(Stop::Failed(f)) => (Metrics::NAN, f.into(), None),
-    };
-    SweepPoint {
-        index,
-        omega,
-        direction,
-        metrics,
-        impact: if status == Status::Ok {
-            Impact::classify(metrics.p_min, ps.gear.d)
-        } else {
-            Impact::None
-        },
-        periods: ps.periods,
-        period: o.as_ref().and_then(|o| o.period).map(|m| m as u32),
-        work: ps.work,
-        status,
-        end: ps.x,
-        solved_by: o.as_ref().map_or(SolvedBy::March, |o| o.solved_by),
-        newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
-        floquet: o.and_then(|o| o.floquet),
-    }
 }
 
 /// Time-marching: settle, then measure.

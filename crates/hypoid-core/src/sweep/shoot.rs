@@ -12,66 +12,13 @@ use super::Metrics;
 use super::affine::Recorder;
 use super::least::least_period;
 use super::measure::Measure;
-use super::point::{Outcome, PointSolver, Stop, initial_step};
+use super::period::period_map;
+use super::point::{Outcome, PointSolver, Stop};
 use super::settle::dist;
 use super::{Floquet, SolvedBy};
-use crate::integrate::variational::{self, Variational};
-use crate::integrate::{Failure, Observer, State, Tolerances, Work, advance_system};
-use crate::model::{Gear, contact_surfaces};
-
-/// The m-period map from x and its monodromy matrix.
-pub struct PeriodMap {
-    pub end: [f64; 2],
-    pub phi: [[f64; 2]; 2],
-    /// The state and the monodromy after each of the m periods (the last
-    /// are `end` and `phi`): where a shorter map closes already.
-    pub strobe: Vec<([f64; 2], [[f64; 2]; 2])>,
-}
-
-/// Integrates the state with its variational equations over `m` periods.
-/// `saltation: false` exists only to show, in a test, that it is needed.
-pub fn period_map(
-    gear: &Gear,
-    tol: Tolerances,
-    (x, m): ([f64; 2], usize),
-    saltation: bool,
-    work: &mut Work,
-    obs: &mut impl Observer<6>,
-) -> Result<PeriodMap, Failure> {
-    let sys = Variational { gear, saltation };
-    let mut y = variational::start(x);
-    let mut mode = gear.mode_of(x[0], x[1]);
-    let mut strobe = Vec::with_capacity(m);
-    for _ in 0..m {
-        let r = advance_system(
-            &sys,
-            tol,
-            0.0,
-            gear.period(),
-            y,
-            mode,
-            initial_step(gear),
-            obs,
-        );
-        match r {
-            Ok((ny, nm, w)) => {
-                *work += w;
-                y = ny;
-                mode = nm;
-                strobe.push(([y[0], y[1]], variational::matrix(&y)));
-            }
-            Err((f, w)) => {
-                *work += w;
-                return Err(f);
-            }
-        }
-    }
-    Ok(PeriodMap {
-        end: [y[0], y[1]],
-        phi: variational::matrix(&y),
-        strobe,
-    })
-}
+use crate::integrate::State;
+use crate::linalg::{Mat2, Mat2Ops, Vec2};
+use crate::model::contact_surfaces;
 
 /// A first residual below this (relative to the state) makes the next
 /// iteration likely the last; far from an orbit (chaos) it rarely is.
@@ -105,7 +52,7 @@ struct Orbit {
     period: usize,
     /// Of the least period's map.
     floquet: Floquet,
-    phi: [[f64; 2]; 2],
+    phi: Mat2,
     iterations: u32,
     /// P^m(x0): the march from the starting state, m periods on.
     first_image: [f64; 2],
@@ -120,16 +67,9 @@ fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// The correction δ with (Φ − I)·δ = −r for the residual r = P(x) − x;
 /// `None` where Φ − I is singular (a multiplier at +1).
-pub(super) fn newton_step(phi: &[[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
-    let a = [[phi[0][0] - 1.0, phi[0][1]], [phi[1][0], phi[1][1] - 1.0]];
-    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    if det.abs() < 1e-12 || !det.is_finite() {
-        return None;
-    }
-    Some([
-        -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
-        -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
-    ])
+pub(super) fn newton_step(phi: &Mat2, r: Vec2) -> Option<Vec2> {
+    let d = phi.shifted(-1.0).solve(r, 1e-12)?;
+    Some([-d[0], -d[1]])
 }
 
 /// Newton on x = P^m(x) from x0. None if it does not converge.

@@ -1,6 +1,6 @@
 //! Time histories of a steady state (the paper's Fig. 3 b–d).
 
-use super::point::one_period;
+use super::period::one_period;
 use super::{Start, Status, SweepPoint, SweepSettings, solve_point};
 use crate::integrate::dopri5::Dense;
 use crate::integrate::{Observer, State};

@@ -1,7 +1,7 @@
 //! Helpers shared by the continuation tests.
 
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Event, Params, Preset, SweepSettings, branches,
+    Branch, ContinuationSettings, Event, Family, Params, Preset, SweepSettings, branches,
 };
 
 pub fn continued(params: &Params, from: f64, to: f64) -> Vec<Branch> {
@@ -11,10 +11,7 @@ pub fn continued(params: &Params, from: f64, to: f64) -> Vec<Branch> {
         ..ContinuationSettings::default()
     };
     branches(
-        params,
-        ContParam::Omega,
-        1.0,
-        &s,
+        &Family::in_omega(params, s),
         &SweepSettings::default(),
         &[],
         &|| false,

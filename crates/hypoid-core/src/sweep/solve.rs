@@ -1,0 +1,84 @@
+//! One frequency point: settle by marching (or shooting), detect the period,
+//! measure the steady state.
+
+use super::point::{PointSolver, Stop, march_point};
+use super::{
+    Direction, Impact, Method, Metrics, Settle, SolvedBy, Status, SweepPoint, SweepSettings, shoot,
+};
+use crate::integrate::State;
+use crate::model::{Gear, Params};
+
+/// Where a point starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// At rest at the static deflection: the first point of a sweep.
+    Rest,
+    /// From the previous point's final state, whose period is a hint for
+    /// the branch being continued.
+    Continue { state: State, period: Option<u32> },
+}
+
+/// Solves one frequency point: settle, detect the period, measure.
+/// `index` and `direction` only label the result.
+pub fn solve_point(
+    params: &Params,
+    settings: &SweepSettings,
+    (index, direction, omega): (usize, Direction, f64),
+    start: Start,
+    cancel: &dyn Fn() -> bool,
+) -> SweepPoint {
+    let (state, first, hint) = match start {
+        Start::Rest => (
+            super::static_state(params, &Gear::new(params, omega)),
+            true,
+            None,
+        ),
+        Start::Continue { state, period } => (state, false, period),
+    };
+    let mut ps = PointSolver::new(params, settings, omega, state, cancel);
+    ps.period_hint = hint.map(|m| m as usize);
+    // The first point of a sweep comes from rest: marching settles it.
+    // A fixed number of settling periods is a marching request.
+    let shooting = settings.method == Method::Shoot && settings.settle == Settle::Auto;
+    let result = match (shooting, first) {
+        (true, true) => shoot::solve_from_rest(&mut ps),
+        (true, false) => shoot::solve(&mut ps),
+        (false, _) => march_point(&mut ps, first),
+    }
+    .and_then(|o| {
+        // A period-m orbit ends on the point of its cycle that a whole number
+        // of cycles from the start reaches: the next point's start, and so
+        // its branch, does not depend on how many periods this one took.
+        if let Some(m) = o.period {
+            while !ps.phase.is_multiple_of(m as u32) {
+                ps.period(&mut ())?;
+            }
+        }
+        Ok(o)
+    });
+    let (metrics, status, o) = match result {
+        Ok(o) => (o.metrics, Status::Ok, Some(o)),
+        Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),
+        Err(Stop::OverBudget) => (Metrics::NAN, Status::OverBudget, None),
+        Err(Stop::Failed(f)) => (Metrics::NAN, f.into(), None),
+    };
+    SweepPoint {
+        index,
+        omega,
+        direction,
+        metrics,
+        impact: if status == Status::Ok {
+            Impact::classify(metrics.p_min, ps.gear.d)
+        } else {
+            Impact::None
+        },
+        periods: ps.periods,
+        period: o.as_ref().and_then(|o| o.period).map(|m| m as u32),
+        work: ps.work,
+        status,
+        end: ps.x,
+        solved_by: o.as_ref().map_or(SolvedBy::March, |o| o.solved_by),
+        newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
+        floquet: o.and_then(|o| o.floquet),
+    }
+}
