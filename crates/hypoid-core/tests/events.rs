@@ -4,8 +4,8 @@
 mod common;
 use common::*;
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Direction, Event, Family, Grid, Params, Status,
-    SweepPoint, SweepSettings, branches, collect, stable_orbits_at,
+    Branch, ContinuationSettings, Direction, Event, Family, Grid, Params, Status, SweepPoint,
+    SweepSettings, branches, collect, stable_orbits_at,
 };
 
 fn events_of(params: &Params, max_step: f64) -> Vec<(Event, f64)> {

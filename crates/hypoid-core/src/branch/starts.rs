@@ -275,12 +275,7 @@ mod tests {
                 max_step: 0.01,
                 ..ContinuationSettings::default()
             };
-            let family = Family {
-                params: &params,
-                param: ContParam::Omega,
-                omega: 1.0,
-                settings: s,
-            };
+            let family = Family::in_omega(&params, s);
             let b = both_ways(&family, seed, &mut Work::default(), &|| false);
             assert!(
                 b.points.len() <= cap,
@@ -317,12 +312,7 @@ mod tests {
             max_evals: 1,
             ..ContinuationSettings::default()
         };
-        let family = Family {
-            params: &params,
-            param: ContParam::Omega,
-            omega: 1.0,
-            settings: s,
-        };
+        let family = Family::in_omega(&params, s);
         let (found, work) = branches(&family, &SweepSettings::default(), &[], &|| false);
         // the first start is solved and its branch ends at its first step
         assert_eq!(found.len(), 1);

@@ -333,7 +333,7 @@ pub fn boundary(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::branch::{ContParam, Family, branches};
+    use crate::branch::{Family, branches};
     use crate::sweep::SweepSettings;
 
     /// A curve cut by the cap on points says so, and where it started.
@@ -342,12 +342,7 @@ mod tests {
         let mut params = crate::preset::Preset::load("fig02c").unwrap().1.params;
         params.rk = 0.25;
         let s = ContinuationSettings::default();
-        let family = Family {
-            params: &params,
-            param: ContParam::Omega,
-            omega: 1.0,
-            settings: s,
-        };
+        let family = Family::in_omega(&params, s);
         let (bs, _) = branches(&family, &SweepSettings::default(), &[], &|| false);
         let (b, e) = bs
             .iter()

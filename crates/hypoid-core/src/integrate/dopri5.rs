@@ -193,6 +193,7 @@ impl<const N: usize> Dense<N> {
     /// The dense output of a linear function of the state: each component
     /// of the result is the same combination of the components here, so the
     /// result interpolates `f(y(t))` exactly when `f` is linear.
+    #[inline]
     pub fn map<const M: usize>(&self, f: impl Fn(&Vector<N>) -> Vector<M>) -> Dense<M> {
         Dense {
             t0: self.t0,

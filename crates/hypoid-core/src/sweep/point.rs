@@ -17,22 +17,31 @@ pub(super) enum Stop {
     OverBudget,
 }
 
+/// Where the march from a point's start has got to. Shooting tries an
+/// orbit by marching on from here and, if the orbit is refused, goes back
+/// to where it was: this is all it puts back (the cost stays spent).
+#[derive(Clone)]
+pub(super) struct Position {
+    pub x: State,
+    /// The states at every period boundary so far.
+    pub strobe: Strobe,
+    /// Periods `x` lies from the start along the trajectory (Newton
+    /// iterations do not move it), to end a period-m point in the same
+    /// phase of its cycle whichever way it was solved.
+    pub phase: u32,
+}
+
 /// The running state of one point's solution: where it is and what it cost.
 pub(super) struct PointSolver<'a> {
     pub params: &'a Params,
     pub settings: &'a SweepSettings,
     pub gear: Gear,
     pub cancel: &'a dyn Fn() -> bool,
-    pub x: State,
+    pub at: Position,
     pub work: Work,
     pub periods: u32,
-    pub strobe: Strobe,
     /// Period of the branch being continued, if known.
     pub period_hint: Option<usize>,
-    /// Periods the current state lies from the start along the trajectory
-    /// (Newton iterations do not move it), to end a period-m point in the
-    /// same phase of its cycle whichever way it was solved.
-    pub phase: u32,
 }
 
 impl<'a> PointSolver<'a> {
@@ -50,12 +59,14 @@ impl<'a> PointSolver<'a> {
             settings,
             gear: Gear::new(params, omega),
             cancel,
-            x: start,
+            at: Position {
+                x: start,
+                strobe,
+                phase: 0,
+            },
             work: Work::default(),
             periods: 0,
-            strobe,
             period_hint: None,
-            phase: 0,
         }
     }
 
@@ -90,10 +101,10 @@ impl<'a> PointSolver<'a> {
 
     /// One period of marching, with `obs` watching.
     pub fn period(&mut self, obs: &mut impl Observer) -> Result<(), Stop> {
-        let nx = self.period_from(self.x, obs)?;
-        self.x = nx;
-        self.phase += 1;
-        self.strobe.push([nx.p, nx.v]);
+        let nx = self.period_from(self.at.x, obs)?;
+        self.at.x = nx;
+        self.at.phase += 1;
+        self.at.strobe.push([nx.p, nx.v]);
         Ok(())
     }
 
@@ -104,7 +115,7 @@ impl<'a> PointSolver<'a> {
         while self.periods < cap {
             self.period(&mut ())?;
             if auto && self.periods >= min {
-                let m = self.strobe.converged(self.settings.settle_tol);
+                let m = self.at.strobe.converged(self.settings.settle_tol);
                 if m.is_some() {
                     return Ok(m);
                 }
@@ -113,7 +124,7 @@ impl<'a> PointSolver<'a> {
         Ok(if auto {
             None
         } else {
-            self.strobe.apparent_period(self.settings.settle_tol)
+            self.at.strobe.apparent_period(self.settings.settle_tol)
         })
     }
 

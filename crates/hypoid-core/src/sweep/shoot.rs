@@ -145,7 +145,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
 /// Puts the point on the orbit and measures it, unless Newton's last
 /// iteration already did.
 fn on_orbit(ps: &mut PointSolver, o: &Orbit, m: usize) -> Result<Metrics, Stop> {
-    ps.x = State {
+    ps.at.x = State {
         p: o.x[0],
         v: o.x[1],
         mode: ps.gear.mode_of(o.x[0], o.x[1]),
@@ -205,7 +205,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     let cap = ps.settings.shoot_max_periods;
     let mut gap = MARCH_BETWEEN;
     for attempt in 0.. {
-        let x0 = [ps.x.p, ps.x.v];
+        let x0 = [ps.at.x.p, ps.at.x.v];
         let orbit = newton(ps, x0, m)?;
         // Where the march from x0 has got to, whatever Newton found.
         // (state, periods it lies ahead of x0 along the march)
@@ -223,7 +223,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
             if linear {
                 // o.x continues x0's phase: it is the orbit point the march
                 // from x0 approaches every m periods.
-                let saved = (ps.x, ps.strobe.clone(), ps.phase);
+                let saved = ps.at.clone();
                 let metrics = on_orbit(ps, &o, m)?;
                 let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
                 let grazing = margin < GRAZING_SAFETY * e0;
@@ -274,7 +274,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                         floquet: Some(o.floquet),
                     });
                 }
-                (ps.x, ps.strobe, ps.phase) = saved;
+                ps.at = saved;
             }
         } else if let Some(o) = orbit {
             frontier = Some((o.first_image, m as u32));
@@ -282,13 +282,13 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         // Not taken: march on from where the march from x0 has got to, and
         // let marching itself say whether it settles (the sweep may be jumping).
         if let Some((f, ahead)) = frontier {
-            ps.x = State {
+            ps.at.x = State {
                 p: f[0],
                 v: f[1],
                 mode: ps.gear.mode_of(f[0], f[1]),
             };
-            ps.phase += ahead;
-            ps.strobe.push(f);
+            ps.at.phase += ahead;
+            ps.at.strobe.push(f);
         }
         if let Some(mm) = ps.march(0, ps.periods + gap)? {
             return finish_marched(ps, mm);
@@ -298,7 +298,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         }
         // A long transient (after a jump) is tried ever less often.
         gap = (2 * gap).min(MAX_MARCH_BETWEEN);
-        m = ps.strobe.likely_period();
+        m = ps.at.strobe.likely_period();
     }
     finish_unsettled(ps)
 }
@@ -308,7 +308,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     // Newton straight from rest, believed only once the march from rest is
     // seen closing in on the orbit: a sweep's first point on screen at once.
-    let x0 = [ps.x.p, ps.x.v];
+    let x0 = [ps.at.x.p, ps.at.x.v];
     if let Some(o) = newton(ps, x0, 1)?.filter(|o| o.floquet.stable()) {
         let e0 = max_norm(x0, o.x);
         let judge = |_, e: f64| (e <= FROM_REST_SETTLED * e0).then_some(true);
@@ -334,7 +334,7 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     while ps.periods < s.settle_first {
         ps.period(&mut ())?;
     }
-    let converged = ps.strobe.converged(s.settle_tol);
+    let converged = ps.at.strobe.converged(s.settle_tol);
     match converged.map_or_else(|| ps.march(0, cap), |m| Ok(Some(m)))? {
         Some(m) => finish_marched(ps, m),
         None => finish_unsettled(ps),
@@ -355,7 +355,7 @@ fn finish_unsettled(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 
 /// A point that settled by marching: measure it, and examine its stability.
 fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
-    let x = [ps.x.p, ps.x.v];
+    let x = [ps.at.x.p, ps.at.x.v];
     ps.periods += m as u32;
     let floquet = period_map(
         &ps.gear,

@@ -50,7 +50,7 @@ pub fn solve_point(
         // of cycles from the start reaches: the next point's start, and so
         // its branch, does not depend on how many periods this one took.
         if let Some(m) = o.period {
-            while !ps.phase.is_multiple_of(m as u32) {
+            while !ps.at.phase.is_multiple_of(m as u32) {
                 ps.period(&mut ())?;
             }
         }
@@ -76,7 +76,7 @@ pub fn solve_point(
         period: o.as_ref().and_then(|o| o.period).map(|m| m as u32),
         work: ps.work,
         status,
-        end: ps.x,
+        end: ps.at.x,
         solved_by: o.as_ref().map_or(SolvedBy::March, |o| o.solved_by),
         newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
         floquet: o.and_then(|o| o.floquet),

@@ -48,7 +48,7 @@ pub fn set_lines(text: &str) {
         .clone();
     for kv in text.lines() {
         if let Err(m) = params.assign(kv) {
-            assert!(!m.is_empty(), "an empty message for {kv:?}");
+            assert!(!m.to_string().is_empty(), "an empty message for {kv:?}");
         }
     }
     match params.validate() {
