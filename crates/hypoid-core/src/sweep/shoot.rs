@@ -12,66 +12,13 @@ use super::Metrics;
 use super::affine::Recorder;
 use super::least::least_period;
 use super::measure::Measure;
-use super::point::{Outcome, PointSolver, Stop, initial_step};
+use super::period::period_map;
+use super::point::{Outcome, PointSolver, Stop};
 use super::settle::dist;
 use super::{Floquet, SolvedBy};
-use crate::integrate::variational::{self, Variational};
-use crate::integrate::{Failure, Observer, State, Tolerances, Work, advance_system};
-use crate::model::{Gear, contact_surfaces};
-
-/// The m-period map from x and its monodromy matrix.
-pub struct PeriodMap {
-    pub end: [f64; 2],
-    pub phi: [[f64; 2]; 2],
-    /// The state and the monodromy after each of the m periods (the last
-    /// are `end` and `phi`): where a shorter map closes already.
-    pub strobe: Vec<([f64; 2], [[f64; 2]; 2])>,
-}
-
-/// Integrates the state with its variational equations over `m` periods.
-/// `saltation: false` exists only to show, in a test, that it is needed.
-pub fn period_map(
-    gear: &Gear,
-    tol: Tolerances,
-    (x, m): ([f64; 2], usize),
-    saltation: bool,
-    work: &mut Work,
-    obs: &mut impl Observer<6>,
-) -> Result<PeriodMap, Failure> {
-    let sys = Variational { gear, saltation };
-    let mut y = variational::start(x);
-    let mut mode = gear.mode_of(x[0], x[1]);
-    let mut strobe = Vec::with_capacity(m);
-    for _ in 0..m {
-        let r = advance_system(
-            &sys,
-            tol,
-            0.0,
-            gear.period(),
-            y,
-            mode,
-            initial_step(gear),
-            obs,
-        );
-        match r {
-            Ok((ny, nm, w)) => {
-                *work += w;
-                y = ny;
-                mode = nm;
-                strobe.push(([y[0], y[1]], variational::matrix(&y)));
-            }
-            Err((f, w)) => {
-                *work += w;
-                return Err(f);
-            }
-        }
-    }
-    Ok(PeriodMap {
-        end: [y[0], y[1]],
-        phi: variational::matrix(&y),
-        strobe,
-    })
-}
+use crate::integrate::State;
+use crate::linalg::{Mat2, Mat2Ops, Vec2};
+use crate::model::contact_surfaces;
 
 /// A first residual below this (relative to the state) makes the next
 /// iteration likely the last; far from an orbit (chaos) it rarely is.
@@ -105,7 +52,7 @@ struct Orbit {
     period: usize,
     /// Of the least period's map.
     floquet: Floquet,
-    phi: [[f64; 2]; 2],
+    phi: Mat2,
     iterations: u32,
     /// P^m(x0): the march from the starting state, m periods on.
     first_image: [f64; 2],
@@ -120,16 +67,9 @@ fn max_norm(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// The correction δ with (Φ − I)·δ = −r for the residual r = P(x) − x;
 /// `None` where Φ − I is singular (a multiplier at +1).
-pub(super) fn newton_step(phi: &[[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
-    let a = [[phi[0][0] - 1.0, phi[0][1]], [phi[1][0], phi[1][1] - 1.0]];
-    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    if det.abs() < 1e-12 || !det.is_finite() {
-        return None;
-    }
-    Some([
-        -(a[1][1] * r[0] - a[0][1] * r[1]) / det,
-        -(-a[1][0] * r[0] + a[0][0] * r[1]) / det,
-    ])
+pub(super) fn newton_step(phi: &Mat2, r: Vec2) -> Option<Vec2> {
+    let d = phi.shifted(-1.0).solve(r, 1e-12)?;
+    Some([-d[0], -d[1]])
 }
 
 /// Newton on x = P^m(x) from x0. None if it does not converge.
@@ -205,7 +145,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
 /// Puts the point on the orbit and measures it, unless Newton's last
 /// iteration already did.
 fn on_orbit(ps: &mut PointSolver, o: &Orbit, m: usize) -> Result<Metrics, Stop> {
-    ps.x = State {
+    ps.at.x = State {
         p: o.x[0],
         v: o.x[1],
         mode: ps.gear.mode_of(o.x[0], o.x[1]),
@@ -265,7 +205,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     let cap = ps.settings.shoot_max_periods;
     let mut gap = MARCH_BETWEEN;
     for attempt in 0.. {
-        let x0 = [ps.x.p, ps.x.v];
+        let x0 = [ps.at.x.p, ps.at.x.v];
         let orbit = newton(ps, x0, m)?;
         // Where the march from x0 has got to, whatever Newton found.
         // (state, periods it lies ahead of x0 along the march)
@@ -283,7 +223,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
             if linear {
                 // o.x continues x0's phase: it is the orbit point the march
                 // from x0 approaches every m periods.
-                let saved = (ps.x, ps.strobe.clone(), ps.phase);
+                let saved = ps.at.clone();
                 let metrics = on_orbit(ps, &o, m)?;
                 let margin = contact_margin(metrics.p_min, metrics.p_max, ps.gear.d);
                 let grazing = margin < GRAZING_SAFETY * e0;
@@ -334,7 +274,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                         floquet: Some(o.floquet),
                     });
                 }
-                (ps.x, ps.strobe, ps.phase) = saved;
+                ps.at = saved;
             }
         } else if let Some(o) = orbit {
             frontier = Some((o.first_image, m as u32));
@@ -342,13 +282,13 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         // Not taken: march on from where the march from x0 has got to, and
         // let marching itself say whether it settles (the sweep may be jumping).
         if let Some((f, ahead)) = frontier {
-            ps.x = State {
+            ps.at.x = State {
                 p: f[0],
                 v: f[1],
                 mode: ps.gear.mode_of(f[0], f[1]),
             };
-            ps.phase += ahead;
-            ps.strobe.push(f);
+            ps.at.phase += ahead;
+            ps.at.strobe.push(f);
         }
         if let Some(mm) = ps.march(0, ps.periods + gap)? {
             return finish_marched(ps, mm);
@@ -358,7 +298,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         }
         // A long transient (after a jump) is tried ever less often.
         gap = (2 * gap).min(MAX_MARCH_BETWEEN);
-        m = ps.strobe.likely_period();
+        m = ps.at.strobe.likely_period();
     }
     finish_unsettled(ps)
 }
@@ -368,7 +308,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     // Newton straight from rest, believed only once the march from rest is
     // seen closing in on the orbit: a sweep's first point on screen at once.
-    let x0 = [ps.x.p, ps.x.v];
+    let x0 = [ps.at.x.p, ps.at.x.v];
     if let Some(o) = newton(ps, x0, 1)?.filter(|o| o.floquet.stable()) {
         let e0 = max_norm(x0, o.x);
         let judge = |_, e: f64| (e <= FROM_REST_SETTLED * e0).then_some(true);
@@ -394,7 +334,7 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     while ps.periods < s.settle_first {
         ps.period(&mut ())?;
     }
-    let converged = ps.strobe.converged(s.settle_tol);
+    let converged = ps.at.strobe.converged(s.settle_tol);
     match converged.map_or_else(|| ps.march(0, cap), |m| Ok(Some(m)))? {
         Some(m) => finish_marched(ps, m),
         None => finish_unsettled(ps),
@@ -415,7 +355,7 @@ fn finish_unsettled(ps: &mut PointSolver) -> Result<Outcome, Stop> {
 
 /// A point that settled by marching: measure it, and examine its stability.
 fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
-    let x = [ps.x.p, ps.x.v];
+    let x = [ps.at.x.p, ps.at.x.v];
     ps.periods += m as u32;
     let floquet = period_map(
         &ps.gear,
