@@ -9,7 +9,7 @@ mod screen;
 use hypoid::tui::app::App;
 use hypoid::tui::theme::{Theme, impact_glyph};
 use hypoid::tui::ui::map::Class;
-use hypoid::worker::Report;
+use hypoid::worker::{Lane, Output, Report};
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Event, EventAt, Impact};
 use run::hypoid;
@@ -137,10 +137,12 @@ fn event_glyphs() -> Vec<(Event, char)> {
                 index: 1,
             }];
         }
-        app.on_report(Report::Continuation {
-            generation: app.generation,
-            result: Ok(one),
-            elapsed_ms: 1,
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Continuation {
+                result: Ok(one),
+                elapsed_ms: 1,
+            },
         });
         let screen = screen::text(&screen::render(&app, &Theme::color(), 200, 60));
         let said = format!(" {} ω ", event.name());

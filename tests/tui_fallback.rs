@@ -8,7 +8,7 @@ use hypoid::tui::app::App;
 use hypoid::tui::term::Caps;
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui::map::Class;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
 use hypoid_core::{Direction, Impact};
 use ratatui::style::Color;
 use screen::{point, render, solved_app, text};
@@ -100,10 +100,12 @@ fn one_sweep(dir: Direction) -> App {
         let i = if dir == Direction::Up { k } else { n - 1 - k };
         let w = grid.omega(i);
         let f = 1.0 + w;
-        app.on_report(Report::Point {
-            generation: app.generation,
-            curve: Curve::Main,
-            point: point(dir, k, w, f, Impact::None),
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Point {
+                curve: Curve::Main,
+                point: point(dir, k, w, f, Impact::None),
+            },
         });
     }
     app

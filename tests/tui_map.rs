@@ -9,7 +9,7 @@ use hypoid::tui::rows::{MAP_ROWS, Row};
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
 use hypoid::tui::ui::map::{Class, geometry};
-use hypoid::worker::{MapJob, Report, Worker};
+use hypoid::worker::{Lane, MapJob, Output, Report, Ticket, Worker};
 use hypoid_core::map::{Axis, Map, read_layout};
 use hypoid_core::{Direction, Impact, ParamId, Status, SweepPoint};
 use ratatui::Terminal;
@@ -81,11 +81,16 @@ fn mapped() -> App {
     let grid = app.setup.settings.grid;
     for &r in &job.order {
         let row = row_of(r, grid.len(), grid);
-        let changed = app.on_report(Report::MapRow {
-            generation: job.generation,
-            row: r,
-            up: row.up,
-            down: row.down,
+        let changed = app.on_report(Report {
+            ticket: Ticket {
+                lane: Lane::Map,
+                generation: job.generation,
+            },
+            output: Output::MapRow {
+                row: r,
+                up: row.up,
+                down: row.down,
+            },
         });
         assert!(changed.1);
     }
@@ -138,11 +143,16 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     let fx = app.update(Action::Right);
     let next = map_job(&fx).expect("ζ changes the map").clone();
     assert!(next.generation > job.generation);
-    let stale = app.on_report(Report::MapRow {
-        generation: job.generation,
-        row: 0,
-        up: Vec::new(),
-        down: Vec::new(),
+    let stale = app.on_report(Report {
+        ticket: Ticket {
+            lane: Lane::Map,
+            generation: job.generation,
+        },
+        output: Output::MapRow {
+            row: 0,
+            up: Vec::new(),
+            down: Vec::new(),
+        },
     });
     assert!(!stale.1);
     // the range: a new map of the new range
@@ -330,7 +340,7 @@ fn the_worker_fills_the_map_in_the_order_asked_with_the_rows_of_the_core() {
         units: None,
     };
     let worker = Worker::spawn();
-    worker.submit_map(MapJob {
+    worker.submit(MapJob {
         generation: 7,
         map: map.clone(),
         order: order.clone(),
@@ -343,21 +353,34 @@ fn the_worker_fills_the_map_in_the_order_asked_with_the_rows_of_the_core() {
             .reports()
             .recv_timeout(std::time::Duration::from_secs(60))
         {
-            Ok(Report::MapRow {
-                generation: 7,
-                row,
-                up,
-                down,
+            Ok(Report {
+                ticket:
+                    Ticket {
+                        lane: Lane::Map,
+                        generation: 7,
+                    },
+                output: Output::MapRow { row, up, down },
             }) => {
                 // the second path: the core's own sweep of that row
                 assert_eq!(Some(up), map.solve(row, Direction::Up, &|| false));
                 assert_eq!(Some(down), map.solve(row, Direction::Down, &|| false));
                 rows.push(row);
             }
-            Ok(Report::MapDone { generation: 7, .. }) => done = true,
-            Ok(Report::MapBoundaries {
-                generation: 7,
-                result,
+            Ok(Report {
+                ticket:
+                    Ticket {
+                        lane: Lane::Map,
+                        generation: 7,
+                    },
+                output: Output::MapDone { .. },
+            }) => done = true,
+            Ok(Report {
+                ticket:
+                    Ticket {
+                        lane: Lane::Map,
+                        generation: 7,
+                    },
+                output: Output::MapBoundaries { result },
             }) => {
                 assert!(result.is_ok(), "{result:?}");
                 break;

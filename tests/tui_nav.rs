@@ -7,7 +7,7 @@ mod screen;
 use hypoid::tui::app::{App, Effect, Focus, MAX_PINS};
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Impact, Metric, ParamId};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use screen::{point, render, text};
@@ -28,10 +28,12 @@ fn solve(app: &mut App, scale: f64) {
         for k in 0..n {
             let i = if dir == Direction::Up { k } else { n - 1 - k };
             let omega = grid.omega(i);
-            app.on_report(Report::Point {
-                generation: app.generation,
-                curve: Curve::Main,
-                point: point(dir, k, omega, scale * omega, Impact::None),
+            app.on_report(Report {
+                ticket: app.ticket(Lane::Solve),
+                output: Output::Point {
+                    curve: Curve::Main,
+                    point: point(dir, k, omega, scale * omega, Impact::None),
+                },
             });
         }
     }

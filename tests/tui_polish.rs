@@ -10,7 +10,7 @@ use hypoid::tui::app::{App, Continuation, Orbits, TraceState};
 use hypoid::tui::keys::Action;
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::{SERIES, Theme};
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
 use hypoid_core::{Direction, Impact, ParamId};
 use ratatui::buffer::Buffer;
 use ratatui::style::Color;
@@ -36,18 +36,22 @@ fn fill(app: &mut App, curve: Curve, f: impl Fn(f64) -> f64) {
         for k in 0..n {
             let i = if dir == Direction::Up { k } else { n - 1 - k };
             let w = grid.omega(i);
-            app.on_report(Report::Point {
-                generation: app.generation,
-                curve,
-                point: point(dir, k, w, f(w), Impact::None),
+            app.on_report(Report {
+                ticket: app.ticket(Lane::Solve),
+                output: Output::Point {
+                    curve,
+                    point: point(dir, k, w, f(w), Impact::None),
+                },
             });
         }
-        app.on_report(Report::Finished {
-            generation: app.generation,
-            curve,
-            direction: dir,
-            points: n,
-            elapsed_ms: 1,
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Finished {
+                curve,
+                direction: dir,
+                points: n,
+                elapsed_ms: 1,
+            },
         });
     }
 }
@@ -171,15 +175,19 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
     app.update(Action::Orbits);
     assert!(status(&app, 200, 60).contains("orbits"));
     assert!(app.is_busy());
-    let (_, changed) = app.on_report(Report::Continuation {
-        generation: app.generation,
-        result: Ok(Vec::new()),
-        elapsed_ms: 5,
+    let (_, changed) = app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Continuation {
+            result: Ok(Vec::new()),
+            elapsed_ms: 5,
+        },
     });
     assert!(changed && !status(&app, 200, 60).contains("branches"));
-    app.on_report(Report::Strobe {
-        generation: app.generation,
-        result: Ok(Vec::new()),
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Strobe {
+            result: Ok(Vec::new()),
+        },
     });
     assert!(!matches!(app.orbits, Orbits::Pending) && !app.is_busy());
     app.update(Action::Orbits);
@@ -189,20 +197,30 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
     }
     app.update(Action::Map);
     let v = app.map_view.as_ref().unwrap();
-    let (n, generation) = (v.rows.len(), v.generation);
+    let (n, generation) = (v.rows.len(), app.ticket(Lane::Map).generation);
     for (w, h) in SIZES {
         let s = status(&app, w, h);
         assert!(s.contains(&format!("map rows 0/{n}…")), "{w}×{h}: {s}");
     }
-    app.on_report(Report::MapDone {
-        generation,
-        coarse_ms: 1,
-        done_ms: 2,
+    app.on_report(Report {
+        ticket: Ticket {
+            lane: Lane::Map,
+            generation,
+        },
+        output: Output::MapDone {
+            coarse_ms: 1,
+            done_ms: 2,
+        },
     });
     assert!(status(&app, 120, 40).contains("fold/PD/grazing curves 0s…"));
-    app.on_report(Report::MapBoundaries {
-        generation,
-        result: Ok(Vec::new()),
+    app.on_report(Report {
+        ticket: Ticket {
+            lane: Lane::Map,
+            generation,
+        },
+        output: Output::MapBoundaries {
+            result: Ok(Vec::new()),
+        },
     });
     assert!(!status(&app, 120, 40).contains("curves"));
     assert!(app.background().is_empty());

@@ -6,7 +6,7 @@ mod screen;
 use hypoid::tui::app::App;
 use hypoid::tui::keys::BINDINGS;
 use hypoid::tui::theme::Theme;
-use hypoid::worker::Report;
+use hypoid::worker::{Lane, Output, Report, Ticket};
 use hypoid_core::Direction;
 use ratatui::style::{Color, Modifier};
 use screen::{render, solved_app, text};
@@ -181,10 +181,12 @@ fn continued_branches_are_drawn_with_their_events() {
         &|| false,
     );
     assert!(!branches.is_empty());
-    let (_, changed) = app.on_report(Report::Continuation {
-        generation: app.generation,
-        result: Ok(branches),
-        elapsed_ms: 80,
+    let (_, changed) = app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Continuation {
+            result: Ok(branches),
+            elapsed_ms: 80,
+        },
     });
     assert!(changed);
     let screen = text(&render(&app, &Theme::color(), 120, 40));
@@ -217,12 +219,14 @@ fn the_orbit_diagram_replaces_the_response_chart() {
         "{screen}"
     );
     let omega = app.cursor_omega();
-    app.on_report(Report::Strobe {
-        generation: app.generation,
-        result: Ok(vec![
-            (Direction::Up, omega, vec![1.5, 2.5]),
-            (Direction::Down, omega, vec![1.5]),
-        ]),
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Strobe {
+            result: Ok(vec![
+                (Direction::Up, omega, vec![1.5, 2.5]),
+                (Direction::Down, omega, vec![1.5]),
+            ]),
+        },
     });
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     assert!(screen.contains("p(kT) vs ω: orbit diagram"), "{screen}");

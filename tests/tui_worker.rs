@@ -1,7 +1,7 @@
 //! The background solver: generations, cancellation, order, panics, traces.
 
 use crossbeam_channel::RecvTimeoutError;
-use hypoid::worker::{Curve, Report, SweepJob, TraceJob, Worker};
+use hypoid::worker::{Curve, Lane, Output, Report, SweepJob, Ticket, TraceJob, Worker};
 use hypoid_core::Params;
 use hypoid_core::{Direction, Grid, SweepSettings};
 use std::collections::HashMap;
@@ -36,7 +36,22 @@ fn until_done(worker: &Worker, generation: u64) -> Vec<Report> {
             Err(RecvTimeoutError::Timeout) => panic!("no end of generation {generation}"),
             Err(e) => panic!("{e}"),
         };
-        if let Report::Finished { generation: g, .. } | Report::Failed { generation: g, .. } = &r
+        if let Report {
+            ticket:
+                Ticket {
+                    lane: Lane::Solve,
+                    generation: g,
+                },
+            output: Output::Finished { .. },
+        }
+        | Report {
+            ticket:
+                Ticket {
+                    lane: Lane::Solve,
+                    generation: g,
+                },
+            output: Output::Failed { .. },
+        } = &r
             && *g == generation
         {
             ended += 1;
@@ -53,8 +68,13 @@ fn points_arrive_in_sweep_order_for_each_direction() {
     let reports = until_done(&worker, 1);
     let mut seen: HashMap<Direction, Vec<(usize, f64)>> = HashMap::new();
     for r in &reports {
-        if let Report::Point {
-            generation, point, ..
+        if let Report {
+            ticket:
+                Ticket {
+                    lane: Lane::Solve,
+                    generation,
+                },
+            output: Output::Point { point, .. },
         } = r
         {
             assert_eq!(*generation, 1);
@@ -75,7 +95,10 @@ fn points_arrive_in_sweep_order_for_each_direction() {
     let finished: Vec<_> = reports
         .iter()
         .filter_map(|r| match r {
-            Report::Finished { points, .. } => Some(*points),
+            Report {
+                output: Output::Finished { points, .. },
+                ..
+            } => Some(*points),
             _ => None,
         })
         .collect();
@@ -103,7 +126,15 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
     worker.submit(job(1, settings(0.2, 2.0, 0.0005), Params::default()));
     let mut old_points = 0;
     while old_points < 4 {
-        if let Report::Point { generation: 1, .. } = worker.reports().recv().unwrap() {
+        if let Report {
+            ticket:
+                Ticket {
+                    lane: Lane::Solve,
+                    generation: 1,
+                },
+            output: Output::Point { .. },
+        } = worker.reports().recv().unwrap()
+        {
             old_points += 1;
         }
     }
@@ -114,14 +145,32 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
     let late = late.load(Ordering::SeqCst);
     assert!(late <= 2, "{late} points of the old job after the switch");
     assert!(
-        !reports
-            .iter()
-            .any(|r| matches!(r, Report::Finished { generation: 1, .. })),
+        !reports.iter().any(|r| matches!(
+            r,
+            Report {
+                ticket: Ticket {
+                    lane: Lane::Solve,
+                    generation: 1
+                },
+                output: Output::Finished { .. }
+            }
+        )),
         "the old job ran to its end"
     );
     let new_points = reports
         .iter()
-        .filter(|r| matches!(r, Report::Point { generation: 2, .. }))
+        .filter(|r| {
+            matches!(
+                r,
+                Report {
+                    ticket: Ticket {
+                        lane: Lane::Solve,
+                        generation: 2
+                    },
+                    output: Output::Point { .. }
+                }
+            )
+        })
         .count();
     assert_eq!(new_points, 6);
 }
@@ -143,7 +192,10 @@ fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
     let failures: Vec<_> = reports
         .iter()
         .filter_map(|r| match r {
-            Report::Failed { message, .. } => Some(message.clone()),
+            Report {
+                output: Output::Failed { message, .. },
+                ..
+            } => Some(message.clone()),
             _ => None,
         })
         .collect();
@@ -157,7 +209,16 @@ fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
     assert_eq!(
         reports
             .iter()
-            .filter(|r| matches!(r, Report::Finished { generation: 3, .. }))
+            .filter(|r| matches!(
+                r,
+                Report {
+                    ticket: Ticket {
+                        lane: Lane::Solve,
+                        generation: 3
+                    },
+                    output: Output::Finished { .. }
+                }
+            ))
             .count(),
         2
     );
@@ -172,11 +233,14 @@ fn a_trace_starts_on_the_branch_of_the_chosen_point() {
     let point = reports
         .iter()
         .find_map(|r| match r {
-            Report::Point { point, .. } if point.direction == Direction::Down => Some(*point),
+            Report {
+                output: Output::Point { point, .. },
+                ..
+            } if point.direction == Direction::Down => Some(*point),
             _ => None,
         })
         .unwrap();
-    worker.submit_trace(TraceJob {
+    worker.submit(TraceJob {
         generation: 7,
         params: Params::default(),
         settings: s,
@@ -191,11 +255,18 @@ fn a_trace_starts_on_the_branch_of_the_chosen_point() {
         .recv_timeout(Duration::from_secs(30))
         .unwrap();
     match r {
-        Report::Trace {
-            generation: 7,
-            direction: Direction::Down,
-            result: Ok(tr),
-            ..
+        Report {
+            ticket:
+                Ticket {
+                    lane: Lane::Trace,
+                    generation: 7,
+                },
+            output:
+                Output::Trace {
+                    direction: Direction::Down,
+                    result: Ok(tr),
+                    ..
+                },
         } => {
             assert!(tr.t.len() >= 150, "{}", tr.t.len());
             let p_min = tr.p.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -232,18 +303,28 @@ fn a_newer_trace_stops_a_running_one_mid_run() {
         per_period: 4,
     };
     // minutes of work if it ran to the end
-    worker.submit_trace(trace(1, 50_000_000));
+    worker.submit(trace(1, 50_000_000));
     std::thread::sleep(Duration::from_millis(50));
-    worker.submit_trace(trace(2, 2));
+    worker.submit(trace(2, 2));
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
         let left = deadline.saturating_duration_since(Instant::now());
         match worker.reports().recv_timeout(left) {
-            Ok(Report::Trace { generation: 1, .. }) => panic!("the stale trace reported"),
-            Ok(Report::Trace {
-                generation: 2,
-                result,
-                ..
+            Ok(Report {
+                ticket:
+                    Ticket {
+                        lane: Lane::Trace,
+                        generation: 1,
+                    },
+                output: Output::Trace { .. },
+            }) => panic!("the stale trace reported"),
+            Ok(Report {
+                ticket:
+                    Ticket {
+                        lane: Lane::Trace,
+                        generation: 2,
+                    },
+                output: Output::Trace { result, .. },
             }) => {
                 // 4 samples a period over 2 periods, both ends included
                 assert_eq!(result.unwrap().t.len(), 2 * 4 + 1);

@@ -8,7 +8,7 @@ use crate::tui::keys::Action;
 use crate::tui::term::Caps;
 use crate::tui::theme::Theme;
 use crate::tui::ui;
-use crate::worker::{Curve, Report};
+use crate::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Status};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -21,11 +21,13 @@ fn solved(preset: &str) -> Result<App, String> {
     let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
     let (up, down) = hypoid_core::collect_both(&p, &s);
     for point in up.into_iter().chain(down) {
-        let generation = app.generation;
-        app.on_report(Report::Point {
-            generation,
-            curve: Curve::Main,
-            point,
+        let ticket = app.ticket(Lane::Solve);
+        app.on_report(Report {
+            ticket,
+            output: Output::Point {
+                curve: Curve::Main,
+                point,
+            },
         });
     }
     let at = app.cursor_omega();
@@ -102,11 +104,13 @@ pub fn run(
             let (p, s) = (a.setup.params.ltv_counterpart(), a.setup.settings.clone());
             let (up, down) = hypoid_core::collect_both(&p, &s);
             for point in up.into_iter().chain(down) {
-                let generation = a.generation;
-                a.on_report(Report::Point {
-                    generation,
-                    curve: Curve::Ltv,
-                    point,
+                let ticket = a.ticket(Lane::Solve);
+                a.on_report(Report {
+                    ticket,
+                    output: Output::Point {
+                        curve: Curve::Ltv,
+                        point,
+                    },
                 });
             }
         },

@@ -131,7 +131,7 @@ pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
 /// With `branches`, every job also asks for the continued branches, as the
 /// explorer does while `C` shows them, and their arrival is timed too.
 fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> Result<()> {
-    use crate::worker::{ContinuationJob, Curve, Report, SweepJob, Worker};
+    use crate::worker::{ContinuationJob, Curve, Output, Report, SweepJob, Worker};
     let worker = Worker::spawn();
     let (mut first, mut whole, mut continued) = (Vec::new(), Vec::new(), Vec::new());
     let n = s.grid.len();
@@ -145,7 +145,7 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> R
             curves: vec![(Curve::Main, p.clone())],
         });
         if branches {
-            worker.submit_continuation(ContinuationJob {
+            worker.submit(ContinuationJob {
                 generation: g,
                 params: p,
                 settings: s.clone(),
@@ -154,15 +154,24 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> R
         let (mut got_first, mut finished, mut got_branches) = (None, 0, !branches);
         while finished < 2 || !got_branches {
             match worker.reports().recv() {
-                Ok(Report::Continuation { generation, .. }) if generation == g => {
+                Ok(Report { ticket, output }) if ticket.generation != g => drop(output),
+                Ok(Report {
+                    output: Output::Continuation { .. },
+                    ..
+                }) => {
                     got_branches = true;
                     continued.push(t0.elapsed().as_secs_f64() * 1e3);
                 }
-                Ok(Report::Point { generation, .. }) if generation == g => {
+                Ok(Report {
+                    output: Output::Point { .. },
+                    ..
+                }) => {
                     got_first.get_or_insert(t0.elapsed());
                 }
-                Ok(Report::Finished { generation, .. }) if generation == g => finished += 1,
-                Ok(Report::Failed { generation, .. }) if generation == g => finished += 1,
+                Ok(Report {
+                    output: Output::Finished { .. } | Output::Failed { .. },
+                    ..
+                }) => finished += 1,
                 Ok(_) => {}
                 Err(_) => return Ok(()),
             }
@@ -196,7 +205,7 @@ fn map_latency(preset: &str, repeat: u32) -> Result<()> {
     use crate::tui::app::App;
     use crate::tui::keys::Action;
     use crate::tui::rows::Row;
-    use crate::worker::{Report, Worker};
+    use crate::worker::{Lane, Output, Report, Worker};
     let Ok(mut app) = App::load(preset) else {
         return Ok(());
     };
@@ -221,19 +230,28 @@ fn map_latency(preset: &str, repeat: u32) -> Result<()> {
         let effects = app.update(key);
         let t0 = Instant::now();
         crate::tui::dispatch(&worker, effects);
-        let g = app.map_generation;
+        let g = app.ticket(Lane::Map);
         let want = crate::tui::app::fill_order(crate::tui::rows::MAP_ROWS).1;
         let mut rows = 0;
         loop {
             match worker.reports().recv() {
-                Ok(Report::MapRow { generation, .. }) if generation == g => {
+                Ok(Report {
+                    ticket,
+                    output: Output::MapRow { .. },
+                }) if ticket == g => {
                     rows += 1;
                     if rows == want {
                         coarse.push(ms(t0));
                     }
                 }
-                Ok(Report::MapDone { generation, .. }) if generation == g => whole.push(ms(t0)),
-                Ok(Report::MapBoundaries { generation, .. }) if generation == g => {
+                Ok(Report {
+                    ticket,
+                    output: Output::MapDone { .. },
+                }) if ticket == g => whole.push(ms(t0)),
+                Ok(Report {
+                    ticket,
+                    output: Output::MapBoundaries { .. },
+                }) if ticket == g => {
                     curves.push(ms(t0));
                     break;
                 }

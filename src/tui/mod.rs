@@ -140,13 +140,7 @@ fn spawn_input() -> Receiver<io::Result<Event>> {
 
 pub fn dispatch(worker: &Worker, effects: Vec<Effect>) {
     for e in effects {
-        match e {
-            Effect::Sweep(job) => worker.submit(job),
-            Effect::Trace(job) => worker.submit_trace(job),
-            Effect::Continuation(job) => worker.submit_continuation(job),
-            Effect::Strobe(job) => worker.submit_strobe(job),
-            Effect::Map(job) => worker.submit_map(job),
-        }
+        worker.dispatch(e);
     }
 }
 

@@ -1,14 +1,36 @@
 //! The explorer's map job: its rows over the cores (the pool of
 //! `hypoid map`), the coarse pass first, then the boundary curves.
 
-use super::{MapJob, Report, caught, panic_message};
-use crossbeam_channel::Sender;
+use super::{Env, Job, Lane, Output, Sink, caught, panic_message};
 use hypoid_core::{ContinuationSettings, Event, boundaries};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
-pub fn run(g: u64, job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sender<Report>) {
+/// The explorer's map: rows solved in `order`, the first `coarse` of them
+/// the coarse pass, then the boundary curves over the map's y range.
+#[derive(Clone, Debug)]
+pub struct MapJob {
+    pub generation: u64,
+    pub map: hypoid_core::map::Map,
+    pub order: Vec<usize>,
+    pub coarse: usize,
+}
+
+impl Job for MapJob {
+    const LANE: Lane = Lane::Map;
+    const THREADS: &'static [&'static str] = &["map"];
+
+    fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    fn run(self, _: usize, env: &Env<'_>) {
+        run(self, env.stale, &env.out);
+    }
+}
+
+fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
     let started = Instant::now();
     let ms = || started.elapsed().as_millis() as u64;
     let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
@@ -27,12 +49,7 @@ pub fn run(g: u64, job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sender<
                 if solved == job.coarse {
                     coarse_ms = ms();
                 }
-                let _ = out.send(Report::MapRow {
-                    generation: g,
-                    row,
-                    up,
-                    down,
-                });
+                out.send(Output::MapRow { row, up, down });
                 ControlFlow::Continue(())
             },
         )
@@ -41,14 +58,12 @@ pub fn run(g: u64, job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sender<
         return;
     }
     if let Err(payload) = run {
-        let _ = out.send(Report::MapBoundaries {
-            generation: g,
+        out.send(Output::MapBoundaries {
             result: Err(format!("map panicked: {}", panic_message(&*payload))),
         });
         return;
     }
-    let _ = out.send(Report::MapDone {
-        generation: g,
+    out.send(Output::MapDone {
         coarse_ms,
         done_ms: ms(),
     });
@@ -67,8 +82,5 @@ pub fn run(g: u64, job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sender<
     }) else {
         return;
     };
-    let _ = out.send(Report::MapBoundaries {
-        generation: g,
-        result,
-    });
+    out.send(Output::MapBoundaries { result });
 }

@@ -6,7 +6,7 @@ use super::common::template;
 use hypoid::tui::app::{App, TraceState};
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::Trace;
 use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use ratatui::Terminal;
@@ -63,18 +63,22 @@ pub fn solved_app() -> App {
                 _ => Impact::None,
             };
             let bump = if dir == Direction::Down { 0.3 } else { 0.0 };
-            app.on_report(Report::Point {
-                generation: app.generation,
-                curve: Curve::Main,
-                point: point(dir, k, w, peak + bump, impact),
+            app.on_report(Report {
+                ticket: app.ticket(Lane::Solve),
+                output: Output::Point {
+                    curve: Curve::Main,
+                    point: point(dir, k, w, peak + bump, impact),
+                },
             });
         }
-        app.on_report(Report::Finished {
-            generation: app.generation,
-            curve: Curve::Main,
-            direction: dir,
-            points: n,
-            elapsed_ms: 123,
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Finished {
+                curve: Curve::Main,
+                direction: dir,
+                points: n,
+                elapsed_ms: 123,
+            },
         });
     }
     let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();

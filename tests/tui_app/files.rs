@@ -13,10 +13,12 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Char('e'));
     assert!(app.message.as_ref().unwrap().error, "nothing to export yet");
-    app.on_report(Report::Point {
-        generation: app.generation,
-        curve: Curve::Main,
-        point: point(Direction::Up, 0, 0.2),
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Point {
+            curve: Curve::Main,
+            point: point(Direction::Up, 0, 0.2),
+        },
     });
     press(&mut app, KeyCode::Char('e'));
     // the name is proposed; Enter takes it
@@ -62,10 +64,12 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert!((saved.params.rk - 1.25).abs() < 1e-12);
     // again: the file exists, so it asks; n keeps the old one
     let before = std::fs::read_to_string(&csv).unwrap();
-    app.on_report(Report::Point {
-        generation: app.generation,
-        curve: Curve::Main,
-        point: point(Direction::Up, 1, 0.21),
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Point {
+            curve: Curve::Main,
+            point: point(Direction::Up, 1, 0.21),
+        },
     });
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Enter);

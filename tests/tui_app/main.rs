@@ -6,7 +6,7 @@ mod files;
 use common::template;
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
 use hypoid::tui::rows::Row;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid_core::{Metric, ParamId};
@@ -53,7 +53,7 @@ fn point(dir: Direction, index: usize, omega: f64) -> SweepPoint {
 #[test]
 fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generation() {
     let mut app = app();
-    let generation = app.generation;
+    let generation = app.ticket(Lane::Solve).generation;
     select(&mut app, Row::Param(ParamId::Rk));
     assert!(!app.is_modified());
     let effects = press(&mut app, KeyCode::Right);
@@ -64,10 +64,10 @@ fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generatio
     );
     assert!(Row::Param(ParamId::Rk).changed(&app.setup, &app.original));
     assert!(app.is_modified());
-    assert_eq!(app.generation, generation + 1);
+    assert_eq!(app.ticket(Lane::Solve).generation, generation + 1);
     match effects.as_slice() {
         [Effect::Sweep(job)] => {
-            assert_eq!(job.generation, app.generation);
+            assert_eq!(job.generation, app.ticket(Lane::Solve).generation);
             assert_eq!(job.curves.len(), 1);
             assert_eq!(job.curves[0].0, Curve::Main);
             assert!((job.curves[0].1.rk - 1.25).abs() < 1e-12);
@@ -84,7 +84,7 @@ fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generatio
 fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     let mut app = app();
     select(&mut app, Row::Param(ParamId::Rk));
-    let generation = app.generation;
+    let generation = app.ticket(Lane::Solve).generation;
     press(&mut app, KeyCode::Enter);
     // a letter is refused as it is typed
     typed(&mut app, "x");
@@ -95,7 +95,7 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     let effects = press(&mut app, KeyCode::Enter);
     assert!(effects.is_empty());
     assert_eq!(app.setup.params.rk, 1.24);
-    assert_eq!(app.generation, generation);
+    assert_eq!(app.ticket(Lane::Solve).generation, generation);
     let msg = app.message.clone().expect("an error message");
     assert!(msg.error && msg.text.contains("not a number"), "{msg:?}");
     // a number the model refuses: rk must be > 0
@@ -162,11 +162,11 @@ fn an_invalid_step_is_refused_and_the_old_value_stays() {
 #[test]
 fn the_plotted_metric_changes_without_a_new_sweep() {
     let mut app = app();
-    let generation = app.generation;
+    let generation = app.ticket(Lane::Solve).generation;
     select(&mut app, Row::Metric);
     let effects = press(&mut app, KeyCode::Right);
     assert!(effects.is_empty());
-    assert_eq!(app.generation, generation);
+    assert_eq!(app.ticket(Lane::Solve).generation, generation);
     assert_eq!(app.setup.metric, Metric::FMean);
 }
 
@@ -182,12 +182,12 @@ fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
     {
         press(&mut app, KeyCode::Char('j'));
     }
-    let generation = app.generation;
+    let generation = app.ticket(Lane::Solve).generation;
     let effects = press(&mut app, KeyCode::Enter);
     assert!(app.picker.is_none());
     assert_eq!(app.preset_name, "fig12d");
     assert!(app.show_ltv, "fig12d compares with LTV");
-    assert_eq!(app.generation, generation + 1);
+    assert_eq!(app.ticket(Lane::Solve).generation, generation + 1);
     match effects.as_slice() {
         [Effect::Sweep(job)] => {
             let curves: Vec<_> = job.curves.iter().map(|c| c.0).collect();
@@ -208,20 +208,27 @@ fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
 #[test]
 fn stale_points_are_dropped_and_current_ones_kept() {
     let mut app = app();
-    let old = app.generation;
+    let old = app.ticket(Lane::Solve).generation;
     select(&mut app, Row::Param(ParamId::Eta));
     press(&mut app, KeyCode::Right);
-    let (_, changed) = app.on_report(Report::Point {
-        generation: old,
-        curve: Curve::Main,
-        point: point(Direction::Up, 0, 0.2),
+    let (_, changed) = app.on_report(Report {
+        ticket: Ticket {
+            lane: Lane::Solve,
+            generation: old,
+        },
+        output: Output::Point {
+            curve: Curve::Main,
+            point: point(Direction::Up, 0, 0.2),
+        },
     });
     assert!(!changed);
     assert!(app.main.is_empty());
-    let (_, changed) = app.on_report(Report::Point {
-        generation: app.generation,
-        curve: Curve::Main,
-        point: point(Direction::Up, 0, 0.2),
+    let (_, changed) = app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Point {
+            curve: Curve::Main,
+            point: point(Direction::Up, 0, 0.2),
+        },
     });
     assert!(changed);
     assert_eq!(app.main.up.len(), 1);
@@ -238,10 +245,12 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
     // the point one to the right arrives: nothing to trace yet at the cursor
     for i in 0..=start + 1 {
         let w = app.setup.settings.grid.omega(i);
-        let (effects, _) = app.on_report(Report::Point {
-            generation: app.generation,
-            curve: Curve::Main,
-            point: point(Direction::Up, i, w),
+        let (effects, _) = app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Point {
+                curve: Curve::Main,
+                point: point(Direction::Up, i, w),
+            },
         });
         // the trace is asked for once, when the cursor's point arrives
         assert_eq!(effects.len(), usize::from(i == start), "i = {i}");
@@ -252,7 +261,7 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
         [Effect::Trace(job)] => {
             assert_eq!(job.omega, omega);
             assert_eq!(job.direction, Direction::Up);
-            assert_eq!(job.generation, app.trace_generation);
+            assert_eq!(job.generation, app.ticket(Lane::Trace).generation);
         }
         other => panic!("{other:?}"),
     }
@@ -286,11 +295,11 @@ fn a_parameter_the_model_ignores_changes_without_a_new_sweep() {
     assert_eq!(app.setup.params.model.name(), "backlash_only");
     select(&mut app, Row::Param(ParamId::Rk));
     assert!(Row::Param(ParamId::Rk).ignored(&app.setup));
-    let generation = app.generation;
+    let generation = app.ticket(Lane::Solve).generation;
     let effects = press(&mut app, KeyCode::Right);
     assert!((app.setup.params.rk - 1.25).abs() < 1e-12);
     assert!(effects.is_empty(), "{effects:?}");
-    assert_eq!(app.generation, generation);
+    assert_eq!(app.ticket(Lane::Solve).generation, generation);
     let msg = app.message.as_ref().unwrap();
     assert!(msg.text.contains("ignores"), "{}", msg.text);
     // a parameter it reads still re-solves
@@ -310,7 +319,7 @@ fn c_continues_every_branch_and_keeps_it_current() {
         [Effect::Continuation(job)] => job.clone(),
         other => panic!("expected a continuation job, got {other:?}"),
     };
-    assert_eq!(job.generation, app.generation);
+    assert_eq!(job.generation, app.ticket(Lane::Solve).generation);
     // a change re-sweeps and re-continues, in one generation
     select(&mut app, Row::Param(ParamId::Zeta));
     let effects = press(&mut app, KeyCode::Right);
@@ -319,16 +328,23 @@ fn c_continues_every_branch_and_keeps_it_current() {
         [Effect::Sweep(s), Effect::Continuation(c)] if s.generation == c.generation
     ));
     // an old result is dropped, the current one shown
-    let stale = Report::Continuation {
-        generation: job.generation,
-        result: Ok(vec![]),
-        elapsed_ms: 1,
+    let stale = Report {
+        ticket: Ticket {
+            lane: Lane::Solve,
+            generation: job.generation,
+        },
+        output: Output::Continuation {
+            result: Ok(vec![]),
+            elapsed_ms: 1,
+        },
     };
     assert!(!app.on_report(stale).1);
-    let fresh = Report::Continuation {
-        generation: app.generation,
-        result: Err("boom".into()),
-        elapsed_ms: 1,
+    let fresh = Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Continuation {
+            result: Err("boom".into()),
+            elapsed_ms: 1,
+        },
     };
     assert!(app.on_report(fresh).1);
     assert!(app.branches().is_empty());
@@ -345,24 +361,34 @@ fn o_shows_the_orbit_diagram_once_both_sweeps_are_done() {
         "nothing solved yet"
     );
     assert!(app.orbits_shown());
-    let g = app.generation;
+    let g = app.ticket(Lane::Solve).generation;
     let n = app.grid_len();
     let mut asked = Vec::new();
     for dir in [Direction::Up, Direction::Down] {
         for k in 0..n {
             let w = app.setup.settings.grid.omega(dir.grid_index(k, n).unwrap());
-            app.on_report(Report::Point {
-                generation: g,
-                curve: Curve::Main,
-                point: point(dir, k, w),
+            app.on_report(Report {
+                ticket: Ticket {
+                    lane: Lane::Solve,
+                    generation: g,
+                },
+                output: Output::Point {
+                    curve: Curve::Main,
+                    point: point(dir, k, w),
+                },
             });
         }
-        let (effects, _) = app.on_report(Report::Finished {
-            generation: g,
-            curve: Curve::Main,
-            direction: dir,
-            points: n,
-            elapsed_ms: 1,
+        let (effects, _) = app.on_report(Report {
+            ticket: Ticket {
+                lane: Lane::Solve,
+                generation: g,
+            },
+            output: Output::Finished {
+                curve: Curve::Main,
+                direction: dir,
+                points: n,
+                elapsed_ms: 1,
+            },
         });
         asked.push(effects);
     }
@@ -378,9 +404,14 @@ fn o_shows_the_orbit_diagram_once_both_sweeps_are_done() {
         other => panic!("expected the orbit diagram's job, got {other:?}"),
     }
     assert!(
-        app.on_report(Report::Strobe {
-            generation: g,
-            result: Ok(vec![(Direction::Up, 1.0, vec![2.0, 3.0])]),
+        app.on_report(Report {
+            ticket: Ticket {
+                lane: Lane::Solve,
+                generation: g
+            },
+            output: Output::Strobe {
+                result: Ok(vec![(Direction::Up, 1.0, vec![2.0, 3.0])])
+            }
         })
         .1
     );

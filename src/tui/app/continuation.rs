@@ -3,7 +3,7 @@
 //! every change while shown.
 
 use super::{App, Effect};
-use crate::worker::ContinuationJob;
+use crate::worker::{ContinuationJob, Lane};
 use hypoid_core::{Branch, EventAt};
 
 /// The overlay's state.
@@ -27,7 +27,7 @@ impl App {
         self.continuation = Continuation::Pending;
         self.began.branches = Some(std::time::Instant::now());
         Some(Effect::Continuation(ContinuationJob {
-            generation: self.generation,
+            generation: self.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
         }))
@@ -45,14 +45,13 @@ impl App {
         }
     }
 
-    /// A worker's result; `false` if it was stale or not asked for.
+    /// A worker's current result; `false` if it was not asked for.
     pub(super) fn on_continuation(
         &mut self,
-        generation: u64,
         result: Result<Vec<Branch>, String>,
         elapsed_ms: u64,
     ) -> bool {
-        if generation != self.generation || self.continuation == Continuation::Hidden {
+        if self.continuation == Continuation::Hidden {
             return false;
         }
         self.continuation = match result {

@@ -1,11 +1,12 @@
-//! The explorer's side of the worker: the jobs a change sends, and the
-//! reports that come back, dropped when they are of an older generation.
+//! The explorer's side of the worker: the jobs a change sends, the tickets
+//! they are issued with, and the reports that come back, dropped in one
+//! place when their ticket is not the newest of its lane.
 
 use super::{App, Effect, TraceState};
 use super::{TRACE_PERIODS, TRACE_SAMPLES};
 use crate::tui::sweeps::RunState;
 use crate::tui::sweeps::Sweeps;
-use crate::worker::{Curve, Report, SweepJob, TraceJob};
+use crate::worker::{Curve, Lane, Output, Report, SweepJob, Ticket, TraceJob};
 use hypoid_core::Status;
 use hypoid_core::names::Named;
 use std::time::Instant;
@@ -17,7 +18,7 @@ impl App {
     }
 
     pub(super) fn submit(&mut self, rerun_main: bool) -> Vec<Effect> {
-        self.generation += 1;
+        let generation = self.tickets.issue(Lane::Solve);
         let total = self.grid_len();
         let mut curves = Vec::new();
         let start = |app: &mut App, curve: Curve| {
@@ -39,7 +40,7 @@ impl App {
             self.progress.clear(Curve::Ltv);
         }
         let sweep = Effect::Sweep(SweepJob {
-            generation: self.generation,
+            generation,
             settings: self.setup.settings.clone(),
             curves,
         });
@@ -60,19 +61,18 @@ impl App {
     pub(super) fn request_trace(&mut self) -> Option<Effect> {
         let n = self.grid_len();
         let point = *self.main.at(self.branch, self.cursor, n)?;
-        let key = (self.generation, self.branch, self.cursor);
+        let key = (self.tickets.current(Lane::Solve), self.branch, self.cursor);
         if point.status != Status::Ok || self.trace_key == Some(key) {
             return None;
         }
         self.trace_key = Some(key);
-        self.trace_generation += 1;
         self.began.trace = Some(Instant::now());
         self.trace = TraceState::Pending {
             omega: point.omega,
             direction: self.branch,
         };
         Some(Effect::Trace(TraceJob {
-            generation: self.trace_generation,
+            generation: self.tickets.issue(Lane::Trace),
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             omega: point.omega,
@@ -84,93 +84,78 @@ impl App {
     }
 
     /// Takes a worker report; returns the follow-up jobs and whether the
-    /// screen changed (stale reports change nothing).
+    /// screen changed. A report whose ticket is not the newest of its lane
+    /// is stale: it changes nothing.
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
-        match report {
-            Report::MapRow {
-                generation,
-                row,
-                up,
-                down,
-            } => (
-                Vec::new(),
-                self.on_map_row(generation, row, super::MapRow { up, down }),
-            ),
-            Report::MapDone {
-                generation,
-                coarse_ms,
-                done_ms,
-            } => (Vec::new(), self.on_map_done(generation, coarse_ms, done_ms)),
-            Report::MapBoundaries { generation, result } => {
-                (Vec::new(), self.on_map_boundaries(generation, result))
-            }
-            Report::Strobe { generation, result } => {
-                (Vec::new(), self.on_strobe(generation, result))
-            }
-            Report::Continuation {
-                generation,
-                result,
-                elapsed_ms,
-            } => (
-                Vec::new(),
-                self.on_continuation(generation, result, elapsed_ms),
-            ),
-            Report::Point {
-                generation,
-                curve,
-                point,
-            } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
+        if !self.tickets.is_current(report.ticket) {
+            return (Vec::new(), false);
+        }
+        let changed = match report.output {
+            Output::MapRow { row, up, down } => self.on_map_row(row, super::MapRow { up, down }),
+            Output::MapDone { coarse_ms, done_ms } => self.on_map_done(coarse_ms, done_ms),
+            Output::MapBoundaries { result } => self.on_map_boundaries(result),
+            Output::Strobe { result } => self.on_strobe(result),
+            Output::Continuation { result, elapsed_ms } => self.on_continuation(result, elapsed_ms),
+            Output::Point { curve, point } => {
                 let dir = point.direction;
                 self.sweeps_mut(curve).get_mut(dir).push(point);
                 self.progress.get_mut(curve, dir).done += 1;
-                (self.request_trace().into_iter().collect(), true)
+                return (self.request_trace().into_iter().collect(), true);
             }
-            Report::Finished {
-                generation,
+            Output::Finished {
                 curve,
                 direction,
                 elapsed_ms,
                 ..
             } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
                 self.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
                 // the orbit diagram waits for both sweeps
-                (self.strobe_job().into_iter().collect(), true)
+                return (self.strobe_job().into_iter().collect(), true);
             }
-            Report::Failed {
-                generation,
+            Output::Failed {
                 curve,
                 direction,
                 message,
             } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
                 self.error(format!("{} sweep: {message}", direction.name()));
                 self.progress.get_mut(curve, direction).state = RunState::Failed(message);
-                (Vec::new(), true)
+                true
             }
-            Report::Trace {
-                generation,
-                direction,
-                result,
-                ..
+            Output::Trace {
+                direction, result, ..
             } => {
-                if generation != self.trace_generation {
-                    return (Vec::new(), false);
-                }
                 self.trace = match result {
                     Ok(trace) => TraceState::Ready { direction, trace },
                     Err(e) => TraceState::Failed(e),
                 };
-                (Vec::new(), true)
+                true
             }
+        };
+        (Vec::new(), changed)
+    }
+}
+
+/// The newest generation of each lane: a report is taken only while its
+/// ticket is one of these.
+#[derive(Clone, Debug, Default)]
+pub struct Tickets([u64; Lane::ALL.len()]);
+
+impl Tickets {
+    pub fn current(&self, lane: Lane) -> Ticket {
+        Ticket {
+            lane,
+            generation: self.0[lane.index()],
         }
+    }
+
+    /// A new generation of `lane`: everything issued before is stale.
+    pub fn issue(&mut self, lane: Lane) -> u64 {
+        self.0[lane.index()] += 1;
+        self.0[lane.index()]
+    }
+
+    pub fn is_current(&self, ticket: Ticket) -> bool {
+        self.current(ticket.lane) == ticket
     }
 }
 

@@ -7,7 +7,7 @@
 
 use super::{App, Effect};
 use crate::tui::rows::{self, MapRange, Row};
-use crate::worker::MapJob;
+use crate::worker::{Lane, MapJob};
 use hypoid_core::map::Map;
 use hypoid_core::{Boundary, Direction, Params, SweepPoint, SweepSettings};
 
@@ -34,7 +34,6 @@ pub struct MapView {
     /// What was solved: the setup with y left out (see [`key`]).
     pub map: Map,
     pub rows: Vec<Option<MapRow>>,
-    pub generation: u64,
     /// Milliseconds to the coarse pass and to the whole map.
     pub coarse_ms: Option<u64>,
     pub done_ms: Option<u64>,
@@ -125,20 +124,19 @@ impl App {
         if self.map_view.as_ref().is_some_and(|v| v.map == map) {
             return None;
         }
-        self.map_generation += 1;
+        let generation = self.tickets.issue(Lane::Map);
         self.began.map = Some(std::time::Instant::now());
         let n = map.y.len();
         let (order, coarse) = fill_order(n);
         self.map_view = Some(MapView {
             map: map.clone(),
             rows: vec![None; n],
-            generation: self.map_generation,
             coarse_ms: None,
             done_ms: None,
             boundaries: None,
         });
         Some(Effect::Map(MapJob {
-            generation: self.map_generation,
+            generation,
             map,
             order,
             coarse,
@@ -165,9 +163,11 @@ impl App {
         self.apply(Row::Param(param), next)
     }
 
-    pub(super) fn on_map_row(&mut self, generation: u64, row: usize, solved: MapRow) -> bool {
+    // (the view of a current ticket is the one it was issued with: a new
+    // view is a new ticket)
+    pub(super) fn on_map_row(&mut self, row: usize, solved: MapRow) -> bool {
         match self.map_view.as_mut() {
-            Some(v) if v.generation == generation && row < v.rows.len() => {
+            Some(v) if row < v.rows.len() => {
                 v.rows[row] = Some(solved);
                 true
             }
@@ -175,9 +175,9 @@ impl App {
         }
     }
 
-    pub(super) fn on_map_done(&mut self, generation: u64, coarse_ms: u64, done_ms: u64) -> bool {
+    pub(super) fn on_map_done(&mut self, coarse_ms: u64, done_ms: u64) -> bool {
         match self.map_view.as_mut() {
-            Some(v) if v.generation == generation => {
+            Some(v) => {
                 v.coarse_ms = Some(coarse_ms);
                 v.done_ms = Some(done_ms);
                 self.began.boundaries = Some(std::time::Instant::now());
@@ -187,13 +187,9 @@ impl App {
         }
     }
 
-    pub(super) fn on_map_boundaries(
-        &mut self,
-        generation: u64,
-        result: Result<Vec<Boundary>, String>,
-    ) -> bool {
+    pub(super) fn on_map_boundaries(&mut self, result: Result<Vec<Boundary>, String>) -> bool {
         match self.map_view.as_mut() {
-            Some(v) if v.generation == generation => {
+            Some(v) => {
                 v.boundaries = Some(result);
                 true
             }

@@ -2,7 +2,7 @@
 //! and writing the files the user asks for: no terminal, no threads. Input
 //! becomes an [`Action`], `update` changes the state and returns the
 //! [`Effect`]s (jobs) for the worker; worker reports come back through
-//! `on_report`, which drops everything from an older generation.
+//! `on_report`, which drops every report whose ticket is not the newest.
 
 mod continuation;
 mod editor;
@@ -28,12 +28,13 @@ use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
-use crate::worker::{ContinuationJob, Curve, MapJob, StrobeJob, SweepJob, TraceJob};
+pub use crate::worker::Effect;
+use crate::worker::{Curve, Lane, Ticket};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
-pub use jobs::{Began, Job};
+pub use jobs::{Began, Job, Tickets};
 pub use map::{MapRow, MapView, fill_order};
 pub use mouse::Hits;
 pub use orbits::Orbits;
@@ -47,16 +48,6 @@ pub use zoom::Window;
 /// Periods and samples per period of the trace panel.
 pub const TRACE_PERIODS: u32 = 4;
 pub const TRACE_SAMPLES: usize = 96;
-
-/// Work for the solver threads.
-#[derive(Clone, Debug)]
-pub enum Effect {
-    Sweep(SweepJob),
-    Trace(TraceJob),
-    Continuation(ContinuationJob),
-    Strobe(StrobeJob),
-    Map(MapJob),
-}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Focus {
@@ -102,7 +93,8 @@ pub struct App {
     pub si: bool,
     /// The help's page, when it needs more than one.
     pub help_page: usize,
-    pub generation: u64,
+    /// The newest generation of each of the worker's lanes.
+    tickets: Tickets,
     pub main: Sweeps,
     pub ltv: Sweeps,
     /// Named comparisons over the chart (`c`), at most [`MAX_PINS`].
@@ -125,11 +117,9 @@ pub struct App {
     pub orbits: Orbits,
     /// The map view's rows, while `setup.map` is set.
     pub map_view: Option<MapView>,
-    pub map_generation: u64,
     progress: Board,
     pub trace: TraceState,
-    pub trace_generation: u64,
-    trace_key: Option<(u64, Direction, usize)>,
+    trace_key: Option<(Ticket, Direction, usize)>,
     pub message: Option<Message>,
     /// Every message of the session, oldest first (the last 100).
     pub history: Vec<Message>,
@@ -170,6 +160,11 @@ impl App {
         } else {
             Mode::Normal
         }
+    }
+
+    /// The newest ticket of `lane`: its reports are the ones taken.
+    pub fn ticket(&self, lane: Lane) -> Ticket {
+        self.tickets.current(lane)
     }
 
     pub fn progress(&self, curve: Curve, dir: Direction) -> &Progress {

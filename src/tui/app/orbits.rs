@@ -4,7 +4,7 @@
 //! forks.
 
 use super::{App, Effect};
-use crate::worker::{Curve, Strobe, StrobeJob};
+use crate::worker::{Curve, Lane, Strobe, StrobeJob};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Orbits {
@@ -38,19 +38,16 @@ impl App {
         }
         self.began.orbits = Some(std::time::Instant::now());
         Some(Effect::Strobe(StrobeJob {
-            generation: self.generation,
+            generation: self.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             points: self.main.points(),
         }))
     }
 
-    pub(super) fn on_strobe(
-        &mut self,
-        generation: u64,
-        result: Result<Vec<Strobe>, String>,
-    ) -> bool {
-        if generation != self.generation || !self.orbits_shown() {
+    /// A worker's current result; `false` if it was not asked for.
+    pub(super) fn on_strobe(&mut self, result: Result<Vec<Strobe>, String>) -> bool {
+        if !self.orbits_shown() {
             return false;
         }
         self.orbits = match result {
