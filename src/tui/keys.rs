@@ -1,5 +1,5 @@
 //! The one key table: input handling, the help overlay and the status-line
-//! hints all read [`BINDINGS`] (through a [`Keymap`](super::keymap::Keymap),
+//! hints all read [`BINDINGS`] (through the `Keymap` of `tui::keymap`,
 //! which the config file may rebind), so they cannot drift apart.
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
