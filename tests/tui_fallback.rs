@@ -4,11 +4,12 @@
 
 mod common;
 mod screen;
-use hypoid::tui::app::App;
+use hypoid::tui::app::{App, Overlay};
+use hypoid::tui::keys::Action;
 use hypoid::tui::term::Caps;
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui::map::Class;
-use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
+use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Impact};
 use ratatui::style::Color;
 use screen::{point, render, solved_app, text};
@@ -26,7 +27,11 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
     let mut app = solved_app();
     for (w, h) in [(60, 18), (80, 24), (120, 40), (200, 60)] {
         for help in [false, true] {
-            app.help = help;
+            if help {
+                app.open(Overlay::Help { page: 0 });
+            } else {
+                app.update(Action::Close);
+            }
             let buf = render(&app, &ascii(), w, h);
             let bad: Vec<&str> = buf
                 .content
@@ -36,7 +41,7 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
                 .collect();
             assert!(bad.is_empty(), "{w}x{h}: {bad:?}\n{}", text(&buf));
         }
-        app.help = false;
+        app.update(Action::Close);
         let screen = text(&render(&app, &ascii(), w, h));
         // parameters by the names --set takes; angles in units of "pi"
         assert!(

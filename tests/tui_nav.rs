@@ -4,7 +4,8 @@
 
 mod common;
 mod screen;
-use hypoid::tui::app::{App, Effect, Focus, MAX_PINS};
+use hypoid::tui::app::{App, Effect, Focus, MAX_PINS, Overlay};
+use hypoid::tui::keys::Mode;
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
 use hypoid::worker::{Curve, Lane, Output, Report};
@@ -132,13 +133,13 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
 
     // P lists them; d removes the selected one
     key(&mut app, 'P');
-    assert!(app.show_pins);
+    assert_eq!(app.mode(), Mode::Pins);
     press(&mut app, KeyCode::Down);
     key(&mut app, 'd');
     let labels: Vec<&str> = app.pins.iter().map(|p| p.label.as_str()).collect();
     assert_eq!(labels, ["fig03", "fig03 rk 1→1.02", "fig03 rk 1→1.03"]);
     press(&mut app, KeyCode::Esc);
-    assert!(!app.show_pins);
+    assert_ne!(app.mode(), Mode::Pins);
 }
 
 #[test]
@@ -208,7 +209,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     app.out_dir = dir.clone();
     key(&mut app, 'p');
     let names = |app: &App| -> Vec<String> {
-        let p = app.picker.as_ref().unwrap();
+        let p = app.picker().unwrap();
         p.visible()
             .iter()
             .map(|&i| p.entries[i].name.clone())
@@ -229,7 +230,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
         ["fig12a", "fig12b", "fig12c", "fig12d", "fig12e", "fig12f"]
     );
     press(&mut app, KeyCode::Esc);
-    assert!(app.picker.is_some(), "Esc clears the filter first");
+    assert!(app.picker().is_some(), "Esc clears the filter first");
     assert!(names(&app).len() > 50);
     key(&mut app, '/');
     for c in "my study".chars() {
@@ -237,7 +238,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     }
     assert_eq!(names(&app), ["my-study"]);
     press(&mut app, KeyCode::Enter);
-    assert!(app.picker.is_none());
+    assert!(app.picker().is_none());
     assert_eq!(app.preset_name, "my-study");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -299,4 +300,25 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
     let before = app.cursor;
     app.on_mouse(&mouse(MouseEventKind::ScrollDown, mid, plot.y + 2));
     assert_eq!(app.cursor, before - 1);
+}
+
+#[test]
+fn one_overlay_at_a_time_and_the_mode_follows_it() {
+    let mut app = App::load("fig03").unwrap();
+    key(&mut app, '?');
+    assert_eq!(app.mode(), Mode::Help);
+    // the pin list's key means nothing over the help
+    key(&mut app, 'P');
+    assert_eq!(app.mode(), Mode::Help);
+    // opening another overlay replaces the help: closing it leaves none
+    app.open(Overlay::Pins { selected: 0 });
+    assert_eq!(app.mode(), Mode::Pins);
+    assert!(!matches!(app.overlay(), Some(Overlay::Help { .. })));
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(app.mode(), Mode::Normal);
+    assert!(app.overlay().is_none());
+    // a prompt closes by Esc too, and the editor is a mode, not an overlay
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.mode(), Mode::Edit);
+    assert!(app.overlay().is_none());
 }

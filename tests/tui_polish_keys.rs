@@ -107,7 +107,7 @@ fn the_picker_fits_long_names_and_cuts_long_titles_with_an_ellipsis() {
         .1
         .title;
     for (w, h) in SIZES {
-        app.picker.as_mut().unwrap().selected = 0;
+        app.picker_mut().unwrap().selected = 0;
         let screen = text(&render(&app, &Theme::color(), w, h));
         let line = screen.lines().find(|l| l.contains("automotive-heavy"));
         let Some(line) = line else { continue };
@@ -138,7 +138,7 @@ fn s_on_an_unchanged_preset_saves_it_under_its_own_name_and_title() {
     let mut app = App::load("fig03").unwrap();
     app.out_dir = dir.clone();
     app.update(Action::Save);
-    assert_eq!(app.prompt.as_ref().unwrap().text, "fig03.ron");
+    assert_eq!(app.prompt().unwrap().text, "fig03.ron");
     app.update(Action::Confirm);
     let saved = hypoid_core::Preset::load(dir.join("fig03.ron").to_str().unwrap())
         .unwrap()
@@ -149,7 +149,7 @@ fn s_on_an_unchanged_preset_saves_it_under_its_own_name_and_title() {
     // changed, it is the `-modified` one
     app.update(Action::Right);
     app.update(Action::Save);
-    assert_eq!(app.prompt.as_ref().unwrap().text, "fig03-modified.ron");
+    assert_eq!(app.prompt().unwrap().text, "fig03-modified.ron");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

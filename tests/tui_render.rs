@@ -3,10 +3,10 @@
 
 mod common;
 mod screen;
-use hypoid::tui::app::App;
-use hypoid::tui::keys::BINDINGS;
+use hypoid::tui::app::{App, Overlay};
+use hypoid::tui::keys::{Action, BINDINGS};
 use hypoid::tui::theme::Theme;
-use hypoid::worker::{Lane, Output, Report, Ticket};
+use hypoid::worker::{Lane, Output, Report};
 use hypoid_core::Direction;
 use ratatui::style::{Color, Modifier};
 use screen::{render, solved_app, text};
@@ -58,21 +58,21 @@ fn the_panels_and_a_chart_with_data_render_at_80x24_and_160x48() {
 #[test]
 fn the_help_overlay_lists_every_binding_of_the_key_table() {
     let mut app = solved_app();
-    app.help = true;
     for (w, h) in [(80, 24), (160, 48)] {
         // every page
-        app.help_page = 0;
+        let mut p = 1;
+        app.open(Overlay::Help { page: 0 });
         let mut screen = String::new();
         loop {
             let page = text(&render(&app, &Theme::color(), w, h));
-            let p = app.help_page + 1;
             let last = !page.contains("→ ← pages") || page.contains(&format!("page {p}/{p}"));
             assert!(p < 10, "the help's pages never end");
             screen += &page;
             if last {
                 break;
             }
-            app.help_page += 1;
+            app.update(Action::Right);
+            p += 1;
         }
         assert!(screen.contains("Help"), "{screen}");
         for b in BINDINGS {

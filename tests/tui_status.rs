@@ -3,7 +3,7 @@
 //! of a long text.
 
 use hypoid::tui::app::App;
-use hypoid::tui::keys::Action;
+use hypoid::tui::keys::{Action, Mode};
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
@@ -57,7 +57,7 @@ fn a_long_message_is_shown_whole_on_the_hint_line_and_m_lists_them_all() {
     assert!(a < b, "newest first:\n{overlay}");
     assert!(overlay.contains("Messages, newest first"));
     app.update(Action::Close);
-    assert!(!app.show_messages);
+    assert_eq!(app.mode(), Mode::Normal);
 }
 
 #[test]

@@ -22,7 +22,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     });
     press(&mut app, KeyCode::Char('e'));
     // the name is proposed; Enter takes it
-    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy-sweep.csv");
+    assert_eq!(app.prompt().unwrap().text, "table1-heavy-sweep.csv");
     press(&mut app, KeyCode::Enter);
     let csv = dir.join("table1-heavy-sweep.csv");
     assert!(
@@ -73,7 +73,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     });
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Enter);
-    assert!(app.prompt.as_ref().unwrap().replacing);
+    assert!(app.prompt().unwrap().replacing);
     assert!(app.message.as_ref().unwrap().text.contains("replace it?"));
     press(&mut app, KeyCode::Char('n'));
     assert_eq!(
@@ -87,7 +87,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     }
     typed(&mut app, "-2.csv");
     press(&mut app, KeyCode::Enter);
-    assert!(app.prompt.is_none());
+    assert!(app.prompt().is_none());
     let other = dir.join("table1-heavy-sweep-2.csv");
     assert_eq!(
         std::fs::read_to_string(&other)
@@ -106,7 +106,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Char('s'));
     press(&mut app, KeyCode::Esc);
     assert!(
-        app.prompt.is_none()
+        app.prompt().is_none()
             && app
                 .message
                 .as_ref()
@@ -128,7 +128,7 @@ fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
     let mut app = app();
     app.out_dir = dir.clone();
     press(&mut app, KeyCode::Char('s'));
-    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy.ron");
+    assert_eq!(app.prompt().unwrap().text, "table1-heavy.ron");
     press(&mut app, KeyCode::Enter);
     let msg = app.message.clone().unwrap();
     assert!(msg.error, "{}", msg.text);
@@ -137,19 +137,18 @@ fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
         format!("{} is a folder: give a file name", folder.display())
     );
     let pr = app
-        .prompt
-        .as_ref()
+        .prompt()
         .expect("the prompt stays open for another name");
     assert!(!pr.replacing);
     // y is a letter of the name now, not a yes: nothing replaces the folder
     press(&mut app, KeyCode::Char('y'));
     assert!(folder.is_dir());
-    assert_eq!(app.prompt.as_ref().unwrap().text, "table1-heavy.rony");
+    assert_eq!(app.prompt().unwrap().text, "table1-heavy.rony");
     // another name is written
     press(&mut app, KeyCode::Backspace);
     typed(&mut app, "2");
     press(&mut app, KeyCode::Enter);
-    assert!(app.prompt.is_none());
+    assert!(app.prompt().is_none());
     assert!(dir.join("table1-heavy.ron2").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -5,6 +5,7 @@ mod common;
 mod files;
 use common::template;
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
+use hypoid::tui::keys::Mode;
 use hypoid::tui::rows::Row;
 use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
 use hypoid_core::names::Named;
@@ -174,17 +175,15 @@ fn the_plotted_metric_changes_without_a_new_sweep() {
 fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
     let mut app = app();
     press(&mut app, KeyCode::Char('p'));
-    let picker = app.picker.as_ref().expect("picker open");
+    let picker = app.picker().expect("picker open");
     assert!(picker.entries.len() >= 49);
     assert!(picker.entries.iter().all(|e| e.title.is_ok()));
-    while app.picker.as_ref().unwrap().entries[app.picker.as_ref().unwrap().selected].name
-        != "fig12d"
-    {
+    while app.picker().unwrap().entries[app.picker().unwrap().selected].name != "fig12d" {
         press(&mut app, KeyCode::Char('j'));
     }
     let generation = app.ticket(Lane::Solve).generation;
     let effects = press(&mut app, KeyCode::Enter);
-    assert!(app.picker.is_none());
+    assert!(app.picker().is_none());
     assert_eq!(app.preset_name, "fig12d");
     assert!(app.show_ltv, "fig12d compares with LTV");
     assert_eq!(app.ticket(Lane::Solve).generation, generation + 1);
@@ -274,12 +273,12 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
 fn help_opens_and_closes_and_q_quits() {
     let mut app = app();
     press(&mut app, KeyCode::Char('?'));
-    assert!(app.help);
+    assert_eq!(app.mode(), Mode::Help);
     // keys other than the close keys do nothing while help is open
     press(&mut app, KeyCode::Right);
     assert!(!app.is_modified());
     press(&mut app, KeyCode::Esc);
-    assert!(!app.help);
+    assert_eq!(app.mode(), Mode::Normal);
     assert!(!app.quit);
     app.on_key(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));
     assert!(app.quit);

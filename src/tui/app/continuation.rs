@@ -25,9 +25,9 @@ impl App {
             return None;
         }
         self.continuation = Continuation::Pending;
-        self.began.branches = Some(std::time::Instant::now());
+        self.jobs.began.branches = Some(std::time::Instant::now());
         Some(Effect::Continuation(ContinuationJob {
-            generation: self.tickets.current(Lane::Solve).generation,
+            generation: self.jobs.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
         }))

@@ -4,11 +4,11 @@
 
 use super::{App, Effect, TraceState};
 use super::{TRACE_PERIODS, TRACE_SAMPLES};
-use crate::tui::sweeps::RunState;
 use crate::tui::sweeps::Sweeps;
+use crate::tui::sweeps::{Board, RunState};
 use crate::worker::{Curve, Lane, Output, Report, SweepJob, Ticket, TraceJob};
-use hypoid_core::Status;
 use hypoid_core::names::Named;
+use hypoid_core::{Direction, Status};
 use std::time::Instant;
 
 impl App {
@@ -18,26 +18,26 @@ impl App {
     }
 
     pub(super) fn submit(&mut self, rerun_main: bool) -> Vec<Effect> {
-        let generation = self.tickets.issue(Lane::Solve);
+        let generation = self.jobs.tickets.issue(Lane::Solve);
         let total = self.grid_len();
         let mut curves = Vec::new();
         let start = |app: &mut App, curve: Curve| {
             *app.sweeps_mut(curve) = Sweeps::default();
-            app.progress.start(curve, total);
+            app.jobs.progress.start(curve, total);
         };
         if rerun_main {
             start(self, Curve::Main);
             curves.push((Curve::Main, self.setup.params.clone()));
-            self.trace_key = None;
+            self.jobs.trace_key = None;
         }
         if self.show_ltv {
-            if rerun_main || !self.progress.complete(Curve::Ltv) {
+            if rerun_main || !self.jobs.progress.complete(Curve::Ltv) {
                 start(self, Curve::Ltv);
                 curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
             }
         } else {
             self.ltv = Sweeps::default();
-            self.progress.clear(Curve::Ltv);
+            self.jobs.progress.clear(Curve::Ltv);
         }
         let sweep = Effect::Sweep(SweepJob {
             generation,
@@ -61,18 +61,22 @@ impl App {
     pub(super) fn request_trace(&mut self) -> Option<Effect> {
         let n = self.grid_len();
         let point = *self.main.at(self.branch, self.cursor, n)?;
-        let key = (self.tickets.current(Lane::Solve), self.branch, self.cursor);
-        if point.status != Status::Ok || self.trace_key == Some(key) {
+        let key = (
+            self.jobs.tickets.current(Lane::Solve),
+            self.branch,
+            self.cursor,
+        );
+        if point.status != Status::Ok || self.jobs.trace_key == Some(key) {
             return None;
         }
-        self.trace_key = Some(key);
-        self.began.trace = Some(Instant::now());
+        self.jobs.trace_key = Some(key);
+        self.jobs.began.trace = Some(Instant::now());
         self.trace = TraceState::Pending {
             omega: point.omega,
             direction: self.branch,
         };
         Some(Effect::Trace(TraceJob {
-            generation: self.tickets.issue(Lane::Trace),
+            generation: self.jobs.tickets.issue(Lane::Trace),
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             omega: point.omega,
@@ -87,7 +91,7 @@ impl App {
     /// screen changed. A report whose ticket is not the newest of its lane
     /// is stale: it changes nothing.
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
-        if !self.tickets.is_current(report.ticket) {
+        if !self.jobs.tickets.is_current(report.ticket) {
             return (Vec::new(), false);
         }
         let changed = match report.output {
@@ -99,7 +103,7 @@ impl App {
             Output::Point { curve, point } => {
                 let dir = point.direction;
                 self.sweeps_mut(curve).get_mut(dir).push(point);
-                self.progress.get_mut(curve, dir).done += 1;
+                self.jobs.progress.get_mut(curve, dir).done += 1;
                 return (self.request_trace().into_iter().collect(), true);
             }
             Output::Finished {
@@ -108,7 +112,7 @@ impl App {
                 elapsed_ms,
                 ..
             } => {
-                self.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
+                self.jobs.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
                 // the orbit diagram waits for both sweeps
                 return (self.strobe_job().into_iter().collect(), true);
             }
@@ -118,7 +122,7 @@ impl App {
                 message,
             } => {
                 self.error(format!("{} sweep: {message}", direction.name()));
-                self.progress.get_mut(curve, direction).state = RunState::Failed(message);
+                self.jobs.progress.get_mut(curve, direction).state = RunState::Failed(message);
                 true
             }
             Output::Trace {
@@ -133,6 +137,17 @@ impl App {
         };
         (Vec::new(), changed)
     }
+}
+
+/// The explorer's bookkeeping of its jobs: the newest tickets, how far the
+/// sweeps are, when the others began, and which trace was asked for last.
+#[derive(Debug, Default)]
+pub(super) struct Jobs {
+    pub tickets: Tickets,
+    pub progress: Board,
+    pub began: Began,
+    /// (sweep ticket, branch, cursor) of the last trace asked for.
+    pub trace_key: Option<(Ticket, Direction, usize)>,
 }
 
 /// The newest generation of each lane: a report is taken only while its
@@ -191,15 +206,15 @@ impl App {
             jobs.push(Job {
                 what: "branches",
                 count: None,
-                secs: secs(self.began.branches),
+                secs: secs(self.jobs.began.branches),
             });
         }
         if self.orbits == super::Orbits::Pending {
-            let sweeps_done = self.progress.complete(Curve::Main);
+            let sweeps_done = self.jobs.progress.complete(Curve::Main);
             jobs.push(Job {
                 what: "orbits",
                 count: None,
-                secs: secs(self.began.orbits.filter(|_| sweeps_done)),
+                secs: secs(self.jobs.began.orbits.filter(|_| sweeps_done)),
             });
         }
         // (a map that failed has its boundaries, an error, and no end)
@@ -209,13 +224,13 @@ impl App {
                 jobs.push(Job {
                     what: "map rows",
                     count: Some((solved, v.rows.len())),
-                    secs: secs(self.began.map),
+                    secs: secs(self.jobs.began.map),
                 });
             } else {
                 jobs.push(Job {
                     what: "fold/PD/grazing curves",
                     count: None,
-                    secs: secs(self.began.boundaries),
+                    secs: secs(self.jobs.began.boundaries),
                 });
             }
         }
@@ -223,7 +238,7 @@ impl App {
             jobs.push(Job {
                 what: "trace",
                 count: None,
-                secs: secs(self.began.trace),
+                secs: secs(self.jobs.began.trace),
             });
         }
         jobs

@@ -43,17 +43,11 @@ impl App {
             cursor: 0,
             branch: Direction::Up,
             editor: None,
-            prompt: None,
-            picker: None,
-            help: false,
+            overlay: None,
             si: preset.gear.is_some(),
-            help_page: 0,
-            tickets: Default::default(),
             main: Sweeps::default(),
             ltv: Sweeps::default(),
             pins: Vec::new(),
-            show_pins: false,
-            pin_selected: 0,
             zoom: None,
             log_y: false,
             spectrum: None,
@@ -62,19 +56,16 @@ impl App {
             continuation: super::Continuation::Hidden,
             orbits: super::Orbits::Hidden,
             map_view: None,
-            progress: Default::default(),
             trace: TraceState::Empty,
-            trace_key: None,
             message: None,
             history: Vec::new(),
-            show_messages: false,
             quit: false,
             suspend: false,
             out_dir: PathBuf::from("."),
             marker: MarkerKind::Braille,
             keys: Default::default(),
             changes: Default::default(),
-            began: Default::default(),
+            jobs: Default::default(),
         };
         app.adopt(loaded.name, preset);
         app.warn(&loaded.warnings);
@@ -112,13 +103,13 @@ impl App {
     }
 
     pub(super) fn update_picker(&mut self, action: Action) -> Vec<Effect> {
-        let Some(p) = self.picker.as_mut() else {
+        let Some(p) = self.picker_mut() else {
             return Vec::new();
         };
         match p.update(action) {
             Picked::Stay => Vec::new(),
             Picked::Close => {
-                self.picker = None;
+                self.close_picker();
                 Vec::new()
             }
             Picked::Load(source) => self.load_preset(&source),
@@ -129,7 +120,7 @@ impl App {
     pub fn load_preset(&mut self, source: &str) -> Vec<Effect> {
         match Preset::load_with_warnings(source) {
             Ok(loaded) => {
-                self.picker = None;
+                self.close_picker();
                 self.adopt(loaded.name, loaded.preset);
                 self.info(format!("loaded {}", self.preset_name));
                 self.warn(&loaded.warnings);

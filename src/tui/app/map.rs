@@ -124,8 +124,8 @@ impl App {
         if self.map_view.as_ref().is_some_and(|v| v.map == map) {
             return None;
         }
-        let generation = self.tickets.issue(Lane::Map);
-        self.began.map = Some(std::time::Instant::now());
+        let generation = self.jobs.tickets.issue(Lane::Map);
+        self.jobs.began.map = Some(std::time::Instant::now());
         let n = map.y.len();
         let (order, coarse) = fill_order(n);
         self.map_view = Some(MapView {
@@ -180,7 +180,7 @@ impl App {
             Some(v) => {
                 v.coarse_ms = Some(coarse_ms);
                 v.done_ms = Some(done_ms);
-                self.began.boundaries = Some(std::time::Instant::now());
+                self.jobs.began.boundaries = Some(std::time::Instant::now());
                 true
             }
             _ => false,

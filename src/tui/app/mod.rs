@@ -15,6 +15,7 @@ mod mouse;
 mod nav;
 mod orbits;
 mod outputs;
+mod overlay;
 mod pins;
 mod prompt;
 mod undo;
@@ -34,10 +35,12 @@ pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Preset, Trace};
+use jobs::Jobs;
 pub use jobs::{Began, Job, Tickets};
 pub use map::{MapRow, MapView, fill_order};
 pub use mouse::Hits;
 pub use orbits::Orbits;
+pub use overlay::Overlay;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
@@ -85,23 +88,14 @@ pub struct App {
     /// Which sweep's branch the trace panel follows.
     pub branch: Direction,
     pub editor: Option<Editor>,
-    /// Asking for a file name (`s`, `e`, `f`).
-    pub prompt: Option<Prompt>,
-    pub picker: Option<Picker>,
-    pub help: bool,
+    /// What covers the chart, if anything.
+    overlay: Option<Overlay>,
     /// The chart in SI units (`u`, with a gear section).
     pub si: bool,
-    /// The help's page, when it needs more than one.
-    pub help_page: usize,
-    /// The newest generation of each of the worker's lanes.
-    tickets: Tickets,
     pub main: Sweeps,
     pub ltv: Sweeps,
     /// Named comparisons over the chart (`c`), at most [`MAX_PINS`].
     pub pins: Vec<Pin>,
-    /// The pin list is open (`P`), at this pin.
-    pub show_pins: bool,
-    pub pin_selected: usize,
     /// The chart's ω window (`+`, `-`, `<`, `>`), `None`: the whole grid.
     pub zoom: Option<Window>,
     /// The chart's y axis as log10 of the metric (`Y`).
@@ -117,14 +111,10 @@ pub struct App {
     pub orbits: Orbits,
     /// The map view's rows, while `setup.map` is set.
     pub map_view: Option<MapView>,
-    progress: Board,
     pub trace: TraceState,
-    trace_key: Option<(Ticket, Direction, usize)>,
     pub message: Option<Message>,
     /// Every message of the session, oldest first (the last 100).
     pub history: Vec<Message>,
-    /// The messages overlay is open.
-    pub show_messages: bool,
     pub quit: bool,
     /// Ctrl-Z was pressed: the event loop suspends the explorer.
     pub suspend: bool,
@@ -135,44 +125,22 @@ pub struct App {
     pub keys: Keymap,
     /// The parameter changes `z` undoes and `Z` redoes.
     pub changes: Changes,
-    /// When the background jobs the status line times began.
-    pub began: Began,
+    /// What was asked of the worker, and how far it is.
+    jobs: Jobs,
 }
 
 impl App {
-    pub fn mode(&self) -> Mode {
-        if self.help {
-            Mode::Help
-        } else if self.show_messages {
-            Mode::Messages
-        } else if self.show_pins {
-            Mode::Pins
-        } else if self.prompt.is_some() {
-            Mode::Prompt
-        } else if let Some(p) = &self.picker {
-            if p.filtering {
-                Mode::Filter
-            } else {
-                Mode::Picker
-            }
-        } else if self.editor.is_some() {
-            Mode::Edit
-        } else {
-            Mode::Normal
-        }
-    }
-
     /// The newest ticket of `lane`: its reports are the ones taken.
     pub fn ticket(&self, lane: Lane) -> Ticket {
-        self.tickets.current(lane)
+        self.jobs.tickets.current(lane)
     }
 
     pub fn progress(&self, curve: Curve, dir: Direction) -> &Progress {
-        self.progress.get(curve, dir)
+        self.jobs.progress.get(curve, dir)
     }
 
     pub fn board(&self) -> &Board {
-        &self.progress
+        &self.jobs.progress
     }
 
     pub fn sweeps(&self, curve: Curve) -> &Sweeps {
@@ -212,7 +180,7 @@ impl App {
     }
 
     pub fn is_solving(&self) -> bool {
-        self.progress.is_solving()
+        self.jobs.progress.is_solving()
     }
 
     pub fn on_key(&mut self, ev: &KeyEvent) -> Vec<Effect> {
@@ -254,19 +222,14 @@ impl App {
         }
         match self.mode() {
             Mode::Help => {
-                match action {
-                    Action::Close | Action::Help => self.help = false,
-                    Action::Right | Action::Down => self.help_page += 1,
-                    Action::Left | Action::Up => self.help_page = self.help_page.saturating_sub(1),
-                    _ => {}
-                }
+                self.update_help(action);
                 Vec::new()
             }
             Mode::Picker | Mode::Filter => self.update_picker(action),
             Mode::Prompt => self.update_prompt(action),
             Mode::Messages => {
                 if action == Action::Close {
-                    self.show_messages = false;
+                    self.overlay = None;
                 }
                 Vec::new()
             }
@@ -283,10 +246,7 @@ impl App {
         let n_rows = self.rows.len();
         match action {
             Action::Quit => self.quit = true,
-            Action::Help => {
-                self.help = true;
-                self.help_page = 0;
-            }
+            Action::Help => self.open(Overlay::Help { page: 0 }),
             Action::Up | Action::Down if self.focus == Focus::Chart && self.map_shown() => {
                 return self.move_map_cursor(if action == Action::Up { 1 } else { -1 });
             }
@@ -335,21 +295,18 @@ impl App {
             }
             Action::Picker => {
                 let dirs = [Path::new("presets"), self.out_dir.as_path()];
-                self.picker = Some(Picker::open(&dirs, &self.preset_name))
+                self.open(Overlay::Picker(Picker::open(&dirs, &self.preset_name)))
             }
             Action::Save => self.save(),
             Action::Export if self.map_shown() => self.export_map(),
             Action::Export => self.export(),
             Action::Pin => self.pin(),
-            Action::PinList => {
-                self.show_pins = true;
-                self.pin_selected = 0;
-            }
+            Action::PinList => self.open(Overlay::Pins { selected: 0 }),
             Action::Continuation => return self.toggle_continuation(),
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
             Action::Figure => self.figure(),
-            Action::Messages => self.show_messages = true,
+            Action::Messages => self.open(Overlay::Messages),
             Action::Units => match &self.setup.gear {
                 None => self.error("no gear section in this preset: the model's units only"),
                 Some(_) => {
@@ -383,7 +340,7 @@ impl App {
                 self.show_ltv = !self.show_ltv;
                 let on = if self.show_ltv { "shown" } else { "hidden" };
                 self.info(format!("LTV counterpart {on}"));
-                let rerun_main = !self.progress.complete(Curve::Main);
+                let rerun_main = !self.jobs.progress.complete(Curve::Main);
                 return self.submit(rerun_main);
             }
             Action::Close | Action::Confirm | Action::Backspace | Action::Type(_) => {}

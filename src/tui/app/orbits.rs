@@ -33,12 +33,12 @@ impl App {
 
     /// The job, once the main curve is complete and the diagram is shown.
     pub(super) fn strobe_job(&mut self) -> Option<Effect> {
-        if self.orbits != Orbits::Pending || !self.progress.complete(Curve::Main) {
+        if self.orbits != Orbits::Pending || !self.jobs.progress.complete(Curve::Main) {
             return None;
         }
-        self.began.orbits = Some(std::time::Instant::now());
+        self.jobs.began.orbits = Some(std::time::Instant::now());
         Some(Effect::Strobe(StrobeJob {
-            generation: self.tickets.current(Lane::Solve).generation,
+            generation: self.jobs.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             points: self.main.points(),

@@ -2,7 +2,7 @@
 //! and the parameters that differ from it), up to four at once; `P` lists
 //! them, where `d` removes one.
 
-use super::{App, Sweeps};
+use super::{App, Overlay, Sweeps};
 use crate::tui::keys::Action;
 use crate::tui::rows::Row;
 use hypoid_core::units::Scales;
@@ -83,14 +83,18 @@ impl App {
     /// Keys while the pin list is open.
     pub(super) fn update_pins(&mut self, action: Action) {
         let n = self.pins.len();
+        let Some(Overlay::Pins { selected }) = &mut self.overlay else {
+            return;
+        };
         match action {
-            Action::Close | Action::PinList => self.show_pins = false,
-            Action::Up if n > 0 => self.pin_selected = (self.pin_selected + n - 1) % n,
-            Action::Down if n > 0 => self.pin_selected = (self.pin_selected + 1) % n,
+            Action::Close | Action::PinList => self.overlay = None,
+            Action::Up if n > 0 => *selected = (*selected + n - 1) % n,
+            Action::Down if n > 0 => *selected = (*selected + 1) % n,
             Action::Remove if n > 0 => {
-                let i = self.pin_selected.min(n - 1);
+                let i = (*selected).min(n - 1);
+                // (at the same place, or the last one left)
+                *selected = i.min((n - 1).saturating_sub(1));
                 let gone = self.pins.remove(i);
-                self.pin_selected = i.min(self.pins.len().saturating_sub(1));
                 self.info(format!("removed pin {}: {}", i + 1, gone.label));
             }
             _ => {}

@@ -3,7 +3,7 @@
 //! bytes are made when the key is pressed, so what is written is what was
 //! on screen then.
 
-use super::{App, Effect};
+use super::{App, Effect, Overlay};
 use crate::tui::files;
 use crate::tui::keys::Action;
 use std::path::PathBuf;
@@ -29,12 +29,12 @@ impl App {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        self.prompt = Some(Prompt {
+        self.open(Overlay::Prompt(Prompt {
             text,
             replacing: false,
             bytes,
             done: done.into(),
-        });
+        }));
         self.info("Enter writes the file under this name, Esc cancels");
     }
 
@@ -48,12 +48,12 @@ impl App {
     }
 
     pub(super) fn update_prompt(&mut self, action: Action) -> Vec<Effect> {
-        let Some(pr) = self.prompt.as_mut() else {
+        let Some(pr) = self.prompt_mut() else {
             return Vec::new();
         };
         match (action, pr.replacing) {
             (Action::Close, _) => {
-                self.prompt = None;
+                self.take_prompt();
                 self.info("nothing written");
             }
             (Action::Type('y'), true) | (Action::Confirm, true) => self.write_prompted(),
@@ -79,7 +79,7 @@ impl App {
                     self.error(format!("{shown} is a folder: give a file name"));
                 } else if target.exists() {
                     let shown = self.target(&text).display().to_string();
-                    if let Some(pr) = self.prompt.as_mut() {
+                    if let Some(pr) = self.prompt_mut() {
                         pr.replacing = true;
                     }
                     self.error(format!("{shown} exists: replace it? y / n"));
@@ -93,7 +93,9 @@ impl App {
     }
 
     fn write_prompted(&mut self) {
-        let Some(pr) = self.prompt.take() else { return };
+        let Some(pr) = self.take_prompt() else {
+            return;
+        };
         match files::write(&self.target(pr.text.trim()), &pr.bytes) {
             Ok(path) => self.info(format!("{} {}", pr.done, path.display())),
             Err(e) => self.error(e),

@@ -1,7 +1,7 @@
 //! The help overlay: every binding of the key table, grouped by mode, in two
 //! columns the lines flow through, so that it fits an 80×24 terminal.
 
-use super::super::app::App;
+use super::super::app::{App, Overlay};
 use super::super::keymap::Bound;
 use super::super::keys::{Action, Mode};
 use super::super::theme::{Theme, impact_glyph};
@@ -101,7 +101,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // pages of two columns; the last page shown if asked beyond it
     let per_page = 2 * rows.max(1);
     let pages = lines.len().div_ceil(per_page).max(1);
-    let page = app.help_page.min(pages - 1);
+    let page = match app.overlay() {
+        Some(Overlay::Help { page }) => *page,
+        _ => 0,
+    };
+    let page = page.min(pages - 1);
     let mut lines: Vec<Line> = lines
         .into_iter()
         .skip(page * per_page)

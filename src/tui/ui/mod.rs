@@ -26,7 +26,7 @@ mod status;
 mod trace;
 mod view;
 
-use super::app::App;
+use super::app::{App, Overlay};
 use super::theme::Theme;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -61,20 +61,13 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         }
         trace::render(frame, trace_area, app, theme);
         status::render(frame, status_area, app, theme);
-        if app.picker.is_some() {
-            picker::render(frame, body, app, theme);
-        }
-        if app.help {
-            help::render(frame, body, app, theme);
-        }
-        if app.show_messages {
-            messages::render(frame, body, app, theme);
-        }
-        if app.show_pins {
-            pins::render(frame, body, app, theme);
-        }
-        if app.prompt.is_some() {
-            prompt::render(frame, body, app, theme);
+        match app.overlay() {
+            Some(Overlay::Picker(_)) => picker::render(frame, body, app, theme),
+            Some(Overlay::Help { .. }) => help::render(frame, body, app, theme),
+            Some(Overlay::Messages) => messages::render(frame, body, app, theme),
+            Some(Overlay::Pins { .. }) => pins::render(frame, body, app, theme),
+            Some(Overlay::Prompt(_)) => prompt::render(frame, body, app, theme),
+            None => {}
         }
     }
     if theme.mono {

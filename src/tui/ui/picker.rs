@@ -25,7 +25,7 @@ pub fn cut(text: &str, width: usize) -> String {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let Some(picker) = &app.picker else {
+    let Some(picker) = app.picker() else {
         return;
     };
     let rect = centered(area, area.width.saturating_sub(4).max(40), area.height);

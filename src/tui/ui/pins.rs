@@ -2,7 +2,7 @@
 //! (`d` removes the selected one); and how they show on the chart: their
 //! digits, their values at the cursor, where their legend goes.
 
-use super::super::app::{App, MAX_PINS};
+use super::super::app::{App, MAX_PINS, Overlay};
 use super::super::theme::Theme;
 use super::centered;
 use super::view::View;
@@ -51,7 +51,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let list = List::new(items)
         .block(block)
         .highlight_style(theme.selected);
-    let selected = (!app.pins.is_empty()).then_some(app.pin_selected);
+    let selected = match app.overlay() {
+        Some(Overlay::Pins { selected }) if !app.pins.is_empty() => Some(*selected),
+        _ => None,
+    };
     let mut state = ListState::default().with_selected(selected);
     frame.render_stateful_widget(list, rect, &mut state);
 }

@@ -9,7 +9,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let Some(p) = &app.prompt else { return };
+    let Some(p) = app.prompt() else { return };
     let w = area.width.saturating_sub(4).clamp(20, 90);
     let rect = Rect::new(
         area.x + (area.width.saturating_sub(w)) / 2,
