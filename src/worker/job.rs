@@ -16,14 +16,6 @@ pub enum Lane {
     Map,
 }
 
-impl Lane {
-    pub const ALL: [Lane; 3] = [Lane::Solve, Lane::Trace, Lane::Map];
-
-    pub fn index(self) -> usize {
-        self as usize
-    }
-}
-
 /// Who a report answers: the receiver keeps it only while this is the
 /// newest ticket of its lane.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

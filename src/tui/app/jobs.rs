@@ -153,20 +153,32 @@ pub(super) struct Jobs {
 /// The newest generation of each lane: a report is taken only while its
 /// ticket is one of these.
 #[derive(Clone, Debug, Default)]
-pub struct Tickets([u64; Lane::ALL.len()]);
+pub struct Tickets {
+    solve: u64,
+    trace: u64,
+    map: u64,
+}
 
 impl Tickets {
+    // (matches, not an index: the compiler names a new lane here)
     pub fn current(&self, lane: Lane) -> Ticket {
-        Ticket {
-            lane,
-            generation: self.0[lane.index()],
-        }
+        let generation = match lane {
+            Lane::Solve => self.solve,
+            Lane::Trace => self.trace,
+            Lane::Map => self.map,
+        };
+        Ticket { lane, generation }
     }
 
     /// A new generation of `lane`: everything issued before is stale.
     pub fn issue(&mut self, lane: Lane) -> u64 {
-        self.0[lane.index()] += 1;
-        self.0[lane.index()]
+        let g = match lane {
+            Lane::Solve => &mut self.solve,
+            Lane::Trace => &mut self.trace,
+            Lane::Map => &mut self.map,
+        };
+        *g += 1;
+        *g
     }
 
     pub fn is_current(&self, ticket: Ticket) -> bool {
