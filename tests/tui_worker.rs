@@ -1,9 +1,9 @@
 //! The background solver: generations, cancellation, order, panics, traces.
 
 use crossbeam_channel::RecvTimeoutError;
-use hypoid::worker::{Curve, Lane, Output, Report, SweepJob, Ticket, TraceJob, Worker};
+use hypoid::worker::{Curve, Failure, Lane, Output, Report, SweepJob, Ticket, TraceJob, Worker};
 use hypoid_core::Params;
-use hypoid_core::{Direction, Grid, SweepSettings};
+use hypoid_core::{Direction, Grid, Status, SweepSettings};
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -334,4 +334,22 @@ fn a_newer_trace_stops_a_running_one_mid_run() {
             Err(e) => panic!("the newer trace never came: {e}"),
         }
     }
+}
+
+#[test]
+fn a_failure_reads_as_the_message_the_explorer_shows() {
+    // the texts of the status line and the panels: "<job> panicked: <why>",
+    // "trace <status>" with the status as `--json` spells it (snake_case)
+    let panicked = Failure::Panicked {
+        what: "orbit diagram",
+        message: "index out of bounds".into(),
+    };
+    assert_eq!(
+        panicked.to_string(),
+        "orbit diagram panicked: index out of bounds"
+    );
+    assert_eq!(
+        Failure::Trace(Status::StepCollapse).to_string(),
+        "trace step_collapse"
+    );
 }

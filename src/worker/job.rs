@@ -4,6 +4,9 @@
 
 use super::{Output, Report, SolverFn};
 use crossbeam_channel::Sender;
+use hypoid_core::Status;
+use hypoid_core::names::Named;
+use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// Which generation counter a job is issued from. The branches and the
@@ -78,6 +81,26 @@ impl Env<'_> {
     }
 }
 
+/// Why a job found nothing: what the explorer shows in its place.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure {
+    /// The job panicked (caught: the thread lives on).
+    Panicked { what: &'static str, message: String },
+    /// The trace's integration ended with this status.
+    Trace(Status),
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Panicked { what, message } => write!(f, "{what} panicked: {message}"),
+            Failure::Trace(status) => write!(f, "trace {}", status.name()),
+        }
+    }
+}
+
+impl std::error::Error for Failure {}
+
 pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     payload
         .downcast_ref::<&str>()
@@ -89,13 +112,16 @@ pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 /// Runs `f` with its panic caught: `None` when a newer job made it stale
 /// (nothing is reported then), else its value or the panic's message.
 pub(crate) fn caught<T>(
-    what: &str,
+    what: &'static str,
     stale: &dyn Fn() -> bool,
     f: impl FnOnce() -> T,
-) -> Option<Result<T, String>> {
+) -> Option<Result<T, Failure>> {
     let run = catch_unwind(AssertUnwindSafe(f));
     if stale() {
         return None;
     }
-    Some(run.map_err(|payload| format!("{what} panicked: {}", panic_message(&*payload))))
+    Some(run.map_err(|payload| Failure::Panicked {
+        what,
+        message: panic_message(&*payload),
+    }))
 }

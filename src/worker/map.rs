@@ -1,7 +1,7 @@
 //! The explorer's map job: its rows over the cores (the pool of
 //! `hypoid map`), the coarse pass first, then the boundary curves.
 
-use super::{Env, Job, Lane, Output, Sink, caught, panic_message};
+use super::{Env, Failure, Job, Lane, Output, Sink, caught, panic_message};
 use hypoid_core::{ContinuationSettings, Event, boundaries};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -59,7 +59,10 @@ fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
     }
     if let Err(payload) = run {
         out.send(Output::MapBoundaries {
-            result: Err(format!("map panicked: {}", panic_message(&*payload))),
+            result: Err(Failure::Panicked {
+                what: "map",
+                message: panic_message(&*payload),
+            }),
         });
         return;
     }

@@ -19,7 +19,7 @@ mod sweep;
 mod trace;
 
 pub use continuation::ContinuationJob;
-pub use job::{Env, Job, Lane, Sink, Ticket};
+pub use job::{Env, Failure, Job, Lane, Sink, Ticket};
 pub(crate) use job::{caught, panic_message};
 pub use map::MapJob;
 pub use strobe::{STROBE_POINTS, Strobe, StrobeJob};
@@ -86,14 +86,14 @@ pub enum Output {
     Trace {
         omega: f64,
         direction: Direction,
-        result: Result<Trace, String>,
+        result: Result<Trace, Failure>,
     },
     Continuation {
-        result: Result<Vec<Branch>, String>,
+        result: Result<Vec<Branch>, Failure>,
         elapsed_ms: u64,
     },
     Strobe {
-        result: Result<Vec<Strobe>, String>,
+        result: Result<Vec<Strobe>, Failure>,
     },
     MapRow {
         row: usize,
@@ -105,7 +105,7 @@ pub enum Output {
         done_ms: u64,
     },
     MapBoundaries {
-        result: Result<Vec<Boundary>, String>,
+        result: Result<Vec<Boundary>, Failure>,
     },
 }
 

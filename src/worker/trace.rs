@@ -1,8 +1,7 @@
 //! The trace panel's job: a time history at one frequency, started from a
 //! chosen sweep's steady state.
 
-use super::{Env, Job, Lane, Output, caught};
-use hypoid_core::names::Named;
+use super::{Env, Failure, Job, Lane, Output, caught};
 use hypoid_core::{Direction, Params, State, SweepSettings, trace};
 
 /// A time history at one frequency, started on a chosen branch.
@@ -42,10 +41,7 @@ impl Job for TraceJob {
         }) else {
             return;
         };
-        let result = run.and_then(|r| {
-            r.map(|(_, tr)| tr)
-                .map_err(|status| format!("trace {}", status.name()))
-        });
+        let result = run.and_then(|r| r.map(|(_, tr)| tr).map_err(Failure::Trace));
         env.out.send(Output::Trace {
             omega: self.omega,
             direction: self.direction,

@@ -7,7 +7,7 @@ use common::template;
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
 use hypoid::tui::keys::Mode;
 use hypoid::tui::rows::Row;
-use hypoid::worker::{Curve, Lane, Output, Report, Ticket};
+use hypoid::worker::{Curve, Failure, Lane, Output, Report, Ticket};
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid_core::{Metric, ParamId};
@@ -341,7 +341,10 @@ fn c_continues_every_branch_and_keeps_it_current() {
     let fresh = Report {
         ticket: app.ticket(Lane::Solve),
         output: Output::Continuation {
-            result: Err("boom".into()),
+            result: Err(Failure::Panicked {
+                what: "continuation",
+                message: "boom".into(),
+            }),
             elapsed_ms: 1,
         },
     };

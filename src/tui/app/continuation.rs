@@ -3,7 +3,7 @@
 //! every change while shown.
 
 use super::{App, Effect};
-use crate::worker::{ContinuationJob, Lane};
+use crate::worker::{ContinuationJob, Failure, Lane};
 use hypoid_core::{Branch, EventAt};
 
 /// The overlay's state.
@@ -15,7 +15,7 @@ pub enum Continuation {
         branches: Vec<Branch>,
         elapsed_ms: u64,
     },
-    Failed(String),
+    Failed(Failure),
 }
 
 impl App {
@@ -48,7 +48,7 @@ impl App {
     /// A worker's current result; `false` if it was not asked for.
     pub(super) fn on_continuation(
         &mut self,
-        result: Result<Vec<Branch>, String>,
+        result: Result<Vec<Branch>, Failure>,
         elapsed_ms: u64,
     ) -> bool {
         if self.continuation == Continuation::Hidden {

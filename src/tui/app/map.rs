@@ -7,7 +7,7 @@
 
 use super::{App, Effect};
 use crate::tui::rows::{self, MapRange, Row};
-use crate::worker::{Lane, MapJob};
+use crate::worker::{Failure, Lane, MapJob};
 use hypoid_core::map::Map;
 use hypoid_core::{Boundary, Direction, Params, SweepPoint, SweepSettings};
 
@@ -37,7 +37,7 @@ pub struct MapView {
     /// Milliseconds to the coarse pass and to the whole map.
     pub coarse_ms: Option<u64>,
     pub done_ms: Option<u64>,
-    pub boundaries: Option<Result<Vec<Boundary>, String>>,
+    pub boundaries: Option<Result<Vec<Boundary>, Failure>>,
 }
 
 /// The rows in the order they are solved: every 8th (and the last) first,
@@ -187,7 +187,7 @@ impl App {
         }
     }
 
-    pub(super) fn on_map_boundaries(&mut self, result: Result<Vec<Boundary>, String>) -> bool {
+    pub(super) fn on_map_boundaries(&mut self, result: Result<Vec<Boundary>, Failure>) -> bool {
         match self.map_view.as_mut() {
             Some(v) => {
                 v.boundaries = Some(result);

@@ -30,7 +30,7 @@ use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 use super::theme::MarkerKind;
 pub use crate::worker::Effect;
-use crate::worker::{Curve, Lane, Ticket};
+use crate::worker::{Curve, Failure, Lane, Ticket};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
@@ -63,7 +63,7 @@ pub enum TraceState {
     Empty,
     Pending { omega: f64, direction: Direction },
     Ready { direction: Direction, trace: Trace },
-    Failed(String),
+    Failed(Failure),
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -4,7 +4,7 @@
 //! forks.
 
 use super::{App, Effect};
-use crate::worker::{Curve, Lane, Strobe, StrobeJob};
+use crate::worker::{Curve, Failure, Lane, Strobe, StrobeJob};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Orbits {
@@ -12,7 +12,7 @@ pub enum Orbits {
     /// Shown, waiting for the sweeps or the worker.
     Pending,
     Ready(Vec<Strobe>),
-    Failed(String),
+    Failed(Failure),
 }
 
 impl App {
@@ -46,7 +46,7 @@ impl App {
     }
 
     /// A worker's current result; `false` if it was not asked for.
-    pub(super) fn on_strobe(&mut self, result: Result<Vec<Strobe>, String>) -> bool {
+    pub(super) fn on_strobe(&mut self, result: Result<Vec<Strobe>, Failure>) -> bool {
         if !self.orbits_shown() {
             return false;
         }
