@@ -3,11 +3,12 @@
 //! two sweeps still look different in the plot.
 
 use crate::util::screen;
-use hypoid::tui::app::App;
+use hypoid::tui::app::{App, Overlay};
+use hypoid::tui::keys::Action;
 use hypoid::tui::term::Caps;
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui::map::Class;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Impact};
 use ratatui::style::Color;
 use screen::{point, render, solved_app, text};
@@ -25,7 +26,11 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
     let mut app = solved_app();
     for (w, h) in [(60, 18), (80, 24), (120, 40), (200, 60)] {
         for help in [false, true] {
-            app.help = help;
+            if help {
+                app.open(Overlay::Help { page: 0 });
+            } else {
+                app.update(Action::Close);
+            }
             let buf = render(&app, &ascii(), w, h);
             let bad: Vec<&str> = buf
                 .content
@@ -35,7 +40,7 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
                 .collect();
             assert!(bad.is_empty(), "{w}x{h}: {bad:?}\n{}", text(&buf));
         }
-        app.help = false;
+        app.update(Action::Close);
         let screen = text(&render(&app, &ascii(), w, h));
         // parameters by the names --set takes; angles in units of "pi"
         assert!(
@@ -99,10 +104,12 @@ fn one_sweep(dir: Direction) -> App {
         let i = if dir == Direction::Up { k } else { n - 1 - k };
         let w = grid.omega(i);
         let f = 1.0 + w;
-        app.on_report(Report::Point {
-            generation: app.generation,
-            curve: Curve::Main,
-            point: point(dir, k, w, f, Impact::None),
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Point {
+                curve: Curve::Main,
+                point: point(dir, k, w, f, Impact::None),
+            },
         });
     }
     app

@@ -3,10 +3,11 @@
 //! and log-y. App state only: no terminal, no threads.
 
 use crate::util::screen;
-use hypoid::tui::app::{App, Effect, Focus, MAX_PINS};
+use hypoid::tui::app::{App, Effect, Focus, MAX_PINS, Overlay};
+use hypoid::tui::keys::Mode;
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
-use hypoid::worker::{Curve, Report};
+use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Impact, Metric, ParamId};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use screen::{point, render, text};
@@ -27,10 +28,12 @@ fn solve(app: &mut App, scale: f64) {
         for k in 0..n {
             let i = if dir == Direction::Up { k } else { n - 1 - k };
             let omega = grid.omega(i);
-            app.on_report(Report::Point {
-                generation: app.generation,
-                curve: Curve::Main,
-                point: point(dir, k, omega, scale * omega, Impact::None),
+            app.on_report(Report {
+                ticket: app.ticket(Lane::Solve),
+                output: Output::Point {
+                    curve: Curve::Main,
+                    point: point(dir, k, omega, scale * omega, Impact::None),
+                },
             });
         }
     }
@@ -129,13 +132,13 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
 
     // P lists them; d removes the selected one
     key(&mut app, 'P');
-    assert!(app.show_pins);
+    assert_eq!(app.mode(), Mode::Pins);
     press(&mut app, KeyCode::Down);
     key(&mut app, 'd');
     let labels: Vec<&str> = app.pins.iter().map(|p| p.label.as_str()).collect();
     assert_eq!(labels, ["fig03", "fig03 rk 1→1.02", "fig03 rk 1→1.03"]);
     press(&mut app, KeyCode::Esc);
-    assert!(!app.show_pins);
+    assert_ne!(app.mode(), Mode::Pins);
 }
 
 #[test]
@@ -205,7 +208,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     app.out_dir = dir.clone();
     key(&mut app, 'p');
     let names = |app: &App| -> Vec<String> {
-        let p = app.picker.as_ref().unwrap();
+        let p = app.picker().unwrap();
         p.visible()
             .iter()
             .map(|&i| p.entries[i].name.clone())
@@ -226,7 +229,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
         ["fig12a", "fig12b", "fig12c", "fig12d", "fig12e", "fig12f"]
     );
     press(&mut app, KeyCode::Esc);
-    assert!(app.picker.is_some(), "Esc clears the filter first");
+    assert!(app.picker().is_some(), "Esc clears the filter first");
     assert!(names(&app).len() > 50);
     key(&mut app, '/');
     for c in "my study".chars() {
@@ -234,7 +237,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     }
     assert_eq!(names(&app), ["my-study"]);
     press(&mut app, KeyCode::Enter);
-    assert!(app.picker.is_none());
+    assert!(app.picker().is_none());
     assert_eq!(app.preset_name, "my-study");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -296,4 +299,25 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
     let before = app.cursor;
     app.on_mouse(&mouse(MouseEventKind::ScrollDown, mid, plot.y + 2));
     assert_eq!(app.cursor, before - 1);
+}
+
+#[test]
+fn one_overlay_at_a_time_and_the_mode_follows_it() {
+    let mut app = App::load("fig03").unwrap();
+    key(&mut app, '?');
+    assert_eq!(app.mode(), Mode::Help);
+    // the pin list's key means nothing over the help
+    key(&mut app, 'P');
+    assert_eq!(app.mode(), Mode::Help);
+    // opening another overlay replaces the help: closing it leaves none
+    app.open(Overlay::Pins { selected: 0 });
+    assert_eq!(app.mode(), Mode::Pins);
+    assert!(!matches!(app.overlay(), Some(Overlay::Help { .. })));
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(app.mode(), Mode::Normal);
+    assert!(app.overlay().is_none());
+    // a prompt closes by Esc too, and the editor is a mode, not an overlay
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.mode(), Mode::Edit);
+    assert!(app.overlay().is_none());
 }

@@ -2,10 +2,10 @@
 //! overlay, the too-small message, and the monochrome theme.
 
 use crate::util::screen;
-use hypoid::tui::app::App;
-use hypoid::tui::keys::BINDINGS;
+use hypoid::tui::app::{App, Overlay};
+use hypoid::tui::keys::{Action, BINDINGS};
 use hypoid::tui::theme::Theme;
-use hypoid::worker::Report;
+use hypoid::worker::{Lane, Output, Report};
 use hypoid_core::Direction;
 use ratatui::style::{Color, Modifier};
 use screen::{render, solved_app, text};
@@ -57,21 +57,21 @@ fn the_panels_and_a_chart_with_data_render_at_80x24_and_160x48() {
 #[test]
 fn the_help_overlay_lists_every_binding_of_the_key_table() {
     let mut app = solved_app();
-    app.help = true;
     for (w, h) in [(80, 24), (160, 48)] {
         // every page
-        app.help_page = 0;
+        let mut p = 1;
+        app.open(Overlay::Help { page: 0 });
         let mut screen = String::new();
         loop {
             let page = text(&render(&app, &Theme::color(), w, h));
-            let p = app.help_page + 1;
             let last = !page.contains("→ ← pages") || page.contains(&format!("page {p}/{p}"));
             assert!(p < 10, "the help's pages never end");
             screen += &page;
             if last {
                 break;
             }
-            app.help_page += 1;
+            app.update(Action::Right);
+            p += 1;
         }
         assert!(screen.contains("Help"), "{screen}");
         for b in BINDINGS {
@@ -177,10 +177,12 @@ fn continued_branches_are_drawn_with_their_events() {
         &|| false,
     );
     assert!(!branches.is_empty());
-    let (_, changed) = app.on_report(Report::Continuation {
-        generation: app.generation,
-        result: Ok(branches),
-        elapsed_ms: 80,
+    let (_, changed) = app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Continuation {
+            result: Ok(branches),
+            elapsed_ms: 80,
+        },
     });
     assert!(changed);
     let screen = text(&render(&app, &Theme::color(), 120, 40));
@@ -213,12 +215,14 @@ fn the_orbit_diagram_replaces_the_response_chart() {
         "{screen}"
     );
     let omega = app.cursor_omega();
-    app.on_report(Report::Strobe {
-        generation: app.generation,
-        result: Ok(vec![
-            (Direction::Up, omega, vec![1.5, 2.5]),
-            (Direction::Down, omega, vec![1.5]),
-        ]),
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Strobe {
+            result: Ok(vec![
+                (Direction::Up, omega, vec![1.5, 2.5]),
+                (Direction::Down, omega, vec![1.5]),
+            ]),
+        },
     });
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     assert!(screen.contains("p(kT) vs ω: orbit diagram"), "{screen}");

@@ -1,13 +1,14 @@
-//! The explorer's side of the worker: the jobs a change sends, and the
-//! reports that come back, dropped when they are of an older generation.
+//! The explorer's side of the worker: the jobs a change sends, the tickets
+//! they are issued with, and the reports that come back, dropped in one
+//! place when their ticket is not the newest of its lane.
 
 use super::{App, Effect, TraceState};
 use super::{TRACE_PERIODS, TRACE_SAMPLES};
-use crate::tui::sweeps::RunState;
 use crate::tui::sweeps::Sweeps;
-use crate::worker::{Curve, Report, SweepJob, TraceJob};
-use hypoid_core::Status;
+use crate::tui::sweeps::{Board, RunState};
+use crate::worker::{Curve, Lane, Output, Report, SweepJob, Ticket, TraceJob};
 use hypoid_core::names::Named;
+use hypoid_core::{Direction, Status};
 use std::time::Instant;
 
 impl App {
@@ -17,29 +18,29 @@ impl App {
     }
 
     pub(super) fn submit(&mut self, rerun_main: bool) -> Vec<Effect> {
-        self.generation += 1;
+        let generation = self.jobs.tickets.issue(Lane::Solve);
         let total = self.grid_len();
         let mut curves = Vec::new();
         let start = |app: &mut App, curve: Curve| {
             *app.sweeps_mut(curve) = Sweeps::default();
-            app.progress.start(curve, total);
+            app.jobs.progress.start(curve, total);
         };
         if rerun_main {
             start(self, Curve::Main);
             curves.push((Curve::Main, self.setup.params.clone()));
-            self.trace_key = None;
+            self.jobs.trace_key = None;
         }
         if self.show_ltv {
-            if rerun_main || !self.progress.complete(Curve::Ltv) {
+            if rerun_main || !self.jobs.progress.complete(Curve::Ltv) {
                 start(self, Curve::Ltv);
                 curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
             }
         } else {
             self.ltv = Sweeps::default();
-            self.progress.clear(Curve::Ltv);
+            self.jobs.progress.clear(Curve::Ltv);
         }
         let sweep = Effect::Sweep(SweepJob {
-            generation: self.generation,
+            generation,
             settings: self.setup.settings.clone(),
             curves,
         });
@@ -60,19 +61,22 @@ impl App {
     pub(super) fn request_trace(&mut self) -> Option<Effect> {
         let n = self.grid_len();
         let point = *self.main.at(self.branch, self.cursor, n)?;
-        let key = (self.generation, self.branch, self.cursor);
-        if point.status != Status::Ok || self.trace_key == Some(key) {
+        let key = (
+            self.jobs.tickets.current(Lane::Solve),
+            self.branch,
+            self.cursor,
+        );
+        if point.status != Status::Ok || self.jobs.trace_key == Some(key) {
             return None;
         }
-        self.trace_key = Some(key);
-        self.trace_generation += 1;
-        self.began.trace = Some(Instant::now());
+        self.jobs.trace_key = Some(key);
+        self.jobs.began.trace = Some(Instant::now());
         self.trace = TraceState::Pending {
             omega: point.omega,
             direction: self.branch,
         };
         Some(Effect::Trace(TraceJob {
-            generation: self.trace_generation,
+            generation: self.jobs.tickets.issue(Lane::Trace),
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             omega: point.omega,
@@ -84,93 +88,101 @@ impl App {
     }
 
     /// Takes a worker report; returns the follow-up jobs and whether the
-    /// screen changed (stale reports change nothing).
+    /// screen changed. A report whose ticket is not the newest of its lane
+    /// is stale: it changes nothing.
     pub fn on_report(&mut self, report: Report) -> (Vec<Effect>, bool) {
-        match report {
-            Report::MapRow {
-                generation,
-                row,
-                up,
-                down,
-            } => (
-                Vec::new(),
-                self.on_map_row(generation, row, super::MapRow { up, down }),
-            ),
-            Report::MapDone {
-                generation,
-                coarse_ms,
-                done_ms,
-            } => (Vec::new(), self.on_map_done(generation, coarse_ms, done_ms)),
-            Report::MapBoundaries { generation, result } => {
-                (Vec::new(), self.on_map_boundaries(generation, result))
-            }
-            Report::Strobe { generation, result } => {
-                (Vec::new(), self.on_strobe(generation, result))
-            }
-            Report::Continuation {
-                generation,
-                result,
-                elapsed_ms,
-            } => (
-                Vec::new(),
-                self.on_continuation(generation, result, elapsed_ms),
-            ),
-            Report::Point {
-                generation,
-                curve,
-                point,
-            } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
+        if !self.jobs.tickets.is_current(report.ticket) {
+            return (Vec::new(), false);
+        }
+        let changed = match report.output {
+            Output::MapRow { row, up, down } => self.on_map_row(row, super::MapRow { up, down }),
+            Output::MapDone { coarse_ms, done_ms } => self.on_map_done(coarse_ms, done_ms),
+            Output::MapBoundaries { result } => self.on_map_boundaries(result),
+            Output::Strobe { result } => self.on_strobe(result),
+            Output::Continuation { result, elapsed_ms } => self.on_continuation(result, elapsed_ms),
+            Output::Point { curve, point } => {
                 let dir = point.direction;
                 self.sweeps_mut(curve).get_mut(dir).push(point);
-                self.progress.get_mut(curve, dir).done += 1;
-                (self.request_trace().into_iter().collect(), true)
+                self.jobs.progress.get_mut(curve, dir).done += 1;
+                return (self.request_trace().into_iter().collect(), true);
             }
-            Report::Finished {
-                generation,
+            Output::Finished {
                 curve,
                 direction,
                 elapsed_ms,
                 ..
             } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
-                self.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
+                self.jobs.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
                 // the orbit diagram waits for both sweeps
-                (self.strobe_job().into_iter().collect(), true)
+                return (self.strobe_job().into_iter().collect(), true);
             }
-            Report::Failed {
-                generation,
+            Output::Failed {
                 curve,
                 direction,
                 message,
             } => {
-                if generation != self.generation {
-                    return (Vec::new(), false);
-                }
                 self.error(format!("{} sweep: {message}", direction.name()));
-                self.progress.get_mut(curve, direction).state = RunState::Failed(message);
-                (Vec::new(), true)
+                self.jobs.progress.get_mut(curve, direction).state = RunState::Failed(message);
+                true
             }
-            Report::Trace {
-                generation,
-                direction,
-                result,
-                ..
+            Output::Trace {
+                direction, result, ..
             } => {
-                if generation != self.trace_generation {
-                    return (Vec::new(), false);
-                }
                 self.trace = match result {
                     Ok(trace) => TraceState::Ready { direction, trace },
                     Err(e) => TraceState::Failed(e),
                 };
-                (Vec::new(), true)
+                true
             }
-        }
+        };
+        (Vec::new(), changed)
+    }
+}
+
+/// The explorer's bookkeeping of its jobs: the newest tickets, how far the
+/// sweeps are, when the others began, and which trace was asked for last.
+#[derive(Debug, Default)]
+pub(super) struct Jobs {
+    pub tickets: Tickets,
+    pub progress: Board,
+    pub began: Began,
+    /// (sweep ticket, branch, cursor) of the last trace asked for.
+    pub trace_key: Option<(Ticket, Direction, usize)>,
+}
+
+/// The newest generation of each lane: a report is taken only while its
+/// ticket is one of these.
+#[derive(Clone, Debug, Default)]
+pub struct Tickets {
+    solve: u64,
+    trace: u64,
+    map: u64,
+}
+
+impl Tickets {
+    // (matches, not an index: the compiler names a new lane here)
+    pub fn current(&self, lane: Lane) -> Ticket {
+        let generation = match lane {
+            Lane::Solve => self.solve,
+            Lane::Trace => self.trace,
+            Lane::Map => self.map,
+        };
+        Ticket { lane, generation }
+    }
+
+    /// A new generation of `lane`: everything issued before is stale.
+    pub fn issue(&mut self, lane: Lane) -> u64 {
+        let g = match lane {
+            Lane::Solve => &mut self.solve,
+            Lane::Trace => &mut self.trace,
+            Lane::Map => &mut self.map,
+        };
+        *g += 1;
+        *g
+    }
+
+    pub fn is_current(&self, ticket: Ticket) -> bool {
+        self.current(ticket.lane) == ticket
     }
 }
 
@@ -206,15 +218,15 @@ impl App {
             jobs.push(Job {
                 what: "branches",
                 count: None,
-                secs: secs(self.began.branches),
+                secs: secs(self.jobs.began.branches),
             });
         }
         if self.orbits == super::Orbits::Pending {
-            let sweeps_done = self.progress.complete(Curve::Main);
+            let sweeps_done = self.jobs.progress.complete(Curve::Main);
             jobs.push(Job {
                 what: "orbits",
                 count: None,
-                secs: secs(self.began.orbits.filter(|_| sweeps_done)),
+                secs: secs(self.jobs.began.orbits.filter(|_| sweeps_done)),
             });
         }
         // (a map that failed has its boundaries, an error, and no end)
@@ -224,13 +236,13 @@ impl App {
                 jobs.push(Job {
                     what: "map rows",
                     count: Some((solved, v.rows.len())),
-                    secs: secs(self.began.map),
+                    secs: secs(self.jobs.began.map),
                 });
             } else {
                 jobs.push(Job {
                     what: "fold/PD/grazing curves",
                     count: None,
-                    secs: secs(self.began.boundaries),
+                    secs: secs(self.jobs.began.boundaries),
                 });
             }
         }
@@ -238,7 +250,7 @@ impl App {
             jobs.push(Job {
                 what: "trace",
                 count: None,
-                secs: secs(self.began.trace),
+                secs: secs(self.jobs.began.trace),
             });
         }
         jobs

@@ -4,7 +4,7 @@
 //! forks.
 
 use super::{App, Effect};
-use crate::worker::{Curve, Strobe, StrobeJob};
+use crate::worker::{Curve, Failure, Lane, Strobe, StrobeJob};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Orbits {
@@ -12,7 +12,7 @@ pub enum Orbits {
     /// Shown, waiting for the sweeps or the worker.
     Pending,
     Ready(Vec<Strobe>),
-    Failed(String),
+    Failed(Failure),
 }
 
 impl App {
@@ -33,24 +33,21 @@ impl App {
 
     /// The job, once the main curve is complete and the diagram is shown.
     pub(super) fn strobe_job(&mut self) -> Option<Effect> {
-        if self.orbits != Orbits::Pending || !self.progress.complete(Curve::Main) {
+        if self.orbits != Orbits::Pending || !self.jobs.progress.complete(Curve::Main) {
             return None;
         }
-        self.began.orbits = Some(std::time::Instant::now());
+        self.jobs.began.orbits = Some(std::time::Instant::now());
         Some(Effect::Strobe(StrobeJob {
-            generation: self.generation,
+            generation: self.jobs.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             points: self.main.points(),
         }))
     }
 
-    pub(super) fn on_strobe(
-        &mut self,
-        generation: u64,
-        result: Result<Vec<Strobe>, String>,
-    ) -> bool {
-        if generation != self.generation || !self.orbits_shown() {
+    /// A worker's current result; `false` if it was not asked for.
+    pub(super) fn on_strobe(&mut self, result: Result<Vec<Strobe>, Failure>) -> bool {
+        if !self.orbits_shown() {
             return false;
         }
         self.orbits = match result {
