@@ -278,7 +278,10 @@ mod tests {
             ..Params::default()
         };
         let errs = p.validate().unwrap_err();
-        let fields: Vec<_> = errs.iter().map(|v| v.field()).collect();
+        let fields: Vec<_> = errs
+            .iter()
+            .map(super::super::violation::Violation::field)
+            .collect();
         assert_eq!(fields, ["tp", "zeta", "eta", "rk", "k1a"], "{errs:?}");
         for v in &errs {
             assert!(v.message.starts_with(v.field()), "{v:?}");
@@ -343,7 +346,7 @@ mod tests {
                 model: v,
                 ..Params::default()
             };
-            p.ignored().map(|i| i.name()).collect::<Vec<_>>()
+            p.ignored().map(super::ParamId::name).collect::<Vec<_>>()
         };
         assert!(ignored(Variant::Full).is_empty());
         assert!(ignored(Variant::AsymmetryOnly).is_empty());

@@ -97,13 +97,12 @@ impl Problem<'_> {
     pub fn measured(&self, lin: &Linear, work: &mut Work) -> Result<BranchPoint, Failure> {
         let [p, v, mu] = lin.u;
         let gear = self.param.gear(self.params, self.omega, mu);
-        let metrics = match lin.metrics {
-            Some(m) => m,
-            None => {
-                let mut meas = Measure::new(&gear, &self.params_at(mu));
-                march_periods(&gear, self.tol, ([p, v], self.m), &mut meas, work)?;
-                meas.metrics()
-            }
+        let metrics = if let Some(m) = lin.metrics {
+            m
+        } else {
+            let mut meas = Measure::new(&gear, &self.params_at(mu));
+            march_periods(&gear, self.tol, ([p, v], self.m), &mut meas, work)?;
+            meas.metrics()
         };
         Ok(BranchPoint {
             mu,

@@ -301,12 +301,9 @@ pub fn boundary(
             break;
         }
         let pred = [0, 1, 2, 3].map(|i| z[i] + h * t[i]);
-        let next = match sys.correct(pred, t, work) {
-            Ok(n) => n,
-            Err(_) => {
-                out.end = End::Diverged;
-                break;
-            }
+        let Ok(next) = sys.correct(pred, t, work) else {
+            out.end = End::Diverged;
+            break;
         };
         let Some((p, j)) = next else {
             h *= 0.5;

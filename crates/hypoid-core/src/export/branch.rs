@@ -143,7 +143,7 @@ pub fn branches_table(branches: &[Branch]) -> String {
                 p.period,
                 p.floquet.max_modulus(),
                 if p.stable() { "stable" } else { "UNSTABLE" },
-                p.event.map(|e| e.name()).unwrap_or("")
+                p.event.map_or("", super::super::names::Named::name)
             );
         }
     }

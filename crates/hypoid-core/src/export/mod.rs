@@ -120,10 +120,7 @@ pub fn table(points: &[SweepPoint]) -> String {
         } else {
             p.status.name()
         };
-        let per = p
-            .period
-            .map(|m| m.to_string())
-            .unwrap_or_else(|| "-".into());
+        let per = p.period.map_or_else(|| "-".into(), |m| m.to_string());
         let values: String = TABLE_METRICS
             .iter()
             .map(|m| format!("{:>10.5} ", m.of(&p.metrics)))

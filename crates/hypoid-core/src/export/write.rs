@@ -22,14 +22,18 @@ static WRITING: Mutex<Option<PathBuf>> = Mutex::new(None);
 /// Removes the temporary file a write in progress has made, if any: what a
 /// handler of SIGTERM or SIGINT calls before the process exits.
 pub fn remove_current_temporary() {
-    let mut w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = WRITING
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     if let Some(tmp) = w.take() {
         let _ = fs::remove_file(tmp);
     }
 }
 
 fn writing(tmp: Option<&Path>) {
-    *WRITING.lock().unwrap_or_else(|e| e.into_inner()) = tmp.map(Path::to_path_buf);
+    *WRITING
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner) = tmp.map(Path::to_path_buf);
 }
 
 /// `.<name>.<pid>.tmp` beside the target.
@@ -93,7 +97,7 @@ pub fn atomic_write_with(
         }
         // a device or a FIFO: written in place, never replaced
         let mut f = io::BufWriter::new(fs::OpenOptions::new().write(true).open(&target)?);
-        return fill(&mut f).and_then(|_| f.flush());
+        return fill(&mut f).and_then(|()| f.flush());
     }
     writable(&target)?;
     // held until the rename: a second writer is refused, not interleaved
@@ -113,7 +117,9 @@ pub fn atomic_write_with(
     let result = (|| {
         let mut w = io::BufWriter::new(fs::File::create(&tmp)?);
         fill(&mut w)?;
-        let f = w.into_inner().map_err(|e| e.into_error())?;
+        let f = w
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
         if let Some(m) = &existing {
             f.set_permissions(m.permissions())?;
         }

@@ -313,6 +313,13 @@ mod tests {
 
     #[test]
     fn locates_contact_events_at_their_exact_times() {
+        struct Log(Vec<(f64, Mode)>);
+        impl Observer for Log {
+            fn piece(&mut self, _: &Dense<2>, _: f64, _: Mode) {}
+            fn event(&mut self, t: f64, _: Mode, to: Mode) {
+                self.0.push((t, to));
+            }
+        }
         let zeta: f64 = 0.05;
         let rk: f64 = 1.24;
         let p = Params {
@@ -328,13 +335,6 @@ mod tests {
             ..Params::default()
         };
         let gear = Gear::new(&p, 1.0);
-        struct Log(Vec<(f64, Mode)>);
-        impl Observer for Log {
-            fn piece(&mut self, _: &Dense<2>, _: f64, _: Mode) {}
-            fn event(&mut self, t: f64, _: Mode, to: Mode) {
-                self.0.push((t, to));
-            }
-        }
         let mut log = Log(vec![]);
         let v0 = 0.7;
         let start = State {
@@ -372,6 +372,13 @@ mod tests {
 
     #[test]
     fn a_contact_entered_and_left_within_one_step_is_not_missed() {
+        struct First(Option<(f64, Mode)>);
+        impl Observer for First {
+            fn piece(&mut self, _: &Dense<2>, _: f64, _: Mode) {}
+            fn event(&mut self, t: f64, _: Mode, to: Mode) {
+                self.0.get_or_insert((t, to));
+            }
+        }
         // Free flight under a constant load a = (1+η)·Tp: a parabola whose
         // minimum dips just below the coast flank p = −1 while both ends of
         // one long step lie above it. The dense output is exact for it.
@@ -388,13 +395,6 @@ mod tests {
             ..Params::default()
         };
         let gear = Gear::new(&p, 1.0);
-        struct First(Option<(f64, Mode)>);
-        impl Observer for First {
-            fn piece(&mut self, _: &Dense<2>, _: f64, _: Mode) {}
-            fn event(&mut self, t: f64, _: Mode, to: Mode) {
-                self.0.get_or_insert((t, to));
-            }
-        }
         let mut first = First(None);
         let (p0, v0) = (-0.99, -0.1);
         let start = State {

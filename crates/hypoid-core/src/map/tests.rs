@@ -70,7 +70,7 @@ fn shards_split_the_rows_without_overlap() {
     assert!(Shard::parse("0/0").is_err());
     assert!(Shard::parse("a/3").is_err());
     let mut all: Vec<usize> = (0..3).flat_map(|k| Shard { k, n: 3 }.rows(10)).collect();
-    all.sort();
+    all.sort_unstable();
     assert_eq!(all, (0..10).collect::<Vec<_>>());
     assert_eq!(Shard::parse("1/4").unwrap().rows(10), [1, 5, 9]);
 }

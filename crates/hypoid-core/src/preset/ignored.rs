@@ -120,7 +120,7 @@ mod tests {
         };
         p.harmonics.k2 = vec![(0.01, 0.0)];
         let w = in_params(text, "f.ron", &p);
-        let shown: Vec<String> = w.iter().map(|w| w.to_string()).collect();
+        let shown: Vec<String> = w.iter().map(std::string::ToString::to_string).collect();
         // rk is ignored too, but at Table 1's 1.24
         assert_eq!(
             shown,

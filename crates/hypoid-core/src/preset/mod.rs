@@ -217,7 +217,7 @@ impl Preset {
                     }
                     match table::apply(&mut preset.params, &csv, &shown) {
                         Err(m) => {
-                            push(&[], Violation::new("mesh_table", format!("mesh_table {m}")))
+                            push(&[], Violation::new("mesh_table", format!("mesh_table {m}")));
                         }
                         Ok(()) => {
                             let p = &preset.params;
@@ -288,10 +288,10 @@ impl Preset {
             )));
         }
         let text = read::read_text(path, name_or_path, crate::input::Kind::Preset)?;
-        let name = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| name_or_path.to_string());
+        let name = path.file_stem().map_or_else(
+            || name_or_path.to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        );
         let p = Preset::parse_with_warnings(&text, name_or_path, path.parent())?;
         Ok(loaded(name, p))
     }

@@ -221,7 +221,9 @@ pub fn apply(params: &mut Params, text: &str, name: &str) -> Result<(), TableErr
                     crate::violation::short(mean)
                 )));
             }
-            h.iter_mut().for_each(|(a, _)| *a /= mean);
+            for (a, _) in &mut h {
+                *a /= mean;
+            }
         }
         let (a1, p1) = h.first().copied().unwrap_or((0.0, 0.0));
         let higher = h.get(1..).unwrap_or(&[]).to_vec();
@@ -289,7 +291,7 @@ mod tests {
         let n = 64;
         let x: Vec<f64> = (0..n)
             .map(|k| {
-                let th = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+                let th = 2.0 * std::f64::consts::PI * f64::from(k) / f64::from(n);
                 3.0 + 0.5 * (th - 0.57 * std::f64::consts::PI).cos()
                     + 0.2 * (3.0 * th + 0.3 * std::f64::consts::PI).cos()
             })

@@ -84,7 +84,7 @@ impl Floquet {
         let disc = tr * tr - 4.0 * det;
         let multipliers = if disc >= 0.0 {
             let r = disc.sqrt();
-            [((tr + r) / 2.0, 0.0), ((tr - r) / 2.0, 0.0)]
+            [(f64::midpoint(tr, r), 0.0), ((tr - r) / 2.0, 0.0)]
         } else {
             let i = (-disc).sqrt() / 2.0;
             [(tr / 2.0, i), (tr / 2.0, -i)]

@@ -144,7 +144,7 @@ mod tests {
         let mut s = Strobe::default();
         for k in 0..30 {
             let a = 1e-7 * 0.99f64.powi(k);
-            let ang = k as f64 * 2.0 * std::f64::consts::PI / 3.0;
+            let ang = f64::from(k) * 2.0 * std::f64::consts::PI / 3.0;
             s.push([a * ang.cos(), a * ang.sin()]);
         }
         assert_eq!(s.converged(1e-8), None);
@@ -158,7 +158,7 @@ mod tests {
         let mut s = Strobe::default();
         let mut found = None;
         for k in 0..400 {
-            let j = (k / 2) as f64;
+            let j = f64::from(k / 2);
             let e = 1e-5 * 0.9f64.powf(j);
             let ang = j * 2.0 * std::f64::consts::PI / 3.0;
             let c = if k % 2 == 0 { [1.0, 0.5] } else { [-1.0, -0.5] };

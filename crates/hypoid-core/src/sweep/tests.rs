@@ -124,7 +124,7 @@ fn trace_sits_on_the_steady_state_and_shows_the_contact_surfaces() {
     assert!(tr.t.len() >= 200);
     // the trace repeats the measured steady state; its samples never go
     // below the true minimum the measurement found on the dense output
-    let pmin = tr.p.iter().cloned().fold(f64::INFINITY, f64::min);
+    let pmin = tr.p.iter().copied().fold(f64::INFINITY, f64::min);
     let m = pt.metrics.p_min;
     assert!(pmin >= m - 1e-9 && pmin < m + 1e-2, "{pmin} vs {m}");
     // F vanishes in the dead zone

@@ -99,7 +99,7 @@ pub fn trace(
     };
     let shape = (periods, per_period);
     let point = trace_each(params, settings, omega, start, shape, cancel, &mut |s| {
-        out.push(s)
+        out.push(s);
     })?;
     Ok((point, out))
 }
@@ -141,7 +141,7 @@ pub fn trace_each(
         if cancel() {
             return Err(Status::Cancelled);
         }
-        s.offset = k as f64 * big_t;
+        s.offset = f64::from(k) * big_t;
         match one_period(&gear, settings.tol, x, &mut s) {
             Ok((nx, _)) => x = nx,
             Err((failure, _)) => return Err(failure.into()),

@@ -107,7 +107,7 @@ impl GearData {
             7 => self.tp,
             8 => self.zeta,
             9 => self.ea,
-            _ => self.pinion_teeth as f64,
+            _ => f64::from(self.pinion_teeth),
         }
     }
 
@@ -125,7 +125,7 @@ impl GearData {
             8 => &mut self.zeta,
             9 => &mut self.ea,
             _ => {
-                self.pinion_teeth = v.round().clamp(0.0, u32::MAX as f64) as u32;
+                self.pinion_teeth = v.round().clamp(0.0, f64::from(u32::MAX)) as u32;
                 return;
             }
         };
@@ -210,7 +210,7 @@ impl Scales {
 
     /// Pinion speed [rpm]: one mesh cycle per pinion tooth.
     pub fn pinion_rpm(&self, omega: f64) -> f64 {
-        60.0 * self.mesh_hz(omega) / self.teeth as f64
+        60.0 * self.mesh_hz(omega) / f64::from(self.teeth)
     }
 
     pub fn newtons(&self, f: f64) -> f64 {
@@ -298,7 +298,10 @@ mod tests {
         g.zeta = -1.0;
         g.pinion_teeth = 0;
         let errs = g.validate().unwrap_err();
-        let fields: Vec<&str> = errs.iter().map(|e| e.field()).collect();
+        let fields: Vec<&str> = errs
+            .iter()
+            .map(super::super::violation::Violation::field)
+            .collect();
         assert_eq!(fields, ["ip", "zeta", "pinion_teeth"]);
     }
 }

@@ -29,7 +29,7 @@ pub fn map_bytes(bytes: &[u8]) {
         );
         assert!(s.end <= l.complete && l.complete <= bytes.len() as u64);
         let text = &bytes[s.start as usize..s.end as usize];
-        assert_eq!(text.iter().filter(|&&b| b == b'\n').count(), per_row);
+        assert_eq!(text.split(|&b| b == b'\n').count() - 1, per_row);
         assert_eq!(s.lines, per_row);
         for line in text.split(|&b| b == b'\n').filter(|l| !l.is_empty()) {
             let y = std::str::from_utf8(line.split(|&b| b == b',').next().unwrap()).unwrap();

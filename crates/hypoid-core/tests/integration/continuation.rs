@@ -86,7 +86,10 @@ fn no_folds_without_backlash() {
         let bs = continued(&p, 0.2, 2.0);
         assert_eq!(bs.len(), 1, "{name}");
         assert!(folds(&bs).is_empty(), "{name} {model:?}: {:?}", folds(&bs));
-        assert!(bs[0].points.iter().all(|q| q.stable()), "{name}");
+        assert!(
+            bs[0].points.iter().all(hypoid_core::BranchPoint::stable),
+            "{name}"
+        );
     }
 }
 

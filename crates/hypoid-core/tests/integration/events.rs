@@ -367,12 +367,24 @@ fn a_period_doubling_starts_the_doubled_branch() {
         let q = b.points[b.points.len() / 2];
         let gear = hypoid_core::Gear::new(&params, q.mu);
         let mut w = hypoid_core::Work::default();
-        let two =
-            hypoid_core::period_map(&gear, Default::default(), (q.x, 2), true, &mut w, &mut ())
-                .unwrap();
-        let four =
-            hypoid_core::period_map(&gear, Default::default(), (q.x, 4), true, &mut w, &mut ())
-                .unwrap();
+        let two = hypoid_core::period_map(
+            &gear,
+            hypoid_core::Tolerances::default(),
+            (q.x, 2),
+            true,
+            &mut w,
+            &mut (),
+        )
+        .unwrap();
+        let four = hypoid_core::period_map(
+            &gear,
+            hypoid_core::Tolerances::default(),
+            (q.x, 4),
+            true,
+            &mut w,
+            &mut (),
+        )
+        .unwrap();
         let back = |e: [f64; 2]| (e[0] - q.x[0]).abs().max((e[1] - q.x[1]).abs());
         assert!(
             back(four.end) < 1e-6,

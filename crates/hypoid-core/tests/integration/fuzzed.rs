@@ -34,7 +34,7 @@ fn every_kept_set_input_holds() {
     // libFuzzer gives the `set` target only UTF-8 inputs
     let n = each("set", |b| {
         if let Ok(t) = std::str::from_utf8(b) {
-            checks::set_lines(t)
+            checks::set_lines(t);
         }
     });
     assert!(n >= 400);

@@ -172,10 +172,10 @@ fn a_mesh_table_gives_the_series_of_its_samples() {
     let mut csv = String::from("angle_deg,k1,e\n");
     for k in 0..=n {
         // the closing row (360°, equal to 0°) is counted once
-        let th = 2.0 * PI * k as f64 / n as f64;
+        let th = 2.0 * PI * f64::from(k) / f64::from(n);
         let k1 = 3e8 * (1.0 + 0.05 * (th - 0.57 * PI).cos() + 0.02 * (2.0 * th + 0.3 * PI).cos());
         let e = 0.49 * (th + 0.74 * PI).cos() + 0.1 * (3.0 * th).cos();
-        csv += &format!("{},{k1},{e}\n", 360.0 * k as f64 / n as f64);
+        csv += &format!("{},{k1},{e}\n", 360.0 * f64::from(k) / f64::from(n));
     }
     std::fs::write(dir.join("lta.csv"), &csv).unwrap();
     let preset = dir.join("case.ron");

@@ -70,7 +70,7 @@ fn apply(bytes: &[u8], c: &Change) -> Vec<u8> {
             let line = String::from_utf8_lossy(&lines[l % n]).into_owned();
             let mut cells: Vec<String> = line.trim_end().split(',').map(String::from).collect();
             let k = col % cells.len();
-            cells[k] = v.clone();
+            cells[k].clone_from(v);
             lines[l % n] = format!("{}\n", cells.join(",")).into_bytes();
         }
     }

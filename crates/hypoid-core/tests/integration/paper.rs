@@ -197,7 +197,7 @@ fn subharmonic_branch_of_fig05d_matches_long_marching() {
             continue; // not periodic: chaotic band
         }
         assert_eq!(x.period, y.period, "ω = {}", x.omega);
-        period_two += (x.period == Some(2)) as usize;
+        period_two += usize::from(x.period == Some(2));
         let rel = (x.metrics.f_rms - y.metrics.f_rms).abs() / y.metrics.f_rms;
         assert!(
             rel < 1e-6,

@@ -74,6 +74,7 @@ fn presets_name_every_panel_of_the_paper() {
 /// The values MODEL.md's case table gives for a few panels.
 #[test]
 fn presets_carry_the_papers_parameters() {
+    use Variant::*;
     let get = |n: &str| Preset::load(n).unwrap().1;
     let light = 0.4;
     let p = get("fig02a").params;
@@ -95,7 +96,6 @@ fn presets_carry_the_papers_parameters() {
         .chars()
         .map(|c| get(&format!("fig12{c}")).params.model)
         .collect();
-    use Variant::*;
     assert_eq!(
         models,
         [

@@ -150,7 +150,7 @@ fn same_sweep_as_long_marching(name: &str, grid: Grid) {
                 x.metrics.f_rms,
                 y.metrics.f_rms
             );
-            newton += (x.solved_by != SolvedBy::March) as usize;
+            newton += usize::from(x.solved_by != SolvedBy::March);
             assert!(
                 x.floquet.is_some_and(|f| f.stable()),
                 "{name} ω = {}: no stability",
