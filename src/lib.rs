@@ -1,14 +1,18 @@
 //! The shells of `hypoid` around its numeric core ([`hypoid_core`]): the
-//! headless command line, the background solver worker and the explorer.
+//! headless subcommands ([`commands`]) over the libraries they share (the
+//! map's row pool, the figure painters, the reproduce report, file writing,
+//! the impact-class palette), the background solver worker and the explorer.
+//! Only `commands` parses arguments; no library imports it.
 
 pub mod bench;
-pub mod cli;
-pub mod continuation;
+pub mod commands;
+pub mod error;
 pub mod figure;
+pub mod files;
 mod lane;
 pub mod map;
 pub mod out;
+pub mod palette;
 pub mod reproduce;
-pub mod trace;
 pub mod tui;
 pub mod worker;

@@ -3,9 +3,15 @@
 //! with a message, and a message that cannot be written is dropped (there is
 //! nowhere left to report it).
 
-use crate::cli::CliError;
+use crate::error::CliError;
 use std::io::{ErrorKind, Write};
 use std::path::PathBuf;
+
+/// Writes the output to `-o FILE` (`-` is standard output) or to standard
+/// output; a file only ever whole.
+pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
+    emit_with(output, |w| w.write_all(text.as_bytes()))
+}
 
 /// Writes `text` to standard output. `Ok` also when the reader has gone.
 pub fn stdout(text: &str) -> Result<(), CliError> {
@@ -25,14 +31,13 @@ pub fn stderr(line: &str) {
 }
 
 /// Streams the output to `-o FILE` (`-` is standard output) or to standard
-/// output; a file only ever whole (see `export::atomic_write_with`).
+/// output; a file only ever whole (see [`crate::files::atomic_write_with`]).
 pub fn emit_with(
     output: &Option<PathBuf>,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), CliError> {
     match output.as_ref().filter(|p| p.as_os_str() != "-") {
-        Some(path) => hypoid_core::export::atomic_write_with(path, fill)
-            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display()))),
+        Some(path) => Ok(crate::files::atomic_write_with(path, fill)?),
         None => {
             let mut out = std::io::stdout().lock();
             match fill(&mut out).and_then(|_| out.flush()) {

@@ -5,7 +5,7 @@
 
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
 use hypoid::figure::data::Sketch;
-use hypoid::figure::{FONT, Kind, Painter, Style, render_with};
+use hypoid::figure::{FONT, Kind, Painted, Painter, Style, render_with};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -14,14 +14,9 @@ const SIZE: f64 = 48.0;
 struct Words(&'static str);
 
 impl Painter for Words {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        _: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, _: &Style) -> Painted {
         let font = ("sans-serif", SIZE).into_font().color(&BLACK);
-        area.draw(&Text::new(self.0, (20, 20), font))
-            .map_err(|e| format!("{e:?}"))
+        Ok(area.draw(&Text::new(self.0, (20, 20), font))?)
     }
     fn sketch(&self) -> Sketch {
         Sketch::default()

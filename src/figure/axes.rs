@@ -2,7 +2,8 @@
 //! the chart is built once to see what it would cover, then again on the
 //! area left beside the legend if no corner is free.
 
-use super::canvas::{err, tick};
+use super::canvas::tick;
+use super::error::{DrawError, Painted};
 use super::legend::{Ink, Key, Rect};
 use super::style::{Place, Style};
 use plotters::coord::Shift;
@@ -18,13 +19,13 @@ pub fn build<'a, DB: DrawingBackend>(
     x: Range<f64>,
     y: Range<f64>,
     style: &Style,
-) -> Result<Chart<'a, DB>, String> {
+) -> Painted<Chart<'a, DB>> {
     ChartBuilder::on(area)
         .margin(style.px(12.0))
         .x_label_area_size(style.em(42.0))
         .y_label_area_size(style.em(58.0))
         .build_cartesian_2d(x, y)
-        .map_err(err)
+        .map_err(DrawError::from)
 }
 
 /// The axes' lines, ticks and names.
@@ -33,7 +34,7 @@ pub fn mesh<DB: DrawingBackend>(
     x_desc: &str,
     y_desc: &str,
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     chart
         .configure_mesh()
         .disable_mesh()
@@ -46,7 +47,7 @@ pub fn mesh<DB: DrawingBackend>(
         .set_all_tick_mark_size(style.px(5.0))
         .axis_style(style.stroke(BLACK, 1.0))
         .draw()
-        .map_err(err)
+        .map_err(DrawError::from)
 }
 
 /// The plotting area of a chart, in backend pixels.
@@ -75,7 +76,7 @@ pub fn layout<DB: DrawingBackend>(
     (x, y): (Range<f64>, Range<f64>),
     style: &Style,
     ink: impl Fn(&Chart<'_, DB>) -> Ink,
-) -> Result<(DrawingArea<DB, Shift>, Spot), String> {
+) -> Painted<(DrawingArea<DB, Shift>, Spot)> {
     let beside = |area: &DrawingArea<DB, Shift>| {
         let (w, _) = area.dim_in_pixel();
         let keep = w.saturating_sub(key.beside()).max(w / 2);
@@ -103,7 +104,7 @@ pub fn legend<DB: DrawingBackend>(
     spot: &Spot,
     chart: &Chart<'_, DB>,
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     match spot {
         Spot::Inside(r) => key.draw(area, *r, style),
         Spot::Beside => key.draw(area, key.outside(&plot_rect(chart)), style),

@@ -5,6 +5,7 @@
 //! `glyphs`, PDF text in the standard Helvetica, so no system font library
 //! is needed, as compute hosts have none.
 
+use super::error::Painted;
 use super::glyphs::Glyphs;
 use super::pdf::Pdf;
 use super::style::{BASE_DPI, Style};
@@ -83,24 +84,15 @@ pub fn tick(v: f64) -> String {
     if s == "-0" { "0".into() } else { s.into() }
 }
 
-/// A drawing error as text.
-pub fn err<E: std::fmt::Debug>(e: E) -> String {
-    format!("drawing failed: {e:?}")
-}
-
 /// A figure: what it draws on any backend, and the data it draws.
 pub trait Painter {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String>;
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted;
     /// What `--data` writes: the series as drawn, and how to draw them again.
     fn sketch(&self) -> super::data::Sketch;
 }
 
 /// Paints `p` on a `w`×`h` canvas of `kind` in the default style; the file's bytes.
-pub fn render<P: Painter>(kind: Kind, size: (u32, u32), p: &P) -> Result<Vec<u8>, String> {
+pub fn render<P: Painter>(kind: Kind, size: (u32, u32), p: &P) -> Painted<Vec<u8>> {
     render_with(kind, size, &Style::default(), p)
 }
 
@@ -111,7 +103,7 @@ pub fn render_with<P: Painter>(
     (w, h): (u32, u32),
     style: &Style,
     p: &P,
-) -> Result<Vec<u8>, String> {
+) -> Painted<Vec<u8>> {
     register_font();
     match kind {
         Kind::Svg => {
@@ -122,9 +114,9 @@ pub fn render_with<P: Painter>(
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-                root.fill(&WHITE).map_err(err)?;
+                root.fill(&WHITE)?;
                 p.paint(&root, &style)?;
-                root.present().map_err(err)?;
+                root.present()?;
             }
             Ok(text.into_bytes())
         }
@@ -136,9 +128,9 @@ pub fn render_with<P: Painter>(
             let mut pdf = Pdf::new((w, h));
             {
                 let root = (&mut pdf).into_drawing_area();
-                root.fill(&WHITE).map_err(err)?;
+                root.fill(&WHITE)?;
                 p.paint(&root, &style)?;
-                root.present().map_err(err)?;
+                root.present()?;
             }
             Ok(pdf.finish())
         }
@@ -151,9 +143,9 @@ pub fn render_with<P: Painter>(
             {
                 let inner = BitMapBackend::with_buffer(&mut rgb, (w, h));
                 let root = Glyphs::new(inner).into_drawing_area();
-                root.fill(&WHITE).map_err(err)?;
+                root.fill(&WHITE)?;
                 p.paint(&root, style)?;
-                root.present().map_err(err)?;
+                root.present()?;
             }
             let dpi = (style.scale * f64::from(BASE_DPI)).round();
             png_bytes(w, h, &rgb, dpi)
@@ -162,7 +154,7 @@ pub fn render_with<P: Painter>(
 }
 
 /// An RGB buffer as PNG, its resolution recorded (pHYs, in pixels a metre).
-fn png_bytes(w: u32, h: u32, rgb: &[u8], dpi: f64) -> Result<Vec<u8>, String> {
+fn png_bytes(w: u32, h: u32, rgb: &[u8], dpi: f64) -> Painted<Vec<u8>> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, w, h);
@@ -174,11 +166,8 @@ fn png_bytes(w: u32, h: u32, rgb: &[u8], dpi: f64) -> Result<Vec<u8>, String> {
             yppu: per_metre,
             unit: png::Unit::Meter,
         }));
-        let mut wr = enc
-            .write_header()
-            .map_err(|e| format!("cannot encode the PNG: {e}"))?;
-        wr.write_image_data(rgb)
-            .map_err(|e| format!("cannot encode the PNG: {e}"))?;
+        let mut wr = enc.write_header()?;
+        wr.write_image_data(rgb)?;
     }
     Ok(out)
 }

@@ -214,8 +214,7 @@ impl Sketch {
         let mut files = Vec::new();
         let put = |name: &str, text: &str| {
             let p = dir.join(name);
-            hypoid_core::export::atomic_write(&p, text.as_bytes())
-                .map_err(|e| format!("cannot write {}: {e}", p.display()))
+            crate::files::atomic_write(&p, text.as_bytes()).map_err(|e| e.to_string())
         };
         for se in self.axes.iter().flat_map(|a| &a.series) {
             let mut text = se

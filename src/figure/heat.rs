@@ -3,10 +3,11 @@
 //! always beside the map.
 
 use super::axes;
-use super::canvas::{Painter, err};
+use super::canvas::Painter;
 use super::data::{Axes, Look, Series, Sketch, num};
+use super::error::Painted;
 use super::style::Style;
-use crate::tui::ui::map::Class;
+use crate::palette::Class;
 use hypoid_core::map::{Map, differ};
 use hypoid_core::{Impact, SweepPoint};
 use plotters::coord::Shift;
@@ -52,34 +53,26 @@ impl Heat {
 }
 
 impl Painter for Heat {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
         let (g, y) = (self.map.settings.grid, self.map.y);
         let (hx, hy) = (g.step / 2.0, y.step / 2.0);
         let label = y.param.spec().label;
         let (w, _) = area.dim_in_pixel();
-        let area = area.titled(&self.title(), style.title()).map_err(err)?;
+        let area = area.titled(&self.title(), style.title())?;
         let (area, key) =
             area.split_horizontally(w.saturating_sub(style.em(f64::from(KEY)) as u32));
         let mut chart = axes::build(&area, g.from - hx..g.to + hx, y.from - hy..y.to + hy, style)?;
         axes::mesh(&mut chart, "ω", label, style)?;
         let cells = self.cells();
-        chart
-            .draw_series(cells.iter().map(|&((x, yv), c, _)| {
-                Rectangle::new([(x - hx, yv - hy), (x + hx, yv + hy)], rgb(c).filled())
-            }))
-            .map_err(err)?;
-        chart
-            .draw_series(
-                cells
-                    .iter()
-                    .filter(|c| c.2)
-                    .map(|&(at, _, _)| Cross::new(at, style.px(3.0), style.stroke(BLACK, 1.0))),
-            )
-            .map_err(err)?;
+        chart.draw_series(cells.iter().map(|&((x, yv), c, _)| {
+            Rectangle::new([(x - hx, yv - hy), (x + hx, yv + hy)], rgb(c).filled())
+        }))?;
+        chart.draw_series(
+            cells
+                .iter()
+                .filter(|c| c.2)
+                .map(|&(at, _, _)| Cross::new(at, style.px(3.0), style.stroke(BLACK, 1.0))),
+        )?;
         // the key, beside the map
         let font = style.ticks().color(&BLACK);
         let (row, sw) = (style.em(22.0), style.em(8.0));
@@ -95,26 +88,21 @@ impl Painter for Heat {
             key.draw(&Rectangle::new(
                 [(x0, at - sw * 3 / 4), (x0 + 2 * sw, at + sw * 3 / 4)],
                 rgb(c).filled(),
-            ))
-            .map_err(err)?;
-            key.draw(&Text::new(c.name(), (tx, at - sw), font.clone()))
-                .map_err(err)?;
+            ))?;
+            key.draw(&Text::new(c.name(), (tx, at - sw), font.clone()))?;
             at += row;
         }
         key.draw(&Cross::new(
             (x0 + sw, at),
             style.px(5.0),
             style.stroke(BLACK, 1.0),
-        ))
-        .map_err(err)?;
-        key.draw(&Text::new("up ≠ down", (tx, at - sw), font.clone()))
-            .map_err(err)?;
+        ))?;
+        key.draw(&Text::new("up ≠ down", (tx, at - sw), font.clone()))?;
         key.draw(&Text::new(
             "(colour: increasing sweep)",
             (x0, at + row),
             font,
-        ))
-        .map_err(err)?;
+        ))?;
         Ok(())
     }
 

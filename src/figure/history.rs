@@ -2,8 +2,9 @@
 //! surfaces ±d, beside its phase portrait (p, p').
 
 use super::axes;
-use super::canvas::{Painter, err};
+use super::canvas::Painter;
 use super::data::{Axes, Look, Series, Sketch};
+use super::error::Painted;
 use super::legend::{Entry, Ink, Key, Swatch};
 use super::response::UP;
 use super::style::Style;
@@ -72,13 +73,9 @@ impl History {
 }
 
 impl Painter for History {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
         let tr = &self.trace;
-        let area = area.titled(&self.title, style.title()).map_err(err)?;
+        let area = area.titled(&self.title, style.title())?;
         let (w, _) = area.dim_in_pixel();
         let (left, right) = area.split_horizontally(w * 3 / 5);
         let hist = self.history();
@@ -112,11 +109,9 @@ impl Painter for History {
                 on,
                 off,
                 style.stroke(SURFACE, 1.0),
-            ))
-            .map_err(err)?;
+            ))?;
         }
-        c.draw_series(LineSeries::new(hist.clone(), style.stroke(UP, 2.0)))
-            .map_err(err)?;
+        c.draw_series(LineSeries::new(hist.clone(), style.stroke(UP, 2.0)))?;
         axes::legend(&left, &key, &spot, &c, style)?;
         let (v0, v1) = range(tr.v.iter().copied());
         let (q0, q1) = range(tr.p.iter().copied());
@@ -125,8 +120,7 @@ impl Painter for History {
         c.draw_series(LineSeries::new(
             tr.p.iter().copied().zip(tr.v.iter().copied()),
             style.stroke(UP, 1.0),
-        ))
-        .map_err(err)?;
+        ))?;
         Ok(())
     }
 

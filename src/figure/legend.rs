@@ -4,7 +4,7 @@
 //! every corner is covered the legend goes beside the axes. Positions are
 //! the backend's pixels, as `ChartContext::backend_coord` gives them.
 
-use super::canvas::err;
+use super::error::{DrawError, Painted};
 use super::style::{Place, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -127,13 +127,11 @@ impl<'e> Key<'e> {
         area: &DrawingArea<DB, Shift>,
         entries: &'e [Entry],
         style: &Style,
-    ) -> Result<Key<'e>, String> {
+    ) -> Painted<Key<'e>> {
         let font = style.key();
         let mut text_w = 0;
         for e in entries {
-            let (w, _) = area
-                .estimate_text_size(&e.label, &font.clone().into())
-                .map_err(err)?;
+            let (w, _) = area.estimate_text_size(&e.label, &font.clone().into())?;
             text_w = text_w.max(w as i32);
         }
         let (row, swatch, pad) = (style.em(18.0), style.em(30.0), style.em(8.0));
@@ -191,25 +189,22 @@ impl<'e> Key<'e> {
         area: &DrawingArea<DB, Shift>,
         r: Rect,
         style: &Style,
-    ) -> Result<(), String> {
+    ) -> Painted {
         let (bx, by) = area.get_base_pixel();
         let (l, t) = (r.0 - bx, r.1 - by);
         let (w, h) = self.size;
-        area.draw(&Rectangle::new([(l, t), (l + w, t + h)], WHITE.filled()))
-            .map_err(err)?;
+        area.draw(&Rectangle::new([(l, t), (l + w, t + h)], WHITE.filled()))?;
         area.draw(&Rectangle::new(
             [(l, t), (l + w, t + h)],
             style.stroke(BLACK, 1.0),
-        ))
-        .map_err(err)?;
+        ))?;
         let font = style.key().color(&BLACK);
         let text_font = font.pos(Pos::new(HPos::Left, VPos::Center));
         for (i, e) in self.entries.iter().enumerate() {
             let y = t + self.pad + self.row * i as i32 + self.row / 2 - self.pad / 2;
             let (x0, x1) = (l + self.pad, l + self.swatch);
             swatch(area, &e.swatch, (x0, x1 - self.pad / 2), y, style)?;
-            area.draw(&Text::new(e.label.as_str(), (x1, y), text_font.clone()))
-                .map_err(err)?;
+            area.draw(&Text::new(e.label.as_str(), (x1, y), text_font.clone()))?;
         }
         Ok(())
     }
@@ -221,7 +216,7 @@ fn swatch<DB: DrawingBackend>(
     (x0, x1): (i32, i32),
     y: i32,
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     let mid = (x0 + x1) / 2;
     match *s {
         Swatch::Line(c, width, None) => area
@@ -229,7 +224,7 @@ fn swatch<DB: DrawingBackend>(
                 vec![(x0, y), (x1, y)],
                 style.stroke(c, width),
             ))
-            .map_err(err),
+            .map_err(DrawError::from),
         Swatch::Line(c, width, Some((dash, gap))) => {
             let (d, g) = (style.px(dash), style.px(gap));
             let mut x = x0;
@@ -238,8 +233,7 @@ fn swatch<DB: DrawingBackend>(
                 area.draw(&PathElement::new(
                     vec![(x, y), (end, y)],
                     style.stroke(c, width),
-                ))
-                .map_err(err)?;
+                ))?;
                 x = end + g;
             }
             Ok(())
@@ -251,7 +245,7 @@ fn swatch<DB: DrawingBackend>(
                 style.stroke(c, 1.0)
             };
             area.draw(&Circle::new((mid, y), style.px(r), st))
-                .map_err(err)
+                .map_err(DrawError::from)
         }
         Swatch::Triangle(c, filled) => {
             let st = if filled {
@@ -260,7 +254,7 @@ fn swatch<DB: DrawingBackend>(
                 style.stroke(c, 1.0)
             };
             area.draw(&TriangleMarker::new((mid, y), style.px(5.0), st))
-                .map_err(err)
+                .map_err(DrawError::from)
         }
         Swatch::Letter(l) => super::letters::draw_one(area, l, (mid, y), style),
     }

@@ -3,7 +3,7 @@
 //! (two branches meeting there) is lettered once; letters that would touch
 //! are moved apart, so that "GG" or a B over a G cannot happen.
 
-use super::canvas::err;
+use super::error::Painted;
 use super::legend::Rect;
 use super::style::Style;
 use hypoid_core::Event;
@@ -48,10 +48,8 @@ pub struct Placed {
 pub fn cell<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     style: &Style,
-) -> Result<(i32, i32), String> {
-    let (w, h) = area
-        .estimate_text_size("W", &style.font(1.0).into())
-        .map_err(err)?;
+) -> Painted<(i32, i32)> {
+    let (w, h) = area.estimate_text_size("W", &style.font(1.0).into())?;
     Ok((w as i32, (h as i32 * 4 / 5).max(1)))
 }
 
@@ -96,7 +94,7 @@ pub fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     placed: &[Placed],
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     let (bx, by) = area.get_base_pixel();
     let font = style
         .font(1.0)
@@ -107,14 +105,12 @@ pub fn draw<DB: DrawingBackend>(
             (p.at.0 - bx, p.at.1 - by),
             style.px(2.0),
             BLACK.filled(),
-        ))
-        .map_err(err)?;
+        ))?;
         let c = (
             (p.cell.0 + p.cell.2) / 2 - bx,
             (p.cell.1 + p.cell.3) / 2 - by,
         );
-        area.draw(&Text::new(p.letter, c, font.clone()))
-            .map_err(err)?;
+        area.draw(&Text::new(p.letter, c, font.clone()))?;
     }
     Ok(())
 }
@@ -125,7 +121,7 @@ pub fn draw_one<DB: DrawingBackend>(
     letter: &'static str,
     c: (i32, i32),
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     let (w, h) = cell(area, style)?;
     let (bx, by) = area.get_base_pixel();
     let at = (c.0 + bx - w / 2, c.1 + by + h / 2);

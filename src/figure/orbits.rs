@@ -3,8 +3,9 @@
 //! cloud in a chaotic band).
 
 use super::axes;
-use super::canvas::{Painter, err};
+use super::canvas::Painter;
 use super::data::{Axes, Look, Series, Sketch};
+use super::error::Painted;
 use super::legend::{Entry, Ink, Key, Swatch};
 use super::response::{DOWN, UP};
 use super::style::Style;
@@ -34,11 +35,7 @@ impl Orbits {
 }
 
 impl Painter for Orbits {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
         let sweeps: Vec<Vec<(f64, f64)>> = SWEEPS.iter().map(|s| self.of(s.0)).collect();
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for &(w, p) in sweeps.iter().flatten() {
@@ -49,7 +46,7 @@ impl Painter for Orbits {
         }
         let pad = 0.05 * (y1 - y0);
         let (x, y) = (x0..x1, y0 - pad..y1 + pad);
-        let area = area.titled(&self.title, style.title()).map_err(err)?;
+        let area = area.titled(&self.title, style.title())?;
         let entries: Vec<Entry> = SWEEPS
             .iter()
             .map(|&(_, c, label, filled)| Entry::new(Swatch::Dot(c, 3.0, filled), label))
@@ -68,9 +65,7 @@ impl Painter for Orbits {
             } else {
                 style.stroke(color, 1.0)
             };
-            chart
-                .draw_series(pts.iter().map(|&c| Circle::new(c, style.px(1.0), s)))
-                .map_err(err)?;
+            chart.draw_series(pts.iter().map(|&c| Circle::new(c, style.px(1.0), s)))?;
         }
         axes::legend(&area, &key, &spot, &chart, style)
     }

@@ -5,8 +5,9 @@
 //! share a grid; each panel's legend names everything it draws.
 
 use super::axes;
-use super::canvas::{Painter, err};
+use super::canvas::Painter;
 use super::data::Sketch;
+use super::error::Painted;
 use super::legend::{Entry, Ink, Key, Swatch};
 use super::letters;
 use super::style::Style;
@@ -46,11 +47,7 @@ pub struct Response {
 }
 
 impl Painter for Response {
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
         let cols = self.cols.clamp(1, self.panels.len().max(1));
         let rows = self.panels.len().div_ceil(cols);
         let cells = area.split_evenly((rows, cols));
@@ -263,14 +260,10 @@ impl Panel {
         (format!("{} [{}]", self.metric.label(), unit), x_desc)
     }
 
-    fn paint<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        style: &Style,
-    ) -> Result<(), String> {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
         let d = self.drawn();
         let (x, y) = bounds(&d);
-        let area = area.titled(&self.title, style.title()).map_err(err)?;
+        let area = area.titled(&self.title, style.title())?;
         let entries = Self::entries(&d);
         let key = Key::new(&area, &entries, style)?;
         let cell = letters::cell(&area, style)?;
@@ -305,35 +298,25 @@ impl Panel {
         for (stable, run) in &d.runs {
             let s = style.stroke(BRANCH, 1.0);
             if *stable {
-                chart
-                    .draw_series(LineSeries::new(run.clone(), s))
-                    .map_err(err)?;
+                chart.draw_series(LineSeries::new(run.clone(), s))?;
             } else {
                 let (on, off) = (style.px(DOTTED.0) as u32, style.px(DOTTED.1) as u32);
-                chart
-                    .draw_series(DashedLineSeries::new(run.clone(), on, off, s))
-                    .map_err(err)?;
+                chart.draw_series(DashedLineSeries::new(run.clone(), on, off, s))?;
             }
         }
         if !d.ltv.is_empty() {
             let (on, off) = (style.px(3.0) as u32, style.px(3.0) as u32);
             let s = style.stroke(GREY, 1.0);
-            chart
-                .draw_series(DashedLineSeries::new(d.ltv.clone(), on, off, s))
-                .map_err(err)?;
+            chart.draw_series(DashedLineSeries::new(d.ltv.clone(), on, off, s))?;
         }
-        chart
-            .draw_series(LineSeries::new(d.up.clone(), style.stroke(UP, 2.0)))
-            .map_err(err)?;
+        chart.draw_series(LineSeries::new(d.up.clone(), style.stroke(UP, 2.0)))?;
         let (on, off) = (style.px(DASHED.0) as u32, style.px(DASHED.1) as u32);
-        chart
-            .draw_series(DashedLineSeries::new(
-                d.down.clone(),
-                on,
-                off,
-                style.stroke(DOWN, 2.0),
-            ))
-            .map_err(err)?;
+        chart.draw_series(DashedLineSeries::new(
+            d.down.clone(),
+            on,
+            off,
+            style.stroke(DOWN, 2.0),
+        ))?;
         for (dir, class, at) in &d.marks {
             let (color, filled) = match dir {
                 Direction::Up => (UP, true),
@@ -344,9 +327,7 @@ impl Panel {
             } else {
                 style.stroke(color, 1.0)
             };
-            chart
-                .draw_series(at.iter().map(|&c| marker(*class, c, s, style)))
-                .map_err(err)?;
+            chart.draw_series(at.iter().map(|&c| marker(*class, c, s, style)))?;
         }
         letters::draw(&area, &lettered(&chart), style)?;
         axes::legend(&area, &key, &spot, &chart, style)

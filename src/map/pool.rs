@@ -20,13 +20,14 @@ const AHEAD: usize = 2;
 /// A whole row: its up and its down sweep.
 type Row = (Vec<SweepPoint>, Vec<SweepPoint>);
 
-/// Solves `rows` of `map` on `threads` threads and hands each whole row to
-/// `write` in the order given; `write` may stop the run, and `cancel` too
-/// (asked every period).
+/// Solves `rows` of `map` on `threads` threads, named `{name}-{i}`, and
+/// hands each whole row to `write` in the order given; `write` may stop the
+/// run, and `cancel` too (asked every period).
 pub fn solve_rows(
     map: &Map,
     rows: &[usize],
     threads: usize,
+    name: &str,
     cancel: &(dyn Fn() -> bool + Sync),
     write: &mut dyn FnMut(usize, Row) -> ControlFlow<()>,
 ) {
@@ -42,9 +43,7 @@ pub fn solve_rows(
             let tx = tx.clone();
             let (next, stop, written) = (&next, &stop, &written);
             let stopped = move || stop.load(Ordering::Relaxed) || cancel();
-            // named as the explorer's solver threads, whose panics are caught
-            let named = std::thread::Builder::new()
-                .name(format!("{}-map-{i}", crate::worker::THREAD_PREFIX));
+            let named = std::thread::Builder::new().name(format!("{name}-{i}"));
             let spawned = named.spawn_scoped(s, move || {
                 loop {
                     let t = next.fetch_add(1, Ordering::SeqCst);

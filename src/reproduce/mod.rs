@@ -1,6 +1,6 @@
-//! `hypoid reproduce`: every figure of the paper solved again, its images
-//! written, and a README that sets the paper's claims about each figure
-//! beside what was measured.
+//! The report of `hypoid reproduce`: every figure of the paper solved
+//! again, its images written, and a README that sets the paper's claims
+//! about each figure beside what was measured.
 
 mod claims;
 mod events;
@@ -9,56 +9,20 @@ mod report;
 mod solve;
 mod text;
 
-use crate::cli::CliError;
-use std::path::PathBuf;
+use crate::error::CliError;
+use std::path::Path;
 use std::time::Instant;
 
-#[derive(clap::Args, Debug)]
-pub struct ReproduceCmd {
-    /// The report folder (created if missing): the figures' SVG images and README.md.
-    #[arg(long, short = 'o')]
-    pub output: PathBuf,
-    /// Only these figures (e.g. --only fig12,fig05).
-    #[arg(long, value_delimiter = ',')]
-    pub only: Vec<String>,
-}
+pub use solve::figures;
 
-/// The figures asked for, in the paper's order.
-fn chosen(only: &[String]) -> Result<Vec<String>, CliError> {
-    let all = solve::figures();
-    if let Some(bad) = only.iter().find(|o| !all.contains(o)) {
-        return Err(CliError::Input(format!(
-            "--only {bad}: no such figure (the paper's are {})",
-            all.join(", ")
-        )));
-    }
-    Ok(all
-        .into_iter()
-        .filter(|id| only.is_empty() || only.contains(id))
-        .collect())
-}
-
-/// The report folder, created if missing; anything else there is refused.
-fn folder(path: &PathBuf) -> Result<(), CliError> {
-    match std::fs::metadata(path) {
-        Ok(m) if m.is_dir() => Ok(()),
-        Ok(_) => Err(CliError::Input(format!(
-            "-o {}: exists and is not a directory",
-            path.display()
-        ))),
-        Err(_) => std::fs::create_dir_all(path)
-            .map_err(|e| CliError::Other(format!("cannot create {}: {e}", path.display()))),
-    }
-}
-
-pub fn run_reproduce(cmd: &ReproduceCmd) -> Result<(), CliError> {
-    let ids = chosen(&cmd.only)?;
-    folder(&cmd.output)?;
+/// Solves the figures `ids` (of [`figures`]), writes their images and the
+/// README into the folder `dir`.
+pub fn write_report(ids: &[String], dir: &Path) -> Result<(), CliError> {
     let start = Instant::now();
     let mut done: Vec<solve::Solved> = Vec::new();
     let mut sections = Vec::new();
-    for id in &ids {
-        let fig = solve::solve(id, &cmd.output)?;
+    for id in ids {
+        let fig = solve::solve(id, dir)?;
         let (title, claims) = claims::of(&fig, &done);
         let held = claims
             .iter()
@@ -73,10 +37,9 @@ pub fn run_reproduce(cmd: &ReproduceCmd) -> Result<(), CliError> {
         sections.push(report::section(&fig, &title, &claims));
         done.push(fig);
     }
-    let readme = cmd.output.join("README.md");
+    let readme = dir.join("README.md");
     let text = report::document(&sections);
-    hypoid_core::export::atomic_write(&readme, text.as_bytes())
-        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", readme.display())))?;
+    crate::files::atomic_write(&readme, text.as_bytes())?;
     crate::out::stderr(&format!(
         "wrote {} in {:.1} s",
         readme.display(),

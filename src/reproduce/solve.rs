@@ -3,9 +3,9 @@
 //! the paper draws it, and the time histories of Fig. 3; the images written
 //! into the report folder.
 
-use crate::cli::CliError;
+use crate::error::CliError;
 use crate::figure::{self, Kind, Panel, Response, render};
-use hypoid_core::{Preset, SweepPoint, SweepSettings, export, preset};
+use hypoid_core::{Preset, SweepPoint, SweepSettings, preset};
 use std::path::Path;
 use std::time::Instant;
 
@@ -80,8 +80,7 @@ const PANEL: (u32, u32) = (800, 560);
 
 fn write(dir: &Path, file: &str, bytes: &[u8]) -> Result<(), CliError> {
     let path = dir.join(file);
-    export::atomic_write(&path, bytes)
-        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))
+    Ok(crate::files::atomic_write(&path, bytes)?)
 }
 
 fn solve_case(name: &'static str) -> Result<Case, CliError> {
@@ -114,7 +113,7 @@ fn trace(case: &Case, omega: f64, dir: &Path) -> Result<Traced, CliError> {
         trace: tr.clone(),
     };
     let (w, h) = PANEL;
-    let bytes = render(Kind::Svg, (w * 3 / 2, h), &fig).map_err(CliError::Other)?;
+    let bytes = render(Kind::Svg, (w * 3 / 2, h), &fig)?;
     write(dir, &image, &bytes)?;
     let fold = |f: fn(f64, f64) -> f64, from| tr.p.iter().copied().fold(from, f);
     Ok(Traced {
@@ -144,7 +143,7 @@ pub fn solve(id: &str, dir: &Path) -> Result<Solved, CliError> {
     let rows = cases.len().div_ceil(cols) as u32;
     let panels: Vec<Panel> = cases.iter().map(|c| c.panel.clone()).collect();
     let size = (PANEL.0 * cols as u32, PANEL.1 * rows);
-    let svg = render(Kind::Svg, size, &Response { panels, cols }).map_err(CliError::Other)?;
+    let svg = render(Kind::Svg, size, &Response { panels, cols })?;
     write(dir, &image, &svg)?;
     let mut images = vec![image];
     images.extend(traces.iter().map(|t| t.image.clone()));

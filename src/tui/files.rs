@@ -20,9 +20,9 @@ pub type File = (PathBuf, Vec<u8>);
 
 /// Writes `bytes` to `path` atomically; the path written.
 pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
-    export::atomic_write(path, bytes)
+    crate::files::atomic_write(path, bytes)
         .map(|()| path.to_path_buf())
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+        .map_err(|e| e.to_string())
 }
 
 /// The setup as `<stem>-modified.ron` in `dir`.

@@ -18,6 +18,7 @@ pub fn run(g: u64, job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sender<
             &job.map,
             &job.order,
             threads,
+            &format!("{}-map", super::THREAD_PREFIX),
             stale,
             &mut |row, (up, down)| {
                 if stale() {

@@ -7,20 +7,21 @@ use std::any::TypeId;
 /// Every subcommand's arguments, as the binary builds them (its `Cli` puts
 /// these structs under these names).
 fn commands() -> Vec<clap::Command> {
-    use hypoid::{bench, cli, continuation, figure, map, reproduce, trace, tui};
+    use hypoid::commands as c;
+    use hypoid::tui;
     let named =
         |name: &'static str, f: fn(clap::Command) -> clap::Command| f(clap::Command::new(name));
     vec![
         named("tui", tui::TuiOptions::augment_args),
-        named("sweep", cli::SweepCmd::augment_args),
-        named("continue", continuation::ContinueCmd::augment_args),
-        named("boundaries", continuation::BoundariesCmd::augment_args),
-        named("map", map::MapCmd::augment_args),
-        named("merge", map::MergeCmd::augment_args),
-        named("figure", figure::FigureCmd::augment_args),
-        named("trace", trace::TraceCmd::augment_args),
-        named("bench", bench::BenchCmd::augment_args),
-        named("reproduce", reproduce::ReproduceCmd::augment_args),
+        named("sweep", c::SweepCmd::augment_args),
+        named("continue", c::ContinueCmd::augment_args),
+        named("boundaries", c::BoundariesCmd::augment_args),
+        named("map", c::MapCmd::augment_args),
+        named("merge", c::MergeCmd::augment_args),
+        named("figure", c::FigureCmd::augment_args),
+        named("trace", c::TraceCmd::augment_args),
+        named("bench", c::BenchCmd::augment_args),
+        named("reproduce", c::ReproduceCmd::augment_args),
     ]
 }
 

@@ -101,7 +101,10 @@ pub fn check(s: &Setup) -> Result<(), String> {
         return Err(Violation::joined(&errs));
     }
     match s.map {
-        Some(m) => m.axis().validate(&s.params),
+        Some(m) => m
+            .axis()
+            .validate(&s.params)
+            .map_err(|e| Violation::joined(&e)),
         None => Ok(()),
     }
 }

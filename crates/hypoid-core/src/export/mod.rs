@@ -1,4 +1,6 @@
-//! Writers for sweeps and traces (CSV, JSON, aligned table) and atomic file writes.
+//! Writers for sweeps and traces (CSV, JSON, aligned table): text only.
+//! Writing files (atomically, under a lock, piece by piece) is the shell's
+//! (`hypoid::files`), as trippy-core keeps no file formats of its own.
 
 mod branch;
 
@@ -13,18 +15,13 @@ use serde::ser::{Serialize, SerializeStruct, Serializer};
 pub(crate) use si::{SI_FIELDS, si_fields};
 use std::io::Write;
 
-mod lock;
+mod hysteresis;
 mod meta;
-mod partial;
 mod si;
-mod write;
+
+pub use hysteresis::differ;
 
 pub use meta::Meta;
-
-pub use partial::{PartialFile, partial_paths};
-
-pub use lock::{Lock, lock, lock_path};
-pub use write::{atomic_write, atomic_write_with, remove_current_temporary, writable};
 
 /// One output row: a point of one sweep direction. The header is this row's
 /// serialized field names, one column per [`Metric`] among them, so a new
@@ -144,11 +141,7 @@ pub fn table(points: &[SweepPoint]) -> String {
         );
         out += &format!("{:>7}  {head}  {head}\n", "ω");
         for (u, d) in up.iter().zip(&down) {
-            let mark = if crate::map::differ(u, d) == Some(true) {
-                "<>"
-            } else {
-                ""
-            };
+            let mark = if differ(u, d) == Some(true) { "<>" } else { "" };
             out += &format!("{:>7.4}  {}  {} {mark}\n", u.omega, cell(u), cell(d));
         }
     } else {
@@ -271,27 +264,4 @@ pub fn trace_json(tr: &Trace, meta: &Meta, units: Option<&Scales>) -> String {
         e.insert("d".into(), tr.d.into());
     }
     meta.document(TraceRows(tr, units))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn atomic_write_replaces_whole_files_and_leaves_no_temporaries() {
-        let dir = std::env::temp_dir().join(format!("hypoid-aw-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let f = dir.join("out.csv");
-        atomic_write(&f, b"old").unwrap();
-        atomic_write(&f, b"new content").unwrap();
-        assert_eq!(std::fs::read_to_string(&f).unwrap(), "new content");
-        let names: Vec<_> = std::fs::read_dir(&dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name())
-            .collect();
-        assert_eq!(names.len(), 1, "{names:?}");
-        // a folder that does not exist: an error, and nothing written
-        assert!(atomic_write(&dir.join("no/such/out.csv"), b"x").is_err());
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
 }

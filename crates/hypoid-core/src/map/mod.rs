@@ -122,31 +122,26 @@ impl Axis {
     }
 
     /// The axis must be increasing, of a parameter the model reads, and
-    /// valid for it at both ends.
-    pub fn validate(&self, params: &Params) -> Result<(), String> {
+    /// valid for it at both ends: the first violation found, about `y`.
+    pub fn validate(&self, params: &Params) -> Result<(), Vec<Violation>> {
+        let refuse =
+            |why: String| Err(vec![Violation::new("y", format!("{}: {why}", self.spec()))]);
         let name = self.param.name();
         if self.from >= self.to {
-            return Err(format!(
-                "{}: from {} must be below to {}",
-                self.spec(),
-                self.from,
-                self.to
-            ));
+            return refuse(format!("from {} must be below to {}", self.from, self.to));
         }
         if self.step <= 0.0 {
-            return Err(format!("{}: step must be > 0", self.spec()));
+            return refuse("step must be > 0".into());
         }
         let rows = (self.to - self.from) / self.step + 1.0;
         if rows > MAX_ROWS as f64 {
-            return Err(format!(
-                "{}: {rows:.0} rows, more than the limit of {MAX_ROWS} (raise the step)",
-                self.spec()
+            return refuse(format!(
+                "{rows:.0} rows, more than the limit of {MAX_ROWS} (raise the step)"
             ));
         }
         if !self.param.used_by(params.model) {
-            return Err(format!(
-                "{}: the {} model ignores {name}, so every row would be the same",
-                self.spec(),
+            return refuse(format!(
+                "the {} model ignores {name}, so every row would be the same",
                 crate::names::Named::name(params.model)
             ));
         }
@@ -154,7 +149,7 @@ impl Axis {
             let mut p = params.clone();
             p.set(self.param, v);
             if let Err(e) = p.validate() {
-                return Err(format!("{}: {}", self.spec(), Violation::joined(&e)));
+                return refuse(Violation::joined(&e));
             }
         }
         Ok(())
@@ -281,19 +276,24 @@ impl Map {
         lines
     }
 
-    /// Every violated constraint of the ω grid, the settings and the y axis.
-    pub fn validate(&self) -> Result<(), String> {
-        self.settings
-            .validate()
-            .map_err(|e| format!("invalid settings: {}", Violation::joined(&e)))?;
+    /// The first violated constraint of the ω grid and the settings (one
+    /// violation, "invalid settings: …"), the y axis, or the map's size.
+    pub fn validate(&self) -> Result<(), Vec<Violation>> {
+        if let Err(e) = self.settings.validate() {
+            let message = format!("invalid settings: {}", Violation::joined(&e));
+            return Err(vec![Violation::between(&e[0].fields, message)]);
+        }
         self.y.validate(&self.params)?;
         let cells = self.y.len() as f64 * self.settings.grid.len() as f64;
         if cells > MAX_CELLS as f64 {
-            return Err(format!(
-                "{} rows × {} frequencies: more than the limit of {MAX_CELLS} cells",
-                self.y.len(),
-                self.settings.grid.len()
-            ));
+            return Err(vec![Violation::between(
+                &["y", "grid"],
+                format!(
+                    "{} rows × {} frequencies: more than the limit of {MAX_CELLS} cells",
+                    self.y.len(),
+                    self.settings.grid.len()
+                ),
+            )]);
         }
         Ok(())
     }
@@ -303,21 +303,8 @@ impl Map {
 /// hours on one core; a typo in a step should not ask for days).
 pub const MAX_CELLS: usize = 10_000_000;
 
-/// Whether the up and down sweeps differ at one cell: another impact class,
-/// another period, or F RMS apart by more than 1e-3 relative. Unknown where
-/// either point failed or neither settled to a period (a chaotic response
-/// differs from run to run without being another branch).
-pub fn differ(up: &SweepPoint, down: &SweepPoint) -> Option<bool> {
-    if up.status != Status::Ok || down.status != Status::Ok {
-        return None;
-    }
-    if up.period.is_none() && down.period.is_none() {
-        return None;
-    }
-    let (a, b) = (up.metrics.f_rms, down.metrics.f_rms);
-    let rel = (a - b).abs() / a.abs().max(b.abs()).max(1e-12);
-    Some(up.impact != down.impact || up.period != down.period || rel > 1e-3)
-}
+/// (defined with the columns it fills, in `export`: the table's `<>` too)
+pub use crate::export::differ;
 
 pub use file::{header, json_head, row_csv, row_json};
 

@@ -39,7 +39,7 @@ fn axes_parse_to_clean_decimals_and_bad_specs_say_why() {
     assert_eq!(a.row_of(0.41), None);
     let p = Params::default();
     let down = Axis::parse("rk=2:0.25:0.05").unwrap().validate(&p);
-    assert!(down.unwrap_err().contains("must be below"));
+    assert!(Violation::joined(&down.unwrap_err()).contains("must be below"));
     assert!(
         Axis::parse("nope=1:2:0.1")
             .unwrap_err()
@@ -57,11 +57,13 @@ fn axes_parse_to_clean_decimals_and_bad_specs_say_why() {
     );
     // rk must stay > 0 over the whole axis
     let neg = Axis::parse("rk=-1:1:0.5").unwrap().validate(&p);
-    assert!(neg.unwrap_err().contains("rk"));
+    assert!(Violation::joined(&neg.unwrap_err()).contains("rk"));
     let mut sym = p.clone();
     sym.model = crate::model::Variant::BacklashOnly;
     let ignored = Axis::parse("rk=0.5:1:0.1").unwrap().validate(&sym);
-    assert!(ignored.unwrap_err().contains("ignores rk"));
+    let ignored = ignored.unwrap_err();
+    assert!(ignored[0].message.contains("ignores rk"));
+    assert_eq!(ignored[0].fields, ["y"]);
 }
 
 #[test]

@@ -1,8 +1,8 @@
-//! `hypoid bench --draw`: what a frame of the explorer costs to draw, per
+//! What `hypoid bench --draw` measures: what a frame of the explorer costs to draw, per
 //! view, with the preset's real sweeps (and its LTV counterpart's) and trace: the cost a key pays after
 //! its data are in (the solve is timed by `--latency`).
 
-use crate::cli::CliError;
+use crate::error::CliError;
 use crate::tui::app::{App, TraceState};
 use crate::tui::keys::Action;
 use crate::tui::term::Caps;

@@ -2,12 +2,10 @@
 //! against tighter tolerances, times the explorer's worker and what its
 //! frames cost to draw.
 
-use crate::cli::{
-    CaseArgs, CliError, GridArgs, SolveArgs, Which, load_case, settings, solve_sweeps,
-};
+use super::{CaseArgs, GridArgs, Run, SolveArgs, Which, load_case, settings, solve_sweeps};
+use crate::bench as draw;
+use crate::error::CliError;
 use clap::Args;
-
-mod draw;
 use hypoid_core::{Params, Status, SweepPoint, SweepSettings};
 use std::time::Instant;
 
@@ -55,7 +53,13 @@ pub struct BenchCmd {
     pub draw: bool,
 }
 
-pub fn run_bench(cmd: &BenchCmd) -> Result<()> {
+impl Run for BenchCmd {
+    fn run(&self) -> Result<()> {
+        run_bench(self)
+    }
+}
+
+fn run_bench(cmd: &BenchCmd) -> Result<()> {
     let (name, preset) = load_case(&cmd.case)?;
     let s = settings(&preset, &cmd.grid, &cmd.solve)?;
     let mut best = f64::INFINITY;

@@ -1,7 +1,9 @@
 //! `hypoid merge`: the shards of one map, checked and joined into the map
 //! one run would have written, byte for byte.
 
-use crate::cli::{CliError, emit_with};
+use super::{Run, emit_with};
+use crate::error::CliError;
+use crate::map::read;
 use clap::Args;
 use hypoid_core::map::{Layout, SHARD_LINE, plan_merge};
 use std::io::{self, Read, Seek, SeekFrom, Write};
@@ -18,11 +20,17 @@ pub struct MergeCmd {
     pub output: Option<PathBuf>,
 }
 
-pub fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
+impl Run for MergeCmd {
+    fn run(&self) -> Result<(), CliError> {
+        run_merge(self)
+    }
+}
+
+fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
     let names: Vec<String> = cmd.shards.iter().map(|p| p.display().to_string()).collect();
     let mut layouts: Vec<Layout> = Vec::new();
     for p in &cmd.shards {
-        layouts.push(super::read::layout(p).map_err(CliError::Input)?.0);
+        layouts.push(read::layout(p).map_err(CliError::Input)?.0);
     }
     let pieces = plan_merge(&names, &layouts).map_err(CliError::Input)?;
     let first = &layouts[0];
@@ -37,7 +45,7 @@ pub fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
         w.write_all(head.as_bytes())?;
         let mut files = Vec::new();
         for p in &cmd.shards {
-            files.push(super::read::open(p).map_err(io::Error::other)?.0);
+            files.push(read::open(p).map_err(io::Error::other)?.0);
         }
         for piece in &pieces {
             let f = &mut files[piece.file];

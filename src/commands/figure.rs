@@ -1,15 +1,99 @@
-//! `hypoid figure` run: the request checked whole before anything is
-//! solved (one mode at a time, no option the mode would ignore, the format
-//! known), then the figure drawn, written atomically, and its data beside
-//! it if asked.
+//! `hypoid figure`: paper-style figures as SVG, PNG or PDF (the painters
+//! are [`crate::figure`]'s). The request is checked whole before anything
+//! is solved (one mode at a time, no option the mode would ignore, the
+//! format known), then the figure drawn, written atomically, and its data
+//! beside it if asked.
 
-use super::canvas::{Kind, Painter, render_with};
-use super::style::{BASE_DPI, FONT, Place, Style};
-use super::{FigureCmd, History, Orbits, Response, heat, panel, panels_of, short_title};
-use crate::cli::{CliError, Units, load_case, scales, settings};
-use hypoid_core::map::Map;
+use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settings};
+use crate::error::CliError;
+use crate::figure::style::{BASE_DPI, FONT};
+use crate::figure::{
+    History, Kind, Orbits, Painter, Place, Response, Style, heat, panel, panels_of, render_with,
+    short_title,
+};
+use clap::Args;
+use hypoid_core::map::{Axis, Map};
 use hypoid_core::names::Named;
-use hypoid_core::{Metric, collect_both, export, short};
+use hypoid_core::{Metric, Violation, collect_both, short};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct FigureCmd {
+    /// A figure of the paper, drawn with all its panels in one grid
+    /// (`fig05`: fig05a–fig05d); without it, the one case of --preset.
+    pub figure: Option<String>,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    /// The file to write: `.svg`, `.png` or `.pdf` (or as --format says).
+    #[arg(long, short = 'o')]
+    pub output: PathBuf,
+    /// The file's format, where its extension does not say it: svg, png, pdf.
+    #[arg(long, value_parser = Kind::parse)]
+    pub format: Option<Kind>,
+    /// Draw the continued branches too: stable solid, unstable dotted,
+    /// events lettered (F fold, D period doubling, N Neimark–Sacker,
+    /// G grazing, B branch point); the legend names those drawn.
+    #[arg(long)]
+    pub branches: bool,
+    /// Draw the time history and phase portrait at this ω instead.
+    #[arg(long, value_name = "OMEGA", allow_hyphen_values = true)]
+    pub trace: Option<f64>,
+    /// Draw the orbit diagram instead: the stroboscopic points p(kT) of
+    /// every steady state of both sweeps (at most 64 each).
+    #[arg(long)]
+    pub orbits: bool,
+    /// Draw the map over ω and this parameter instead (NAME=FROM:TO:STEP).
+    #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = Axis::parse, allow_hyphen_values = true)]
+    pub map: Option<Axis>,
+    /// Size of one panel in pixels, WIDTHxHEIGHT (at 100 dpi: 8 × 5.6 in).
+    #[arg(long, default_value = "800x560", value_parser = size)]
+    pub size: (u32, u32),
+    /// The response's metric (default f_rms): any metric column of `sweep`
+    /// (f_rms, f_mean, f_max, f_min, p_rms, p_mean, p_max, p_min).
+    #[arg(long, value_parser = metric)]
+    pub metric: Option<Metric>,
+    /// `si`: the response in pinion rpm and N (or µm), for a preset with a
+    /// gear section, as `sweep --units si`.
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    /// A PNG's resolution: the figure drawn DPI/100 times finer (default 100).
+    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(50..=1200))]
+    pub dpi: Option<u32>,
+    /// The tick labels' size in pixels at 100 dpi (default 13); titles,
+    /// axis names and the legend are set relative to it.
+    #[arg(long, value_name = "PX", allow_hyphen_values = true, value_parser = font_size)]
+    pub font_size: Option<f64>,
+    /// Where the legend goes: auto (a corner where it covers nothing, else
+    /// outside), top-right, top-left, bottom-right, bottom-left, outside, none.
+    #[arg(long, value_name = "PLACE", value_parser = Place::parse)]
+    pub legend: Option<Place>,
+    /// Also write the plotted series as CSV files into DIR, beside
+    /// `figure.py`, a matplotlib script that draws the figure from them.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+}
+
+fn metric(s: &str) -> Result<Metric, String> {
+    Metric::parse(s).ok_or_else(|| format!("`{s}`: expected {}", Metric::names()))
+}
+
+fn font_size(s: &str) -> Result<f64, String> {
+    s.parse::<f64>()
+        .ok()
+        .filter(|v| (6.0..=40.0).contains(v))
+        .ok_or_else(|| format!("`{s}`: expected a size from 6 to 40 pixels"))
+}
+
+fn size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{s}`: expected WIDTHxHEIGHT, each 200 to 4000 pixels");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    let n = |t: &str| t.parse::<u32>().ok().filter(|v| (200..=4000).contains(v));
+    Ok((n(w).ok_or_else(bad)?, n(h).ok_or_else(bad)?))
+}
 
 /// What the figure is.
 enum Mode {
@@ -122,16 +206,21 @@ fn finish<P: Painter>(
     size: (u32, u32),
     p: &P,
 ) -> Result<(), CliError> {
-    let bytes = render_with(kind, size, &style(cmd), p).map_err(CliError::Other)?;
-    export::atomic_write(&cmd.output, &bytes)
-        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", cmd.output.display())))?;
+    let bytes = render_with(kind, size, &style(cmd), p)?;
+    crate::files::atomic_write(&cmd.output, &bytes)?;
     if let Some(dir) = &cmd.data {
         p.sketch().write(dir, size).map_err(CliError::Other)?;
     }
     Ok(())
 }
 
-pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
+impl Run for FigureCmd {
+    fn run(&self) -> Result<(), CliError> {
+        run_figure(self)
+    }
+}
+
+fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
     let kind = kind(cmd)?;
     let mode = mode(cmd, kind)?;
     if let Some(dir) = &cmd.data
@@ -155,7 +244,7 @@ pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
         }
         let mut panels = Vec::new();
         for name in &names {
-            let case = crate::cli::CaseArgs {
+            let case = CaseArgs {
                 preset: name.to_string(),
                 set: cmd.case.set.clone(),
             };
@@ -222,12 +311,13 @@ pub fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
             };
             map.y
                 .validate(&map.params)
-                .map_err(|e| CliError::Input(format!("--map {e}")))?;
-            map.validate().map_err(CliError::Input)?;
+                .map_err(|e| CliError::Input(format!("--map {}", Violation::joined(&e))))?;
+            map.validate()?;
             let rows: Vec<usize> = (0..map.y.len()).collect();
             let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
             let mut solved = Vec::with_capacity(rows.len());
-            crate::map::pool::solve_rows(&map, &rows, threads, &|| false, &mut |_, row| {
+            let name = format!("{}-map", crate::worker::THREAD_PREFIX);
+            crate::map::pool::solve_rows(&map, &rows, threads, &name, &|| false, &mut |_, row| {
                 solved.push(row);
                 std::ops::ControlFlow::Continue(())
             });

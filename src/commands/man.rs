@@ -5,11 +5,25 @@
 //! `hypoid man` prints the top page, or writes it and a page per subcommand
 //! into a folder.
 
+use super::{Cli, Run, emit};
+use crate::error::CliError;
+use crate::tui::keys::{BINDINGS, Mode};
+use clap::{Args, CommandFactory};
 use clap_mangen::Man;
 use clap_mangen::roff::{Roff, bold, italic, roman};
-use hypoid::cli::{self, CliError};
-use hypoid::tui::keys::{BINDINGS, Mode};
 use std::io;
+
+#[derive(Args, Debug)]
+pub struct ManCmd {
+    #[arg(long)]
+    pub dir: Option<std::path::PathBuf>,
+}
+
+impl Run for ManCmd {
+    fn run(&self) -> Result<(), CliError> {
+        write(Cli::command(), self.dir.as_deref())
+    }
+}
 
 /// The README, for its examples: the page shows what the README runs.
 const README: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"));
@@ -292,10 +306,10 @@ pub fn subpage(cmd: clap::Command) -> io::Result<String> {
 }
 
 /// The manual page, roff, on standard output; or every page into `dir`.
-pub fn write(top: clap::Command, dir: Option<&std::path::Path>) -> Result<(), CliError> {
+fn write(top: clap::Command, dir: Option<&std::path::Path>) -> Result<(), CliError> {
     let failed = |e: std::io::Error| CliError::Other(format!("cannot render the manual: {e}"));
     let Some(dir) = dir else {
-        return cli::emit(&None, &page(top).map_err(failed)?);
+        return emit(&None, &page(top).map_err(failed)?);
     };
     let mut pages = vec![("hypoid".to_string(), page(top.clone()).map_err(failed)?)];
     for sub in top.get_subcommands() {
@@ -309,8 +323,7 @@ pub fn write(top: clap::Command, dir: Option<&std::path::Path>) -> Result<(), Cl
     }
     for (name, page) in pages {
         let path = dir.join(format!("{name}.1"));
-        hypoid_core::export::atomic_write(&path, page.as_bytes())
-            .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+        crate::files::atomic_write(&path, page.as_bytes())?;
     }
     Ok(())
 }

@@ -8,28 +8,24 @@
 //! Temporary files a killed writer left are removed by the next write to the
 //! same target. A file the user could not write with the shell's `>` is
 //! refused, not replaced; and one writer at a time holds a target (see
-//! [`super::lock`]).
+//! [`super::lock`]). The temporary is recorded in [`super::WRITING`] for a
+//! signal's handler to remove.
 
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
-/// The temporary being written, for a signal handler to remove (the one
-/// piece of process-wide state here: a process writes one file at a time).
-static WRITING: Mutex<Option<PathBuf>> = Mutex::new(None);
-
-/// Removes the temporary file a write in progress has made, if any: what a
-/// handler of SIGTERM or SIGINT calls before the process exits.
-pub fn remove_current_temporary() {
-    let mut w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(tmp) = w.take() {
-        let _ = fs::remove_file(tmp);
-    }
+/// A file that could not be written, and why.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write {}: {source}", path.display())]
+pub struct WriteError {
+    /// The path as given (a link, not its target).
+    pub path: PathBuf,
+    pub source: io::Error,
 }
 
 fn writing(tmp: Option<&Path>) {
-    *WRITING.lock().unwrap_or_else(|e| e.into_inner()) = tmp.map(Path::to_path_buf);
+    super::writing(|w| w.temporary = tmp.map(Path::to_path_buf));
 }
 
 /// `.<name>.<pid>.tmp` beside the target.
@@ -70,7 +66,7 @@ pub fn writable(path: &Path) -> io::Result<()> {
     }
 }
 
-pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
+pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     atomic_write_with(path, |w| w.write_all(bytes))
 }
 
@@ -78,7 +74,14 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> io::Result<()> {
 pub fn atomic_write_with(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> io::Result<()> {
+) -> Result<(), WriteError> {
+    replace(path, fill).map_err(|source| WriteError {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+fn replace(path: &Path, fill: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> io::Result<()> {
     // a link is followed: its target is the file replaced
     let target = match fs::symlink_metadata(path) {
         Ok(m) if m.file_type().is_symlink() => fs::canonicalize(path)?,
@@ -183,5 +186,23 @@ mod tests {
             .collect();
         assert_eq!(names, ["out.csv"], "{names:?}");
         fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn atomic_write_replaces_whole_files_and_leaves_no_temporaries() {
+        let dir = std::env::temp_dir().join(format!("hypoid-aw-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("out.csv");
+        atomic_write(&f, b"old").unwrap();
+        atomic_write(&f, b"new content").unwrap();
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), "new content");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 1, "{names:?}");
+        // a folder that does not exist: an error, and nothing written
+        assert!(atomic_write(&dir.join("no/such/out.csv"), b"x").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -1,26 +1,21 @@
-//! `hypoid continue` and `hypoid boundaries`: every branch of periodic
-//! orbits through a parameter range, and their events continued in a second
-//! parameter. This module holds what the two share: the parameter flag, the
+//! What `hypoid continue` and `hypoid boundaries` share (every branch of
+//! periodic orbits through a parameter range, and their events continued in
+//! a second parameter): the parameter flag, the
 //! checks of the continuation settings named by their flags, the warnings,
 //! the progress line and the run's budget.
 
-mod branches;
-mod curves;
-
-pub use branches::{ContinueCmd, run_continue};
-pub use curves::{BoundariesCmd, run_boundaries};
-
-use crate::cli::{CliError, refused};
+use super::{derived_here, refused};
+use crate::error::CliError;
 use hypoid_core::names::Named;
 use hypoid_core::{ContParam, ContinuationSettings, ParamId, Params, Preset, Work, short};
 
-fn param(s: &str) -> Result<ContParam, String> {
+pub fn param(s: &str) -> Result<ContParam, String> {
     ContParam::parse(s)
         .ok_or_else(|| format!("expected omega or one of {}", hypoid_core::ParamId::names()))
 }
 
 /// The help of both commands' `--max-evals`.
-const BUDGET_HELP: &str = "Most right-hand-side evaluations of the whole run, every branch \
+pub const BUDGET_HELP: &str = "Most right-hand-side evaluations of the whole run, every branch \
 together (default 2e10, about 15 minutes: ten times what the longest runs of the paper's presets \
 take, under 2e9). A run \
 that reaches it stops there: what was traced is written, the branch cut there ends `budget`, \
@@ -28,16 +23,16 @@ standard error says so, and the exit code is 1.";
 
 /// The flags that set the continuation settings, with their values as
 /// given, by the settings' field names.
-struct Given {
-    max_step: f64,
-    max_points: Option<u32>,
-    rtol: Option<f64>,
-    max_evals: u64,
+pub struct Given {
+    pub max_step: f64,
+    pub max_points: Option<u32>,
+    pub rtol: Option<f64>,
+    pub max_evals: u64,
 }
 
 /// `--max-step`, or by default 0.5, a millionth of the range where that is
 /// more (so that the default is never refused).
-fn max_step(given: Option<f64>, (from, to): (f64, f64)) -> f64 {
+pub fn max_step(given: Option<f64>, (from, to): (f64, f64)) -> f64 {
     given.unwrap_or_else(|| {
         let d = ContinuationSettings {
             from,
@@ -49,7 +44,7 @@ fn max_step(given: Option<f64>, (from, to): (f64, f64)) -> f64 {
 }
 
 /// "a, b or c".
-fn either(names: &[&str]) -> String {
+pub fn either(names: &[&str]) -> String {
     match names.split_last() {
         Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
         _ => names.join(""),
@@ -57,7 +52,7 @@ fn either(names: &[&str]) -> String {
 }
 
 /// Refuses settings out of their bounds, each named by its flag.
-fn check(s: &ContinuationSettings, given: &Given) -> Result<(), CliError> {
+pub fn check(s: &ContinuationSettings, given: &Given) -> Result<(), CliError> {
     s.validate().map_err(|e| {
         refused(&e, |field| match field {
             "max_step" => Some(format!("--max-step {}", short(given.max_step))),
@@ -72,9 +67,9 @@ fn check(s: &ContinuationSettings, given: &Given) -> Result<(), CliError> {
 /// The parameter continued in must be the case's own to change, and is
 /// worth a warning when the model does not read it (nothing then changes
 /// along the branch).
-fn check_param(preset: &Preset, id: ParamId) -> Result<(), CliError> {
-    crate::cli::derived_here(preset, id)
-        .map_err(|e| CliError::Input(format!("--param {}: {e}", id.name())))?;
+pub fn check_param(preset: &Preset, id: ParamId) -> Result<(), CliError> {
+    derived_here(preset, id)
+        .map_err(|e| CliError::input_at(format!("--param {}", id.name()), e))?;
     let model = preset.params.model;
     if !id.used_by(model) {
         crate::out::stderr(&format!(
@@ -87,7 +82,7 @@ fn check_param(preset: &Preset, id: ParamId) -> Result<(), CliError> {
 }
 
 /// Each range end must give valid parameters.
-fn check_range(params: &Params, id: ParamId, (from, to): (f64, f64)) -> Result<(), CliError> {
+pub fn check_range(params: &Params, id: ParamId, (from, to): (f64, f64)) -> Result<(), CliError> {
     for (flag, v) in [("--from", from), ("--to", to)] {
         let mut p = params.clone();
         p.set(id, v);
@@ -105,7 +100,7 @@ fn check_range(params: &Params, id: ParamId, (from, to): (f64, f64)) -> Result<(
 /// Points continued so far, on standard error where it is a terminal
 /// (indicatif hides itself elsewhere); ticked by the solver's cancel check,
 /// which it asks at every point.
-fn progress(what: &'static str) -> indicatif::ProgressBar {
+pub fn progress(what: &'static str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new_spinner();
     bar.set_style(
         indicatif::ProgressStyle::with_template("{prefix} {spinner} {pos} points, {elapsed}")
@@ -117,7 +112,7 @@ fn progress(what: &'static str) -> indicatif::ProgressBar {
 }
 
 /// The error that ends a run stopped at its budget (after its output).
-fn over_budget(work: &Work, s: &ContinuationSettings) -> Option<CliError> {
+pub fn over_budget(work: &Work, s: &ContinuationSettings) -> Option<CliError> {
     (work.rhs_evals >= s.max_evals).then(|| {
         CliError::Other(format!(
             "stopped at the budget of {} right-hand-side evaluations (--max-evals): the output holds what was traced until then",

@@ -1,27 +1,20 @@
 //! Where a map's rows go as they are solved: standard output, a device, or
-//! a regular file by way of its `.partial` (see `export::PartialFile`).
+//! a regular file by way of its `.partial` (see [`PartialFile`]), which
+//! [`crate::files`] records for a signal's note.
 
-use crate::cli::CliError;
-use hypoid_core::export::{PartialFile, partial_paths};
+use crate::error::CliError;
+use crate::files::{PartialFile, partial_paths, writing_partial as writing};
+use crate::map::read;
 use hypoid_core::map::{Layout, resume_point};
 use std::fs::{self, File};
 use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
 pub enum Sink {
     Stdout,
     /// A character device or a FIFO, written in place.
     Device(File),
     File(PartialFile),
-}
-
-/// The `.partial` a run is writing, for a signal's note (the one piece of
-/// process-wide state here: a process writes one map).
-static WRITING: Mutex<Option<PathBuf>> = Mutex::new(None);
-
-fn writing(partial: Option<&Path>) {
-    *WRITING.lock().unwrap_or_else(|e| e.into_inner()) = partial.map(Path::to_path_buf);
 }
 
 /// What is kept of an interrupted run, and how to go on.
@@ -32,12 +25,10 @@ fn resumable(partial: &Path) -> String {
     )
 }
 
-/// For a handler of SIGTERM or SIGINT: the note to print, if a map is
-/// being written to a file.
-pub fn interrupted_note() -> Option<String> {
-    let w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
-    w.as_deref()
-        .map(|p| format!("hypoid map: stopped; {}", resumable(p)))
+/// For a handler of SIGTERM or SIGINT: the note to print when a map is
+/// being written to `partial`.
+pub fn interrupted_note(partial: &Path) -> String {
+    format!("hypoid map: stopped; {}", resumable(partial))
 }
 
 /// Whether the reader is still there.
@@ -125,7 +116,7 @@ impl Sink {
 /// A map file's layout; `None` where nothing is there.
 fn layout_of(path: &Path) -> Option<Result<(Layout, u64), String>> {
     fs::symlink_metadata(path).ok()?;
-    Some(super::read::layout(path))
+    Some(read::layout(path))
 }
 
 /// What a run to a regular file starts from.
@@ -160,7 +151,7 @@ pub fn open_file(
         }
         match layout_of(&partial) {
             // killed before the column names were written: nothing to keep
-            Some(Err(_)) if super::read::is_start_of(&partial, head) => {}
+            Some(Err(_)) if read::is_start_of(&partial, head) => {}
             Some(Err(e)) => {
                 return Err(CliError::Input(format!(
                     "--resume: {e}: not a map this run can continue; remove it, or drop --resume to start over"

@@ -1,8 +1,9 @@
 //! `hypoid trace`: the time history of the steady state at one frequency.
 
-use crate::cli::{
-    CaseArgs, CliError, GridArgs, SolveArgs, Units, emit, emit_with, load_case, named, settings,
+use super::{
+    CaseArgs, GridArgs, Run, SolveArgs, Units, emit, emit_with, load_case, named, scales, settings,
 };
+use crate::error::CliError;
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::{self as core, Direction, Status, export, short};
@@ -62,7 +63,13 @@ pub enum TraceFormat {
 /// Most samples one trace may hold (about 320 MB of t, p, v, F).
 const MAX_TRACE_SAMPLES: u64 = 10_000_000;
 
-pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
+impl Run for TraceCmd {
+    fn run(&self) -> Result<()> {
+        run_trace(self)
+    }
+}
+
+fn run_trace(cmd: &TraceCmd) -> Result<()> {
     let (_, preset) = load_case(&cmd.case)?;
     if !(cmd.omega.is_finite() && cmd.omega > 0.0) {
         return Err(CliError::Input(format!(
@@ -71,7 +78,7 @@ pub fn run_trace(cmd: &TraceCmd) -> Result<()> {
         )));
     }
     let mut s = settings(&preset, &cmd.grid, &cmd.solve)?;
-    let units = crate::cli::scales(&preset, cmd.units)?;
+    let units = scales(&preset, cmd.units)?;
     let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
     meta.extra = Some(serde_json::json!({
         "omega": cmd.omega, "periods": cmd.periods, "samples": cmd.samples,

@@ -1,10 +1,11 @@
 //! `hypoid continue`: every branch of periodic orbits through a parameter
 //! range, stable or not, with its events.
 
-use super::{
+use super::continuation::{
     BUDGET_HELP, Given, check, check_param, check_range, max_step, over_budget, param, progress,
 };
-use crate::cli::{CaseArgs, CliError, Format, Units, emit, load_case};
+use super::{CaseArgs, Format, Run, Units, at_least, csv_with, emit, load_case, scales};
+use crate::error::CliError;
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
@@ -47,7 +48,7 @@ pub struct ContinueCmd {
     /// (1e-14 to 1e-3).
     #[arg(long, default_value_t = Tolerances::default().rtol, allow_hyphen_values = true)]
     pub rtol: f64,
-    #[arg(long, default_value_t = MAX_EVALS, value_parser = crate::cli::at_least::<1>, allow_hyphen_values = true, help = BUDGET_HELP)]
+    #[arg(long, default_value_t = MAX_EVALS, value_parser = at_least::<1>, allow_hyphen_values = true, help = BUDGET_HELP)]
     pub max_evals: u64,
     /// CSV: begin with `# key: value` lines saying what made it (program,
     /// preset, every parameter, grid, method, tolerances); JSON always
@@ -70,7 +71,13 @@ pub struct ContinueCmd {
     pub output: Option<PathBuf>,
 }
 
-pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
+impl Run for ContinueCmd {
+    fn run(&self) -> Result<(), CliError> {
+        run_continue(self)
+    }
+}
+
+fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     let (_, preset) = load_case(&cmd.case)?;
     let bad = |m: String| Err(CliError::Input(m));
     // options this mode would drop
@@ -140,7 +147,7 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         },
         ..SweepSettings::default()
     };
-    let units = crate::cli::scales(&preset, cmd.units)?;
+    let units = scales(&preset, cmd.units)?;
     let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &sweep);
     meta.extra = Some(serde_json::json!({
         "param": cmd.param.name(), "from": from, "to": to, "omega": omega,
@@ -176,7 +183,7 @@ pub fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         crate::out::stderr(&summary(i, b, cmd.param));
     }
     let text = match cmd.format {
-        Format::Csv => crate::cli::csv_with(
+        Format::Csv => csv_with(
             &meta,
             cmd.meta,
             export::branches_csv(cmd.param, &found, units.as_ref()),

@@ -1,11 +1,12 @@
 //! `hypoid boundaries`: the folds, period doublings and grazings of the
 //! ω-branches continued in a second parameter.
 
-use super::{
+use super::continuation::{
     BUDGET_HELP, Given, check, check_param, check_range, either, max_step, over_budget, param,
     progress,
 };
-use crate::cli::{CaseArgs, CliError, Format, emit, load_case};
+use super::{CaseArgs, Format, Run, at_least, csv_with, emit, load_case, named};
+use crate::error::CliError;
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
@@ -27,14 +28,14 @@ pub struct BoundariesCmd {
     #[arg(long, allow_hyphen_values = true)]
     pub to: f64,
     /// Which events: fold, period_doubling, grazing (comma-separated).
-    #[arg(long, default_value = "fold,period_doubling,grazing", value_delimiter = ',', value_parser = crate::cli::named::<Event>)]
+    #[arg(long, default_value = "fold,period_doubling,grazing", value_delimiter = ',', value_parser = named::<Event>)]
     pub kinds: Vec<Event>,
     /// Largest arclength step in (p, v, ω, parameter), at least a millionth
     /// of the parameter's range [default: 0.5, or a millionth of the range
     /// where more].
     #[arg(long, allow_hyphen_values = true)]
     pub max_step: Option<f64>,
-    #[arg(long, default_value_t = MAX_EVALS, value_parser = crate::cli::at_least::<1>, allow_hyphen_values = true, help = BUDGET_HELP)]
+    #[arg(long, default_value_t = MAX_EVALS, value_parser = at_least::<1>, allow_hyphen_values = true, help = BUDGET_HELP)]
     pub max_evals: u64,
     /// CSV: begin with `# key: value` lines saying what made it (program,
     /// preset, every parameter, grid, method, tolerances); JSON always
@@ -51,7 +52,13 @@ pub struct BoundariesCmd {
     pub output: Option<PathBuf>,
 }
 
-pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
+impl Run for BoundariesCmd {
+    fn run(&self) -> Result<(), CliError> {
+        run_boundaries(self)
+    }
+}
+
+fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     let (_, preset) = load_case(&cmd.case)?;
     let bad = |m: String| Err(CliError::Input(m));
     let Some(id) = cmd.param.param_id() else {
@@ -121,7 +128,7 @@ pub fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     }
     let text = match cmd.format {
         Format::Json => export::boundaries_json(&curves, &meta),
-        _ => crate::cli::csv_with(&meta, cmd.meta, export::boundaries_csv(id, &curves)),
+        _ => csv_with(&meta, cmd.meta, export::boundaries_csv(id, &curves)),
     };
     emit(&cmd.output, &text)?;
     if let Some(e) = over_budget(&work, &s) {

@@ -1,0 +1,115 @@
+//! The arguments the subcommands share (which case, how each point is
+//! solved, the ω grid, units and formats) and their value parsers.
+
+use clap::{Args, ValueEnum};
+use hypoid_core::names::Named;
+use hypoid_core::preset;
+use hypoid_core::{Method, Settle, SweepSettings};
+
+/// Which case to solve.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Embedded preset name (see `hypoid presets`) or path to a RON file.
+    #[arg(long, short = 'p', default_value = preset::DEFAULT)]
+    pub preset: String,
+    /// Override a parameter, e.g. `--set rk=0.5 --set model=ltv` (angles in units of π).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// How each point is solved.
+#[derive(Args, Debug, Clone)]
+pub struct SolveArgs {
+    /// Settling: `auto` (until the stroboscopic map converges) or a number of periods.
+    #[arg(long, default_value = "auto", value_parser = parse_settle, allow_hyphen_values = true)]
+    pub settle: Settle,
+    /// Periods the first point of a sweep settles (at least), in both modes.
+    #[arg(long, default_value_t = SweepSettings::default().settle_first, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
+    pub settle_first: u32,
+    /// Convergence tolerance of the stroboscopic map in auto mode.
+    #[arg(long, default_value_t = SweepSettings::default().settle_tol, allow_hyphen_values = true)]
+    pub settle_tol: f64,
+    /// Cap on settling periods per point in auto mode.
+    #[arg(long, default_value_t = SweepSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
+    pub max_periods: u32,
+    /// Cap on periods per point with --method shoot where no periodic orbit
+    /// was found (chaotic bands).
+    #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
+    pub shoot_max_periods: u32,
+    /// Periods measured, 1 to 10000 (rounded up to a multiple of the detected period).
+    #[arg(long, default_value_t = SweepSettings::default().measure, value_parser = clap::value_parser!(u32).range(1..=10_000), allow_hyphen_values = true)]
+    pub measure: u32,
+    /// How each point reaches its steady state: `shoot` (Newton on the period
+    /// map, checked against marching; reports Floquet stability) or `march`
+    /// (time-marching only). `--settle N` always marches.
+    #[arg(long, default_value = "shoot", value_parser = named::<Method>)]
+    pub method: Method,
+    /// Most right-hand-side evaluations per point (about a second of work);
+    /// a point that needs more is flagged `over_budget` in `status`.
+    #[arg(long, default_value_t = SweepSettings::default().max_evals, value_parser = at_least::<1>, allow_hyphen_values = true)]
+    pub max_evals: u64,
+    /// Relative and absolute local error tolerance of the integrator
+    /// (1e-14 to 1e-3).
+    #[arg(long, default_value_t = SweepSettings::default().tol.rtol, allow_hyphen_values = true)]
+    pub rtol: f64,
+}
+
+/// A whole number of at least `LO`: a negative one is refused in words
+/// (clap's own u64 parser says "invalid digit").
+pub fn at_least<const LO: u64>(s: &str) -> std::result::Result<u64, String> {
+    match s.trim().parse::<i128>() {
+        Ok(v) if (LO as i128..=u64::MAX as i128).contains(&v) => Ok(v as u64),
+        Ok(v) => Err(format!("{v} is not in {LO}..={}", u64::MAX)),
+        Err(e) => Err(format!("`{s}` is not a whole number: {e}")),
+    }
+}
+
+/// A core enum from its serde name (`shoot`, `up`), listing the names when wrong.
+pub fn named<T: Named>(s: &str) -> std::result::Result<T, String> {
+    T::parse(s).ok_or_else(|| format!("expected {}", T::choices()))
+}
+
+fn parse_settle(s: &str) -> std::result::Result<Settle, String> {
+    if s == "auto" {
+        return Ok(Settle::Auto);
+    }
+    s.parse::<u32>()
+        .map(Settle::Fixed)
+        .map_err(|_| format!("`{s}` is neither `auto` nor a number of periods"))
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct GridArgs {
+    /// Lowest ω of the grid (default: the preset's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: Option<f64>,
+    /// Highest ω of the grid (default: the preset's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: Option<f64>,
+    /// Grid step in ω (default: the preset's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Which {
+    Up,
+    Down,
+    Both,
+}
+
+/// Which units the output is in.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    /// The dimensionless model's only.
+    Model,
+    /// Also SI: rpm, Hz, N, µm, s.
+    Si,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Csv,
+    Json,
+    Table,
+}

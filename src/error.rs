@@ -1,0 +1,66 @@
+//! How a command fails: [`CliError`], bad input (exit code 2) or anything
+//! else (exit code 1), with `From` impls from the typed errors of the
+//! libraries below the commands, so that a command says `?` and the kind
+//! and message follow from the error's type.
+
+use hypoid_core::Violation;
+use hypoid_core::preset::PresetError;
+
+/// An error and the exit code it maps to.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// Bad input: exit code 2.
+    #[error("{0}")]
+    Input(String),
+    /// Anything else: exit code 1.
+    #[error("{0}")]
+    Other(String),
+}
+
+impl CliError {
+    pub fn code(&self) -> i32 {
+        match self {
+            CliError::Input(_) => 2,
+            CliError::Other(_) => 1,
+        }
+    }
+
+    pub fn message(&self) -> &str {
+        match self {
+            CliError::Input(m) | CliError::Other(m) => m,
+        }
+    }
+
+    /// Bad input with `context` before its message (`--set rk=0: …`).
+    pub fn input_at(context: impl std::fmt::Display, e: impl std::fmt::Display) -> CliError {
+        CliError::Input(format!("{context}: {e}"))
+    }
+}
+
+/// A preset that does not load is bad input, at file:line:col.
+impl From<PresetError> for CliError {
+    fn from(e: PresetError) -> Self {
+        CliError::Input(e.to_string())
+    }
+}
+
+/// Violated constraints are bad input, joined with `; `.
+impl From<Vec<Violation>> for CliError {
+    fn from(e: Vec<Violation>) -> Self {
+        CliError::Input(Violation::joined(&e))
+    }
+}
+
+/// A file that cannot be written (see [`crate::files`]).
+impl From<crate::files::WriteError> for CliError {
+    fn from(e: crate::files::WriteError) -> Self {
+        CliError::Other(e.to_string())
+    }
+}
+
+/// A figure that cannot be drawn (see [`crate::figure::DrawError`]).
+impl From<crate::figure::DrawError> for CliError {
+    fn from(e: crate::figure::DrawError) -> Self {
+        CliError::Other(e.to_string())
+    }
+}
