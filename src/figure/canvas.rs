@@ -14,10 +14,7 @@ use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
 
-pub static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-
-/// The family every text of a figure is set in.
-pub const FAMILY: &str = "sans-serif";
+pub use super::font::{FAMILY, FONT};
 
 fn register_font() {
     static ONCE: Once = Once::new();

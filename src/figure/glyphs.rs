@@ -15,7 +15,7 @@ use plotters_backend::{
 /// The embedded font (see `canvas`), parsed.
 pub fn font() -> FontRef<'static> {
     // the bytes are a valid font, checked by the tests
-    FontRef::try_from_slice(super::canvas::FONT).expect("the embedded font parses")
+    FontRef::try_from_slice(super::font::FONT).expect("the embedded font parses")
 }
 
 /// Each glyph of `text` at `size` pixels and its pen position from the

@@ -4,7 +4,7 @@
 //! are moved apart, so that "GG" or a B over a G cannot happen.
 
 use super::error::Painted;
-use super::legend::Rect;
+use super::rect::Rect;
 use super::style::Style;
 use hypoid_core::Event;
 use plotters::coord::Shift;

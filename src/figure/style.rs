@@ -85,7 +85,7 @@ impl Style {
     /// The font `delta` figure pixels larger than the base one.
     pub fn font(&self, delta: f64) -> FontDesc<'static> {
         (
-            super::canvas::FAMILY,
+            super::font::FAMILY,
             (self.font + delta).max(4.0) * self.scale,
         )
             .into_font()
