@@ -15,8 +15,9 @@ use ratatui::backend::TestBackend;
 use std::time::Instant;
 
 /// The preset's explorer with both sweeps and the cursor's trace solved.
-fn solved(preset: &str) -> Result<App, String> {
-    let mut app = App::load(preset)?;
+fn solved(preset: &str) -> Result<App, CliError> {
+    // the explorer's loader speaks in text (src/tui is not this layer's)
+    let mut app = App::load(preset).map_err(CliError::Input)?;
     app.restart();
     let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
     let (up, down) = hypoid_core::collect_both(&p, &s);
@@ -58,7 +59,7 @@ pub fn run(
     repeat: u32,
     say: impl Fn(String) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
-    let mut app = solved(preset).map_err(CliError::Input)?;
+    let mut app = solved(preset)?;
     let failed = app
         .main
         .points()

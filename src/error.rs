@@ -4,6 +4,7 @@
 //! and message follow from the error's type.
 
 use hypoid_core::Violation;
+pub use hypoid_core::map::BadValue;
 use hypoid_core::preset::PresetError;
 
 /// An error and the exit code it maps to.
@@ -48,6 +49,27 @@ impl From<PresetError> for CliError {
 impl From<Vec<Violation>> for CliError {
     fn from(e: Vec<Violation>) -> Self {
         CliError::Input(Violation::joined(&e))
+    }
+}
+
+/// A map file that cannot be read or kept is bad input, at FILE:LINE.
+impl From<hypoid_core::map::ReadError> for CliError {
+    fn from(e: hypoid_core::map::ReadError) -> Self {
+        CliError::Input(e.to_string())
+    }
+}
+
+/// A value that does not parse (a flag's, a file name's extension) is bad input.
+impl From<BadValue> for CliError {
+    fn from(e: BadValue) -> Self {
+        CliError::Input(e.to_string())
+    }
+}
+
+/// `--data DIR` that cannot be written.
+impl From<crate::figure::data::DataError> for CliError {
+    fn from(e: crate::figure::data::DataError) -> Self {
+        CliError::Other(e.to_string())
     }
 }
 

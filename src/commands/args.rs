@@ -1,6 +1,7 @@
 //! The arguments the subcommands share (which case, how each point is
 //! solved, the ω grid, units and formats) and their value parsers.
 
+use crate::error::BadValue;
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::preset;
@@ -56,26 +57,26 @@ pub struct SolveArgs {
 
 /// A whole number of at least `LO`: a negative one is refused in words
 /// (clap's own u64 parser says "invalid digit").
-pub fn at_least<const LO: u64>(s: &str) -> std::result::Result<u64, String> {
+pub fn at_least<const LO: u64>(s: &str) -> Result<u64, BadValue> {
     match s.trim().parse::<i128>() {
         Ok(v) if (LO as i128..=u64::MAX as i128).contains(&v) => Ok(v as u64),
-        Ok(v) => Err(format!("{v} is not in {LO}..={}", u64::MAX)),
-        Err(e) => Err(format!("`{s}` is not a whole number: {e}")),
+        Ok(v) => Err(BadValue(format!("{v} is not in {LO}..={}", u64::MAX))),
+        Err(e) => Err(BadValue(format!("`{s}` is not a whole number: {e}"))),
     }
 }
 
 /// A core enum from its serde name (`shoot`, `up`), listing the names when wrong.
-pub fn named<T: Named>(s: &str) -> std::result::Result<T, String> {
-    T::parse(s).ok_or_else(|| format!("expected {}", T::choices()))
+pub fn named<T: Named>(s: &str) -> Result<T, BadValue> {
+    T::parse(s).ok_or_else(|| BadValue(format!("expected {}", T::choices())))
 }
 
-fn parse_settle(s: &str) -> std::result::Result<Settle, String> {
+fn parse_settle(s: &str) -> Result<Settle, BadValue> {
     if s == "auto" {
         return Ok(Settle::Auto);
     }
     s.parse::<u32>()
         .map(Settle::Fixed)
-        .map_err(|_| format!("`{s}` is neither `auto` nor a number of periods"))
+        .map_err(|_| BadValue(format!("`{s}` is neither `auto` nor a number of periods")))
 }
 
 #[derive(Args, Debug, Clone)]

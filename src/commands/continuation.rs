@@ -5,13 +5,17 @@
 //! the progress line and the run's budget.
 
 use super::{derived_here, refused};
-use crate::error::CliError;
+use crate::error::{BadValue, CliError};
 use hypoid_core::names::Named;
 use hypoid_core::{ContParam, ContinuationSettings, ParamId, Params, Preset, Work, short};
 
-pub fn param(s: &str) -> Result<ContParam, String> {
-    ContParam::parse(s)
-        .ok_or_else(|| format!("expected omega or one of {}", hypoid_core::ParamId::names()))
+pub fn param(s: &str) -> Result<ContParam, BadValue> {
+    ContParam::parse(s).ok_or_else(|| {
+        BadValue(format!(
+            "expected omega or one of {}",
+            hypoid_core::ParamId::names()
+        ))
+    })
 }
 
 /// The help of both commands' `--max-evals`.

@@ -5,7 +5,7 @@
 //! beside it if asked.
 
 use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settings};
-use crate::error::CliError;
+use crate::error::{BadValue, CliError};
 use crate::figure::style::{BASE_DPI, FONT};
 use crate::figure::{
     History, Kind, Orbits, Painter, Place, Response, Style, heat, panel, panels_of, render_with,
@@ -77,19 +77,23 @@ pub struct FigureCmd {
     pub data: Option<PathBuf>,
 }
 
-fn metric(s: &str) -> Result<Metric, String> {
-    Metric::parse(s).ok_or_else(|| format!("`{s}`: expected {}", Metric::names()))
+fn metric(s: &str) -> Result<Metric, BadValue> {
+    Metric::parse(s).ok_or_else(|| BadValue(format!("`{s}`: expected {}", Metric::names())))
 }
 
-fn font_size(s: &str) -> Result<f64, String> {
+fn font_size(s: &str) -> Result<f64, BadValue> {
     s.parse::<f64>()
         .ok()
         .filter(|v| (6.0..=40.0).contains(v))
-        .ok_or_else(|| format!("`{s}`: expected a size from 6 to 40 pixels"))
+        .ok_or_else(|| BadValue(format!("`{s}`: expected a size from 6 to 40 pixels")))
 }
 
-fn size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("`{s}`: expected WIDTHxHEIGHT, each 200 to 4000 pixels");
+fn size(s: &str) -> Result<(u32, u32), BadValue> {
+    let bad = || {
+        BadValue(format!(
+            "`{s}`: expected WIDTHxHEIGHT, each 200 to 4000 pixels"
+        ))
+    };
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
     let n = |t: &str| t.parse::<u32>().ok().filter(|v| (200..=4000).contains(v));
     Ok((n(w).ok_or_else(bad)?, n(h).ok_or_else(bad)?))
@@ -187,7 +191,7 @@ fn kind(cmd: &FigureCmd) -> Result<Kind, CliError> {
             e.name()
         ))),
         (Some(k), _) | (None, Some(k)) => Ok(k),
-        (None, None) => Kind::of(&cmd.output).map_err(CliError::Input),
+        (None, None) => Ok(Kind::of(&cmd.output)?),
     }
 }
 
@@ -209,7 +213,7 @@ fn finish<P: Painter>(
     let bytes = render_with(kind, size, &style(cmd), p)?;
     crate::files::atomic_write(&cmd.output, &bytes)?;
     if let Some(dir) = &cmd.data {
-        p.sketch().write(dir, size).map_err(CliError::Other)?;
+        p.sketch().write(dir, size)?;
     }
     Ok(())
 }

@@ -30,9 +30,9 @@ fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
     let names: Vec<String> = cmd.shards.iter().map(|p| p.display().to_string()).collect();
     let mut layouts: Vec<Layout> = Vec::new();
     for p in &cmd.shards {
-        layouts.push(read::layout(p).map_err(CliError::Input)?.0);
+        layouts.push(read::layout(p)?.0);
     }
-    let pieces = plan_merge(&names, &layouts).map_err(CliError::Input)?;
+    let pieces = plan_merge(&names, &layouts)?;
     let first = &layouts[0];
     let head: String = first
         .meta

@@ -9,6 +9,7 @@ use super::error::Painted;
 use super::glyphs::Glyphs;
 use super::pdf::Pdf;
 use super::style::{BASE_DPI, Style};
+use hypoid_core::map::BadValue;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -41,12 +42,12 @@ pub enum Kind {
 impl Kind {
     pub const NAMES: &'static str = "svg, png, pdf";
 
-    pub fn parse(s: &str) -> Result<Kind, String> {
+    pub fn parse(s: &str) -> Result<Kind, BadValue> {
         match s {
             "svg" => Ok(Kind::Svg),
             "png" => Ok(Kind::Png),
             "pdf" => Ok(Kind::Pdf),
-            _ => Err(format!("`{s}`: expected {}", Kind::NAMES)),
+            _ => Err(BadValue(format!("`{s}`: expected {}", Kind::NAMES))),
         }
     }
 
@@ -64,12 +65,12 @@ impl Kind {
         Kind::parse(&e).ok()
     }
 
-    pub fn of(path: &Path) -> Result<Kind, String> {
+    pub fn of(path: &Path) -> Result<Kind, BadValue> {
         Kind::by_extension(path).ok_or_else(|| {
-            format!(
+            BadValue(format!(
                 "{}: a figure is .svg, .png or .pdf (the extension says which, or --format)",
                 path.display()
-            )
+            ))
         })
     }
 }

@@ -2,9 +2,10 @@
 //! matplotlib script (`figure.py`) that draws the figure again from them.
 //! The script needs only matplotlib and Python's own `csv` module.
 
+use crate::files::WriteError;
 use plotters::style::RGBColor;
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// How a series is drawn.
 #[derive(Clone, Debug)]
@@ -205,17 +206,17 @@ impl Sketch {
 
     /// Writes every series as `<name>.csv` and the script as `figure.py`
     /// into `dir` (made if missing); the files written.
-    pub fn write(&self, dir: &Path, size: (u32, u32)) -> Result<Vec<String>, String> {
+    pub fn write(&self, dir: &Path, size: (u32, u32)) -> Result<Vec<String>, DataError> {
         if dir.exists() && !dir.is_dir() {
-            return Err(format!("--data {}: not a directory", dir.display()));
+            return Err(DataError::NotADirectory(dir.to_path_buf()));
         }
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("--data {}: cannot make the directory: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|e| DataError::CannotMake {
+            path: dir.to_path_buf(),
+            source: e,
+        })?;
         let mut files = Vec::new();
-        let put = |name: &str, text: &str| {
-            let p = dir.join(name);
-            crate::files::atomic_write(&p, text.as_bytes()).map_err(|e| e.to_string())
-        };
+        let put =
+            |name: &str, text: &str| crate::files::atomic_write(&dir.join(name), text.as_bytes());
         for se in self.axes.iter().flat_map(|a| &a.series) {
             let mut text = se
                 .header
@@ -236,4 +237,18 @@ impl Sketch {
         files.push("figure.py".into());
         Ok(files)
     }
+}
+
+/// Why `--data DIR` could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum DataError {
+    #[error("--data {}: not a directory", .0.display())]
+    NotADirectory(PathBuf),
+    #[error("--data {}: cannot make the directory: {source}", .path.display())]
+    CannotMake {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Write(#[from] WriteError),
 }

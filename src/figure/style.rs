@@ -3,6 +3,7 @@
 //! the legend goes (`--legend`). Every painter takes its sizes from here, so
 //! that a 300 dpi PNG is the 100 dpi one, three times finer.
 
+use hypoid_core::map::BadValue;
 use plotters::prelude::*;
 
 /// The resolution a figure's pixel sizes are given at (`--size`, `--font-size`).
@@ -26,7 +27,7 @@ impl Place {
     pub const NAMES: &'static str =
         "auto, top-right, top-left, bottom-right, bottom-left, outside, none";
 
-    pub fn parse(s: &str) -> Result<Place, String> {
+    pub fn parse(s: &str) -> Result<Place, BadValue> {
         Ok(match s {
             "auto" => Place::Auto,
             "top-right" => Place::TopRight,
@@ -35,7 +36,7 @@ impl Place {
             "bottom-left" => Place::BottomLeft,
             "outside" => Place::Outside,
             "none" => Place::None,
-            _ => return Err(format!("`{s}`: expected {}", Place::NAMES)),
+            _ => return Err(BadValue(format!("`{s}`: expected {}", Place::NAMES))),
         })
     }
 

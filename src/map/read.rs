@@ -3,21 +3,20 @@
 //! against the map's columns and axes; errors at `FILE:LINE`.
 
 use hypoid_core::input::{self, Kind};
-use hypoid_core::map::{Layout, read_layout};
+use hypoid_core::map::{Layout, ReadError, read_layout};
 use std::fs::File;
 use std::io::{BufReader, Read};
 use std::path::Path;
 
 /// Opens a map file for reading; the message names it.
-pub fn open(path: &Path) -> Result<(File, u64), String> {
-    input::open(path, Kind::Map).map_err(|e| format!("{}: {e}", path.display()))
+pub fn open(path: &Path) -> Result<(File, u64), ReadError> {
+    input::open(path, Kind::Map).map_err(|e| ReadError::new(e.to_string()).in_file(path.display()))
 }
 
 /// The layout of the map file at `path` and its length in bytes.
-pub fn layout(path: &Path) -> Result<(Layout, u64), String> {
+pub fn layout(path: &Path) -> Result<(Layout, u64), ReadError> {
     let (f, len) = open(path)?;
-    let l = read_layout(BufReader::new(f))
-        .map_err(|e| format!("{}:{}: {}", path.display(), e.line, e.message))?;
+    let l = read_layout(BufReader::new(f)).map_err(|e| e.in_file(path.display()))?;
     Ok((l, len))
 }
 

@@ -6,7 +6,7 @@ mod sink;
 pub use sink::interrupted_note;
 
 use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, derived_here, load_case, scales, settings};
-use crate::error::CliError;
+use crate::error::{BadValue, CliError};
 use crate::map::pool;
 use clap::{Args, ValueEnum};
 use hypoid_core::map::{self, Axis, Map, Shard};
@@ -15,19 +15,17 @@ use sink::{Flow, Sink, Start, Target};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
-fn axis(s: &str) -> Result<Axis, String> {
-    Axis::parse(s)
-}
-
-fn omega_axis(s: &str) -> Result<GridArgs, String> {
+fn omega_axis(s: &str) -> Result<GridArgs, BadValue> {
     let (name, from, to, step) = map::parse_range(s)?;
     if name != "omega" {
-        return Err(format!("`{s}`: the x axis is omega (omega=FROM:TO:STEP)"));
+        return Err(BadValue(format!(
+            "`{s}`: the x axis is omega (omega=FROM:TO:STEP)"
+        )));
     }
     // (checked here, so that the message names --x, not --from)
     hypoid_core::Grid { from, to, step }
         .validate()
-        .map_err(|e| hypoid_core::Violation::joined(&e))?;
+        .map_err(|e| BadValue(Violation::joined(&e)))?;
     Ok(GridArgs {
         from: Some(from),
         to: Some(to),
@@ -62,7 +60,7 @@ pub struct MapCmd {
     pub case: CaseArgs,
     /// The second parameter and its range, NAME=FROM:TO:STEP: one row per
     /// value, e.g. `rk=0.25:2:0.05` (angles in units of π).
-    #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = axis, allow_hyphen_values = true)]
+    #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = Axis::parse, allow_hyphen_values = true)]
     pub y: Axis,
     /// The frequency axis, omega=FROM:TO:STEP (default: the preset's grid).
     #[arg(long, value_name = "omega=FROM:TO:STEP", value_parser = omega_axis, allow_hyphen_values = true)]

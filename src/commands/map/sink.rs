@@ -5,7 +5,7 @@
 use crate::error::CliError;
 use crate::files::{PartialFile, partial_paths, writing_partial as writing};
 use crate::map::read;
-use hypoid_core::map::{Layout, resume_point};
+use hypoid_core::map::{Layout, ReadError, resume_point};
 use std::fs::{self, File};
 use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
@@ -114,7 +114,7 @@ impl Sink {
 }
 
 /// A map file's layout; `None` where nothing is there.
-fn layout_of(path: &Path) -> Option<Result<(Layout, u64), String>> {
+fn layout_of(path: &Path) -> Option<Result<(Layout, u64), ReadError>> {
     fs::symlink_metadata(path).ok()?;
     Some(read::layout(path))
 }

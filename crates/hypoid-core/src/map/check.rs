@@ -4,7 +4,7 @@
 //! in every other cell a value of that column's type. What `merge` and
 //! `--resume` check before they keep a line.
 
-use super::Axis;
+use super::{Axis, ReadError};
 use crate::names::Named;
 use crate::sweep::{Direction, Grid, Impact, SolvedBy, Status};
 
@@ -73,22 +73,22 @@ impl RowCheck {
 
     /// Line `k` (0-based) of a row: `Ok` if it belongs there, else what is
     /// wrong with it.
-    pub fn check(&self, line: &str, k: usize) -> Result<(), String> {
+    pub fn check(&self, line: &str, k: usize) -> Result<(), ReadError> {
         let cells: Vec<&str> = line.trim_end_matches(['\n', '\r']).split(',').collect();
         if cells.len() != self.columns.len() {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "{} cells where the map has {} columns",
                 cells.len(),
                 self.columns.len()
-            ));
+            )));
         }
         let y = cells[0].parse::<f64>().ok().filter(|y| y.is_finite());
         if y.and_then(|y| self.axis.row_of(y)).is_none() {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "`{}` is not a value of the map's axis {}",
                 cells[0],
                 self.axis.spec()
-            ));
+            )));
         }
         let n = self.up.len();
         let (dir, omega) = if k < n {
@@ -112,7 +112,10 @@ impl RowCheck {
                     Cell::Omega => format!("{omega}, line {} of the row's", k + 1),
                     Cell::Direction => format!("{}, line {} of the row's", dir.name(), k + 1),
                 };
-                return Err(format!("{name} `{}` where {expected} belongs", show(text)));
+                return Err(ReadError::new(format!(
+                    "{name} `{}` where {expected} belongs",
+                    show(text)
+                )));
             }
         }
         Ok(())
@@ -183,7 +186,7 @@ mod tests {
             ),
             ("0.6,1.0,up,0.78,si\0,ok,true,false", 0, "impact `si\\0`"),
         ] {
-            let e = c.check(line, k).unwrap_err();
+            let e = c.check(line, k).unwrap_err().to_string();
             assert!(e.contains(names), "{line}: {e}");
         }
     }

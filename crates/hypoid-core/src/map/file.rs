@@ -1,7 +1,7 @@
 //! A map's CSV: the text of a row, and reading back which rows a file holds.
 
 use super::check::RowCheck;
-use super::{Axis, Map, parse_range};
+use super::{Axis, Map, ReadError, parse_range};
 use crate::export::{POINT_FIELDS, point_fields};
 use crate::input::MAX_MAP_LINE;
 use crate::integrate::{State, Work};
@@ -181,56 +181,39 @@ pub struct Layout {
 }
 
 /// The y axis and ω grid a map's `#` lines give.
-fn axes(meta: &[String]) -> Result<(Axis, Grid), String> {
+fn axes(meta: &[String]) -> Result<(Axis, Grid), ReadError> {
     let find = |prefix: &str| {
         meta.iter()
             .find_map(|l| l.strip_prefix(prefix))
             .and_then(|rest| rest.split(" (").next())
-            .ok_or_else(|| format!("no `{prefix}` line"))
+            .ok_or_else(|| ReadError::new(format!("no `{prefix}` line")))
     };
     let axis = Axis::parse(find("# y: ")?)?;
     let (name, from, to, step) = parse_range(find("# x: ")?)?;
     let grid = Grid { from, to, step };
     if name != "omega" || grid.validate().is_err() || axis.from >= axis.to || axis.step <= 0.0 {
-        return Err("the axes in its `#` lines are not valid".into());
+        return Err(ReadError::new("the axes in its `#` lines are not valid"));
     }
     if axis.len() > super::MAX_ROWS || grid.len() > MAX_POINTS {
-        return Err("its axes are larger than a map may be".into());
+        return Err(ReadError::new("its axes are larger than a map may be"));
     }
     Ok((axis, grid))
 }
 
-/// Why a file is not a map that can be kept, at its line.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct LayoutError {
-    /// 1-based.
-    pub line: usize,
-    pub message: String,
-}
-
-impl std::fmt::Display for LayoutError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "line {}: {}", self.line, self.message)
-    }
-}
-
 /// One line into `buf`, at most [`MAX_MAP_LINE`] bytes: a file without line
 /// ends (`/dev/zero` copied to a file) cannot fill the memory.
-fn read_line(r: &mut impl BufRead, buf: &mut Vec<u8>, line: usize) -> Result<usize, LayoutError> {
+fn read_line(r: &mut impl BufRead, buf: &mut Vec<u8>, line: usize) -> Result<usize, ReadError> {
     buf.clear();
     let n = r
         .by_ref()
         .take(MAX_MAP_LINE as u64 + 1)
         .read_until(b'\n', buf)
-        .map_err(|e| LayoutError {
-            line,
-            message: e.to_string(),
-        })?;
+        .map_err(|e| ReadError::at(line, e.to_string()))?;
     if n > MAX_MAP_LINE {
-        return Err(LayoutError {
+        return Err(ReadError::at(
             line,
-            message: format!("longer than {MAX_MAP_LINE} bytes: not a line of a map"),
-        });
+            format!("longer than {MAX_MAP_LINE} bytes: not a line of a map"),
+        ));
     }
     Ok(n)
 }
@@ -240,12 +223,12 @@ fn read_line(r: &mut impl BufRead, buf: &mut Vec<u8>, line: usize) -> Result<usi
 /// A file that is not a map, a row short of lines in the middle, or a line
 /// that does not belong where it stands (another ω, an extra column, a
 /// status that is none) is an error at that line.
-pub fn read_layout(mut r: impl BufRead) -> Result<Layout, LayoutError> {
+pub fn read_layout(mut r: impl BufRead) -> Result<Layout, ReadError> {
     let mut buf = Vec::new();
     let mut at = 0u64;
     let mut line_no = 0usize;
     let mut meta = Vec::new();
-    let fail = |line: usize, message: String| LayoutError { line, message };
+    let fail = |line: usize, message: String| ReadError::at(line, message);
     // the `#` lines and the header: whole lines only
     let header = loop {
         line_no += 1;
@@ -326,7 +309,7 @@ pub fn read_layout(mut r: impl BufRead) -> Result<Layout, LayoutError> {
             let k = open.as_ref().map_or(0, |(_, s)| s.lines);
             let text =
                 std::str::from_utf8(&buf).map_err(|_| fail(line_no, "not UTF-8 text".into()))?;
-            check.check(text, k).map_err(|m| fail(line_no, m))?;
+            check.check(text, k).map_err(|e| fail(line_no, e.message))?;
         }
         at += n as u64;
         if let Some((_, s)) = &mut open {

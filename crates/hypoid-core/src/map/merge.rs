@@ -1,7 +1,7 @@
 //! Which rows of which files make a whole map: the checks of `merge` and
 //! `--resume`, on the layouts of the files (no numerics, no I/O).
 
-use super::{Layout, SHARD_LINE, Shard, Span};
+use super::{Layout, ReadError, SHARD_LINE, Shard, Span};
 
 /// Bytes `start..end` of file `file`: one row of the merged map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,47 +93,49 @@ fn differing<'a>(
 }
 
 /// The shard a file's `# shard: K/N` line names; `None` without one.
-fn shard_of(name: &str, l: &Layout) -> Result<Option<Shard>, String> {
+fn shard_of(name: &str, l: &Layout) -> Result<Option<Shard>, ReadError> {
     let Some(line) = l.meta.iter().find_map(|m| m.strip_prefix(SHARD_LINE)) else {
         return Ok(None);
     };
-    Shard::parse(line)
-        .map(Some)
-        .map_err(|_| format!("{name}: its `{SHARD_LINE}{line}` line is not K/N with K < N"))
+    Shard::parse(line).map(Some).map_err(|_| {
+        ReadError::new(format!(
+            "{name}: its `{SHARD_LINE}{line}` line is not K/N with K < N"
+        ))
+    })
 }
 
 /// Every file is a shard of one count, each shard once, each holding only
 /// its own rows (a file whose shard line was changed or removed is refused).
-fn check_shards(names: &[String], layouts: &[Layout]) -> Result<(), String> {
+fn check_shards(names: &[String], layouts: &[Layout]) -> Result<(), ReadError> {
     if layouts.len() < 2 {
         return Ok(());
     }
     let mut seen: Vec<(Shard, &String)> = Vec::new();
     for (name, l) in names.iter().zip(layouts) {
         let Some(s) = shard_of(name, l)? else {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "{name} has no `{SHARD_LINE}K/N` line: it is not a shard of a map (`hypoid map --shard K/N` writes one)"
-            ));
+            )));
         };
         if let Some((first, other)) = seen.first()
             && first.n != s.n
         {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "{name} is shard {}/{} but {other} is one of {} shards",
                 s.k, s.n, first.n
-            ));
+            )));
         }
         if let Some((_, other)) = seen.iter().find(|(t, _)| t.k == s.k) {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "the rows of shard {}/{} are doubled: in {other} and in {name}",
                 s.k, s.n
-            ));
+            )));
         }
         for span in &l.rows {
             if let Some(r) = l.axis.row_of(span.y)
                 && r % s.n != s.k
             {
-                return Err(format!(
+                return Err(ReadError::new(format!(
                     "{name}: the row {} is not one of shard {}/{}'s (rows {}, {} + {}, …): was its `{SHARD_LINE}` line changed?",
                     row_name(l, span.y),
                     s.k,
@@ -141,7 +143,7 @@ fn check_shards(names: &[String], layouts: &[Layout]) -> Result<(), String> {
                     s.k,
                     s.k,
                     s.n
-                ));
+                )));
             }
         }
         seen.push((s, name));
@@ -156,22 +158,25 @@ fn row_name(l: &Layout, y: f64) -> String {
 /// The pieces of the merged map, row by row, from files that must share
 /// their `#` lines (program, parameters, axes, settings) and column names,
 /// hold every row of the map once, and end whole.
-pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, String> {
+pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, ReadError> {
     let Some(first) = layouts.first() else {
-        return Err("no shard files given".into());
+        return Err(ReadError::new("no shard files given"));
     };
     let base = shared(&first.meta);
     for (name, l) in names.iter().zip(layouts).skip(1) {
         let m = shared(&l.meta);
         if m != base {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "{name} is a part of another map than {}: {}",
                 names[0],
                 first_difference(&m, &base)
-            ));
+            )));
         }
         if l.header != first.header {
-            return Err(format!("{name} has other columns than {}", names[0]));
+            return Err(ReadError::new(format!(
+                "{name} has other columns than {}",
+                names[0]
+            )));
         }
     }
     check_shards(names, layouts)?;
@@ -179,26 +184,26 @@ pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, St
     let mut at: Vec<Option<(usize, Span)>> = vec![None; rows];
     for (f, (name, l)) in names.iter().zip(layouts).enumerate() {
         if let Some(p) = &l.partial {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "{name} ends in the middle of the row {} ({} lines): its run was interrupted; finish it with --resume",
                 row_name(l, p.y),
                 p.lines
-            ));
+            )));
         }
         for s in &l.rows {
             let Some(r) = l.axis.row_of(s.y) else {
-                return Err(format!(
+                return Err(ReadError::new(format!(
                     "{name}: the row {} is not on the map's axis {}",
                     row_name(l, s.y),
                     l.axis.spec()
-                ));
+                )));
             };
             if let Some((g, _)) = at[r] {
-                return Err(format!(
+                return Err(ReadError::new(format!(
                     "the row {} is doubled: in {} and in {name}",
                     row_name(l, s.y),
                     names[g]
-                ));
+                )));
             }
             at[r] = Some((f, *s));
         }
@@ -228,13 +233,13 @@ pub fn plan_merge(names: &[String], layouts: &[Layout]) -> Result<Vec<Piece>, St
             }
             None => "is a shard".into(),
         };
-        return Err(format!(
+        return Err(ReadError::new(format!(
             "{} of {rows} rows are in no file ({} = {}{}): {whose} missing or unfinished?",
             missing.len(),
             first.axis.param.name(),
             some.join(", "),
             if missing.len() > 5 { ", …" } else { "" }
-        ));
+        )));
     }
     Ok(at
         .into_iter()
@@ -255,24 +260,24 @@ pub fn resume_point(
     meta: &[String],
     header: &str,
     expected: &[usize],
-) -> Result<(usize, u64), String> {
+) -> Result<(usize, u64), ReadError> {
     let want: Vec<&String> = meta.iter().collect();
     let have: Vec<&String> = l.meta.iter().collect();
     if have != want {
-        return Err(format!(
+        return Err(ReadError::new(format!(
             "it was written for another map: {}",
             first_difference(&have, &want)
-        ));
+        )));
     }
     if l.header != header {
-        return Err("its columns are not this program's".into());
+        return Err(ReadError::new("its columns are not this program's"));
     }
     for (i, s) in l.rows.iter().enumerate() {
         if expected.get(i).map(|&r| l.axis.value(r)) != Some(s.y) {
-            return Err(format!(
+            return Err(ReadError::new(format!(
                 "its row {} is not the one this run writes there",
                 row_name(l, s.y)
-            ));
+            )));
         }
     }
     Ok((l.rows.len(), l.complete))

@@ -9,10 +9,12 @@
 //! and `merge` check before they trust a file.
 
 mod check;
+mod error;
 mod file;
 mod merge;
 
-pub use file::{Layout, LayoutError, Span, read_layout};
+pub use error::{BadValue, ReadError};
+pub use file::{Layout, Span, read_layout};
 pub use merge::{Piece, plan_merge, resume_point};
 
 use crate::model::Params;
@@ -35,20 +37,20 @@ pub struct Axis {
 }
 
 /// `name=from:to:step`, split; the numbers parsed.
-pub fn parse_range(spec: &str) -> Result<(&str, f64, f64, f64), String> {
+pub fn parse_range(spec: &str) -> Result<(&str, f64, f64, f64), BadValue> {
     let (name, range) = spec
         .split_once('=')
-        .ok_or_else(|| format!("`{spec}`: expected NAME=FROM:TO:STEP"))?;
+        .ok_or_else(|| BadValue(format!("`{spec}`: expected NAME=FROM:TO:STEP")))?;
     let parts: Vec<&str> = range.split(':').collect();
     let [from, to, step] = parts[..] else {
-        return Err(format!("`{spec}`: expected NAME=FROM:TO:STEP"));
+        return Err(BadValue(format!("`{spec}`: expected NAME=FROM:TO:STEP")));
     };
     let num = |what: &str, t: &str| {
         t.trim()
             .parse::<f64>()
             .ok()
             .filter(|x| x.is_finite())
-            .ok_or_else(|| format!("`{spec}`: {what} `{t}` is not a finite number"))
+            .ok_or_else(|| BadValue(format!("`{spec}`: {what} `{t}` is not a finite number")))
     };
     Ok((
         name.trim(),
@@ -60,13 +62,13 @@ pub fn parse_range(spec: &str) -> Result<(&str, f64, f64, f64), String> {
 
 impl Axis {
     /// `rk=0.25:2:0.05` (angles in units of π, as everywhere).
-    pub fn parse(spec: &str) -> Result<Axis, String> {
+    pub fn parse(spec: &str) -> Result<Axis, BadValue> {
         let (name, from, to, step) = parse_range(spec)?;
         let param = ParamId::parse(name).ok_or_else(|| {
-            format!(
+            BadValue(format!(
                 "`{spec}`: unknown parameter `{name}` (expected one of {})",
                 ParamId::names()
-            )
+            ))
         })?;
         Ok(Axis {
             param,
@@ -167,8 +169,12 @@ impl Shard {
     pub const WHOLE: Shard = Shard { k: 0, n: 1 };
 
     /// `K/N`, with 0 ≤ K < N.
-    pub fn parse(s: &str) -> Result<Shard, String> {
-        let bad = || format!("--shard {s}: expected K/N with 0 <= K < N (e.g. 0/16)");
+    pub fn parse(s: &str) -> Result<Shard, BadValue> {
+        let bad = || {
+            BadValue(format!(
+                "--shard {s}: expected K/N with 0 <= K < N (e.g. 0/16)"
+            ))
+        };
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
         let (k, n) = (
             k.trim().parse::<usize>().map_err(|_| bad())?,

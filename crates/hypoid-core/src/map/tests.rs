@@ -43,16 +43,19 @@ fn axes_parse_to_clean_decimals_and_bad_specs_say_why() {
     assert!(
         Axis::parse("nope=1:2:0.1")
             .unwrap_err()
+            .0
             .contains("unknown parameter")
     );
     assert!(
         Axis::parse("rk=1:2")
             .unwrap_err()
+            .0
             .contains("NAME=FROM:TO:STEP")
     );
     assert!(
         Axis::parse("rk=1:x:0.1")
             .unwrap_err()
+            .0
             .contains("not a finite")
     );
     // rk must stay > 0 over the whole axis
@@ -127,7 +130,9 @@ fn a_file_reads_back_as_its_rows_and_a_cut_one_as_whole_rows_and_a_partial() {
     // not for another map
     let mut other = map.clone();
     other.params.tp = 2.0;
-    let e = resume_point(&c, &other.meta(Shard::WHOLE), &h, &expect).unwrap_err();
+    let e = resume_point(&c, &other.meta(Shard::WHOLE), &h, &expect)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("another map") && e.contains("params"), "{e}");
     // cut inside the # lines: not a map yet
     assert!(read_layout(&t.as_bytes()[..20]).is_err());
@@ -156,20 +161,26 @@ fn merging_needs_every_row_once_from_parts_of_one_map() {
     }
     assert_eq!(merged, whole);
     // a missing part
-    let e = plan_merge(&names[..1], &layouts[..1]).unwrap_err();
+    let e = plan_merge(&names[..1], &layouts[..1])
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("1 of 3 rows") && e.contains("rk = 1)") && e.contains("shard 1/2"),
         "{e}"
     );
     // a doubled part
     let twice = [layouts[0].clone(), layouts[0].clone(), layouts[1].clone()];
-    let e = plan_merge(&["a".into(), "a2".into(), "b".into()], &twice).unwrap_err();
+    let e = plan_merge(&["a".into(), "a2".into(), "b".into()], &twice)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("doubled") && e.contains("a2"), "{e}");
     // a part of another map
     let mut other = map.clone();
     other.params.zeta = 0.06;
     let o = read_layout(text(&other, Shard { k: 1, n: 2 }).as_bytes()).unwrap();
-    let e = plan_merge(&names, &[layouts[0].clone(), o]).unwrap_err();
+    let e = plan_merge(&names, &[layouts[0].clone(), o])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("another map") && e.contains("b.csv"), "{e}");
 }
 
@@ -196,7 +207,9 @@ fn shards_of_maps_with_other_settings_name_the_setting_and_both_values() {
     other.settings.tol.rtol = 1e-9;
     let a = read_layout(text(&map, Shard { k: 0, n: 2 }).as_bytes()).unwrap();
     let b = read_layout(text(&other, Shard { k: 1, n: 2 }).as_bytes()).unwrap();
-    let e = plan_merge(&["a.csv".into(), "b.csv".into()], &[a, b]).unwrap_err();
+    let e = plan_merge(&["a.csv".into(), "b.csv".into()], &[a, b])
+        .unwrap_err()
+        .to_string();
     let default = SweepSettings::default().tol.rtol;
     assert!(
         e.contains("settings.tol.rtol is 1e-9 against") && e.contains(&format!("{default:e}")),

@@ -10,10 +10,10 @@ pub fn map_bytes(bytes: &[u8]) {
     let l = match read_layout(bytes) {
         Ok(l) => l,
         Err(e) => {
+            let line = e.line.expect("the reader names a line");
             assert!(
-                (1..=lines + 1).contains(&e.line),
-                "line {} of {lines}: {}",
-                e.line,
+                (1..=lines + 1).contains(&line),
+                "line {line} of {lines}: {}",
                 e.message
             );
             assert!(!e.message.is_empty(), "an empty message");
