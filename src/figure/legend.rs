@@ -4,11 +4,13 @@
 //! every corner is covered the legend goes beside the axes. Positions are
 //! the backend's pixels, as `ChartContext::backend_coord` gives them.
 
-use super::canvas::err;
+use super::error::{DrawError, Painted};
 use super::style::{Place, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+pub use super::rect::Rect;
 
 /// What an entry shows before its label.
 #[derive(Clone, Debug)]
@@ -35,52 +37,6 @@ impl Entry {
             swatch,
             label: label.into(),
         }
-    }
-}
-
-/// A box in backend pixels: left, top, right, bottom.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Rect(pub i32, pub i32, pub i32, pub i32);
-
-impl Rect {
-    fn contains(&self, (x, y): (i32, i32)) -> bool {
-        (self.0..=self.2).contains(&x) && (self.1..=self.3).contains(&y)
-    }
-    pub fn overlaps(&self, o: &Rect) -> bool {
-        self.0 <= o.2 && o.0 <= self.2 && self.1 <= o.3 && o.1 <= self.3
-    }
-    fn grown(&self, by: i32) -> Rect {
-        Rect(self.0 - by, self.1 - by, self.2 + by, self.3 + by)
-    }
-    /// Whether the segment a–b passes through the box.
-    fn crossed(&self, a: (i32, i32), b: (i32, i32)) -> bool {
-        if self.contains(a) || self.contains(b) {
-            return true;
-        }
-        // Liang–Barsky clipping of the segment to the box
-        let (x0, y0) = (f64::from(a.0), f64::from(a.1));
-        let (dx, dy) = (f64::from(b.0) - x0, f64::from(b.1) - y0);
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for (p, q) in [
-            (-dx, x0 - f64::from(self.0)),
-            (dx, f64::from(self.2) - x0),
-            (-dy, y0 - f64::from(self.1)),
-            (dy, f64::from(self.3) - y0),
-        ] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    return false;
-                }
-            } else {
-                let t = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(t);
-                } else {
-                    t1 = t1.min(t);
-                }
-            }
-        }
-        t0 <= t1
     }
 }
 
@@ -127,13 +83,11 @@ impl<'e> Key<'e> {
         area: &DrawingArea<DB, Shift>,
         entries: &'e [Entry],
         style: &Style,
-    ) -> Result<Key<'e>, String> {
+    ) -> Painted<Key<'e>> {
         let font = style.key();
         let mut text_w = 0;
         for e in entries {
-            let (w, _) = area
-                .estimate_text_size(&e.label, &font.clone().into())
-                .map_err(err)?;
+            let (w, _) = area.estimate_text_size(&e.label, &font.clone().into())?;
             text_w = text_w.max(w as i32);
         }
         let (row, swatch, pad) = (style.em(18.0), style.em(30.0), style.em(8.0));
@@ -191,25 +145,22 @@ impl<'e> Key<'e> {
         area: &DrawingArea<DB, Shift>,
         r: Rect,
         style: &Style,
-    ) -> Result<(), String> {
+    ) -> Painted {
         let (bx, by) = area.get_base_pixel();
         let (l, t) = (r.0 - bx, r.1 - by);
         let (w, h) = self.size;
-        area.draw(&Rectangle::new([(l, t), (l + w, t + h)], WHITE.filled()))
-            .map_err(err)?;
+        area.draw(&Rectangle::new([(l, t), (l + w, t + h)], WHITE.filled()))?;
         area.draw(&Rectangle::new(
             [(l, t), (l + w, t + h)],
             style.stroke(BLACK, 1.0),
-        ))
-        .map_err(err)?;
+        ))?;
         let font = style.key().color(&BLACK);
         let text_font = font.pos(Pos::new(HPos::Left, VPos::Center));
         for (i, e) in self.entries.iter().enumerate() {
             let y = t + self.pad + self.row * i as i32 + self.row / 2 - self.pad / 2;
             let (x0, x1) = (l + self.pad, l + self.swatch);
             swatch(area, &e.swatch, (x0, x1 - self.pad / 2), y, style)?;
-            area.draw(&Text::new(e.label.as_str(), (x1, y), text_font.clone()))
-                .map_err(err)?;
+            area.draw(&Text::new(e.label.as_str(), (x1, y), text_font.clone()))?;
         }
         Ok(())
     }
@@ -221,7 +172,7 @@ fn swatch<DB: DrawingBackend>(
     (x0, x1): (i32, i32),
     y: i32,
     style: &Style,
-) -> Result<(), String> {
+) -> Painted {
     let mid = (x0 + x1) / 2;
     match *s {
         Swatch::Line(c, width, None) => area
@@ -229,7 +180,7 @@ fn swatch<DB: DrawingBackend>(
                 vec![(x0, y), (x1, y)],
                 style.stroke(c, width),
             ))
-            .map_err(err),
+            .map_err(DrawError::from),
         Swatch::Line(c, width, Some((dash, gap))) => {
             let (d, g) = (style.px(dash), style.px(gap));
             let mut x = x0;
@@ -238,8 +189,7 @@ fn swatch<DB: DrawingBackend>(
                 area.draw(&PathElement::new(
                     vec![(x, y), (end, y)],
                     style.stroke(c, width),
-                ))
-                .map_err(err)?;
+                ))?;
                 x = end + g;
             }
             Ok(())
@@ -251,7 +201,7 @@ fn swatch<DB: DrawingBackend>(
                 style.stroke(c, 1.0)
             };
             area.draw(&Circle::new((mid, y), style.px(r), st))
-                .map_err(err)
+                .map_err(DrawError::from)
         }
         Swatch::Triangle(c, filled) => {
             let st = if filled {
@@ -260,7 +210,7 @@ fn swatch<DB: DrawingBackend>(
                 style.stroke(c, 1.0)
             };
             area.draw(&TriangleMarker::new((mid, y), style.px(5.0), st))
-                .map_err(err)
+                .map_err(DrawError::from)
         }
         Swatch::Letter(l) => super::letters::draw_one(area, l, (mid, y), style),
     }

@@ -40,6 +40,7 @@ fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
             &job.map,
             &job.order,
             threads,
+            &format!("{}-map", super::THREAD_PREFIX),
             stale,
             &mut |row, (up, down)| {
                 if stale() {

@@ -1,8 +1,8 @@
-//! `hypoid bench --draw`: what a frame of the explorer costs to draw, per
+//! What `hypoid bench --draw` measures: what a frame of the explorer costs to draw, per
 //! view, with the preset's real sweeps (and its LTV counterpart's) and trace: the cost a key pays after
 //! its data are in (the solve is timed by `--latency`).
 
-use crate::cli::CliError;
+use crate::error::CliError;
 use crate::tui::app::{App, TraceState};
 use crate::tui::keys::Action;
 use crate::tui::term::Caps;
@@ -15,8 +15,9 @@ use ratatui::backend::TestBackend;
 use std::time::Instant;
 
 /// The preset's explorer with both sweeps and the cursor's trace solved.
-fn solved(preset: &str) -> Result<App, String> {
-    let mut app = App::load(preset)?;
+fn solved(preset: &str) -> Result<App, CliError> {
+    // the explorer's loader speaks in text (src/tui is not this layer's)
+    let mut app = App::load(preset).map_err(CliError::Input)?;
     app.restart();
     let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
     let (up, down) = hypoid_core::collect_both(&p, &s);
@@ -60,7 +61,7 @@ pub fn run(
     repeat: u32,
     say: impl Fn(String) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
-    let mut app = solved(preset).map_err(CliError::Input)?;
+    let mut app = solved(preset)?;
     let failed = app
         .main
         .points()
