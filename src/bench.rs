@@ -84,7 +84,7 @@ pub fn run(
         "4 pins",
         &|a| {
             for k in 0..4 {
-                a.setup.params.rk += 0.01 * k as f64;
+                a.setup.params.rk += 0.01 * f64::from(k);
                 a.update(Action::Pin);
             }
         },

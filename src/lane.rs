@@ -58,13 +58,18 @@ impl<J> Lane<J> {
             if let Some(job) = slot.take() {
                 return Some(job);
             }
-            slot = self.ready.wait(slot).unwrap_or_else(|e| e.into_inner());
+            slot = self
+                .ready
+                .wait(slot)
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
         }
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Option<(u64, J)>> {
         // A job that panicked does so outside the lock: the slot is sound.
-        self.waiting.lock().unwrap_or_else(|e| e.into_inner())
+        self.waiting
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 }
 

@@ -16,7 +16,7 @@ pub fn emit(output: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
 /// Writes `text` to standard output. `Ok` also when the reader has gone.
 pub fn stdout(text: &str) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Other(format!(
             "cannot write to standard output: {e}"
         ))),
@@ -40,7 +40,7 @@ pub fn emit_with(
         Some(path) => Ok(crate::files::atomic_write_with(path, fill)?),
         None => {
             let mut out = std::io::stdout().lock();
-            match fill(&mut out).and_then(|_| out.flush()) {
+            match fill(&mut out).and_then(|()| out.flush()) {
                 Err(e) if e.kind() != ErrorKind::BrokenPipe => Err(CliError::Other(format!(
                     "cannot write to standard output: {e}"
                 ))),

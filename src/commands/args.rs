@@ -59,7 +59,7 @@ pub struct SolveArgs {
 /// (clap's own u64 parser says "invalid digit").
 pub fn at_least<const LO: u64>(s: &str) -> Result<u64, BadValue> {
     match s.trim().parse::<i128>() {
-        Ok(v) if (LO as i128..=u64::MAX as i128).contains(&v) => Ok(v as u64),
+        Ok(v) if (i128::from(LO)..=i128::from(u64::MAX)).contains(&v) => Ok(v as u64),
         Ok(v) => Err(BadValue(format!("{v} is not in {LO}..={}", u64::MAX))),
         Err(e) => Err(BadValue(format!("`{s}` is not a whole number: {e}"))),
     }

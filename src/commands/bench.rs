@@ -70,7 +70,7 @@ fn run_bench(cmd: &BenchCmd) -> Result<()> {
         best = best.min(t0.elapsed().as_secs_f64());
     }
     let evals: u64 = points.iter().map(|p| p.work.rhs_evals).sum();
-    let periods: u64 = points.iter().map(|p| p.periods as u64).sum();
+    let periods: u64 = points.iter().map(|p| u64::from(p.periods)).sum();
     let failed = points.iter().filter(|p| p.status != Status::Ok).count();
     let unsettled = points.iter().filter(|p| p.period.is_none()).count();
     say(format!("case          {name} ({})", preset.title))?;
@@ -315,7 +315,7 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
         ..ContinuationSettings::default()
     };
     let mut best = f64::INFINITY;
-    let mut found = (Vec::new(), Default::default());
+    let mut found = (Vec::new(), hypoid_core::Work::default());
     for _ in 0..repeat {
         let t0 = Instant::now();
         found = branches(&Family::in_omega(params, cs), s, &[], &|| false);

@@ -5,6 +5,7 @@ use super::{Cli, Run, emit};
 use crate::error::CliError;
 use crate::tui::TuiOptions;
 use clap::CommandFactory;
+use std::io::IsTerminal;
 
 impl Run for TuiOptions {
     fn run(&self) -> Result<(), CliError> {
@@ -34,7 +35,6 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
         }
     })?;
     // Before any escape code: without a terminal there is nothing to draw on.
-    use std::io::IsTerminal;
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return Err(CliError::Other(no_terminal()));
     }

@@ -318,7 +318,7 @@ fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
                 .map_err(|e| CliError::Input(format!("--map {}", Violation::joined(&e))))?;
             map.validate()?;
             let rows: Vec<usize> = (0..map.y.len()).collect();
-            let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+            let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
             let mut solved = Vec::with_capacity(rows.len());
             let name = format!("{}-map", crate::worker::THREAD_PREFIX);
             crate::map::pool::solve_rows(&map, &rows, threads, &name, &|| false, &mut |_, row| {

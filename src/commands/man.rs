@@ -132,10 +132,10 @@ impl Page {
         }
     }
 
-    fn push(&mut self, piece: String) {
+    fn push(&mut self, piece: &str) {
         match piece.strip_prefix(&self.preamble) {
             Some(rest) if !self.text.is_empty() => self.text += rest,
-            _ => self.text += &piece,
+            _ => self.text += piece,
         }
     }
 
@@ -147,12 +147,12 @@ impl Page {
     ) -> io::Result<()> {
         let mut out = Vec::new();
         f(man, &mut out)?;
-        self.push(String::from_utf8_lossy(&out).into_owned());
+        self.push(&String::from_utf8_lossy(&out));
         Ok(())
     }
 
     fn roff(&mut self, roff: &Roff) {
-        self.push(roff.render());
+        self.push(&roff.render());
     }
 }
 

@@ -82,7 +82,7 @@ fn run_trace(cmd: &TraceCmd) -> Result<()> {
     let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &s);
     meta.extra = Some(serde_json::json!({
         "omega": cmd.omega, "periods": cmd.periods, "samples": cmd.samples,
-        "branch": cmd.branch.map(|d| d.name()),
+        "branch": cmd.branch.map(hypoid_core::names::Named::name),
     }));
     // (CSV streams, but JSON holds the samples; the limit bounds both, and
     // a CSV file to about 750 MB)
@@ -187,8 +187,7 @@ fn run_trace(cmd: &TraceCmd) -> Result<()> {
         point.impact.name(),
         point
             .period
-            .map(|m| m.to_string())
-            .unwrap_or_else(|| "none found".into()),
+            .map_or_else(|| "none found".into(), |m| m.to_string()),
         point.metrics.f_rms,
         point.metrics.p_min
     ));

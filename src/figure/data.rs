@@ -44,7 +44,10 @@ impl Series {
             name: name.into(),
             label: label.map(str::to_string),
             look,
-            header: header.iter().map(|h| h.to_string()).collect(),
+            header: header
+                .iter()
+                .map(std::string::ToString::to_string)
+                .collect(),
             rows: pts.iter().map(|&(x, y)| vec![num(x), num(y)]).collect(),
         }
     }

@@ -162,7 +162,7 @@ impl<DB: DrawingBackend> DrawingBackend for Glyphs<DB> {
             if let Some(o) = self.font.outline_glyph(g) {
                 let b = o.px_bounds();
                 o.draw(|gx, gy, cov| {
-                    ink.push((b.min.x as i32 + gx as i32, b.min.y as i32 + gy as i32, cov))
+                    ink.push((b.min.x as i32 + gx as i32, b.min.y as i32 + gy as i32, cov));
                 });
             }
         }

@@ -173,7 +173,7 @@ fn swatch<DB: DrawingBackend>(
     y: i32,
     style: &Style,
 ) -> Painted {
-    let mid = (x0 + x1) / 2;
+    let mid = i32::midpoint(x0, x1);
     match *s {
         Swatch::Line(c, width, None) => area
             .draw(&PathElement::new(

@@ -107,8 +107,8 @@ pub fn draw<DB: DrawingBackend>(
             BLACK.filled(),
         ))?;
         let c = (
-            (p.cell.0 + p.cell.2) / 2 - bx,
-            (p.cell.1 + p.cell.3) / 2 - by,
+            i32::midpoint(p.cell.0, p.cell.2) - bx,
+            i32::midpoint(p.cell.1, p.cell.3) - by,
         );
         area.draw(&Text::new(p.letter, c, font.clone()))?;
     }

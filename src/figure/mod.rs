@@ -78,7 +78,10 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
         branches: found,
         metric: Metric::FRms,
         ltv,
-        units: preset.gear.as_ref().map(|g| g.scales()),
+        units: preset
+            .gear
+            .as_ref()
+            .map(hypoid_core::units::GearData::scales),
     }
 }
 

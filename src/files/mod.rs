@@ -34,7 +34,9 @@ static WRITING: Mutex<Writing> = Mutex::new(Writing {
 });
 
 fn writing(f: impl FnOnce(&mut Writing)) {
-    f(&mut WRITING.lock().unwrap_or_else(|e| e.into_inner()));
+    f(&mut WRITING
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner));
 }
 
 /// Records (or, with `None`, clears) the `.partial` being written.
@@ -46,7 +48,9 @@ pub fn writing_partial(partial: Option<&Path>) {
 /// removes the temporary of a write in progress, and returns the
 /// `.partial` being written, if any, which is kept for `--resume`.
 pub fn on_signal() -> Option<PathBuf> {
-    let mut w = WRITING.lock().unwrap_or_else(|e| e.into_inner());
+    let mut w = WRITING
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     if let Some(tmp) = w.temporary.take() {
         let _ = std::fs::remove_file(tmp);
     }

@@ -96,7 +96,7 @@ fn replace(path: &Path, fill: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> 
         }
         // a device or a FIFO: written in place, never replaced
         let mut f = io::BufWriter::new(fs::OpenOptions::new().write(true).open(&target)?);
-        return fill(&mut f).and_then(|_| f.flush());
+        return fill(&mut f).and_then(|()| f.flush());
     }
     writable(&target)?;
     // held until the rename: a second writer is refused, not interleaved
@@ -116,7 +116,9 @@ fn replace(path: &Path, fill: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> 
     let result = (|| {
         let mut w = io::BufWriter::new(fs::File::create(&tmp)?);
         fill(&mut w)?;
-        let f = w.into_inner().map_err(|e| e.into_error())?;
+        let f = w
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
         if let Some(m) = &existing {
             f.set_permissions(m.permissions())?;
         }

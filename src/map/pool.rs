@@ -53,9 +53,13 @@ pub fn solve_rows(
                     let pos = t / 2;
                     {
                         let (lock, wake) = written;
-                        let mut w = lock.lock().unwrap_or_else(|e| e.into_inner());
+                        let mut w = lock
+                            .lock()
+                            .unwrap_or_else(std::sync::PoisonError::into_inner);
                         while pos >= *w + window && !stopped() {
-                            w = wake.wait(w).unwrap_or_else(|e| e.into_inner());
+                            w = wake
+                                .wait(w)
+                                .unwrap_or_else(std::sync::PoisonError::into_inner);
                         }
                     }
                     if stopped() {
@@ -90,7 +94,9 @@ pub fn solve_rows(
                 let flow = write(rows[done], (up, down));
                 done += 1;
                 let (lock, wake) = &written;
-                *lock.lock().unwrap_or_else(|e| e.into_inner()) = done;
+                *lock
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner) = done;
                 if flow.is_break() {
                     stop.store(true, Ordering::SeqCst);
                     wake.notify_all();

@@ -252,7 +252,7 @@ pub fn compare(
         }
         c.points += 1;
         let r = rel(x.metrics.f_rms, y.metrics.f_rms);
-        c.same += (r <= 1e-3) as usize;
+        c.same += usize::from(r <= 1e-3);
         if r > c.max_rel {
             (c.max_rel, c.at) = (r, x.omega);
         }

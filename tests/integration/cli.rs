@@ -449,7 +449,7 @@ fn a_signal_during_a_write_leaves_no_temporary() {
         let temporary = || {
             std::fs::read_dir(&dir)
                 .unwrap()
-                .filter_map(|e| e.ok())
+                .filter_map(std::result::Result::ok)
                 .any(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
         };
         // wait until the write has begun

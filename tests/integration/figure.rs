@@ -25,7 +25,7 @@ fn parse(text: &str) -> Svg {
     let root = doc.root_element();
     let mut strokes = Vec::new();
     let mut texts = Vec::new();
-    for n in doc.descendants().filter(|n| n.is_element()) {
+    for n in doc.descendants().filter(roxmltree::Node::is_element) {
         let name = n.tag_name().name().to_string();
         if name == "text" {
             texts.push(n.text().unwrap_or("").trim().to_string());

@@ -45,7 +45,7 @@ fn read(path: &std::path::Path) -> Drawn {
         legend: None,
         entries: vec![],
     };
-    for n in doc.descendants().filter(|n| n.is_element()) {
+    for n in doc.descendants().filter(roxmltree::Node::is_element) {
         let name = n.tag_name().name();
         // the legend: the outlined white box drawn last of all boxes
         if name == "rect" && n.attribute("fill") == Some("none") {

@@ -74,7 +74,7 @@ fn shape(what: &str, text: &str) -> Vec<serde_json::Value> {
         .unwrap_or_else(|| panic!("{what}: points"));
     assert!(!points.is_empty(), "{what}: no points");
     assert!(
-        points.iter().all(|p| p.is_object()),
+        points.iter().all(serde_json::Value::is_object),
         "{what}: a point not an object"
     );
     points.clone()
@@ -142,8 +142,8 @@ fn a_trace_document_holds_the_csv_rows() {
         .map(String::as_str)
         .collect();
     let (mut want, mut got) = (header.clone(), keys);
-    want.sort();
-    got.sort();
+    want.sort_unstable();
+    got.sort_unstable();
     assert_eq!(got, want);
     let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(doc["meta"]["extra"]["omega"], 0.8);

@@ -35,7 +35,7 @@ fn ascii_mode_draws_only_ascii_at_every_size() {
             let bad: Vec<&str> = buf
                 .content
                 .iter()
-                .map(|c| c.symbol())
+                .map(ratatui::buffer::Cell::symbol)
                 .filter(|s| !s.is_ascii())
                 .collect();
             assert!(bad.is_empty(), "{w}x{h}: {bad:?}\n{}", text(&buf));

@@ -123,7 +123,7 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     // the coarse pass first: every 8th row and the last, then the rest once
     assert_eq!(&job.order[..job.coarse], &[0, 8, 16, 24, 31]);
     let mut all = job.order.clone();
-    all.sort();
+    all.sort_unstable();
     assert_eq!(all, (0..MAP_ROWS).collect::<Vec<_>>());
     // the y range rows are in the panel now
     assert!(app.rows.contains(&Row::MapFrom) && app.rows.contains(&Row::MapTo));
@@ -288,7 +288,11 @@ fn every_cell_shows_the_class_of_the_data_it_maps_to_at_two_sizes_with_and_witho
                 }
             }
             if theme.mono {
-                let all: String = buf.content.iter().map(|c| c.symbol()).collect();
+                let all: String = buf
+                    .content
+                    .iter()
+                    .map(ratatui::buffer::Cell::symbol)
+                    .collect();
                 assert!(all.contains("CAPS :=up≠down"), "legend");
                 assert!(
                     buf.content

@@ -125,7 +125,7 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
     let omega = app.cursor_omega();
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     for k in 1..=4 {
-        let want = format!("{k}:{:.4}", k as f64 * omega);
+        let want = format!("{k}:{:.4}", f64::from(k) * omega);
         assert!(screen.contains(&want), "no {want} in\n{screen}");
     }
     assert!(screen.contains("2 fig03 rk 1→1.01"), "the legend\n{screen}");
@@ -290,7 +290,7 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
     let mid = plot.x + (plot.width - 1) / 2;
     app.on_mouse(&mouse(click, mid, plot.y + 2));
     assert_eq!(app.focus, Focus::Chart);
-    let half_cell = 1.8 / (plot.width - 1) as f64;
+    let half_cell = 1.8 / f64::from(plot.width - 1);
     assert!(
         (app.cursor_omega() - 1.1).abs() <= half_cell,
         "{}",

@@ -103,7 +103,7 @@ fn the_x_axis_spans_the_grid_and_its_labels_sit_within_half_a_column() {
             let texts = texts.iter().filter(|t| t.parse::<f64>() == Ok(target));
             let Some((start, text)) = texts.into_iter().find_map(|t| {
                 let i = labels.find(&format!(" {t}"))?;
-                Some((labels[..i + 1].chars().count(), t))
+                Some((labels[..=i].chars().count(), t))
             }) else {
                 continue; // not a tick at this width
             };

@@ -148,7 +148,7 @@ fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
         for p in sweep.iter_mut() {
             let near = p.direction == Direction::Up && (p.omega - 1.0).abs() < 0.051;
             let r: f64 = if near { 0.98 } else { 0.5 };
-            marked += near as usize;
+            marked += usize::from(near);
             p.floquet = Some(Floquet {
                 multipliers: [(0.0, r), (0.0, -r)],
             });

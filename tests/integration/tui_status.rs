@@ -17,7 +17,7 @@ fn lines(app: &App, w: u16, h: u16) -> Vec<String> {
     let buf = t.backend().buffer().clone();
     buf.content
         .chunks(w as usize)
-        .map(|r| r.iter().map(|c| c.symbol()).collect())
+        .map(|r| r.iter().map(ratatui::buffer::Cell::symbol).collect())
         .collect()
 }
 

@@ -17,7 +17,7 @@ fn screen(app: &App) -> String {
         .buffer()
         .content
         .iter()
-        .map(|c| c.symbol())
+        .map(ratatui::buffer::Cell::symbol)
         .collect()
 }
 

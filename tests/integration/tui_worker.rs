@@ -42,15 +42,7 @@ fn until_done(worker: &Worker, generation: u64) -> Vec<Report> {
                     lane: Lane::Solve,
                     generation: g,
                 },
-            output: Output::Finished { .. },
-        }
-        | Report {
-            ticket:
-                Ticket {
-                    lane: Lane::Solve,
-                    generation: g,
-                },
-            output: Output::Failed { .. },
+            output: Output::Finished { .. } | Output::Failed { .. },
         } = &r
             && *g == generation
         {
@@ -178,9 +170,7 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
 #[test]
 fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
     let worker = Worker::with_solver(Arc::new(|params, settings, dir, cancel, on_point| {
-        if params.tp < 0.0 {
-            panic!("synthetic failure");
-        }
+        assert!(params.tp >= 0.0, "synthetic failure");
         hypoid_core::run(params, settings, dir, cancel, on_point)
     }));
     let bad = Params {
@@ -269,8 +259,8 @@ fn a_trace_starts_on_the_branch_of_the_chosen_point() {
                 },
         } => {
             assert!(tr.t.len() >= 150, "{}", tr.t.len());
-            let p_min = tr.p.iter().cloned().fold(f64::INFINITY, f64::min);
-            let p_max = tr.p.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let p_min = tr.p.iter().copied().fold(f64::INFINITY, f64::min);
+            let p_max = tr.p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             // the same steady state the sweep measured, up to the sampling
             // of the extrema (50 samples a period)
             let tol = 0.01 * (point.metrics.p_max - point.metrics.p_min);

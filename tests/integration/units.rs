@@ -13,7 +13,7 @@ fn by_hand() -> Vec<String> {
     let tp = 5.0 / 13.125;
     ["rk=0.9", "eta=0.4", "ea=0.2", "zeta=0.05"]
         .iter()
-        .map(|s| s.to_string())
+        .map(std::string::ToString::to_string)
         .chain([format!("tp={tp}")])
         .collect()
 }

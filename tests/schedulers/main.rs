@@ -110,7 +110,7 @@ fn slurm_array_recipe_matches_the_single_run() {
         .filter_map(|t| t.split(' ').find_map(|f| f.strip_prefix("ArrayTaskId=")))
         .map(|id| id.parse().unwrap())
         .collect();
-    ids.sort();
+    ids.sort_unstable();
     let each: Vec<usize> = (0..SHARDS).collect();
     assert_eq!(ids, each, "one task a shard:\n{tasks:#?}");
     for t in &tasks {

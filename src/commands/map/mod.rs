@@ -147,7 +147,7 @@ fn run_map(cmd: &MapCmd) -> Result<(), CliError> {
     } else {
         meta.iter().map(|l| format!("{l}\n")).collect::<String>() + &header
     };
-    let target = sink::target(&cmd.output)?;
+    let target = sink::target(cmd.output.as_deref())?;
     if cmd.resume && !matches!(target, Target::Regular(_)) {
         return Err(CliError::Input(
             "--resume continues a file: give -o FILE".into(),
@@ -174,7 +174,7 @@ fn run_map(cmd: &MapCmd) -> Result<(), CliError> {
         return Ok(());
     }
     let threads = cmd.threads.map_or_else(
-        || std::thread::available_parallelism().map_or(1, |n| n.get()),
+        || std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
         usize::from,
     );
     let bar = progress(rows.len() as u64, done as u64);

@@ -39,7 +39,7 @@ pub enum Flow {
     Gone,
 }
 
-fn other(what: &Path, e: std::io::Error) -> CliError {
+fn other(what: &Path, e: &std::io::Error) -> CliError {
     CliError::Other(format!("cannot write {}: {e}", what.display()))
 }
 
@@ -50,8 +50,8 @@ pub enum Target<'a> {
     Regular(&'a Path),
 }
 
-pub fn target(output: &Option<PathBuf>) -> Result<Target<'_>, CliError> {
-    let Some(path) = output.as_deref().filter(|p| p.as_os_str() != "-") else {
+pub fn target(output: Option<&Path>) -> Result<Target<'_>, CliError> {
+    let Some(path) = output.filter(|p| p.as_os_str() != "-") else {
         return Ok(Target::Stdout);
     };
     match fs::metadata(path) {
@@ -69,7 +69,7 @@ impl Sink {
         match self {
             Sink::Stdout => {
                 let mut out = std::io::stdout().lock();
-                match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+                match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
                     Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(Flow::Gone),
                     Err(e) => Err(CliError::Other(format!(
                         "cannot write to standard output: {e}"
@@ -79,9 +79,9 @@ impl Sink {
             }
             Sink::Device(f) => f
                 .write_all(text.as_bytes())
-                .map(|_| Flow::Go)
+                .map(|()| Flow::Go)
                 .map_err(|e| CliError::Other(format!("cannot write the output device: {e}"))),
-            Sink::File(p) => p.append(text).map(|_| Flow::Go).map_err(|e| {
+            Sink::File(p) => p.append(text).map(|()| Flow::Go).map_err(|e| {
                 CliError::Other(format!(
                     "cannot write the map: {e}; {}",
                     resumable(p.partial())
@@ -106,7 +106,7 @@ impl Sink {
             }
             Sink::Device(mut f) => f
                 .flush()
-                .map(|_| None)
+                .map(|()| None)
                 .map_err(|e| CliError::Other(format!("cannot write the output device: {e}"))),
             Sink::Stdout => Ok(None),
         }
@@ -137,9 +137,9 @@ pub fn open_file(
     header: &str,
     rows: &[usize],
 ) -> Result<Start, CliError> {
-    let (target, partial) = partial_paths(path).map_err(|e| other(path, e))?;
+    let (target, partial) = partial_paths(path).map_err(|e| other(path, &e))?;
     // before anything is read: a second run of the same -o is refused
-    let lock = PartialFile::lock(&target).map_err(|e| other(path, e))?;
+    let lock = PartialFile::lock(&target).map_err(|e| other(path, &e))?;
     let show = |p: &Path| p.display().to_string();
     if resume {
         if let Some(Ok((l, len))) = layout_of(&target)
@@ -169,7 +169,8 @@ pub fn open_file(
                     show(&partial),
                     rows.len()
                 ));
-                let f = PartialFile::resume(&target, keep, lock).map_err(|e| other(&partial, e))?;
+                let f =
+                    PartialFile::resume(&target, keep, lock).map_err(|e| other(&partial, &e))?;
                 writing(Some(f.partial()));
                 return Ok(Start::From(Sink::File(f), done, true));
             }
@@ -184,7 +185,7 @@ pub fn open_file(
             show(&partial)
         ));
     }
-    let f = PartialFile::create(&target, lock).map_err(|e| other(&partial, e))?;
+    let f = PartialFile::create(&target, lock).map_err(|e| other(&partial, &e))?;
     writing(Some(f.partial()));
     Ok(Start::From(Sink::File(f), 0, false))
 }

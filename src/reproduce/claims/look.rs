@@ -88,7 +88,10 @@ impl<'a> Look<'a> {
 
     /// Their total width: the multi-valued part of the resonance, exactly.
     pub fn resonance_fold_width(&self) -> f64 {
-        self.resonance_pairs().iter().map(|p| p.width()).sum()
+        self.resonance_pairs()
+            .iter()
+            .map(super::super::events::FoldPair::width)
+            .sum()
     }
 
     /// The largest change of F RMS between neighbouring points of either

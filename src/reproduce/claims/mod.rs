@@ -152,7 +152,7 @@ pub fn jump_pair(paper: &str, l: &Look) -> Claim {
     let widest = l
         .pairs_leaning(measure::Lean::Hardening)
         .iter()
-        .map(|p| p.width())
+        .map(super::events::FoldPair::width)
         .fold(0.0, f64::max);
     let note = match (hard, widest) {
         (true, w) if w > 0.0 && w < NARROW => format!(

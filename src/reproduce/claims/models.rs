@@ -143,8 +143,8 @@ pub fn fig12(fig: &Solved) -> Vec<Claim> {
         format!(
             "{} of the 4 light-load trends recur: {}; not: {}. {words_d}; {}; {}; (f) fold pairs {} wide against (e) {}.",
             held.len(),
-            text::list(held.iter().map(|s| s.to_string()).collect(), 4, "none"),
-            text::list(failed.iter().map(|s| s.to_string()).collect(), 4, "none"),
+            text::list(held.iter().map(std::string::ToString::to_string).collect(), 4, "none"),
+            text::list(failed.iter().map(std::string::ToString::to_string).collect(), 4, "none"),
             describe_resonance(e),
             ve.words(e),
             text::w4(f.resonance_fold_width()),

@@ -55,7 +55,7 @@ fn required(sub: &str, out: &str) -> Vec<String> {
         "figure" | "reproduce" => &["-o", out],
         _ => &[],
     };
-    v.iter().map(|s| s.to_string()).collect()
+    v.iter().map(std::string::ToString::to_string).collect()
 }
 
 /// Every option of every subcommand that takes a number takes `-1` and

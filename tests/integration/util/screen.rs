@@ -18,7 +18,11 @@ pub fn text(buf: &Buffer) -> String {
     let cells = &buf.content;
     cells
         .chunks(w)
-        .map(|row| row.iter().map(|c| c.symbol()).collect::<String>())
+        .map(|row| {
+            row.iter()
+                .map(ratatui::buffer::Cell::symbol)
+                .collect::<String>()
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -81,7 +85,7 @@ pub fn solved_app() -> App {
             },
         });
     }
-    let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();
+    let t: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.1).collect();
     app.trace = TraceState::Ready {
         direction: Direction::Up,
         trace: Trace {

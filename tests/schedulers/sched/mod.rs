@@ -39,12 +39,11 @@ pub fn tools_or_skip(what: &str, tools: &[&str], packages: &str) -> Option<Vec<P
         return Some(found.into_iter().flatten().collect());
     }
     let missing = missing.join(", ");
-    if std::env::var("HYPOID_REQUIRE_SCHEDULERS").as_deref() == Ok("1") {
-        panic!(
-            "{what} not installed (missing {missing}) and HYPOID_REQUIRE_SCHEDULERS=1 \
-             requires it: apt-get install {packages}"
-        );
-    }
+    assert!(
+        std::env::var("HYPOID_REQUIRE_SCHEDULERS").as_deref() != Ok("1"),
+        "{what} not installed (missing {missing}) and HYPOID_REQUIRE_SCHEDULERS=1 \
+         requires it: apt-get install {packages}"
+    );
     // Straight to the process's stderr: the test harness captures eprintln!
     // of a passing test, and a skip must show.
     let _ = writeln!(
@@ -175,8 +174,10 @@ pub fn assert_same_bytes(merged: &Path, single: &Path) {
         .zip(tb.lines())
         .enumerate()
         .find(|(_, (x, y))| x != y)
-        .map(|(i, (x, y))| format!("line {}: merged `{x}`, single `{y}`", i + 1))
-        .unwrap_or_else(|| "one is a prefix of the other".into());
+        .map_or_else(
+            || "one is a prefix of the other".into(),
+            |(i, (x, y))| format!("line {}: merged `{x}`, single `{y}`", i + 1),
+        );
     panic!(
         "{} ({} bytes, {} lines) differs from {} ({} bytes, {} lines): {diff}",
         merged.display(),

@@ -55,8 +55,10 @@ fn user_ids(name: &str) -> (u32, u32) {
         .lines()
         .map(|l| l.split(':').collect::<Vec<_>>())
         .find(|f| f.len() > 3 && f[0] == name)
-        .map(|f| (f[2].parse().unwrap(), f[3].parse().unwrap()))
-        .unwrap_or_else(|| panic!("no user {name} in /etc/passwd (the munge package makes it)"))
+        .map_or_else(
+            || panic!("no user {name} in /etc/passwd (the munge package makes it)"),
+            |f| (f[2].parse().unwrap(), f[3].parse().unwrap()),
+        )
 }
 
 fn munge_answers(munge: &Path) -> bool {
@@ -155,9 +157,11 @@ impl Slurm {
         let deadline = Instant::now() + Duration::from_secs(10);
         while !munge_answers(&munge) {
             let exited = self.daemons[0].1.try_wait().unwrap();
-            if exited.is_some() || Instant::now() > deadline {
-                panic!("munged did not come up ({exited:?}):\n{}", read(&log));
-            }
+            assert!(
+                !(exited.is_some() || Instant::now() > deadline),
+                "munged did not come up ({exited:?}):\n{}",
+                read(&log)
+            );
             std::thread::sleep(Duration::from_millis(50));
         }
     }
@@ -250,13 +254,12 @@ impl Slurm {
             if state.status.success() && state.stdout.trim() == "idle" {
                 return;
             }
-            if Instant::now() > deadline {
-                panic!(
-                    "the node is not idle after {timeout:?}: sinfo {}\n{}",
-                    state.said(),
-                    self.logs()
-                );
-            }
+            assert!(
+                Instant::now() <= deadline,
+                "the node is not idle after {timeout:?}: sinfo {}\n{}",
+                state.said(),
+                self.logs()
+            );
             std::thread::sleep(Duration::from_millis(200));
         }
     }
@@ -267,9 +270,12 @@ impl Slurm {
         let ran = run(sbatch, dir, Duration::from_secs(30));
         // `jobid` or `jobid;cluster`
         let id = ran.stdout.trim().split(';').next().unwrap().to_string();
-        if !ran.status.success() || id.parse::<u64>().is_err() {
-            panic!("sbatch --parsable: {}\n{}", ran.said(), self.logs());
-        }
+        assert!(
+            ran.status.success() && id.parse::<u64>().is_ok(),
+            "sbatch --parsable: {}\n{}",
+            ran.said(),
+            self.logs()
+        );
         id
     }
 
