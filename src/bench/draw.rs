@@ -32,7 +32,7 @@ fn solved(preset: &str) -> Result<App, String> {
     }
     let at = app.cursor_omega();
     if let Ok((_, trace)) = hypoid_core::trace(&p, &s, at, None, 4, 96, &|| false) {
-        app.trace = TraceState::Ready {
+        app.results.trace = TraceState::Ready {
             direction: Direction::Up,
             trace,
         };
@@ -62,6 +62,7 @@ pub fn run(
 ) -> Result<(), CliError> {
     let mut app = solved(preset).map_err(CliError::Input)?;
     let failed = app
+        .results
         .main
         .points()
         .iter()
@@ -100,7 +101,7 @@ pub fn run(
     with(
         "LTV beside",
         &|a| {
-            a.show_ltv = true;
+            a.chart.show_ltv = true;
             let (p, s) = (a.setup.params.ltv_counterpart(), a.setup.settings.clone());
             let (up, down) = hypoid_core::collect_both(&p, &s);
             for point in up.into_iter().chain(down) {

@@ -158,7 +158,7 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
         return Err(why);
     }
     let mut app = App::load(&opts.preset)?;
-    app.marker = opts.marker;
+    app.chart.marker = opts.marker;
     app.keys =
         keymap::Keymap::with(&opts.keys).map_err(|r| format!("keys: {}: {}", r.name, r.why))?;
     let theme = opts.theme();

@@ -31,7 +31,13 @@ impl Job for ContinuationJob {
             ..ContinuationSettings::default()
         };
         let Some(result) = caught("continuation", env.stale, || {
-            branches(&Family::in_omega(&self.params, s), &self.settings, &[], env.stale).0
+            branches(
+                &Family::in_omega(&self.params, s),
+                &self.settings,
+                &[],
+                env.stale,
+            )
+            .0
         }) else {
             return;
         };

@@ -105,7 +105,8 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     select(&mut app, Row::Step);
     assert!(map_job(&app.update(Action::Map)).is_none());
     assert!(
-        app.message
+        app.messages
+            .last
             .as_ref()
             .unwrap()
             .text
@@ -126,11 +127,11 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     all.sort();
     assert_eq!(all, (0..MAP_ROWS).collect::<Vec<_>>());
     // the y range rows are in the panel now
-    assert!(app.rows.contains(&Row::MapFrom) && app.rows.contains(&Row::MapTo));
+    assert!(app.edit.rows.contains(&Row::MapFrom) && app.edit.rows.contains(&Row::MapTo));
     // ↑ on the chart: rk becomes the next row's value; the response is
     // solved again, the map is not
     app.update(Action::Focus);
-    assert_eq!(app.focus, Focus::Chart);
+    assert_eq!(app.edit.focus, Focus::Chart);
     let before = app.map_cursor().unwrap();
     let fx = app.update(Action::Up);
     assert!(matches!(fx.first(), Some(Effect::Sweep(_))));
@@ -162,7 +163,7 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     assert!((ranged.map.y.to - (y.to - 0.05)).abs() < 1e-9);
     // M again: the response chart, the panel as it was
     assert!(map_job(&app.update(Action::Map)).is_none());
-    assert!(!app.map_shown() && !app.rows.contains(&Row::MapFrom));
+    assert!(!app.map_shown() && !app.edit.rows.contains(&Row::MapFrom));
 }
 
 #[test]
@@ -175,12 +176,15 @@ fn e_in_map_view_writes_the_map_csv_hypoid_map_writes() {
     select(&mut app, Row::Param(ParamId::Rk));
     app.update(Action::Map);
     app.update(Action::Export);
-    assert!(app.message.as_ref().unwrap().error, "not done yet: refused");
+    assert!(
+        app.messages.last.as_ref().unwrap().error,
+        "not done yet: refused"
+    );
     let mut app = mapped();
     app.out_dir = dir.clone();
     app.update(Action::Export);
     app.update(Action::Confirm);
-    let msg = app.message.clone().unwrap();
+    let msg = app.messages.last.clone().unwrap();
     assert!(!msg.error, "{}", msg.text);
     let path = dir.join("table1-heavy-map-rk.csv");
     assert!(
@@ -223,7 +227,7 @@ fn map_inner(buf: &Buffer) -> Rect {
 #[test]
 fn every_cell_shows_the_class_of_the_data_it_maps_to_at_two_sizes_with_and_without_colour() {
     let app = mapped();
-    let view = app.map_view.as_ref().unwrap();
+    let view = app.results.map_view.as_ref().unwrap();
     let grid = app.setup.settings.grid;
     let n = grid.len();
     for (w, h) in [(80, 24), (160, 48)] {

@@ -49,29 +49,29 @@ fn fig03() -> App {
 fn home_end_and_pages_move_in_the_list_and_on_the_chart() {
     let mut app = fig03();
     solve(&mut app, 1.0);
-    let last = app.rows.len() - 1;
+    let last = app.edit.rows.len() - 1;
     press(&mut app, KeyCode::End);
-    assert_eq!(app.selected, last);
+    assert_eq!(app.edit.selected, last);
     assert_eq!(app.row(), Row::Metric, "the metric row is the last");
     press(&mut app, KeyCode::PageUp);
-    assert_eq!(app.selected, last - 10);
+    assert_eq!(app.edit.selected, last - 10);
     press(&mut app, KeyCode::Home);
-    assert_eq!(app.selected, 0);
+    assert_eq!(app.edit.selected, 0);
     press(&mut app, KeyCode::PageDown);
-    assert_eq!(app.selected, 10);
+    assert_eq!(app.edit.selected, 10);
 
-    app.focus = Focus::Chart;
+    app.edit.focus = Focus::Chart;
     let n = app.grid_len();
     let effects = press(&mut app, KeyCode::Home);
-    assert_eq!(app.cursor, 0);
+    assert_eq!(app.chart.cursor, 0);
     assert!(
         matches!(effects.as_slice(), [Effect::Trace(_)]),
         "a new trace"
     );
     press(&mut app, KeyCode::PageDown);
-    assert_eq!(app.cursor, n / 10);
+    assert_eq!(app.chart.cursor, n / 10);
     press(&mut app, KeyCode::End);
-    assert_eq!(app.cursor, n - 1);
+    assert_eq!(app.chart.cursor, n - 1);
     assert!(press(&mut app, KeyCode::End).is_empty(), "no move, no job");
 }
 
@@ -99,12 +99,15 @@ fn t_visits_the_frequencies_of_interest_in_order_and_y_the_metrics() {
 fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
     let mut app = fig03();
     key(&mut app, 'c');
-    assert!(app.pins.is_empty(), "nothing solved: nothing pinned");
+    assert!(
+        app.results.pins.is_empty(),
+        "nothing solved: nothing pinned"
+    );
     solve(&mut app, 1.0);
     key(&mut app, 'c');
-    assert_eq!(app.pins[0].label, "fig03");
+    assert_eq!(app.results.pins[0].label, "fig03");
     key(&mut app, 'c');
-    assert_eq!(app.pins.len(), 1, "the same curve twice is refused");
+    assert_eq!(app.results.pins.len(), 1, "the same curve twice is refused");
     for (k, rk) in [(2, 1.01), (3, 1.02), (4, 1.03)] {
         while app.row() != Row::Param(ParamId::Rk) {
             press(&mut app, KeyCode::Down);
@@ -113,15 +116,15 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
         assert!((app.setup.params.rk - rk).abs() < 1e-9);
         solve(&mut app, k as f64);
         key(&mut app, 'c');
-        assert_eq!(app.pins.len(), k);
-        assert_eq!(app.pins[k - 1].label, format!("fig03 rk 1→{rk}"));
+        assert_eq!(app.results.pins.len(), k);
+        assert_eq!(app.results.pins[k - 1].label, format!("fig03 rk 1→{rk}"));
     }
     key(&mut app, 'c');
-    assert_eq!(app.pins.len(), MAX_PINS, "a fifth is refused");
-    assert!(app.message.as_ref().unwrap().error);
+    assert_eq!(app.results.pins.len(), MAX_PINS, "a fifth is refused");
+    assert!(app.messages.last.as_ref().unwrap().error);
 
     // every pin's value at the cursor, in the readout
-    app.focus = Focus::Chart;
+    app.edit.focus = Focus::Chart;
     let omega = app.cursor_omega();
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     for k in 1..=4 {
@@ -135,7 +138,7 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
     assert_eq!(app.mode(), Mode::Pins);
     press(&mut app, KeyCode::Down);
     key(&mut app, 'd');
-    let labels: Vec<&str> = app.pins.iter().map(|p| p.label.as_str()).collect();
+    let labels: Vec<&str> = app.results.pins.iter().map(|p| p.label.as_str()).collect();
     assert_eq!(labels, ["fig03", "fig03 rk 1→1.02", "fig03 rk 1→1.03"]);
     press(&mut app, KeyCode::Esc);
     assert_ne!(app.mode(), Mode::Pins);
@@ -145,9 +148,9 @@ fn pins_are_named_by_what_differs_at_most_four_listed_and_removed() {
 fn zoom_halves_the_window_around_the_cursor_follows_it_and_resets() {
     let mut app = fig03();
     solve(&mut app, 1.0);
-    app.focus = Focus::Chart;
+    app.edit.focus = Focus::Chart;
     let n = app.grid_len();
-    let c = app.cursor;
+    let c = app.chart.cursor;
     key(&mut app, '+');
     let w = app.window();
     assert_eq!(w.hi - w.lo, (n - 1) / 2);
@@ -171,14 +174,14 @@ fn zoom_halves_the_window_around_the_cursor_follows_it_and_resets() {
     key(&mut app, '+');
     key(&mut app, '-');
     key(&mut app, '-');
-    assert!(app.zoom.is_none());
+    assert!(app.chart.zoom.is_none());
     key(&mut app, '+');
-    app.focus = Focus::Params;
+    app.edit.focus = Focus::Params;
     while app.row() != Row::Step {
         press(&mut app, KeyCode::Down);
     }
     press(&mut app, KeyCode::Right);
-    assert!(app.zoom.is_none(), "a new grid resets the zoom");
+    assert!(app.chart.zoom.is_none(), "a new grid resets the zoom");
 }
 
 #[test]
@@ -186,7 +189,7 @@ fn log_y_plots_log10_of_the_metric() {
     let mut app = fig03();
     solve(&mut app, 100.0);
     key(&mut app, 'Y');
-    assert!(app.log_y);
+    assert!(app.chart.log_y);
     // F rms 100 ω on ω 0.2..2: log10 from 1.3 to 2.3
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     assert!(screen.contains("log10 F rms vs ω"), "{screen}");
@@ -195,7 +198,7 @@ fn log_y_plots_log10_of_the_metric() {
         "{screen}"
     );
     key(&mut app, 'Y');
-    assert!(!app.log_y);
+    assert!(!app.chart.log_y);
 }
 
 #[test]
@@ -238,7 +241,7 @@ fn the_picker_lists_saved_files_and_slash_filters_it() {
     assert_eq!(names(&app), ["my-study"]);
     press(&mut app, KeyCode::Enter);
     assert!(app.picker().is_none());
-    assert_eq!(app.preset_name, "my-study");
+    assert_eq!(app.case.name, "my-study");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -289,16 +292,16 @@ fn a_click_selects_a_row_or_places_the_cursor_and_the_wheel_changes_values() {
     // the middle of the plot is ω = 1.1
     let mid = plot.x + (plot.width - 1) / 2;
     app.on_mouse(&mouse(click, mid, plot.y + 2));
-    assert_eq!(app.focus, Focus::Chart);
+    assert_eq!(app.edit.focus, Focus::Chart);
     let half_cell = 1.8 / (plot.width - 1) as f64;
     assert!(
         (app.cursor_omega() - 1.1).abs() <= half_cell,
         "{}",
         app.cursor_omega()
     );
-    let before = app.cursor;
+    let before = app.chart.cursor;
     app.on_mouse(&mouse(MouseEventKind::ScrollDown, mid, plot.y + 2));
-    assert_eq!(app.cursor, before - 1);
+    assert_eq!(app.chart.cursor, before - 1);
 }
 
 #[test]

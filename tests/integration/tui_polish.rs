@@ -90,7 +90,7 @@ fn the_x_axis_spans_the_grid_and_its_labels_sit_within_half_a_column() {
             let mut app = App::load("table1-heavy").unwrap();
             app.update(Action::Focus);
             let grid = app.setup.settings.grid;
-            app.cursor = ((target - grid.from) / grid.step).round() as usize;
+            app.chart.cursor = ((target - grid.from) / grid.step).round() as usize;
             let buf = render(&app, &Theme::color(), w, h);
             // the data from the first grid point to the last, nothing more
             let (_, (lo, hi)) = app.hits.chart.get().unwrap();
@@ -128,7 +128,7 @@ fn a_pin_keeps_its_own_units_and_one_without_a_gear_says_so() {
     app.update(Action::Pin);
     app.load_preset("automotive-light");
     fill(&mut app, Curve::Main, |_| 0.6);
-    assert!(app.si);
+    assert!(app.chart.si);
     let heavy = hypoid_core::Preset::load("automotive-heavy").unwrap().1;
     let heavy_n = 0.78 * heavy.gear.unwrap().scales().force;
     for (w, h) in SIZES {
@@ -167,7 +167,7 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
     fill(&mut app, Curve::Main, |_| 1.0);
     // (the trace the sweeps asked for is a job too; here it is done)
     assert_eq!(app.background()[0].what, "trace");
-    app.trace = TraceState::Empty;
+    app.results.trace = TraceState::Empty;
     assert!(!app.is_busy());
     app.update(Action::Continuation);
     assert!(status(&app, 200, 60).contains("branches 0s…"));
@@ -188,14 +188,14 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
             result: Ok(Vec::new()),
         },
     });
-    assert!(!matches!(app.orbits, Orbits::Pending) && !app.is_busy());
+    assert!(!matches!(app.results.orbits, Orbits::Pending) && !app.is_busy());
     app.update(Action::Orbits);
     // the map: its rows as they come, then the boundary curves
     while app.row() != Row::Param(ParamId::Rk) {
         app.update(Action::Down);
     }
     app.update(Action::Map);
-    let v = app.map_view.as_ref().unwrap();
+    let v = app.results.map_view.as_ref().unwrap();
     let (n, generation) = (v.rows.len(), app.ticket(Lane::Map).generation);
     for (w, h) in SIZES {
         let s = status(&app, w, h);
@@ -224,7 +224,7 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
     assert!(!status(&app, 120, 40).contains("curves"));
     assert!(app.background().is_empty());
     assert_eq!(
-        app.continuation,
+        app.results.continuation,
         Continuation::Ready {
             branches: Vec::new(),
             elapsed_ms: 5
@@ -236,7 +236,7 @@ fn every_background_job_shows_in_the_status_line_while_it_runs() {
 fn a_sharp_ltv_peak_at_the_cursor_is_drawn_over_it() {
     for (w, h) in SIZES {
         let mut app = App::load("fig12c").unwrap();
-        app.show_ltv = true;
+        app.chart.show_ltv = true;
         app.restart();
         fill(&mut app, Curve::Main, |w| 1.0 + 0.5 * w);
         // one point high at the cursor's ω: the LTV peak of Fig. 12(c)
@@ -269,7 +269,7 @@ fn a_sharp_ltv_peak_at_the_cursor_is_drawn_over_it() {
 }
 
 fn message_window(app: &App) -> (f64, f64) {
-    let m = &app.message.as_ref().unwrap().text;
+    let m = &app.messages.last.as_ref().unwrap().text;
     let nums: Vec<f64> = m
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
         .filter_map(|t| t.parse().ok())

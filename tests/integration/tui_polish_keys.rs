@@ -31,7 +31,8 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     assert!(!z(&mut app, 'z').is_empty(), "an undo sweeps again");
     assert_eq!(app.setup, second);
     assert!(
-        app.message
+        app.messages
+            .last
             .as_ref()
             .unwrap()
             .text
@@ -40,7 +41,7 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     z(&mut app, 'z');
     assert_eq!(app.setup, first);
     z(&mut app, 'z');
-    assert!(app.message.as_ref().unwrap().error, "nothing to undo");
+    assert!(app.messages.last.as_ref().unwrap().error, "nothing to undo");
     z(&mut app, 'Z');
     assert_eq!(app.setup, second);
     // a new change forgets what was undone
@@ -48,7 +49,8 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     assert_eq!(app.setup, first);
     z(&mut app, 'Z');
     assert!(
-        app.message
+        app.messages
+            .last
             .as_ref()
             .unwrap()
             .text
@@ -92,7 +94,7 @@ fn a_rebound_key_acts_and_help_and_hints_follow_it() {
     app.update(Action::Close);
     let press = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
     app.on_key(&press('s'));
-    assert_eq!(app.pins.len(), 1);
+    assert_eq!(app.results.pins.len(), 1);
     app.on_key(&press('S'));
     assert_eq!(app.mode(), Mode::Prompt);
 }

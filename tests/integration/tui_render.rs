@@ -144,7 +144,7 @@ fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
     assert_eq!(before, 0, "no point is near a bifurcation yet");
     // the points near ω = 1 of the up sweep: a complex pair of modulus 0.98
     let mut marked = 0;
-    for sweep in [&mut app.main.up, &mut app.main.down] {
+    for sweep in [&mut app.results.main.up, &mut app.results.main.down] {
         for p in sweep.iter_mut() {
             let near = p.direction == Direction::Up && (p.omega - 1.0).abs() < 0.051;
             let r: f64 = if near { 0.98 } else { 0.5 };

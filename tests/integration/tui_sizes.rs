@@ -49,7 +49,7 @@ fn a_long_message_is_whole_at_every_size_that_can_hold_it() {
         app.update(Action::Type(c));
     }
     app.update(Action::Confirm);
-    let said = app.message.clone().unwrap().text;
+    let said = app.messages.last.clone().unwrap().text;
     for (w, h) in SIZES {
         let r = rows(&app, &Theme::color(), w, h);
         // the status line and the hint line hold it, wrapped if need be
@@ -73,7 +73,7 @@ fn rows_out_of_view_are_marked_and_the_title_is_whole() {
     for (w, h) in SIZES {
         let r = rows(&app, &Theme::color(), w, h);
         let shown = h as usize - 2 - 2;
-        let hidden = app.rows.len().saturating_sub(shown);
+        let hidden = app.edit.rows.len().saturating_sub(shown);
         let marked = r.iter().any(|l| l.contains(&format!("↓ {hidden} more")));
         assert_eq!(marked, hidden > 0, "{w}×{h}: {hidden} rows hidden");
         assert!(

@@ -37,7 +37,7 @@ fn a_long_message_is_shown_whole_on_the_hint_line_and_m_lists_them_all() {
         app.update(Action::Type(c));
     }
     app.update(Action::Confirm);
-    let said = app.message.clone().unwrap().text;
+    let said = app.messages.last.clone().unwrap().text;
     assert!(said.len() > 30, "{said}");
     let screen = lines(&app, 80, 24);
     // the bottom line is the message, not the hints
@@ -49,7 +49,7 @@ fn a_long_message_is_shown_whole_on_the_hint_line_and_m_lists_them_all() {
     app.update(Action::Close);
     // older messages stay in the history, newest first in the overlay
     app.update(Action::Right);
-    let newest = app.message.clone().unwrap().text;
+    let newest = app.messages.last.clone().unwrap().text;
     app.update(Action::Messages);
     let overlay = lines(&app, 80, 24).join("\n");
     let a = overlay.find(&newest).expect("the newest message listed");

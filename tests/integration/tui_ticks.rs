@@ -24,7 +24,7 @@ fn every_omega_label_is_centred_on_the_column_of_its_value() {
             app.restart();
             app.update(Action::Focus);
             let grid = app.setup.settings.grid;
-            app.cursor = ((target - grid.from) / grid.step).round() as usize;
+            app.chart.cursor = ((target - grid.from) / grid.step).round() as usize;
             assert_eq!(app.cursor_omega(), target);
             let buf = render(&app, w, h);
             // the chart's block: its top border row holds the title
@@ -91,7 +91,7 @@ fn the_contact_surfaces_lie_on_the_rows_of_their_labels() {
         let s = app.setup.settings.clone();
         let (_, trace) =
             hypoid_core::trace(&app.setup.params, &s, 0.5, None, 4, 96, &|| false).unwrap();
-        app.trace = TraceState::Ready {
+        app.results.trace = TraceState::Ready {
             direction: hypoid_core::Direction::Up,
             trace,
         };

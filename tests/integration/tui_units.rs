@@ -22,7 +22,7 @@ fn screen(app: &App) -> String {
 }
 
 fn select(app: &mut App, row: Row) {
-    for _ in 0..app.rows.len() {
+    for _ in 0..app.edit.rows.len() {
         if app.row() == row {
             return;
         }
@@ -35,7 +35,7 @@ fn select(app: &mut App, row: Row) {
 fn a_gear_preset_shows_si_axes_and_u_toggles_them() {
     let mut app = App::load("automotive-light").unwrap();
     app.restart();
-    assert!(app.si);
+    assert!(app.chart.si);
     let s = screen(&app);
     assert!(s.contains("F rms vs rpm") && s.contains("rpm"), "{s}");
     // the readout: ω = 1 at the cursor is ωn/(2π)·60/11 = 9946 rpm (hand: ωn = √(3e8·0.4375))
@@ -43,12 +43,12 @@ fn a_gear_preset_shows_si_axes_and_u_toggles_them() {
     let want = format!("{:.0} rpm", app.cursor_omega() * rpm);
     assert!(s.contains(&want), "{want} in\n{s}");
     app.update(Action::Units);
-    assert!(!app.si);
+    assert!(!app.chart.si);
     assert!(screen(&app).contains("F rms vs ω"));
     // no gear section: refused
     let mut plain = App::load("fig03").unwrap();
     plain.update(Action::Units);
-    assert!(!plain.si && plain.message.as_ref().unwrap().error);
+    assert!(!plain.chart.si && plain.messages.last.as_ref().unwrap().error);
 }
 
 #[test]
@@ -68,7 +68,7 @@ fn a_gear_quantity_derives_the_model_again_and_the_derived_ones_are_refused() {
     // torque typed: T̃p = λpm Tp/(b ωn² Ip) = Tp/525
     select(&mut app, Row::Gear(7));
     app.update(Action::Edit);
-    while app.editor.as_ref().is_some_and(|e| !e.text.is_empty()) {
+    while app.edit.editor.as_ref().is_some_and(|e| !e.text.is_empty()) {
         app.update(Action::Backspace);
     }
     for c in "1050".chars() {
@@ -85,7 +85,7 @@ fn a_gear_quantity_derives_the_model_again_and_the_derived_ones_are_refused() {
     let before = app.setup.params.rk;
     assert!(app.update(Action::Right).is_empty());
     assert_eq!(app.setup.params.rk, before);
-    let msg = app.message.clone().unwrap();
+    let msg = app.messages.last.clone().unwrap();
     assert!(msg.error && msg.text.contains("k2m or k1m"), "{}", msg.text);
 }
 
@@ -99,7 +99,7 @@ fn the_trace_panel_follows_the_charts_units() {
     let s = app.setup.settings.clone();
     let (_, trace) =
         hypoid_core::trace(&app.setup.params, &s, 0.8, None, 4, 96, &|| false).unwrap();
-    app.trace = TraceState::Ready {
+    app.results.trace = TraceState::Ready {
         direction: hypoid_core::Direction::Up,
         trace,
     };

@@ -21,10 +21,10 @@ pub enum Continuation {
 impl App {
     /// The job for the current setup, when the overlay is shown.
     pub(super) fn continuation_job(&mut self) -> Option<Effect> {
-        if self.continuation == Continuation::Hidden {
+        if self.results.continuation == Continuation::Hidden {
             return None;
         }
-        self.continuation = Continuation::Pending;
+        self.results.continuation = Continuation::Pending;
         self.jobs.began.branches = Some(std::time::Instant::now());
         Some(Effect::Continuation(ContinuationJob {
             generation: self.jobs.tickets.current(Lane::Solve).generation,
@@ -34,13 +34,13 @@ impl App {
     }
 
     pub(super) fn toggle_continuation(&mut self) -> Vec<Effect> {
-        if self.continuation == Continuation::Hidden {
+        if self.results.continuation == Continuation::Hidden {
             self.info("continuing every branch (C hides them)");
-            self.continuation = Continuation::Pending;
+            self.results.continuation = Continuation::Pending;
             self.continuation_job().into_iter().collect()
         } else {
             self.info("continued branches hidden");
-            self.continuation = Continuation::Hidden;
+            self.results.continuation = Continuation::Hidden;
             Vec::new()
         }
     }
@@ -51,10 +51,10 @@ impl App {
         result: Result<Vec<Branch>, Failure>,
         elapsed_ms: u64,
     ) -> bool {
-        if self.continuation == Continuation::Hidden {
+        if self.results.continuation == Continuation::Hidden {
             return false;
         }
-        self.continuation = match result {
+        self.results.continuation = match result {
             Ok(branches) => Continuation::Ready {
                 branches,
                 elapsed_ms,
@@ -66,7 +66,7 @@ impl App {
 
     /// The continued branches, once computed.
     pub fn branches(&self) -> &[Branch] {
-        match &self.continuation {
+        match &self.results.continuation {
             Continuation::Ready { branches, .. } => branches,
             _ => &[],
         }

@@ -43,7 +43,7 @@ impl App {
             ));
             return Vec::new();
         }
-        let Some(ed) = self.editor.as_mut() else {
+        let Some(ed) = self.edit.editor.as_mut() else {
             return Vec::new();
         };
         match action {
@@ -54,12 +54,12 @@ impl App {
                 ed.fresh = false;
                 ed.text.pop();
             }
-            Action::Close => self.editor = None,
+            Action::Close => self.edit.editor = None,
             Action::Confirm => {
                 let text = ed.text.clone();
                 match row.parse(&self.setup, &text) {
                     Ok(next) => {
-                        self.editor = None;
+                        self.edit.editor = None;
                         self.info(row.message(&next));
                         return self.apply(row, next);
                     }

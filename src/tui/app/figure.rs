@@ -8,7 +8,7 @@ use hypoid_core::Direction;
 
 impl App {
     pub(super) fn figure(&mut self) {
-        let (what, drawn) = if let Some(v) = &self.map_view {
+        let (what, drawn) = if let Some(v) = &self.results.map_view {
             let rows: Option<Vec<_>> = v
                 .rows
                 .iter()
@@ -26,33 +26,33 @@ impl App {
                 render(Kind::Svg, (990, 560), &heat),
             )
         } else if self.orbits_shown() {
-            let super::Orbits::Ready(dots) = &self.orbits else {
+            let super::Orbits::Ready(dots) = &self.results.orbits else {
                 return self.error("the orbit diagram is not done yet: f draws it once it is");
             };
             let fig = crate::figure::Orbits {
                 title: format!(
                     "{}: orbit diagram",
-                    crate::figure::short_title(&self.preset.title)
+                    crate::figure::short_title(&self.case.preset.title)
                 ),
                 dots: dots.clone(),
             };
             ("orbits".into(), render(Kind::Svg, (800, 560), &fig))
         } else {
-            if self.main.is_empty() {
+            if self.results.main.is_empty() {
                 return self.error("nothing to draw yet");
             }
             let panel = Panel {
-                title: self.preset.title.clone(),
-                up: self.main.get(Direction::Up).to_vec(),
-                down: self.main.get(Direction::Down).to_vec(),
+                title: self.case.preset.title.clone(),
+                up: self.results.main.get(Direction::Up).to_vec(),
+                down: self.results.main.get(Direction::Down).to_vec(),
                 branches: self.branches().to_vec(),
                 metric: self.setup.metric,
-                ltv: self.ltv.get(Direction::Up).to_vec(),
+                ltv: self.results.ltv.get(Direction::Up).to_vec(),
                 units: self
                     .setup
                     .gear
                     .as_ref()
-                    .filter(|_| self.si)
+                    .filter(|_| self.chart.si)
                     .map(|g| g.scales()),
             };
             let fig = Response {
@@ -63,7 +63,7 @@ impl App {
         };
         match drawn {
             Ok(bytes) => {
-                let file = files::export_figure(&self.out_dir, &self.preset_name, &what, bytes);
+                let file = files::export_figure(&self.out_dir, &self.case.name, &what, bytes);
                 self.ask(file, "drew");
             }
             Err(e) => self.error(e),

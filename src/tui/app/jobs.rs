@@ -30,13 +30,13 @@ impl App {
             curves.push((Curve::Main, self.setup.params.clone()));
             self.jobs.trace_key = None;
         }
-        if self.show_ltv {
+        if self.chart.show_ltv {
             if rerun_main || !self.jobs.progress.complete(Curve::Ltv) {
                 start(self, Curve::Ltv);
                 curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
             }
         } else {
-            self.ltv = Sweeps::default();
+            self.results.ltv = Sweeps::default();
             self.jobs.progress.clear(Curve::Ltv);
         }
         let sweep = Effect::Sweep(SweepJob {
@@ -47,7 +47,7 @@ impl App {
         // (the branches and the orbit diagram follow the main curve only)
         let branches = if rerun_main {
             if self.orbits_shown() {
-                self.orbits = super::Orbits::Pending;
+                self.results.orbits = super::Orbits::Pending;
             }
             self.continuation_job()
         } else {
@@ -60,27 +60,30 @@ impl App {
     /// A trace at the cursor on the chosen branch, once its point is solved.
     pub(super) fn request_trace(&mut self) -> Option<Effect> {
         let n = self.grid_len();
-        let point = *self.main.at(self.branch, self.cursor, n)?;
+        let point = *self
+            .results
+            .main
+            .at(self.chart.branch, self.chart.cursor, n)?;
         let key = (
             self.jobs.tickets.current(Lane::Solve),
-            self.branch,
-            self.cursor,
+            self.chart.branch,
+            self.chart.cursor,
         );
         if point.status != Status::Ok || self.jobs.trace_key == Some(key) {
             return None;
         }
         self.jobs.trace_key = Some(key);
         self.jobs.began.trace = Some(Instant::now());
-        self.trace = TraceState::Pending {
+        self.results.trace = TraceState::Pending {
             omega: point.omega,
-            direction: self.branch,
+            direction: self.chart.branch,
         };
         Some(Effect::Trace(TraceJob {
             generation: self.jobs.tickets.issue(Lane::Trace),
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
             omega: point.omega,
-            direction: self.branch,
+            direction: self.chart.branch,
             start: point.end,
             periods: TRACE_PERIODS,
             per_period: TRACE_SAMPLES,
@@ -128,7 +131,7 @@ impl App {
             Output::Trace {
                 direction, result, ..
             } => {
-                self.trace = match result {
+                self.results.trace = match result {
                     Ok(trace) => TraceState::Ready { direction, trace },
                     Err(e) => TraceState::Failed(e),
                 };
@@ -214,14 +217,14 @@ impl App {
     pub fn background(&self) -> Vec<Job> {
         let secs = |t: Option<Instant>| t.map(|t| t.elapsed().as_secs_f64());
         let mut jobs = Vec::new();
-        if self.continuation == super::Continuation::Pending {
+        if self.results.continuation == super::Continuation::Pending {
             jobs.push(Job {
                 what: "branches",
                 count: None,
                 secs: secs(self.jobs.began.branches),
             });
         }
-        if self.orbits == super::Orbits::Pending {
+        if self.results.orbits == super::Orbits::Pending {
             let sweeps_done = self.jobs.progress.complete(Curve::Main);
             jobs.push(Job {
                 what: "orbits",
@@ -230,7 +233,12 @@ impl App {
             });
         }
         // (a map that failed has its boundaries, an error, and no end)
-        if let Some(v) = self.map_view.as_ref().filter(|v| v.boundaries.is_none()) {
+        if let Some(v) = self
+            .results
+            .map_view
+            .as_ref()
+            .filter(|v| v.boundaries.is_none())
+        {
             let solved = v.rows.iter().filter(|r| r.is_some()).count();
             if v.done_ms.is_none() {
                 jobs.push(Job {
@@ -246,7 +254,7 @@ impl App {
                 });
             }
         }
-        if matches!(self.trace, TraceState::Pending { .. }) {
+        if matches!(self.results.trace, TraceState::Pending { .. }) {
             jobs.push(Job {
                 what: "trace",
                 count: None,

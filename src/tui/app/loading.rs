@@ -1,6 +1,6 @@
 //! Loading a preset into the explorer: at start-up and from the picker.
 
-use super::{App, Effect, Focus, Hits, TraceState};
+use super::{App, Case, ChartView, Editing, Effect, Focus, Hits, Messages, Results, TraceState};
 use crate::tui::keys::Action;
 use crate::tui::picker::Picked;
 use crate::tui::rows::{self, Setup};
@@ -32,37 +32,44 @@ impl App {
         let rows = rows::all(preset.gear.is_some());
         let steps = rows.iter().map(|r| r.default_step()).collect();
         let mut app = App {
-            preset_name: String::new(),
-            original: setup_of(&preset),
+            case: Case {
+                name: String::new(),
+                original: setup_of(&preset),
+                preset: preset.clone(),
+            },
             setup: setup_of(&preset),
-            preset: preset.clone(),
-            rows,
-            steps,
-            selected: 0,
-            focus: Focus::Params,
-            cursor: 0,
-            branch: Direction::Up,
-            editor: None,
+            edit: Editing {
+                rows,
+                steps,
+                selected: 0,
+                focus: Focus::Params,
+                editor: None,
+            },
             overlay: None,
-            si: preset.gear.is_some(),
-            main: Sweeps::default(),
-            ltv: Sweeps::default(),
-            pins: Vec::new(),
-            zoom: None,
-            log_y: false,
-            spectrum: None,
+            chart: ChartView {
+                cursor: 0,
+                branch: Direction::Up,
+                si: preset.gear.is_some(),
+                zoom: None,
+                log_y: false,
+                spectrum: None,
+                show_ltv: false,
+                marker: MarkerKind::Braille,
+            },
+            results: Results {
+                main: Sweeps::default(),
+                ltv: Sweeps::default(),
+                pins: Vec::new(),
+                continuation: super::Continuation::Hidden,
+                orbits: super::Orbits::Hidden,
+                map_view: None,
+                trace: TraceState::Empty,
+            },
+            messages: Messages::default(),
             hits: Hits::default(),
-            show_ltv: false,
-            continuation: super::Continuation::Hidden,
-            orbits: super::Orbits::Hidden,
-            map_view: None,
-            trace: TraceState::Empty,
-            message: None,
-            history: Vec::new(),
             quit: false,
             suspend: false,
             out_dir: PathBuf::from("."),
-            marker: MarkerKind::Braille,
             keys: Default::default(),
             changes: Default::default(),
             jobs: Default::default(),
@@ -82,24 +89,24 @@ impl App {
 
     /// Takes a freshly loaded preset over (keeps steps, focus, pins).
     fn adopt(&mut self, name: String, preset: Preset) {
-        self.preset_name = name;
+        self.case.name = name;
         // (the changes were of the old case)
         self.changes.clear();
-        self.original = setup_of(&preset);
-        self.setup = self.original.clone();
+        self.case.original = setup_of(&preset);
+        self.setup = self.case.original.clone();
         // (the map, if shown, is of the old case)
-        self.map_view = None;
-        self.rows = rows::all(self.setup.gear.is_some());
-        self.steps = self.rows.iter().map(|r| r.default_step()).collect();
-        self.selected = self.selected.min(self.rows.len() - 1);
-        self.show_ltv = preset.compare_ltv;
-        self.si = preset.gear.is_some();
+        self.results.map_view = None;
+        self.edit.rows = rows::all(self.setup.gear.is_some());
+        self.edit.steps = self.edit.rows.iter().map(|r| r.default_step()).collect();
+        self.edit.selected = self.edit.selected.min(self.edit.rows.len() - 1);
+        self.chart.show_ltv = preset.compare_ltv;
+        self.chart.si = preset.gear.is_some();
         let grid = self.setup.settings.grid;
         let focus_omega = preset.trace_omegas.first().copied().unwrap_or(1.0);
-        self.cursor = nearest_index(&grid, focus_omega);
-        self.zoom = None;
-        self.preset = preset;
-        self.trace = TraceState::Empty;
+        self.chart.cursor = nearest_index(&grid, focus_omega);
+        self.chart.zoom = None;
+        self.case.preset = preset;
+        self.results.trace = TraceState::Empty;
     }
 
     pub(super) fn update_picker(&mut self, action: Action) -> Vec<Effect> {
@@ -122,7 +129,7 @@ impl App {
             Ok(loaded) => {
                 self.close_picker();
                 self.adopt(loaded.name, loaded.preset);
-                self.info(format!("loaded {}", self.preset_name));
+                self.info(format!("loaded {}", self.case.name));
                 self.warn(&loaded.warnings);
                 self.restart()
             }

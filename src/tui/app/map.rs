@@ -83,9 +83,9 @@ impl App {
     pub(super) fn toggle_map(&mut self) -> Vec<Effect> {
         if self.map_shown() {
             self.setup.map = None;
-            self.map_view = None;
-            self.rows = rows::all(self.setup.gear.is_some());
-            self.selected = self.selected.min(self.rows.len() - 1);
+            self.results.map_view = None;
+            self.edit.rows = rows::all(self.setup.gear.is_some());
+            self.edit.selected = self.edit.selected.min(self.edit.rows.len() - 1);
             self.info("frequency response");
             return Vec::new();
         }
@@ -102,9 +102,10 @@ impl App {
             return Vec::new();
         }
         self.setup = next;
-        self.rows = rows::with_map(self.setup.gear.is_some());
-        self.steps
-            .resize(self.rows.len(), Row::MapFrom.default_step());
+        self.edit.rows = rows::with_map(self.setup.gear.is_some());
+        self.edit
+            .steps
+            .resize(self.edit.rows.len(), Row::MapFrom.default_step());
         self.info(format!(
             "{0}×ω map: ↑/↓ on the chart (Tab) move along {0}; M goes back",
             param.spec().label
@@ -119,16 +120,16 @@ impl App {
             &self.setup.params,
             &self.setup.settings,
             range,
-            &self.preset.title,
+            &self.case.preset.title,
         );
-        if self.map_view.as_ref().is_some_and(|v| v.map == map) {
+        if self.results.map_view.as_ref().is_some_and(|v| v.map == map) {
             return None;
         }
         let generation = self.jobs.tickets.issue(Lane::Map);
         self.jobs.began.map = Some(std::time::Instant::now());
         let n = map.y.len();
         let (order, coarse) = fill_order(n);
-        self.map_view = Some(MapView {
+        self.results.map_view = Some(MapView {
             map: map.clone(),
             rows: vec![None; n],
             coarse_ms: None,
@@ -145,13 +146,13 @@ impl App {
 
     /// The row the current value of y is nearest to.
     pub fn map_cursor(&self) -> Option<usize> {
-        let v = self.map_view.as_ref()?;
+        let v = self.results.map_view.as_ref()?;
         Some(v.map.y.nearest_row(self.setup.params.get(v.map.y.param)))
     }
 
     /// ↑/↓ on the map: the next row's value becomes the parameter's.
     pub(super) fn move_map_cursor(&mut self, dir: i32) -> Vec<Effect> {
-        let (Some(v), Some(i)) = (&self.map_view, self.map_cursor()) else {
+        let (Some(v), Some(i)) = (&self.results.map_view, self.map_cursor()) else {
             return Vec::new();
         };
         let last = v.map.y.len() as i64 - 1;
@@ -166,7 +167,7 @@ impl App {
     // (the view of a current ticket is the one it was issued with: a new
     // view is a new ticket)
     pub(super) fn on_map_row(&mut self, row: usize, solved: MapRow) -> bool {
-        match self.map_view.as_mut() {
+        match self.results.map_view.as_mut() {
             Some(v) if row < v.rows.len() => {
                 v.rows[row] = Some(solved);
                 true
@@ -176,7 +177,7 @@ impl App {
     }
 
     pub(super) fn on_map_done(&mut self, coarse_ms: u64, done_ms: u64) -> bool {
-        match self.map_view.as_mut() {
+        match self.results.map_view.as_mut() {
             Some(v) => {
                 v.coarse_ms = Some(coarse_ms);
                 v.done_ms = Some(done_ms);
@@ -188,7 +189,7 @@ impl App {
     }
 
     pub(super) fn on_map_boundaries(&mut self, result: Result<Vec<Boundary>, Failure>) -> bool {
-        match self.map_view.as_mut() {
+        match self.results.map_view.as_mut() {
             Some(v) => {
                 v.boundaries = Some(result);
                 true
@@ -199,7 +200,9 @@ impl App {
 
     /// `e` in map view: the solved rows as the CSV `hypoid map` writes.
     pub(super) fn export_map(&mut self) {
-        let Some(v) = &self.map_view else { return };
+        let Some(v) = &self.results.map_view else {
+            return;
+        };
         let solved: Vec<(usize, &MapRow)> = v
             .rows
             .iter()
@@ -224,7 +227,7 @@ impl App {
             text += &hypoid_core::map::row_csv(map, r, &m.up, &m.down);
         }
         let done = format!("exported the {}-row map to", v.rows.len());
-        let file = crate::tui::files::export_map(&self.out_dir, &self.preset_name, map, text);
+        let file = crate::tui::files::export_map(&self.out_dir, &self.case.name, map, text);
         self.ask(file, done);
     }
 }

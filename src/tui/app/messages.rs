@@ -14,10 +14,10 @@ impl App {
     /// The status line's message, kept in the history too.
     fn say(&mut self, text: String, error: bool) {
         let m = Message { text, error };
-        if self.history.len() >= 100 {
-            self.history.remove(0);
+        if self.messages.history.len() >= 100 {
+            self.messages.history.remove(0);
         }
-        self.history.push(m.clone());
-        self.message = Some(m);
+        self.messages.history.push(m.clone());
+        self.messages.last = Some(m);
     }
 }

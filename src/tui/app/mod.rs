@@ -18,6 +18,7 @@ mod outputs;
 mod overlay;
 mod pins;
 mod prompt;
+mod state;
 mod undo;
 mod zoom;
 
@@ -28,13 +29,12 @@ use super::keys::{Action, Mode};
 use super::picker::Picker;
 use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
-use super::theme::MarkerKind;
 pub use crate::worker::Effect;
 use crate::worker::{Curve, Failure, Lane, Ticket};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
-use hypoid_core::{Direction, Preset, Trace};
+use hypoid_core::{Direction, Trace};
 use jobs::Jobs;
 pub use jobs::{Began, Job, Tickets};
 pub use map::{MapRow, MapView, fill_order};
@@ -44,6 +44,7 @@ pub use overlay::Overlay;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
+pub use state::{Case, ChartView, Editing, Messages, Results};
 use std::path::{Path, PathBuf};
 pub use undo::Changes;
 pub use zoom::Window;
@@ -73,54 +74,21 @@ pub struct Message {
 }
 
 pub struct App {
-    /// Name of the loaded preset (file stem for a file).
-    pub preset_name: String,
-    pub preset: Preset,
-    /// The preset's setup: what `r` restores and "changed" compares with.
-    pub original: Setup,
+    pub case: Case,
     pub setup: Setup,
-    pub rows: Vec<Row>,
-    pub steps: Vec<f64>,
-    pub selected: usize,
-    pub focus: Focus,
-    /// Grid index (counted upwards) of the frequency cursor.
-    pub cursor: usize,
-    /// Which sweep's branch the trace panel follows.
-    pub branch: Direction,
-    pub editor: Option<Editor>,
+    pub edit: Editing,
     /// What covers the chart, if anything.
     overlay: Option<Overlay>,
-    /// The chart in SI units (`u`, with a gear section).
-    pub si: bool,
-    pub main: Sweeps,
-    pub ltv: Sweeps,
-    /// Named comparisons over the chart (`c`), at most [`MAX_PINS`].
-    pub pins: Vec<Pin>,
-    /// The chart's ω window (`+`, `-`, `<`, `>`), `None`: the whole grid.
-    pub zoom: Option<Window>,
-    /// The chart's y axis as log10 of the metric (`Y`).
-    pub log_y: bool,
+    pub chart: ChartView,
+    pub results: Results,
+    pub messages: Messages,
     /// Where the last frame drew what the mouse can click.
     pub hits: Hits,
-    /// The trace panel's spectrum (`F`) in place of the phase portrait.
-    pub spectrum: Option<hypoid_core::spectrum::Signal>,
-    pub show_ltv: bool,
-    /// The continued branches over the chart.
-    pub continuation: Continuation,
-    /// The chart shows the orbit diagram instead of the response.
-    pub orbits: Orbits,
-    /// The map view's rows, while `setup.map` is set.
-    pub map_view: Option<MapView>,
-    pub trace: TraceState,
-    pub message: Option<Message>,
-    /// Every message of the session, oldest first (the last 100).
-    pub history: Vec<Message>,
     pub quit: bool,
     /// Ctrl-Z was pressed: the event loop suspends the explorer.
     pub suspend: bool,
     /// Where `s` and `e` write.
     pub out_dir: PathBuf,
-    pub marker: MarkerKind,
     /// The key table in effect (the config file may rebind keys).
     pub keys: Keymap,
     /// The parameter changes `z` undoes and `Z` redoes.
@@ -145,30 +113,31 @@ impl App {
 
     pub fn sweeps(&self, curve: Curve) -> &Sweeps {
         match curve {
-            Curve::Main => &self.main,
-            Curve::Ltv => &self.ltv,
+            Curve::Main => &self.results.main,
+            Curve::Ltv => &self.results.ltv,
         }
     }
 
     fn sweeps_mut(&mut self, curve: Curve) -> &mut Sweeps {
         match curve {
-            Curve::Main => &mut self.main,
-            Curve::Ltv => &mut self.ltv,
+            Curve::Main => &mut self.results.main,
+            Curve::Ltv => &mut self.results.ltv,
         }
     }
 
     pub fn row(&self) -> Row {
-        self.rows[self.selected]
+        self.edit.rows[self.edit.selected]
     }
 
     pub fn step(&self) -> f64 {
-        self.steps[self.selected]
+        self.edit.steps[self.edit.selected]
     }
 
     pub fn is_modified(&self) -> bool {
-        self.rows
+        self.edit
+            .rows
             .iter()
-            .any(|r| r.changed(&self.setup, &self.original))
+            .any(|r| r.changed(&self.setup, &self.case.original))
     }
 
     pub fn grid_len(&self) -> usize {
@@ -176,7 +145,7 @@ impl App {
     }
 
     pub fn cursor_omega(&self) -> f64 {
-        self.setup.settings.grid.omega(self.cursor)
+        self.setup.settings.grid.omega(self.chart.cursor)
     }
 
     pub fn is_solving(&self) -> bool {
@@ -204,7 +173,7 @@ impl App {
     /// any other mode it is ignored, with a hint, so that a stray paste does
     /// not run as keys.
     pub fn on_paste(&mut self, text: &str) {
-        let Some(ed) = self.editor.as_mut() else {
+        let Some(ed) = self.edit.editor.as_mut() else {
             self.info("paste ignored: press Enter on a row to type a value");
             return;
         };
@@ -243,18 +212,18 @@ impl App {
     }
 
     fn update_normal(&mut self, action: Action) -> Vec<Effect> {
-        let n_rows = self.rows.len();
+        let n_rows = self.edit.rows.len();
         match action {
             Action::Quit => self.quit = true,
             Action::Help => self.open(Overlay::Help { page: 0 }),
-            Action::Up | Action::Down if self.focus == Focus::Chart && self.map_shown() => {
+            Action::Up | Action::Down if self.edit.focus == Focus::Chart && self.map_shown() => {
                 return self.move_map_cursor(if action == Action::Up { 1 } else { -1 });
             }
-            Action::Up => self.selected = (self.selected + n_rows - 1) % n_rows,
-            Action::Down => self.selected = (self.selected + 1) % n_rows,
+            Action::Up => self.edit.selected = (self.edit.selected + n_rows - 1) % n_rows,
+            Action::Down => self.edit.selected = (self.edit.selected + 1) % n_rows,
             Action::Left | Action::Right => {
                 let dir = if action == Action::Left { -1 } else { 1 };
-                return match self.focus {
+                return match self.edit.focus {
                     Focus::Params => self.nudge(dir),
                     Focus::Chart => self.move_cursor(dir as i64),
                 };
@@ -265,16 +234,16 @@ impl App {
                     self.info(format!("{} is a choice: ←/→ go through it", row.label()));
                 } else {
                     let s = row.rescale_step(self.step(), action == Action::StepGrow);
-                    self.steps[self.selected] = s;
+                    self.edit.steps[self.edit.selected] = s;
                     self.info(format!("{} step {}", row.label(), rows::num(s)));
                 }
             }
-            Action::Edit => self.editor = Some(Editor::new(self.row().edit_text(&self.setup))),
+            Action::Edit => self.edit.editor = Some(Editor::new(self.row().edit_text(&self.setup))),
             Action::Restore => {
                 let row = self.row();
                 // the step goes back to the row's own too
-                self.steps[self.selected] = row.default_step();
-                let restored = row.restore(&self.setup, &self.original);
+                self.edit.steps[self.edit.selected] = row.default_step();
+                let restored = row.restore(&self.setup, &self.case.original);
                 self.info(format!(
                     "{} restored to {}",
                     row.label(),
@@ -283,19 +252,22 @@ impl App {
                 return self.apply(row, restored);
             }
             Action::Focus => {
-                self.focus = match self.focus {
+                self.edit.focus = match self.edit.focus {
                     Focus::Params => Focus::Chart,
                     Focus::Chart => Focus::Params,
                 }
             }
             Action::Branch => {
-                self.branch = self.branch.reverse();
-                self.info(format!("trace follows the {} sweep", self.branch.name()));
+                self.chart.branch = self.chart.branch.reverse();
+                self.info(format!(
+                    "trace follows the {} sweep",
+                    self.chart.branch.name()
+                ));
                 return self.request_trace().into_iter().collect();
             }
             Action::Picker => {
                 let dirs = [Path::new("presets"), self.out_dir.as_path()];
-                self.open(Overlay::Picker(Picker::open(&dirs, &self.preset_name)))
+                self.open(Overlay::Picker(Picker::open(&dirs, &self.case.name)))
             }
             Action::Save => self.save(),
             Action::Export if self.map_shown() => self.export_map(),
@@ -310,8 +282,8 @@ impl App {
             Action::Units => match &self.setup.gear {
                 None => self.error("no gear section in this preset: the model's units only"),
                 Some(_) => {
-                    self.si = !self.si;
-                    let which = if self.si {
+                    self.chart.si = !self.chart.si;
+                    let which = if self.chart.si {
                         "SI: pinion rpm, N, µm"
                     } else {
                         "the model's"
@@ -337,8 +309,12 @@ impl App {
             Action::Redo => return self.redo(),
             Action::Remove | Action::Filter => {}
             Action::Ltv => {
-                self.show_ltv = !self.show_ltv;
-                let on = if self.show_ltv { "shown" } else { "hidden" };
+                self.chart.show_ltv = !self.chart.show_ltv;
+                let on = if self.chart.show_ltv {
+                    "shown"
+                } else {
+                    "hidden"
+                };
                 self.info(format!("LTV counterpart {on}"));
                 let rerun_main = !self.jobs.progress.complete(Curve::Main);
                 return self.submit(rerun_main);
@@ -364,8 +340,8 @@ impl App {
         let grid_changed = next.settings.grid != self.setup.settings.grid;
         self.setup = next;
         if grid_changed {
-            self.cursor = nearest_index(&self.setup.settings.grid, omega);
-            self.zoom = None;
+            self.chart.cursor = nearest_index(&self.setup.settings.grid, omega);
+            self.chart.zoom = None;
         }
         if row.ignored(&self.setup) {
             self.info(format!(

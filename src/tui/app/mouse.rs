@@ -30,23 +30,23 @@ impl App {
             MouseEventKind::Down(MouseButton::Left) => {
                 if let Some((r, offset)) = on_params {
                     let row = offset + (at.y.saturating_sub(r.y + 1)) as usize;
-                    if at.y > r.y && row < self.rows.len() {
-                        self.focus = Focus::Params;
-                        self.selected = row;
+                    if at.y > r.y && row < self.edit.rows.len() {
+                        self.edit.focus = Focus::Params;
+                        self.edit.selected = row;
                     }
                 } else if let Some((r, (lo, hi))) = on_chart {
-                    self.focus = Focus::Chart;
+                    self.edit.focus = Focus::Chart;
                     let frac = (at.x - r.x) as f64 / (r.width.max(2) - 1) as f64;
                     let omega = lo + frac * (hi - lo);
                     let i = super::nearest_index(&self.setup.settings.grid, omega);
-                    return self.move_cursor(i as i64 - self.cursor as i64);
+                    return self.move_cursor(i as i64 - self.chart.cursor as i64);
                 }
                 Vec::new()
             }
             MouseEventKind::ScrollUp | MouseEventKind::ScrollDown => {
                 let up = ev.kind == MouseEventKind::ScrollUp;
                 let over_chart =
-                    on_chart.is_some() || (on_params.is_none() && self.focus == Focus::Chart);
+                    on_chart.is_some() || (on_params.is_none() && self.edit.focus == Focus::Chart);
                 match (over_chart, up) {
                     (true, true) => self.move_cursor(1),
                     (true, false) => self.move_cursor(-1),

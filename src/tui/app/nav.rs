@@ -20,25 +20,25 @@ pub enum Jump {
 impl App {
     pub(super) fn move_cursor(&mut self, by: i64) -> Vec<Effect> {
         let last = self.grid_len().saturating_sub(1) as i64;
-        let next = (self.cursor as i64 + by).clamp(0, last) as usize;
-        if next == self.cursor {
+        let next = (self.chart.cursor as i64 + by).clamp(0, last) as usize;
+        if next == self.chart.cursor {
             return Vec::new();
         }
-        self.cursor = next;
+        self.chart.cursor = next;
         self.follow_cursor();
         self.request_trace().into_iter().collect()
     }
 
     /// Home, End, PgUp or PgDn: in the focused list or on the chart.
     pub(super) fn jump(&mut self, to: Jump) -> Vec<Effect> {
-        match self.focus {
+        match self.edit.focus {
             Focus::Params => {
-                let last = self.rows.len() - 1;
-                self.selected = match to {
+                let last = self.edit.rows.len() - 1;
+                self.edit.selected = match to {
                     Jump::First => 0,
                     Jump::Last => last,
-                    Jump::PageBack => self.selected.saturating_sub(PAGE_ROWS),
-                    Jump::PageOn => (self.selected + PAGE_ROWS).min(last),
+                    Jump::PageBack => self.edit.selected.saturating_sub(PAGE_ROWS),
+                    Jump::PageOn => (self.edit.selected + PAGE_ROWS).min(last),
                 };
                 Vec::new()
             }
@@ -60,7 +60,7 @@ impl App {
     /// time histories the paper shows), round again after the last.
     pub(super) fn next_trace_omega(&mut self) -> Vec<Effect> {
         // (in ω order: presets list them in the paper's order)
-        let mut omegas = self.preset.trace_omegas.clone();
+        let mut omegas = self.case.preset.trace_omegas.clone();
         omegas.sort_by(f64::total_cmp);
         if omegas.is_empty() {
             self.error("this preset names no frequencies of interest (trace_omegas)");
@@ -76,7 +76,7 @@ impl App {
             k + 1,
             omegas.len()
         ));
-        self.move_cursor(target as i64 - self.cursor as i64)
+        self.move_cursor(target as i64 - self.chart.cursor as i64)
     }
 
     /// The next metric on the chart's y axis, as the `plot` row's → does.

@@ -17,23 +17,23 @@ pub enum Orbits {
 
 impl App {
     pub fn orbits_shown(&self) -> bool {
-        self.orbits != Orbits::Hidden
+        self.results.orbits != Orbits::Hidden
     }
 
     pub(super) fn toggle_orbits(&mut self) -> Vec<Effect> {
         if self.orbits_shown() {
-            self.orbits = Orbits::Hidden;
+            self.results.orbits = Orbits::Hidden;
             self.info("frequency response");
             return Vec::new();
         }
-        self.orbits = Orbits::Pending;
+        self.results.orbits = Orbits::Pending;
         self.info("orbit diagram: p(kT) of every steady state (O goes back)");
         self.strobe_job().into_iter().collect()
     }
 
     /// The job, once the main curve is complete and the diagram is shown.
     pub(super) fn strobe_job(&mut self) -> Option<Effect> {
-        if self.orbits != Orbits::Pending || !self.jobs.progress.complete(Curve::Main) {
+        if self.results.orbits != Orbits::Pending || !self.jobs.progress.complete(Curve::Main) {
             return None;
         }
         self.jobs.began.orbits = Some(std::time::Instant::now());
@@ -41,7 +41,7 @@ impl App {
             generation: self.jobs.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
-            points: self.main.points(),
+            points: self.results.main.points(),
         }))
     }
 
@@ -50,7 +50,7 @@ impl App {
         if !self.orbits_shown() {
             return false;
         }
-        self.orbits = match result {
+        self.results.orbits = match result {
             Ok(dots) => Orbits::Ready(dots),
             Err(e) => Orbits::Failed(e),
         };

@@ -30,7 +30,7 @@ impl App {
             Some(Overlay::Prompt(_)) => Mode::Prompt,
             Some(Overlay::Picker(p)) if p.filtering => Mode::Filter,
             Some(Overlay::Picker(_)) => Mode::Picker,
-            None if self.editor.is_some() => Mode::Edit,
+            None if self.edit.editor.is_some() => Mode::Edit,
             None => Mode::Normal,
         }
     }

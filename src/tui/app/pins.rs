@@ -37,52 +37,53 @@ impl App {
     /// from it, as it was and as it is.
     pub fn pin_label(&self) -> String {
         let diffs: Vec<String> = self
+            .edit
             .rows
             .iter()
-            .filter(|r| **r != Row::Metric && r.changed(&self.setup, &self.original))
+            .filter(|r| **r != Row::Metric && r.changed(&self.setup, &self.case.original))
             .map(|r| {
                 format!(
                     "{} {}→{}",
                     r.label(),
-                    r.value(&self.original),
+                    r.value(&self.case.original),
                     r.value(&self.setup)
                 )
             })
             .collect();
         if diffs.is_empty() {
-            self.preset_name.clone()
+            self.case.name.clone()
         } else {
-            format!("{} {}", self.preset_name, diffs.join(", "))
+            format!("{} {}", self.case.name, diffs.join(", "))
         }
     }
 
     pub(super) fn pin(&mut self) {
-        if self.main.is_empty() {
+        if self.results.main.is_empty() {
             return self.error("nothing to pin yet");
         }
-        if self.pins.len() >= MAX_PINS {
+        if self.results.pins.len() >= MAX_PINS {
             return self.error(format!(
                 "{MAX_PINS} pins already: P lists them, d there removes one"
             ));
         }
         let label = self.pin_label();
-        if self.pins.iter().any(|p| p.label == label) {
+        if self.results.pins.iter().any(|p| p.label == label) {
             return self.error(format!("already pinned: {label}"));
         }
-        self.pins.push(Pin {
+        self.results.pins.push(Pin {
             label: label.clone(),
-            sweeps: self.main.clone(),
+            sweeps: self.results.main.clone(),
             scales: self.setup.gear.as_ref().map(|g| g.scales()),
         });
         self.info(format!(
             "pin {}: {label} (P lists the pins)",
-            self.pins.len()
+            self.results.pins.len()
         ));
     }
 
     /// Keys while the pin list is open.
     pub(super) fn update_pins(&mut self, action: Action) {
-        let n = self.pins.len();
+        let n = self.results.pins.len();
         let Some(Overlay::Pins { selected }) = &mut self.overlay else {
             return;
         };
@@ -94,7 +95,7 @@ impl App {
                 let i = (*selected).min(n - 1);
                 // (at the same place, or the last one left)
                 *selected = i.min((n - 1).saturating_sub(1));
-                let gone = self.pins.remove(i);
+                let gone = self.results.pins.remove(i);
                 self.info(format!("removed pin {}: {}", i + 1, gone.label));
             }
             _ => {}

@@ -19,7 +19,7 @@ impl App {
     /// The ω indices the chart shows: the zoom's, or the whole grid.
     pub fn window(&self) -> Window {
         let last = self.grid_len().saturating_sub(1);
-        self.zoom.unwrap_or(Window { lo: 0, hi: last })
+        self.chart.zoom.unwrap_or(Window { lo: 0, hi: last })
     }
 
     /// The ω range the chart shows.
@@ -39,15 +39,15 @@ impl App {
             span * 2
         };
         if new_span >= last {
-            self.zoom = None;
+            self.chart.zoom = None;
             return self.info("zoom: the whole ω range");
         }
         if new_span == span {
             return self.error(format!("zoom: {MIN_POINTS} points is the closest"));
         }
         // the cursor keeps its place in the window
-        let frac = (self.cursor - w.lo) as f64 / span.max(1) as f64;
-        let lo = self.cursor as f64 - frac * new_span as f64;
+        let frac = (self.chart.cursor - w.lo) as f64 / span.max(1) as f64;
+        let lo = self.chart.cursor as f64 - frac * new_span as f64;
         self.set_window(lo.round() as i64, new_span);
         self.say_window("zoom");
     }
@@ -56,7 +56,7 @@ impl App {
     fn say_window(&mut self, what: &str) {
         let (a, b) = self.omega_window();
         let reset = self.key_label(crate::tui::keys::Action::ZoomReset);
-        let span = match self.setup.gear.as_ref().filter(|_| self.si) {
+        let span = match self.setup.gear.as_ref().filter(|_| self.chart.si) {
             Some(g) => {
                 let s = g.scales();
                 format!("{:.0} to {:.0} rpm", s.pinion_rpm(a), s.pinion_rpm(b))
@@ -68,45 +68,45 @@ impl App {
 
     /// Moves the window by half its width (`dir` ±1), the cursor with it.
     pub(super) fn pan(&mut self, dir: i64) {
-        let Some(w) = self.zoom else {
+        let Some(w) = self.chart.zoom else {
             return self.error("pan: zoom in first (+)");
         };
         let span = w.hi - w.lo;
         let by = dir * (span as i64 / 2).max(1);
         self.set_window(w.lo as i64 + by, span);
         let w = self.window();
-        self.cursor = self.cursor.clamp(w.lo, w.hi);
+        self.chart.cursor = self.chart.cursor.clamp(w.lo, w.hi);
         self.say_window("pan");
     }
 
     pub(super) fn zoom_reset(&mut self) {
-        self.zoom = None;
+        self.chart.zoom = None;
         self.info("zoom: the whole ω range");
     }
 
     /// Keeps the cursor inside the window by moving the window.
     pub(super) fn follow_cursor(&mut self) {
-        let Some(w) = self.zoom else { return };
+        let Some(w) = self.chart.zoom else { return };
         let span = w.hi - w.lo;
-        if self.cursor < w.lo {
-            self.set_window(self.cursor as i64, span);
-        } else if self.cursor > w.hi {
-            self.set_window(self.cursor as i64 - span as i64, span);
+        if self.chart.cursor < w.lo {
+            self.set_window(self.chart.cursor as i64, span);
+        } else if self.chart.cursor > w.hi {
+            self.set_window(self.chart.cursor as i64 - span as i64, span);
         }
     }
 
     fn set_window(&mut self, lo: i64, span: usize) {
         let last = self.grid_len().saturating_sub(1) as i64;
         let lo = lo.clamp(0, (last - span as i64).max(0)) as usize;
-        self.zoom = Some(Window {
+        self.chart.zoom = Some(Window {
             lo,
             hi: (lo + span).min(last as usize),
         });
     }
 
     pub(super) fn toggle_log_y(&mut self) {
-        self.log_y = !self.log_y;
-        let how = if self.log_y {
+        self.chart.log_y = !self.chart.log_y;
+        let how = if self.chart.log_y {
             "log10 (values ≤ 0 are not drawn)"
         } else {
             "linear"
@@ -117,12 +117,12 @@ impl App {
     /// The spectrum of F, then of p, then the phase portrait again.
     pub(super) fn cycle_spectrum(&mut self) {
         use hypoid_core::spectrum::Signal;
-        self.spectrum = match self.spectrum {
+        self.chart.spectrum = match self.chart.spectrum {
             None => Some(Signal::Force),
             Some(Signal::Force) => Some(Signal::Displacement),
             Some(Signal::Displacement) => None,
         };
-        let what = match self.spectrum {
+        let what = match self.chart.spectrum {
             Some(Signal::Force) => "the spectrum of F",
             Some(Signal::Displacement) => "the spectrum of p",
             None => "the phase portrait",

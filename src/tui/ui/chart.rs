@@ -30,7 +30,7 @@ fn value_span(
     with_multiplier: bool,
 ) -> Vec<Span<'static>> {
     let arrow = arrow(dir);
-    let p = app.main.at(dir, app.cursor, app.grid_len());
+    let p = app.results.main.at(dir, app.chart.cursor, app.grid_len());
     match p {
         Some(p) if p.status == Status::Ok => {
             let v = metric.of(&p.metrics);
@@ -120,8 +120,8 @@ fn y_axis(pts: &mut Vec<(f64, f64)>, log: bool) {
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let metric = app.setup.metric;
     let label = metric.label();
-    let marker = app.marker.marker();
-    let focused = app.focus == Focus::Chart;
+    let marker = app.chart.marker.marker();
+    let focused = app.edit.focus == Focus::Chart;
     let omega = app.cursor_omega();
 
     let view = View::of(app, metric);
@@ -131,7 +131,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     )];
     // the multipliers' moduli fit beside the values on a wide chart; the
     // trace panel shows the multipliers of the traced branch in full
-    let with_multiplier = area.width >= 72 && app.pins.is_empty();
+    let with_multiplier = area.width >= 72 && app.results.pins.is_empty();
     for dir in DIRECTIONS {
         readout.extend(value_span(
             app,
@@ -143,7 +143,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
     readout.extend(pin_values(app, theme, &view));
     // the events nearest the cursor: two on a wide chart, one otherwise
-    let events_shown = match (area.width >= 110, app.pins.is_empty()) {
+    let events_shown = match (area.width >= 110, app.results.pins.is_empty()) {
         (true, true) => 2,
         (_, true) | (true, false) => 1,
         _ => 0,
@@ -155,8 +155,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ));
     }
     readout.push(Span::raw(" "));
-    let zoomed = if app.zoom.is_some() { " (zoomed)" } else { "" };
-    let log = if app.log_y { "log10 " } else { "" };
+    let zoomed = if app.chart.zoom.is_some() {
+        " (zoomed)"
+    } else {
+        ""
+    };
+    let log = if app.chart.log_y { "log10 " } else { "" };
     let title = format!(" {log}{label} vs {}{zoomed} ", view.x_name);
     let block = Block::bordered()
         .border_style(if focused {
@@ -166,7 +170,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         })
         .title(Line::styled(title.clone(), theme.title))
         .title(fitted_legend(
-            legend(theme, app.show_ltv, !app.branches().is_empty()),
+            legend(theme, app.chart.show_ltv, !app.branches().is_empty()),
             (area.width as usize).saturating_sub(title.chars().count() + 2),
         ))
         .title_bottom(Line::from(readout));
@@ -181,9 +185,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 
     let main: Vec<_> = DIRECTIONS
         .iter()
-        .map(|&d| (d, line(app.main.get(d), metric)))
+        .map(|&d| (d, line(app.results.main.get(d), metric)))
         .collect();
-    let ltv: Vec<_> = if app.show_ltv {
+    let ltv: Vec<_> = if app.chart.show_ltv {
         DIRECTIONS
             .iter()
             .map(|&d| line(app.sweeps(Curve::Ltv).get(d), metric))
@@ -193,6 +197,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     };
     // each pin in its own case's units (none in SI without a gear section)
     let pins: Vec<(usize, Vec<(f64, f64)>)> = app
+        .results
         .pins
         .iter()
         .enumerate()
@@ -201,19 +206,25 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             DIRECTIONS.map(|d| {
                 let mut l = line(p.sweeps.get(d), metric);
                 own.scale(&mut l);
-                y_axis(&mut l, app.log_y);
+                y_axis(&mut l, app.chart.log_y);
                 (k, l)
             })
         })
         .collect();
     let near: Vec<_> = DIRECTIONS
         .iter()
-        .map(|&d| near_bifurcation(app.main.get(d), metric))
+        .map(|&d| near_bifurcation(app.results.main.get(d), metric))
         .collect();
     let markers: Vec<_> = DIRECTIONS
         .iter()
         .flat_map(|&d| {
-            CLASSES.map(|c| (d, c, class_points(app.main.get(d), metric, c, (stride, n))))
+            CLASSES.map(|c| {
+                (
+                    d,
+                    c,
+                    class_points(app.results.main.get(d), metric, c, (stride, n)),
+                )
+            })
         })
         .collect();
     let branch_runs: Vec<_> = app
@@ -239,12 +250,12 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .chain(branch_runs.iter_mut().map(|(_, r)| r));
     for l in lists {
         view.scale(l);
-        y_axis(l, app.log_y);
+        y_axis(l, app.chart.log_y);
     }
     for (_, xy) in &mut branch_events {
         view.scale(std::slice::from_mut(xy));
     }
-    if app.log_y {
+    if app.chart.log_y {
         branch_events.retain(|(_, xy)| xy.1 > 0.0);
         for (_, xy) in &mut branch_events {
             xy.1 = xy.1.log10();
@@ -339,7 +350,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     sets.extend(pins.iter().enumerate().map(|(i, (k, l))| {
         let set = line_set(l, theme.pin(*k));
         if i % 2 == 0 {
-            set.name(format!("{} {}", pin_digit(*k), app.pins[*k].label))
+            set.name(format!("{} {}", pin_digit(*k), app.results.pins[*k].label))
         } else {
             set
         }
@@ -402,7 +413,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let chart = Chart::new(sets)
         .legend_position(Some(corner))
         .hidden_legend_constraints((Constraint::Percentage(70), Constraint::Percentage(60)));
-    let y_title = if app.log_y {
+    let y_title = if app.chart.log_y {
         format!("log {}", view.y_unit)
     } else {
         view.y_unit.clone()

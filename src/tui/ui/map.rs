@@ -204,8 +204,10 @@ fn nearest_solved(v: &MapView) -> Vec<Option<usize>> {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let focused = app.focus == Focus::Chart;
-    let Some(v) = &app.map_view else { return };
+    let focused = app.edit.focus == Focus::Chart;
+    let Some(v) = &app.results.map_view else {
+        return;
+    };
     let y = v.map.y;
     let label = y.param.spec().label;
     let done = v.rows.iter().filter(|r| r.is_some()).count();
@@ -213,7 +215,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Some(ms) => format!("{ms} ms"),
         None => format!("{done}/{}", v.rows.len()),
     };
-    let dir = app.branch;
+    let dir = app.chart.branch;
     let block = Block::bordered()
         .border_style(if focused {
             theme.focus_border
@@ -302,7 +304,9 @@ fn boundaries(buf: &mut Buffer, geo: &Geometry, v: &MapView, theme: &Theme) {
 }
 
 fn crosshair(buf: &mut Buffer, geo: &Geometry, app: &App, theme: &Theme) {
-    let Some(v) = &app.map_view else { return };
+    let Some(v) = &app.results.map_view else {
+        return;
+    };
     let cx = geo.column(app.cursor_omega());
     let cy = geo.row(app.setup.params.get(v.map.y.param));
     let style = if theme.mono {
@@ -431,7 +435,7 @@ fn readout(app: &App, v: &MapView, theme: &Theme) -> Line<'static> {
         theme.cursor,
     )];
     for d in [Direction::Up, Direction::Down] {
-        let (c, _) = cell(v, r, app.cursor, d);
+        let (c, _) = cell(v, r, app.chart.cursor, d);
         spans.push(Span::styled(
             format!("{}{} ", arrow(d), c.name()),
             theme.sweep(d),

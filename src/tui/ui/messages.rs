@@ -15,10 +15,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         area.width.saturating_sub(4).max(20),
         area.height.saturating_sub(2).max(5),
     );
-    let lines: Vec<Line> = if app.history.is_empty() {
+    let lines: Vec<Line> = if app.messages.history.is_empty() {
         vec![Line::styled("no messages yet", theme.dim)]
     } else {
-        app.history
+        app.messages
+            .history
             .iter()
             .rev()
             .map(|m| {
@@ -39,7 +40,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .title(Line::styled(
             format!(
                 " Messages, newest first ({}; Esc closes) ",
-                app.history.len()
+                app.messages.history.len()
             ),
             theme.title,
         ));

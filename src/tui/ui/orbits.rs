@@ -12,7 +12,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let focused = app.focus == Focus::Chart;
+    let focused = app.edit.focus == Focus::Chart;
     let block = Block::bordered()
         .border_style(if focused {
             theme.focus_border
@@ -20,7 +20,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             theme.dim
         })
         .title(Line::styled(" p(kT) vs ω: orbit diagram ", theme.title));
-    let dots = match &app.orbits {
+    let dots = match &app.results.orbits {
         Orbits::Ready(d) => d,
         other => {
             let (text, style) = match other {
@@ -80,7 +80,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     );
     let t = axis::ticks(lo, hi, y_ticks);
     let cursor = [(omega, t[0]), (omega, *t.last().unwrap_or(&1.0))];
-    let marker = app.marker.marker();
+    let marker = app.chart.marker.marker();
     let mut sets = vec![
         Dataset::default()
             .data(&cursor)
@@ -140,7 +140,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         area,
         (block.title_bottom(Line::from(readout)), chart),
         (x, y),
-        app.marker.marker(),
+        app.chart.marker.marker(),
         theme.axis,
     );
 }

@@ -24,7 +24,7 @@ fn tail(text: &str, width: usize) -> String {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let focused = app.focus == Focus::Params;
+    let focused = app.edit.focus == Focus::Params;
     let border = if focused {
         theme.focus_border
     } else {
@@ -46,15 +46,16 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .title_bottom(Line::styled(format!(" {step} "), theme.dim).right_aligned());
     let value_width = (area.width as usize).saturating_sub(LABEL_WIDTH + 5);
     let items: Vec<ListItem> = app
+        .edit
         .rows
         .iter()
         .enumerate()
         .map(|(i, r)| {
-            let changed = r.changed(&app.setup, &app.original);
+            let changed = r.changed(&app.setup, &app.case.original);
             // a parameter the model does not read is greyed out
             let ignored = r.ignored(&app.setup) || r.decided(&app.setup);
             let mark = if changed { "•" } else { " " };
-            let editing = app.editor.as_ref().filter(|_| i == app.selected);
+            let editing = app.edit.editor.as_ref().filter(|_| i == app.edit.selected);
             let value = match editing {
                 // the end being typed stays in view: a long text shows its tail
                 Some(ed) => Span::styled(
@@ -96,7 +97,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     };
     let total = items.len();
     let list = List::new(items).block(block).highlight_style(highlight);
-    let mut state = ListState::default().with_selected(Some(app.selected));
+    let mut state = ListState::default().with_selected(Some(app.edit.selected));
     frame.render_stateful_widget(list, area, &mut state);
     scroll_marks(frame, area, (state.offset(), total), theme);
     app.hits.params.set(Some((area, state.offset())));

@@ -13,16 +13,22 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, LegendPosition, List, ListItem, ListState};
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let widest = app.pins.iter().map(|p| p.label.chars().count() + 37).max();
+    let widest = app
+        .results
+        .pins
+        .iter()
+        .map(|p| p.label.chars().count() + 37)
+        .max();
     let w = (widest.unwrap_or(20) as u16 + 10).clamp(40, area.width.saturating_sub(4).max(20));
-    let rect = centered(area, w, (app.pins.len() as u16 + 2).max(3));
-    let items: Vec<ListItem> = if app.pins.is_empty() {
+    let rect = centered(area, w, (app.results.pins.len() as u16 + 2).max(3));
+    let items: Vec<ListItem> = if app.results.pins.is_empty() {
         vec![ListItem::new(Line::styled(
             "no pins: c pins the curve",
             theme.dim,
         ))]
     } else {
-        app.pins
+        app.results
+            .pins
             .iter()
             .enumerate()
             .map(|(k, p)| {
@@ -43,7 +49,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .title(Line::styled(
             format!(
                 " Pins ({} of {MAX_PINS}; d removes, Esc closes) ",
-                app.pins.len()
+                app.results.pins.len()
             ),
             theme.title,
         ));
@@ -52,7 +58,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .block(block)
         .highlight_style(theme.selected);
     let selected = match app.overlay() {
-        Some(Overlay::Pins { selected }) if !app.pins.is_empty() => Some(*selected),
+        Some(Overlay::Pins { selected }) if !app.results.pins.is_empty() => Some(*selected),
         _ => None,
     };
     let mut state = ListState::default().with_selected(selected);
@@ -69,7 +75,8 @@ pub(super) fn pin_digit(k: usize) -> char {
 /// a gear section says that it has no SI.
 pub(super) fn pin_values(app: &App, theme: &Theme, view: &View) -> Vec<Span<'static>> {
     let (omega, metric) = (app.cursor_omega(), app.setup.metric);
-    app.pins
+    app.results
+        .pins
         .iter()
         .enumerate()
         .map(|(k, pin)| {

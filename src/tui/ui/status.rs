@@ -36,13 +36,13 @@ fn progress_spans(app: &App, curve: Curve, theme: &Theme) -> Vec<Span<'static>> 
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let mut top = vec![Span::styled(app.preset_name.clone(), theme.title)];
+    let mut top = vec![Span::styled(app.case.name.clone(), theme.title)];
     if app.is_modified() {
         top.push(Span::styled(" (modified)", theme.changed));
     }
     top.push(Span::raw("  "));
     top.extend(progress_spans(app, Curve::Main, theme));
-    if app.show_ltv {
+    if app.chart.show_ltv {
         top.push(Span::styled("LTV ", theme.ltv));
         top.extend(progress_spans(app, Curve::Ltv, theme));
     }
@@ -68,7 +68,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // place of the hints, cut with … past the width (`m` lists them whole)
     let used: usize = top.iter().map(|s| s.width()).sum();
     let mut below = None;
-    if let Some(m) = &app.message {
+    if let Some(m) = &app.messages.last {
         let style = if m.error { theme.error } else { theme.dim };
         let said = theme.spell(&m.text);
         let w = area.width as usize;
@@ -87,7 +87,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // whole hints only, in table order, as many as fit
     let mut hints = Vec::new();
     let mut width = 0;
-    let chart = app.focus == super::super::app::Focus::Chart;
+    let chart = app.edit.focus == super::super::app::Focus::Chart;
     for (key, what) in app.keys.hints_for(app.mode(), chart) {
         let key = theme.spell(key);
         let w = key.chars().count() + what.chars().count() + 3;

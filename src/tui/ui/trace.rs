@@ -17,7 +17,7 @@ use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let [time_area, phase_area] =
         Layout::horizontal([Constraint::Percentage(60), Constraint::Fill(1)]).areas(area);
-    let trace = match &app.trace {
+    let trace = match &app.results.trace {
         TraceState::Ready { direction, trace } => {
             let arrow = arrow(*direction);
             let title = format!(" p(t) ω {:.3}{arrow} ", trace.omega);
@@ -26,14 +26,14 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         _ => None,
     };
     let Some((tr, title, direction)) = trace else {
-        let text = match &app.trace {
+        let text = match &app.results.trace {
             TraceState::Pending { omega, direction } => {
                 format!("tracing ω {omega:.3} on the {} branch…", direction.name())
             }
             TraceState::Failed(e) => format!("trace failed: {e}"),
             _ => "the trace at the cursor appears once its point is solved".into(),
         };
-        let style = if matches!(app.trace, TraceState::Failed(_)) {
+        let style = if matches!(app.results.trace, TraceState::Failed(_)) {
             theme.error
         } else {
             theme.dim
@@ -44,8 +44,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         frame.render_widget(Paragraph::new(Line::styled(text, style)).block(block), area);
         return;
     };
-    let marker = app.marker.marker();
+    let marker = app.chart.marker.marker();
     let point = app
+        .results
         .main
         .get(direction)
         .iter()
@@ -56,7 +57,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .setup
         .gear
         .as_ref()
-        .filter(|_| app.si)
+        .filter(|_| app.chart.si)
         .map(|g| g.scales());
     let scaled = scales.map(|s| in_si(tr, &s));
     let (tr, units) = match &scaled {
@@ -71,7 +72,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         (marker, units),
         theme,
     );
-    match app.spectrum {
+    match app.chart.spectrum {
         Some(signal) => super::spectrum::render(frame, phase_area, tr, (signal, units), theme),
         None => render_phase(frame, phase_area, tr, (marker, units), theme),
     }

@@ -16,7 +16,7 @@ pub struct View {
 
 impl View {
     pub fn of(app: &App, metric: Metric) -> View {
-        let si = app.setup.gear.as_ref().filter(|_| app.si);
+        let si = app.setup.gear.as_ref().filter(|_| app.chart.si);
         View::new(si.map(|g| g.scales()), metric)
     }
 

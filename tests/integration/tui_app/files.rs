@@ -12,7 +12,10 @@ fn save_and_export_write_files_and_show_their_paths() {
     select(&mut app, Row::Param(ParamId::Rk));
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Char('e'));
-    assert!(app.message.as_ref().unwrap().error, "nothing to export yet");
+    assert!(
+        app.messages.last.as_ref().unwrap().error,
+        "nothing to export yet"
+    );
     app.on_report(Report {
         ticket: app.ticket(Lane::Solve),
         output: Output::Point {
@@ -26,7 +29,8 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Enter);
     let csv = dir.join("table1-heavy-sweep.csv");
     assert!(
-        app.message
+        app.messages
+            .last
             .as_ref()
             .unwrap()
             .text
@@ -42,7 +46,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Char('f'));
     press(&mut app, KeyCode::Enter);
     let svg = dir.join("table1-heavy-figure.svg");
-    let msg = app.message.clone().unwrap();
+    let msg = app.messages.last.clone().unwrap();
     assert!(
         msg.text.contains(&svg.display().to_string()),
         "{}",
@@ -54,7 +58,8 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Enter);
     let ron = dir.join("table1-heavy-modified.ron");
     assert!(
-        app.message
+        app.messages
+            .last
             .as_ref()
             .unwrap()
             .text
@@ -74,7 +79,14 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Enter);
     assert!(app.prompt().unwrap().replacing);
-    assert!(app.message.as_ref().unwrap().text.contains("replace it?"));
+    assert!(
+        app.messages
+            .last
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("replace it?")
+    );
     press(&mut app, KeyCode::Char('n'));
     assert_eq!(
         std::fs::read_to_string(&csv).unwrap(),
@@ -108,7 +120,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert!(
         app.prompt().is_none()
             && app
-                .message
+                .messages.last
                 .as_ref()
                 .unwrap()
                 .text
@@ -130,7 +142,7 @@ fn saving_onto_a_folder_says_it_is_a_folder_and_asks_nothing() {
     press(&mut app, KeyCode::Char('s'));
     assert_eq!(app.prompt().unwrap().text, "table1-heavy.ron");
     press(&mut app, KeyCode::Enter);
-    let msg = app.message.clone().unwrap();
+    let msg = app.messages.last.clone().unwrap();
     assert!(msg.error, "{}", msg.text);
     assert_eq!(
         msg.text,
@@ -168,16 +180,21 @@ fn a_value_the_model_ignores_is_a_warning_when_the_preset_is_loaded() {
         format!("warning: {path}:3:29: params k2a = 0.2: the ltv model ignores this parameter");
     let app = App::load(path).unwrap();
     assert_eq!(app.setup.params.k2a, 0.2);
-    let msg = app.message.clone().unwrap();
+    let msg = app.messages.last.clone().unwrap();
     assert_eq!((msg.text.as_str(), msg.error), (want.as_str(), true));
     // from the picker's path: after "loaded", so the status line keeps it
     let mut other = App::load("table1-heavy").unwrap();
     other.load_preset(path);
-    assert_eq!(other.message.as_ref().unwrap().text, want);
-    let texts: Vec<&str> = other.history.iter().map(|m| m.text.as_str()).collect();
+    assert_eq!(other.messages.last.as_ref().unwrap().text, want);
+    let texts: Vec<&str> = other
+        .messages
+        .history
+        .iter()
+        .map(|m| m.text.as_str())
+        .collect();
     assert_eq!(texts[texts.len() - 2..], ["loaded ltv", want.as_str()]);
     // nothing of the kind for a preset whose model reads all it gives
     std::fs::write(&file, text.replace("ltv", "full")).unwrap();
-    assert!(App::load(path).unwrap().message.is_none());
+    assert!(App::load(path).unwrap().messages.last.is_none());
     std::fs::remove_dir_all(&dir).unwrap();
 }

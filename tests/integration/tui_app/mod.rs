@@ -62,7 +62,7 @@ fn right_on_rk_raises_it_by_the_step_marks_it_changed_and_starts_a_new_generatio
         "{}",
         app.setup.params.rk
     );
-    assert!(Row::Param(ParamId::Rk).changed(&app.setup, &app.original));
+    assert!(Row::Param(ParamId::Rk).changed(&app.setup, &app.case.original));
     assert!(app.is_modified());
     assert_eq!(app.ticket(Lane::Solve).generation, generation + 1);
     match effects.as_slice() {
@@ -88,15 +88,19 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     press(&mut app, KeyCode::Enter);
     // a letter is refused as it is typed
     typed(&mut app, "x");
-    let msg = app.message.clone().expect("an error message");
+    let msg = app.messages.last.clone().expect("an error message");
     assert!(msg.error && msg.text.contains("takes a number"), "{msg:?}");
-    assert_eq!(app.editor.as_ref().unwrap().text, "1.24", "nothing typed");
+    assert_eq!(
+        app.edit.editor.as_ref().unwrap().text,
+        "1.24",
+        "nothing typed"
+    );
     typed(&mut app, "1.2.3");
     let effects = press(&mut app, KeyCode::Enter);
     assert!(effects.is_empty());
     assert_eq!(app.setup.params.rk, 1.24);
     assert_eq!(app.ticket(Lane::Solve).generation, generation);
-    let msg = app.message.clone().expect("an error message");
+    let msg = app.messages.last.clone().expect("an error message");
     assert!(msg.error && msg.text.contains("not a number"), "{msg:?}");
     // a number the model refuses: rk must be > 0
     for _ in 0..5 {
@@ -105,9 +109,9 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     typed(&mut app, "-2");
     press(&mut app, KeyCode::Enter);
     assert_eq!(app.setup.params.rk, 1.24);
-    assert!(app.message.as_ref().unwrap().text.contains("rk"));
+    assert!(app.messages.last.as_ref().unwrap().text.contains("rk"));
     press(&mut app, KeyCode::Esc);
-    assert!(app.editor.is_none());
+    assert!(app.edit.editor.is_none());
     // and a good one is taken, in units of π for an angle
     select(&mut app, Row::Param(ParamId::PhiK2));
     press(&mut app, KeyCode::Enter);
@@ -156,7 +160,7 @@ fn an_invalid_step_is_refused_and_the_old_value_stays() {
     let effects = press(&mut app, KeyCode::Right);
     assert!(effects.is_empty());
     assert_eq!(app.setup.params.k1a, 0.05);
-    assert!(app.message.as_ref().unwrap().error);
+    assert!(app.messages.last.as_ref().unwrap().error);
 }
 
 #[test]
@@ -183,8 +187,8 @@ fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
     let generation = app.ticket(Lane::Solve).generation;
     let effects = press(&mut app, KeyCode::Enter);
     assert!(app.picker().is_none());
-    assert_eq!(app.preset_name, "fig12d");
-    assert!(app.show_ltv, "fig12d compares with LTV");
+    assert_eq!(app.case.name, "fig12d");
+    assert!(app.chart.show_ltv, "fig12d compares with LTV");
     assert_eq!(app.ticket(Lane::Solve).generation, generation + 1);
     match effects.as_slice() {
         [Effect::Sweep(job)] => {
@@ -196,7 +200,7 @@ fn picking_a_preset_loads_it_and_starts_its_sweep_with_the_ltv_curve() {
     }
     // L hides it again; the main curve is still running, so it is resubmitted alone
     let effects = press(&mut app, KeyCode::Char('L'));
-    assert!(!app.show_ltv);
+    assert!(!app.chart.show_ltv);
     match effects.as_slice() {
         [Effect::Sweep(job)] => assert_eq!(job.curves.len(), 1),
         other => panic!("{other:?}"),
@@ -220,7 +224,7 @@ fn stale_points_are_dropped_and_current_ones_kept() {
         },
     });
     assert!(!changed);
-    assert!(app.main.is_empty());
+    assert!(app.results.main.is_empty());
     let (_, changed) = app.on_report(Report {
         ticket: app.ticket(Lane::Solve),
         output: Output::Point {
@@ -229,7 +233,7 @@ fn stale_points_are_dropped_and_current_ones_kept() {
         },
     });
     assert!(changed);
-    assert_eq!(app.main.up.len(), 1);
+    assert_eq!(app.results.main.up.len(), 1);
     assert_eq!(app.progress(Curve::Main, Direction::Up).done, 1);
 }
 
@@ -237,8 +241,8 @@ fn stale_points_are_dropped_and_current_ones_kept() {
 fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
     let mut app = app();
     press(&mut app, KeyCode::Tab);
-    assert_eq!(app.focus, Focus::Chart);
-    let start = app.cursor;
+    assert_eq!(app.edit.focus, Focus::Chart);
+    let start = app.chart.cursor;
     let omega = app.setup.settings.grid.omega(start + 1);
     // the point one to the right arrives: nothing to trace yet at the cursor
     for i in 0..=start + 1 {
@@ -254,7 +258,7 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
         assert_eq!(effects.len(), usize::from(i == start), "i = {i}");
     }
     let effects = press(&mut app, KeyCode::Right);
-    assert_eq!(app.cursor, start + 1);
+    assert_eq!(app.chart.cursor, start + 1);
     match effects.as_slice() {
         [Effect::Trace(job)] => {
             assert_eq!(job.omega, omega);
@@ -263,7 +267,7 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
         }
         other => panic!("{other:?}"),
     }
-    assert!(matches!(app.trace, TraceState::Pending { .. }));
+    assert!(matches!(app.results.trace, TraceState::Pending { .. }));
     // in chart focus ← / → no longer change parameters
     assert!(!app.is_modified());
 }
@@ -298,7 +302,7 @@ fn a_parameter_the_model_ignores_changes_without_a_new_sweep() {
     assert!((app.setup.params.rk - 1.25).abs() < 1e-12);
     assert!(effects.is_empty(), "{effects:?}");
     assert_eq!(app.ticket(Lane::Solve).generation, generation);
-    let msg = app.message.as_ref().unwrap();
+    let msg = app.messages.last.as_ref().unwrap();
     assert!(msg.text.contains("ignores"), "{}", msg.text);
     // a parameter it reads still re-solves
     select(&mut app, Row::Param(ParamId::Zeta));
@@ -351,7 +355,10 @@ fn c_continues_every_branch_and_keeps_it_current() {
     assert!(app.branches().is_empty());
     // C again hides them and asks for nothing
     assert!(press(&mut app, KeyCode::Char('C')).is_empty());
-    assert_eq!(app.continuation, hypoid::tui::app::Continuation::Hidden);
+    assert_eq!(
+        app.results.continuation,
+        hypoid::tui::app::Continuation::Hidden
+    );
 }
 
 #[test]
@@ -416,7 +423,10 @@ fn o_shows_the_orbit_diagram_once_both_sweeps_are_done() {
         })
         .1
     );
-    assert!(matches!(app.orbits, hypoid::tui::app::Orbits::Ready(_)));
+    assert!(matches!(
+        app.results.orbits,
+        hypoid::tui::app::Orbits::Ready(_)
+    ));
     press(&mut app, KeyCode::Char('O'));
     assert!(!app.orbits_shown());
 }
@@ -427,16 +437,30 @@ fn a_paste_goes_into_the_editor_capped_and_is_ignored_elsewhere() {
     // in normal mode a paste is not keys: "q" does not quit, "s" does not save
     app.on_paste("see the plot? q");
     assert!(!app.quit);
-    assert!(app.message.as_ref().unwrap().text.contains("paste ignored"));
+    assert!(
+        app.messages
+            .last
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("paste ignored")
+    );
     select(&mut app, Row::Param(ParamId::Zeta));
     press(&mut app, KeyCode::Enter);
     app.on_paste(&"5".repeat(5000));
-    let ed = app.editor.as_ref().unwrap();
+    let ed = app.edit.editor.as_ref().unwrap();
     assert_eq!(ed.text.chars().count(), 64);
-    assert!(app.message.as_ref().unwrap().text.contains("cut to 64"));
+    assert!(
+        app.messages
+            .last
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("cut to 64")
+    );
     // and input goes on: Esc closes the editor
     press(&mut app, KeyCode::Esc);
-    assert!(app.editor.is_none());
+    assert!(app.edit.editor.is_none());
 }
 
 #[test]
@@ -445,10 +469,10 @@ fn esc_then_a_key_read_as_alt_is_never_typed() {
     select(&mut app, Row::Param(ParamId::Rk));
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Enter);
-    assert!(app.editor.is_some());
+    assert!(app.edit.editor.is_some());
     // ESC r, sent together, arrives as Alt+r
     app.on_key(&KeyEvent::new(KeyCode::Char('r'), KeyModifiers::ALT));
-    assert!(app.editor.is_none(), "the editor stayed open");
+    assert!(app.edit.editor.is_none(), "the editor stayed open");
     // the r acted as itself: the preset's rk restored
     assert!(
         (app.setup.params.rk - 1.24).abs() < 1e-12,

@@ -82,7 +82,7 @@ pub fn solved_app() -> App {
         });
     }
     let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.1).collect();
-    app.trace = TraceState::Ready {
+    app.results.trace = TraceState::Ready {
         direction: Direction::Up,
         trace: Trace {
             omega: 1.0,
