@@ -120,7 +120,8 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert!(
         app.prompt().is_none()
             && app
-                .messages.last
+                .messages
+                .last
                 .as_ref()
                 .unwrap()
                 .text
