@@ -18,11 +18,34 @@ fn stem(preset_name: &str) -> &str {
 /// A file to write: where by default, and what.
 pub type File = (PathBuf, Vec<u8>);
 
+/// A file the explorer could not write, and why.
+#[derive(Debug)]
+pub struct WriteError {
+    pub path: PathBuf,
+    pub source: std::io::Error,
+}
+
+impl std::fmt::Display for WriteError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "cannot write {}: {}", self.path.display(), self.source)
+    }
+}
+
+impl std::error::Error for WriteError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.source)
+    }
+}
+
 /// Writes `bytes` to `path` atomically; the path written.
-pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
-    export::atomic_write(path, bytes)
-        .map(|()| path.to_path_buf())
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, WriteError> {
+    match export::atomic_write(path, bytes) {
+        Ok(()) => Ok(path.to_path_buf()),
+        Err(source) => Err(WriteError {
+            path: path.to_path_buf(),
+            source,
+        }),
+    }
 }
 
 /// The setup as `<stem>-modified.ron` in `dir`.
@@ -78,4 +101,24 @@ pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: String) -> Fil
 /// A figure as `<stem>-<what>.svg` in `dir`.
 pub fn export_figure(dir: &Path, preset_name: &str, what: &str, bytes: Vec<u8>) -> File {
     (dir.join(format!("{}-{what}.svg", stem(preset_name))), bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_write_that_fails_names_the_path_and_the_cause() {
+        let dir = std::env::temp_dir().join(format!("hypoid-no-such-dir-{}", std::process::id()));
+        let path = dir.join("x.ron");
+        let e = write(&path, b"x").unwrap_err();
+        assert_eq!(e.path, path);
+        assert_eq!(e.source.kind(), std::io::ErrorKind::NotFound);
+        let text = e.to_string();
+        assert_eq!(
+            text,
+            format!("cannot write {}: {}", path.display(), e.source)
+        );
+        assert!(!path.exists(), "nothing half-written");
+    }
 }

@@ -98,7 +98,7 @@ impl App {
         };
         match files::write(&self.target(pr.text.trim()), &pr.bytes) {
             Ok(path) => self.info(format!("{} {}", pr.done, path.display())),
-            Err(e) => self.error(e),
+            Err(e) => self.error(e.to_string()),
         }
     }
 }
