@@ -33,7 +33,7 @@ fn solved(preset: &str) -> Result<App, CliError> {
     }
     let at = app.cursor_omega();
     if let Ok((_, trace)) = hypoid_core::trace(&p, &s, at, None, 4, 96, &|| false) {
-        app.trace = TraceState::Ready {
+        app.results.trace = TraceState::Ready {
             direction: Direction::Up,
             trace,
         };
@@ -63,6 +63,7 @@ pub fn run(
 ) -> Result<(), CliError> {
     let mut app = solved(preset)?;
     let failed = app
+        .results
         .main
         .points()
         .iter()
@@ -101,7 +102,7 @@ pub fn run(
     with(
         "LTV beside",
         &|a| {
-            a.show_ltv = true;
+            a.chart.show_ltv = true;
             let (p, s) = (a.setup.params.ltv_counterpart(), a.setup.settings.clone());
             let (up, down) = hypoid_core::collect_both(&p, &s);
             for point in up.into_iter().chain(down) {

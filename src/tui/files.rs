@@ -8,6 +8,7 @@ use super::rows::Setup;
 use hypoid_core::export;
 use hypoid_core::map::Map;
 use hypoid_core::{Preset, SweepPoint};
+use crate::files::WriteError;
 use std::path::{Path, PathBuf};
 
 /// The stem files are named after: a saved `-modified` preset keeps its base.
@@ -19,10 +20,8 @@ fn stem(preset_name: &str) -> &str {
 pub type File = (PathBuf, Vec<u8>);
 
 /// Writes `bytes` to `path` atomically; the path written.
-pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
-    crate::files::atomic_write(path, bytes)
-        .map(|()| path.to_path_buf())
-        .map_err(|e| e.to_string())
+pub fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, WriteError> {
+    crate::files::atomic_write(path, bytes).map(|()| path.to_path_buf())
 }
 
 /// The setup as `<stem>-modified.ron` in `dir`.
@@ -78,4 +77,24 @@ pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: String) -> Fil
 /// A figure as `<stem>-<what>.svg` in `dir`.
 pub fn export_figure(dir: &Path, preset_name: &str, what: &str, bytes: Vec<u8>) -> File {
     (dir.join(format!("{}-{what}.svg", stem(preset_name))), bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_write_that_fails_names_the_path_and_the_cause() {
+        let dir = std::env::temp_dir().join(format!("hypoid-no-such-dir-{}", std::process::id()));
+        let path = dir.join("x.ron");
+        let e = write(&path, b"x").unwrap_err();
+        assert_eq!(e.path, path);
+        assert_eq!(e.source.kind(), std::io::ErrorKind::NotFound);
+        let text = e.to_string();
+        assert_eq!(
+            text,
+            format!("cannot write {}: {}", path.display(), e.source)
+        );
+        assert!(!path.exists(), "nothing half-written");
+    }
 }
