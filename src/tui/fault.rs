@@ -32,7 +32,5 @@ pub fn worker(fault: Option<Fault>) -> Worker {
 
 /// Called on each key: panics under `Fault::Ui`.
 pub fn on_key(fault: Option<Fault>) {
-    if fault == Some(Fault::Ui) {
-        panic!("injected fault (HYPOID_FAULT=ui)");
-    }
+    assert!(fault != Some(Fault::Ui), "injected fault (HYPOID_FAULT=ui)");
 }

@@ -5,10 +5,10 @@
 //! replacing a file, then writes it atomically.
 
 use super::rows::Setup;
+use crate::files::WriteError;
 use hypoid_core::export;
 use hypoid_core::map::Map;
 use hypoid_core::{Preset, SweepPoint};
-use crate::files::WriteError;
 use std::path::{Path, PathBuf};
 
 /// The stem files are named after: a saved `-modified` preset keeps its base.

@@ -33,7 +33,7 @@ impl Job for MapJob {
 fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
     let started = Instant::now();
     let ms = || started.elapsed().as_millis() as u64;
-    let threads = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let threads = std::thread::available_parallelism().map_or(2, std::num::NonZero::get);
     let (mut solved, mut coarse_ms) = (0, 0);
     let run = catch_unwind(AssertUnwindSafe(|| {
         crate::map::pool::solve_rows(
@@ -53,7 +53,7 @@ fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
                 out.send(Output::MapRow { row, up, down });
                 ControlFlow::Continue(())
             },
-        )
+        );
     }));
     if stale() {
         return;

@@ -53,7 +53,7 @@ impl App {
                     .gear
                     .as_ref()
                     .filter(|_| self.chart.si)
-                    .map(|g| g.scales()),
+                    .map(hypoid_core::units::GearData::scales),
             };
             let fig = Response {
                 panels: vec![panel],

@@ -1,6 +1,9 @@
 //! Loading a preset into the explorer: at start-up and from the picker.
 
+use super::jobs::Jobs;
+use super::undo::Changes;
 use super::{App, Case, ChartView, Editing, Effect, Focus, Hits, Messages, Results, TraceState};
+use crate::tui::keymap::Keymap;
 use crate::tui::keys::Action;
 use crate::tui::picker::Picked;
 use crate::tui::rows::{self, Setup};
@@ -70,9 +73,9 @@ impl App {
             quit: false,
             suspend: false,
             out_dir: PathBuf::from("."),
-            keys: Default::default(),
-            changes: Default::default(),
-            jobs: Default::default(),
+            keys: Keymap::default(),
+            changes: Changes::default(),
+            jobs: Jobs::default(),
         };
         app.adopt(loaded.name, preset);
         app.warn(&loaded.warnings);

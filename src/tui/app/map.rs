@@ -156,7 +156,7 @@ impl App {
             return Vec::new();
         };
         let last = v.map.y.len() as i64 - 1;
-        let j = (i as i64 + dir as i64).clamp(0, last) as usize;
+        let j = (i as i64 + i64::from(dir)).clamp(0, last) as usize;
         let (param, value) = (v.map.y.param, v.map.y.value(j));
         let mut next = self.setup.clone();
         next.params.set(param, value);

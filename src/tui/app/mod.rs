@@ -225,7 +225,7 @@ impl App {
                 let dir = if action == Action::Left { -1 } else { 1 };
                 return match self.edit.focus {
                     Focus::Params => self.nudge(dir),
-                    Focus::Chart => self.move_cursor(dir as i64),
+                    Focus::Chart => self.move_cursor(i64::from(dir)),
                 };
             }
             Action::StepShrink | Action::StepGrow => {
@@ -267,7 +267,7 @@ impl App {
             }
             Action::Picker => {
                 let dirs = [Path::new("presets"), self.out_dir.as_path()];
-                self.open(Overlay::Picker(Picker::open(&dirs, &self.case.name)))
+                self.open(Overlay::Picker(Picker::open(&dirs, &self.case.name)));
             }
             Action::Save => self.save(),
             Action::Export if self.map_shown() => self.export_map(),

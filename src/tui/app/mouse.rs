@@ -36,7 +36,7 @@ impl App {
                     }
                 } else if let Some((r, (lo, hi))) = on_chart {
                     self.edit.focus = Focus::Chart;
-                    let frac = (at.x - r.x) as f64 / (r.width.max(2) - 1) as f64;
+                    let frac = f64::from(at.x - r.x) / f64::from(r.width.max(2) - 1);
                     let omega = lo + frac * (hi - lo);
                     let i = super::nearest_index(&self.setup.settings.grid, omega);
                     return self.move_cursor(i as i64 - self.chart.cursor as i64);

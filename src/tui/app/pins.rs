@@ -73,7 +73,11 @@ impl App {
         self.results.pins.push(Pin {
             label: label.clone(),
             sweeps: self.results.main.clone(),
-            scales: self.setup.gear.as_ref().map(|g| g.scales()),
+            scales: self
+                .setup
+                .gear
+                .as_ref()
+                .map(hypoid_core::units::GearData::scales),
         });
         self.info(format!(
             "pin {}: {label} (P lists the pins)",

@@ -56,7 +56,7 @@ impl App {
                 self.take_prompt();
                 self.info("nothing written");
             }
-            (Action::Type('y'), true) | (Action::Confirm, true) => self.write_prompted(),
+            (Action::Type('y') | Action::Confirm, true) => self.write_prompted(),
             (Action::Type(_), true) => {
                 pr.replacing = false;
                 self.info("not replaced: change the name, or Esc");

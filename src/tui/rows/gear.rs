@@ -50,12 +50,12 @@ pub fn with(s: &Setup, i: usize, v: f64) -> Result<Setup, String> {
     }
     let g = g.clone();
     g.apply(&mut out.params);
-    check(&out).map(|_| out)
+    check(&out).map(|()| out)
 }
 
 pub fn nudge(s: &Setup, i: usize, dir: i32, step: f64) -> Result<Setup, String> {
     let v = s.gear.as_ref().map_or(0.0, |g| g.get(i));
-    with(s, i, super::tidy(v * (1.0 + dir as f64 * step)))
+    with(s, i, super::tidy(v * (1.0 + f64::from(dir) * step)))
 }
 
 /// Why a parameter cannot be changed on its own: the gear section decides it.

@@ -89,7 +89,7 @@ fn tidy(v: f64) -> f64 {
 fn settle_count(s: Settle) -> f64 {
     match s {
         Settle::Auto => 0.0,
-        Settle::Fixed(n) => n as f64,
+        Settle::Fixed(n) => f64::from(n),
     }
 }
 
@@ -254,8 +254,8 @@ impl Row {
             _ => {}
         }
         let mut out = s.clone();
-        let delta = dir as f64 * step;
-        let cycle = |i: usize, n: usize| (i as i64 + dir as i64).rem_euclid(n as i64) as usize;
+        let delta = f64::from(dir) * step;
+        let cycle = |i: usize, n: usize| (i as i64 + i64::from(dir)).rem_euclid(n as i64) as usize;
         match self {
             Row::Model => {
                 let all = Variant::all();
@@ -290,11 +290,11 @@ impl Row {
                 };
             }
             Row::Measure => {
-                let n = (s.settings.measure as f64 + delta).round();
+                let n = (f64::from(s.settings.measure) + delta).round();
                 out.settings.measure = n.max(0.0) as u32;
             }
         }
-        check(&out).map(|_| out)
+        check(&out).map(|()| out)
     }
 
     /// `s` with this row set from typed text; refused if unreadable or invalid.
@@ -342,10 +342,10 @@ impl Row {
             Row::Measure => out.settings.measure = count()?,
             Row::Metric => {
                 out.metric = Metric::parse(t)
-                    .ok_or_else(|| format!("plot: `{t}` is not one of {}", Metric::names()))?
+                    .ok_or_else(|| format!("plot: `{t}` is not one of {}", Metric::names()))?;
             }
         }
-        check(&out).map(|_| out)
+        check(&out).map(|()| out)
     }
 
     /// `s` with this row taken from `original`.
@@ -374,7 +374,7 @@ impl Row {
                 out.map = s.map.map(|m| MapRange {
                     rows: m.rows,
                     ..MapRange::around(m.param, s.params.get(m.param))
-                })
+                });
             }
         }
         out

@@ -74,7 +74,7 @@ fn braille(dots: u8) -> char {
 
 /// Turns every cell of `buf` into ASCII.
 pub fn transliterate(buf: &mut Buffer) {
-    for cell in buf.content.iter_mut() {
+    for cell in &mut buf.content {
         let sym = cell.symbol();
         if !sym.is_ascii() {
             let c = sym.chars().next().map_or(' ', char_of);

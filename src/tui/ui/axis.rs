@@ -70,7 +70,7 @@ fn widest(labels: &[(f64, String)]) -> usize {
 }
 
 /// An axis from the data range, with `max_ticks` labels at most.
-pub fn axis<'a>(title: &'a str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'a> {
+pub fn axis(title: &str, lo: f64, hi: f64, max_ticks: usize, style: Style) -> Axis<'_> {
     let l = labelled(lo, hi, max_ticks);
     let bounds = [l[0].0, l[l.len() - 1].0];
     let mut labels: Vec<Line> = l.into_iter().map(|(_, t)| Line::from(t)).collect();
@@ -119,9 +119,9 @@ fn corner(buf: &ratatui::buffer::Buffer, chart: ratatui::layout::Rect) -> Option
 /// `dots` dots a column (braille 2, else 1), in columns from the left edge:
 /// the middle of the dot it lights (ratatui rounds to the nearest dot).
 pub fn column_of(v: f64, (lo, hi): (f64, f64), cells: u16, dots: u16) -> f64 {
-    let resolution = (cells * dots) as f64;
+    let resolution = f64::from(cells * dots);
     let dot = ((v - lo) / (hi - lo) * (resolution - 1.0)).round();
-    (dot + 0.5) / dots as f64
+    (dot + 0.5) / f64::from(dots)
 }
 
 /// Draws the x labels of a chart rendered into `chart` (an area whose last
@@ -152,8 +152,8 @@ fn x_labels(
         .filter(|l| within(l.0, lo, hi))
     {
         let n = text.chars().count() as u16;
-        let at = left as f64 + column_of(*v, (lo, hi), cells, dots);
-        let start = (at - n as f64 / 2.0).round().max(chart.x as f64) as u16;
+        let at = f64::from(left) + column_of(*v, (lo, hi), cells, dots);
+        let start = (at - f64::from(n) / 2.0).round().max(f64::from(chart.x)) as u16;
         if start < free || start + n > limit {
             continue;
         }
@@ -182,7 +182,7 @@ fn y_labels(
     if axis_y <= chart.y || hi <= lo {
         return;
     }
-    let rows = (axis_y - chart.y) as f64;
+    let rows = f64::from(axis_y - chart.y);
     let mut used: Option<u16> = None;
     for (v, text) in labelled(lo, hi, ticks_max)
         .iter()

@@ -153,7 +153,7 @@ mod tests {
         // a sharp peak at point 4: with 2 on and 4 off, segments 3 and 4
         // (beside it) would both fall in a gap
         let pts: Vec<(f64, f64)> = (0..20)
-            .map(|i| (i as f64, if i == 4 { 10.0 } else { 1.0 }))
+            .map(|i| (f64::from(i), if i == 4 { 10.0 } else { 1.0 }))
             .collect();
         let drawn = dashes(&pts, 2, 4);
         let top = drawn.iter().map(|p| p.1).fold(f64::MIN, f64::max);

@@ -49,37 +49,37 @@ impl Geometry {
     /// The ω at the centre of column `cx` (from the plot's left).
     pub fn omega_at(&self, cx: u16) -> f64 {
         let (a, b) = self.omega;
-        a + (cx as f64 + 0.5) / self.plot.width as f64 * (b - a)
+        a + (f64::from(cx) + 0.5) / f64::from(self.plot.width) * (b - a)
     }
 
     /// The column ω falls in.
     pub fn column(&self, w: f64) -> u16 {
         let (a, b) = self.omega;
-        let c = ((w - a) / (b - a) * self.plot.width as f64).floor();
-        c.clamp(0.0, self.plot.width as f64 - 1.0) as u16
+        let c = ((w - a) / (b - a) * f64::from(self.plot.width)).floor();
+        c.clamp(0.0, f64::from(self.plot.width) - 1.0) as u16
     }
 
     fn sub_rows(&self) -> f64 {
-        (self.plot.height * self.sub) as f64
+        f64::from(self.plot.height * self.sub)
     }
 
     /// The y at the centre of sub-row `vy` (from the top).
     pub fn y_at_sub(&self, vy: u16) -> f64 {
         let (a, b) = self.y;
-        b - (vy as f64 + 0.5) / self.sub_rows() * (b - a)
+        b - (f64::from(vy) + 0.5) / self.sub_rows() * (b - a)
     }
 
     /// The y at the centre of character row `cy`.
     pub fn y_at_row(&self, cy: u16) -> f64 {
         let (a, b) = self.y;
-        b - (cy as f64 + 0.5) / self.plot.height as f64 * (b - a)
+        b - (f64::from(cy) + 0.5) / f64::from(self.plot.height) * (b - a)
     }
 
     /// The character row y falls in.
     pub fn row(&self, y: f64) -> u16 {
         let (a, b) = self.y;
-        let r = ((b - y) / (b - a) * self.plot.height as f64).floor();
-        r.clamp(0.0, self.plot.height as f64 - 1.0) as u16
+        let r = ((b - y) / (b - a) * f64::from(self.plot.height)).floor();
+        r.clamp(0.0, f64::from(self.plot.height) - 1.0) as u16
     }
 }
 
@@ -317,7 +317,7 @@ fn legend(theme: &Theme, width: u16) -> Line<'static> {
     let mut spans = vec![Span::raw(" ")];
     let mut used = 3;
     for p in parts {
-        let w: usize = p.iter().map(|s| s.width()).sum();
+        let w: usize = p.iter().map(ratatui::prelude::Span::width).sum();
         if used + w > width as usize {
             break;
         }

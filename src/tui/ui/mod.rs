@@ -93,7 +93,7 @@ fn too_small(frame: &mut Frame, area: Rect) {
 /// Under NO_COLOR no cell may carry a colour: crossterm would turn the colour
 /// change into a bare reset that also clears bold and reversed.
 fn strip_colors(frame: &mut Frame) {
-    for cell in frame.buffer_mut().content.iter_mut() {
+    for cell in &mut frame.buffer_mut().content {
         cell.set_style(Style::new().fg(Color::Reset).bg(Color::Reset));
     }
 }

@@ -105,7 +105,7 @@ pub(super) fn emptier_corner<'a>(
     (x_lo, x_hi): (f64, f64),
     (y_lo, y_hi): (f64, f64),
 ) -> LegendPosition {
-    let (third, mid) = ((x_hi - x_lo) / 3.0, (y_lo + y_hi) / 2.0);
+    let (third, mid) = ((x_hi - x_lo) / 3.0, f64::midpoint(y_lo, y_hi));
     let (mut left, mut right) = (0, 0);
     for &(x, _) in lines.flatten().filter(|p| p.1 >= mid) {
         if (x_lo..x_lo + third).contains(&x) {
@@ -127,7 +127,9 @@ mod tests {
 
     #[test]
     fn the_legend_goes_to_the_top_corner_with_fewer_points() {
-        let rising: Vec<(f64, f64)> = (0..=20).map(|i| (i as f64 / 10.0, i as f64)).collect();
+        let rising: Vec<(f64, f64)> = (0..=20)
+            .map(|i| (f64::from(i) / 10.0, f64::from(i)))
+            .collect();
         let falling: Vec<(f64, f64)> = rising.iter().map(|&(x, y)| (x, 20.0 - y)).collect();
         let at = |l: &Vec<(f64, f64)>| emptier_corner(std::iter::once(l), (0.0, 2.0), (0.0, 20.0));
         assert_eq!(at(&rising), LegendPosition::TopLeft);

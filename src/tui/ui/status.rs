@@ -66,7 +66,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     top.push(Span::styled(format!("[{state}]"), style));
     // the message: after the state where it fits, else on the line below in
     // place of the hints, cut with … past the width (`m` lists them whole)
-    let used: usize = top.iter().map(|s| s.width()).sum();
+    let used: usize = top.iter().map(ratatui::prelude::Span::width).sum();
     let mut below = None;
     if let Some(m) = &app.messages.last {
         let style = if m.error { theme.error } else { theme.dim };

@@ -58,7 +58,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .gear
         .as_ref()
         .filter(|_| app.chart.si)
-        .map(|g| g.scales());
+        .map(hypoid_core::units::GearData::scales);
     let scaled = scales.map(|s| in_si(tr, &s));
     let (tr, units) = match &scaled {
         Some(t) => (t, Units::SI),

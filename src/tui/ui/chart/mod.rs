@@ -73,7 +73,7 @@ fn legend(theme: &Theme, show_ltv: bool, branches: bool) -> Line<'static> {
         spans.push(Span::styled(
             format!(" {}{name}", theme.sign(series)),
             theme.series(series),
-        ))
+        ));
     };
     if show_ltv {
         sign(Series::Ltv, "LTV");
