@@ -86,3 +86,11 @@ impl From<crate::figure::DrawError> for CliError {
         CliError::Other(e.to_string())
     }
 }
+
+/// A config file of the explorer's that is refused is bad input, at
+/// file:line:col.
+impl From<crate::tui::config::ConfigError> for CliError {
+    fn from(e: crate::tui::config::ConfigError) -> Self {
+        CliError::Input(e.to_string())
+    }
+}

@@ -16,9 +16,7 @@ impl Run for TuiOptions {
 fn explore(t: &TuiOptions) -> Result<(), CliError> {
     use crate::tui::config;
     let file = config::path(|k| std::env::var(k).ok());
-    let cfg = config::load(file.as_deref())
-        .map_err(CliError::Input)?
-        .with(t);
+    let cfg = config::load(file.as_deref())?.with(t);
     if t.print_config {
         let from = match file.as_ref().filter(|f| f.exists()) {
             Some(f) => format!("// flags over {}\n", f.display()),

@@ -2,8 +2,10 @@
 //! (`$XDG_CONFIG_HOME/hypoid/config.ron`, else `~/.config/hypoid/config.ron`)
 //! over the defaults here. `--print-config` shows the result.
 
+use super::keymap::Refused;
 use super::term;
 use super::theme::{MarkerKind, Theme};
+use hypoid_core::preset::PresetError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -138,36 +140,62 @@ pub fn path(var: impl Fn(&str) -> Option<String>) -> Option<PathBuf> {
     Some(dir.join("hypoid").join("config.ron"))
 }
 
+/// Why a config file is refused: it cannot be read, or what is wrong at
+/// its file:line:col.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// Not there to read, too large, or not UTF-8 (the presets' reader).
+    #[error(transparent)]
+    Read(#[from] PresetError),
+    #[error("{file}:{line}:{col}: {fault}")]
+    At {
+        file: String,
+        line: usize,
+        col: usize,
+        fault: Fault,
+    },
+}
+
+/// What is wrong at a place in the config file.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Fault {
+    /// Not RON, or not the fields of [`Config`].
+    #[error("{0}")]
+    Syntax(ron::Error),
+    /// A rebinding the key table refuses.
+    #[error("keys: {}: {}", .0.name, .0.why)]
+    Keys(Refused),
+    /// Outside the bounds `--fps` has.
+    #[error("fps = {0}: must be 1 to 240")]
+    Fps(u32),
+}
+
 /// The config file at `path` over the defaults; none there is the defaults.
 /// A bad one is refused at its line:col.
-pub fn load(path: Option<&std::path::Path>) -> Result<Config, String> {
+pub fn load(path: Option<&std::path::Path>) -> Result<Config, ConfigError> {
     let Some(path) = path.filter(|p| p.exists()) else {
         return Ok(Config::default());
     };
-    let origin = path.display().to_string();
-    let text = hypoid_core::preset::read_text(path, &origin, hypoid_core::input::Kind::Config)
-        .map_err(|e| e.to_string())?;
+    let file = path.display().to_string();
+    let text = hypoid_core::preset::read_text(path, &file, hypoid_core::input::Kind::Config)?;
+    let at = |(line, col): (usize, usize), fault| ConfigError::At {
+        file: file.clone(),
+        line,
+        col,
+        fault,
+    };
     let cfg: Config = ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
         .from_str(&text)
-        .map_err(|e| {
-            let at = e.span.start;
-            format!("{origin}:{}:{}: {}", at.line, at.col, e.code)
-        })?;
+        .map_err(|e| at((e.span.start.line, e.span.start.col), Fault::Syntax(e.code)))?;
     if let Err(r) = super::keymap::Keymap::with(&cfg.keys) {
-        let (line, col) = key_position(&text, &r.name).unwrap_or((1, 1));
-        return Err(format!(
-            "{origin}:{line}:{col}: keys: {}: {}",
-            r.name, r.why
-        ));
+        let place = key_position(&text, &r.name).unwrap_or((1, 1));
+        return Err(at(place, Fault::Keys(r)));
     }
     // the bounds the flag has (a preset is checked where it is loaded)
     if !(1..=240).contains(&cfg.fps) {
-        let (line, col) = hypoid_core::preset::value_position(&text, &["fps"]).unwrap_or((1, 1));
-        return Err(format!(
-            "{origin}:{line}:{col}: fps = {}: must be 1 to 240",
-            cfg.fps
-        ));
+        let place = hypoid_core::preset::value_position(&text, &["fps"]).unwrap_or((1, 1));
+        return Err(at(place, Fault::Fps(cfg.fps)));
     }
     Ok(cfg)
 }
@@ -265,10 +293,23 @@ mod tests {
         std::fs::write(&f, Config::default().to_ron()).unwrap();
         assert_eq!(load(Some(&f)), Ok(Config::default()));
         std::fs::write(&f, "(\n  fps: 10,\n  colour: true,\n)\n").unwrap();
-        let e = load(Some(&f)).unwrap_err();
+        let e = load(Some(&f)).unwrap_err().to_string();
         assert!(e.contains("config.ron:3:3") && e.contains("colour"), "{e}");
         std::fs::write(&f, "(\n  mouse: true,\n  fps: 0,\n)\n").unwrap();
         let e = load(Some(&f)).unwrap_err();
+        assert!(
+            matches!(
+                &e,
+                ConfigError::At {
+                    line: 3,
+                    col: 8,
+                    fault: Fault::Fps(0),
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        let e = e.to_string();
         assert!(
             e.contains("config.ron:3:8: fps = 0: must be 1 to 240"),
             "{e}"
@@ -288,7 +329,7 @@ mod tests {
             "(\n  keys: {\n    \"save\": \"S\",\n    \"pin\": \"e\",\n  },\n)\n",
         )
         .unwrap();
-        let e = load(Some(&f)).unwrap_err();
+        let e = load(Some(&f)).unwrap_err().to_string();
         assert!(
             e.contains("config.ron:4:12: keys: pin: e is already export"),
             "{e}"

@@ -3,7 +3,7 @@
 //! derives the model again, so ζ, η, rk, Tp and ea follow. Those five are
 //! then the gear section's to decide, not typed on their own.
 
-use super::{Setup, check, num};
+use super::{RowError, Setup, check, num};
 use hypoid_core::ParamId;
 use hypoid_core::units::{self, FIELDS};
 
@@ -39,30 +39,28 @@ pub fn edit_text(s: &Setup, i: usize) -> String {
 }
 
 /// `s` with quantity `i` set to `v` and the model derived again.
-pub fn with(s: &Setup, i: usize, v: f64) -> Result<Setup, String> {
+pub fn with(s: &Setup, i: usize, v: f64) -> Result<Setup, RowError> {
     let mut out = s.clone();
     let Some(g) = out.gear.as_mut() else {
-        return Err("the preset has no gear section".into());
+        return Err(RowError::NoGear);
     };
     g.set(i, v);
-    if let Err(e) = g.validate() {
-        return Err(hypoid_core::Violation::joined(&e));
-    }
+    g.validate()?;
     let g = g.clone();
     g.apply(&mut out.params);
     check(&out).map(|()| out)
 }
 
-pub fn nudge(s: &Setup, i: usize, dir: i32, step: f64) -> Result<Setup, String> {
+pub fn nudge(s: &Setup, i: usize, dir: i32, step: f64) -> Result<Setup, RowError> {
     let v = s.gear.as_ref().map_or(0.0, |g| g.get(i));
     with(s, i, super::tidy(v * (1.0 + f64::from(dir) * step)))
 }
 
 /// Why a parameter cannot be changed on its own: the gear section decides it.
-pub fn decided(s: &Setup, p: ParamId) -> Option<String> {
+pub fn decided(s: &Setup, p: ParamId) -> Option<RowError> {
     let by = units::derived_by(p.name()).filter(|_| s.gear.is_some())?;
-    Some(format!(
-        "{} is derived from the gear section here: change {by}",
-        p.spec().label
-    ))
+    Some(RowError::Decided {
+        label: p.spec().label,
+        by,
+    })
 }

@@ -2,14 +2,16 @@
 //! text changes it, and whether it differs from the preset. Every change is
 //! checked with the core's validation before it is accepted.
 
+mod error;
 mod gear;
 mod range;
 
+pub use error::RowError;
 pub use range::{MAP_ROWS, MapRange};
 
 use hypoid_core::names::Named;
 use hypoid_core::units::{FIELDS, GearData};
-use hypoid_core::{Metric, ParamId, Params, Settle, SweepSettings, Variant, Violation};
+use hypoid_core::{Metric, ParamId, Params, Settle, SweepSettings, Variant};
 
 /// Everything the panel edits: the case, the sweep, and what is plotted.
 #[derive(Clone, Debug, PartialEq)]
@@ -94,17 +96,14 @@ fn settle_count(s: Settle) -> f64 {
 }
 
 /// Why a candidate setup is refused, if it is.
-pub fn check(s: &Setup) -> Result<(), String> {
+pub fn check(s: &Setup) -> Result<(), RowError> {
     let mut errs = s.params.validate().err().unwrap_or_default();
     errs.extend(s.settings.validate().err().unwrap_or_default());
     if !errs.is_empty() {
-        return Err(Violation::joined(&errs));
+        return Err(RowError::Invalid(errs));
     }
     match s.map {
-        Some(m) => m
-            .axis()
-            .validate(&s.params)
-            .map_err(|e| Violation::joined(&e)),
+        Some(m) => Ok(m.axis().validate(&s.params)?),
         None => Ok(()),
     }
 }
@@ -243,7 +242,7 @@ impl Row {
     }
 
     /// `s` moved by `dir` (±1) steps; refused if the result is invalid.
-    pub fn nudge(self, s: &Setup, dir: i32, step: f64) -> Result<Setup, String> {
+    pub fn nudge(self, s: &Setup, dir: i32, step: f64) -> Result<Setup, RowError> {
         match self {
             Row::Gear(i) => return gear::nudge(s, i, dir, step),
             Row::Param(p) => {
@@ -298,7 +297,7 @@ impl Row {
     }
 
     /// `s` with this row set from typed text; refused if unreadable or invalid.
-    pub fn parse(self, s: &Setup, text: &str) -> Result<Setup, String> {
+    pub fn parse(self, s: &Setup, text: &str) -> Result<Setup, RowError> {
         let t = text.trim();
         if let Row::Param(p) = self
             && let Some(why) = gear::decided(s, p)
@@ -306,14 +305,18 @@ impl Row {
             return Err(why);
         }
         let mut out = s.clone();
-        let number = || -> Result<f64, String> {
+        let number = || {
             let bare = t.trim_end_matches('π').trim_end_matches("pi").trim();
-            bare.parse::<f64>()
-                .map_err(|_| format!("{}: `{t}` is not a number", self.label()))
+            bare.parse::<f64>().map_err(|_| RowError::NotANumber {
+                row: self.label(),
+                text: t.into(),
+            })
         };
-        let count = || -> Result<u32, String> {
-            t.parse::<u32>()
-                .map_err(|_| format!("{}: `{t}` is not a whole number", self.label()))
+        let count = || {
+            t.parse::<u32>().map_err(|_| RowError::NotACount {
+                row: self.label(),
+                text: t.into(),
+            })
         };
         match self {
             Row::Model => out.params.set_text("model", t)?,
@@ -341,8 +344,7 @@ impl Row {
             }
             Row::Measure => out.settings.measure = count()?,
             Row::Metric => {
-                out.metric = Metric::parse(t)
-                    .ok_or_else(|| format!("plot: `{t}` is not one of {}", Metric::names()))?;
+                out.metric = Metric::parse(t).ok_or_else(|| RowError::UnknownMetric(t.into()))?;
             }
         }
         check(&out).map(|()| out)
@@ -424,7 +426,7 @@ mod tests {
         s.settings.settle = Settle::Fixed(5);
         let t = Row::Settle.nudge(&s, -1, 10.0).unwrap();
         assert_eq!(t.settings.settle, Settle::Auto);
-        let e = Row::From.parse(&s, "3").unwrap_err();
+        let e = Row::From.parse(&s, "3").unwrap_err().to_string();
         assert!(e.contains("below"), "{e}");
         assert!(Row::Measure.nudge(&setup(), -1, 1.0).is_err());
     }
