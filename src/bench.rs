@@ -17,7 +17,7 @@ use std::time::Instant;
 /// The preset's explorer with both sweeps and the cursor's trace solved.
 fn solved(preset: &str) -> Result<App, CliError> {
     // the explorer's loader speaks in text (src/tui is not this layer's)
-    let mut app = App::load(preset).map_err(CliError::Input)?;
+    let mut app = App::load(preset)?;
     app.restart();
     let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
     let (up, down) = hypoid_core::collect_both(&p, &s);

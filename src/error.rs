@@ -94,3 +94,11 @@ impl From<crate::tui::config::ConfigError> for CliError {
         CliError::Input(e.to_string())
     }
 }
+
+/// The explorer failing to start or losing its terminal (see
+/// [`crate::tui::ExplorerError`]); its preset was checked before, as input.
+impl From<crate::tui::ExplorerError> for CliError {
+    fn from(e: crate::tui::ExplorerError) -> Self {
+        CliError::Other(e.to_string())
+    }
+}

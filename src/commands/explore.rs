@@ -36,7 +36,7 @@ fn explore(t: &TuiOptions) -> Result<(), CliError> {
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return Err(CliError::Other(no_terminal()));
     }
-    match crate::tui::run(cfg).map_err(CliError::Other)? {
+    match crate::tui::run(cfg)? {
         // ended by a signal, the terminal restored and the workers stopped
         Some(signal) => std::process::exit(128 + signal),
         None => Ok(()),

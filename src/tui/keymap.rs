@@ -4,6 +4,7 @@
 //! read this, so a rebound key shows wherever its binding does.
 
 use super::keys::{Action, BINDINGS, Binding, Key, Mode, matches};
+use hypoid_core::map::BadValue;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind};
 use std::collections::BTreeMap;
 
@@ -84,7 +85,7 @@ impl Keymap {
                 .split_whitespace()
                 .map(parse)
                 .collect::<Result<_, _>>()
-                .map_err(refuse)?;
+                .map_err(|e| refuse(e.0))?;
             if parsed.is_empty() {
                 return Err(refuse("no key given".into()));
             }
@@ -189,7 +190,7 @@ const NAMED: [(&str, KeyCode); 14] = [
 ];
 
 /// A key as the config file writes it: `S`, `ctrl-s`, `F2`, `space`, `pgdn`.
-pub fn parse(text: &str) -> Result<Key, String> {
+pub fn parse(text: &str) -> Result<Key, BadValue> {
     let mut chars = text.chars();
     if let (Some(c), None) = (chars.next(), chars.next()) {
         return Ok(Key::Char(c));
@@ -199,7 +200,9 @@ pub fn parse(text: &str) -> Result<Key, String> {
         let mut c = rest.chars();
         return match (c.next(), c.next()) {
             (Some(c), None) if c.is_ascii_alphanumeric() => Ok(Key::Ctrl(c)),
-            _ => Err(format!("{text}: Ctrl goes with one letter or digit")),
+            _ => Err(BadValue(format!(
+                "{text}: Ctrl goes with one letter or digit"
+            ))),
         };
     }
     if lower == "space" {
@@ -216,10 +219,10 @@ pub fn parse(text: &str) -> Result<Key, String> {
         .map(|(_, code)| Key::Code(*code))
         .ok_or_else(|| {
             let named: Vec<&str> = NAMED.iter().map(|(n, _)| *n).collect();
-            format!(
+            BadValue(format!(
                 "{text} is not a key: one character, ctrl-X, F1 to F12, space or {}",
                 named.join(", ")
-            )
+            ))
         })
 }
 

@@ -5,6 +5,7 @@
 
 pub mod app;
 pub mod config;
+pub mod error;
 mod fault;
 pub mod files;
 pub mod keymap;
@@ -18,6 +19,7 @@ pub mod theme;
 pub mod ui;
 
 pub use config::{Config, TuiOptions};
+pub use error::ExplorerError;
 pub use theme::MarkerKind;
 
 use crate::worker::{self, Worker};
@@ -113,10 +115,10 @@ fn take_terminal(mouse: bool) -> io::Result<Terminal<CrosstermBackend<Stdout>>> 
 
 fn setup_terminal(
     mouse: bool,
-) -> Result<(TerminalGuard, Terminal<CrosstermBackend<Stdout>>), String> {
+) -> Result<(TerminalGuard, Terminal<CrosstermBackend<Stdout>>), ExplorerError> {
     // (the guard first: a failure half-way is undone too)
     let guard = TerminalGuard;
-    let terminal = take_terminal(mouse).map_err(|e| format!("cannot set up the terminal: {e}"))?;
+    let terminal = take_terminal(mouse).map_err(ExplorerError::Setup)?;
     Ok((guard, terminal))
 }
 
@@ -145,25 +147,27 @@ pub fn dispatch(worker: &Worker, effects: Vec<Effect>) {
 }
 
 /// Takes the terminal back after a suspension, with a whole redraw.
-fn resume(mouse: bool, terminal: &mut Terminal<CrosstermBackend<Stdout>>) -> Result<(), String> {
-    *terminal = take_terminal(mouse).map_err(|e| format!("cannot take the terminal back: {e}"))?;
+fn resume(
+    mouse: bool,
+    terminal: &mut Terminal<CrosstermBackend<Stdout>>,
+) -> Result<(), ExplorerError> {
+    *terminal = take_terminal(mouse).map_err(ExplorerError::Resume)?;
     Ok(())
 }
 
 /// Opens the explorer full-screen until `q`, Ctrl-C or a signal that ends
 /// it. `Ok(Some(signal))`: ended by that signal, the terminal restored.
-/// `Err` is a message for stderr.
-pub fn run(opts: Config) -> Result<Option<i32>, String> {
+/// `Err` says why, for stderr.
+pub fn run(opts: Config) -> Result<Option<i32>, ExplorerError> {
     if let Some(why) = term::refusal(|k| std::env::var(k).ok()) {
-        return Err(why);
+        return Err(ExplorerError::Terminal(why));
     }
     let mut app = App::load(&opts.preset)?;
     app.chart.marker = opts.marker;
-    app.keys =
-        keymap::Keymap::with(&opts.keys).map_err(|r| format!("keys: {}: {}", r.name, r.why))?;
+    app.keys = keymap::Keymap::with(&opts.keys).map_err(ExplorerError::Keys)?;
     let theme = opts.theme();
     install_panic_hook();
-    let signals = signals::spawn().map_err(|e| format!("cannot watch for signals: {e}"))?;
+    let signals = signals::spawn().map_err(ExplorerError::Signals)?;
     let (_guard, mut terminal) = setup_terminal(opts.mouse)?;
     let fault = fault::from_env();
     let worker = fault::worker(fault);
@@ -171,7 +175,6 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
     let frame_tick = tick(Duration::from_secs(1) / opts.fps.clamp(1, 240));
     dispatch(&worker, app.restart());
     let mut dirty = true;
-    let draw_fail = |e: io::Error| format!("cannot draw: {e}");
     while !app.quit {
         select! {
             recv(input) -> ev => match ev {
@@ -190,8 +193,8 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
                 Ok(Ok(Event::Resize(..))) => dirty = true,
                 Ok(Ok(Event::Paste(text))) => { app.on_paste(&text); dirty = true; }
                 Ok(Ok(_)) => {}
-                Ok(Err(e)) => return Err(format!("cannot read the terminal: {e}")),
-                Err(_) => return Err("input thread ended".into()),
+                Ok(Err(e)) => return Err(ExplorerError::Read(e)),
+                Err(_) => return Err(ExplorerError::InputEnded),
             },
             recv(worker.reports()) -> r => {
                 // take everything that is waiting, then draw once
@@ -218,7 +221,7 @@ pub fn run(opts: Config) -> Result<Option<i32>, String> {
             recv(frame_tick) -> _ => {
                 // the elapsed times in the status line advance while solving
                 if dirty || app.is_busy() {
-                    terminal.draw(|f| ui::draw(f, &app, &theme)).map_err(draw_fail)?;
+                    terminal.draw(|f| ui::draw(f, &app, &theme)).map_err(ExplorerError::Draw)?;
                     dirty = false;
                 }
             },

@@ -3,7 +3,7 @@
 //! a copy of an embedded one; `/` filters them by name and title.
 
 use super::keys::Action;
-use hypoid_core::preset::{self, Preset};
+use hypoid_core::preset::{self, Preset, PresetError};
 use std::path::Path;
 
 /// A line of the preset picker.
@@ -13,7 +13,7 @@ pub struct PickerEntry {
     pub source: String,
     pub name: String,
     /// The title, or why the file does not load.
-    pub title: Result<String, String>,
+    pub title: Result<String, PresetError>,
 }
 
 #[derive(Clone, Debug)]
@@ -111,9 +111,7 @@ pub fn picker_entries(dirs: &[&Path]) -> Vec<PickerEntry> {
         .map(|(name, text)| PickerEntry {
             source: name.to_string(),
             name: name.to_string(),
-            title: Preset::parse(text, name)
-                .map(|p| p.title)
-                .map_err(|e| e.to_string()),
+            title: Preset::parse(text, name).map(|p| p.title),
         })
         .collect();
     let mut seen = std::collections::HashSet::new();
@@ -128,7 +126,7 @@ pub fn picker_entries(dirs: &[&Path]) -> Vec<PickerEntry> {
                 entries.push(PickerEntry {
                     source: path.display().to_string(),
                     name,
-                    title: loaded.map(|p| p.title).map_err(|e| e.to_string()),
+                    title: loaded.map(|p| p.title),
                 });
             }
         }

@@ -309,8 +309,9 @@ impl MarkerKind {
 }
 
 impl std::str::FromStr for MarkerKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        <MarkerKind as clap::ValueEnum>::from_str(s, true)
+    type Err = hypoid_core::map::BadValue;
+    /// As `--marker` takes it, any case; refused with clap's words.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        <MarkerKind as clap::ValueEnum>::from_str(s, true).map_err(hypoid_core::map::BadValue)
     }
 }

@@ -9,7 +9,7 @@ use crate::tui::picker::Picked;
 use crate::tui::rows::{self, Setup};
 use crate::tui::sweeps::Sweeps;
 use crate::tui::theme::MarkerKind;
-use hypoid_core::preset::Warning;
+use hypoid_core::preset::{PresetError, Warning};
 use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings};
 use std::path::PathBuf;
 
@@ -29,8 +29,8 @@ fn setup_of(preset: &Preset) -> Setup {
 impl App {
     /// An explorer on a preset (embedded name or RON path); call
     /// [`App::restart`] to get its first sweep.
-    pub fn load(source: &str) -> Result<App, String> {
-        let loaded = Preset::load_with_warnings(source).map_err(|e| e.to_string())?;
+    pub fn load(source: &str) -> Result<App, PresetError> {
+        let loaded = Preset::load_with_warnings(source)?;
         let preset = loaded.preset;
         let rows = rows::all(preset.gear.is_some());
         let steps = rows.iter().map(|r| r.default_step()).collect();

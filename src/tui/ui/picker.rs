@@ -46,7 +46,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .map(|e| {
             let title = match &e.title {
                 Ok(t) => Span::raw(cut(t, room)),
-                Err(err) => Span::styled(cut(err, room), theme.error),
+                Err(err) => Span::styled(cut(&err.to_string(), room), theme.error),
             };
             ListItem::new(Line::from(vec![
                 Span::styled(format!("{:<name_w$} ", cut(&e.name, name_w)), theme.key),
