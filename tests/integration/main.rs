@@ -12,6 +12,7 @@
 mod util;
 
 mod cli;
+mod cli_continue;
 mod continue_inputs;
 mod figure;
 mod figure_legend;
