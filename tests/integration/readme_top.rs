@@ -5,7 +5,6 @@
 
 use crate::util::run;
 use crate::util::screen;
-use hypoid::tui::app::App;
 use hypoid::tui::theme::{Theme, impact_glyph};
 use hypoid::tui::ui::map::Class;
 use hypoid::worker::{Lane, Output, Report};
@@ -107,21 +106,7 @@ fn drawn_events() -> Vec<Event> {
 /// The glyph the explorer draws for each event of a continued branch, as
 /// its readout shows it (`F fold ω 0.7000`) with the event at the cursor.
 fn event_glyphs() -> Vec<(Event, char)> {
-    let mut app = App::load("fig03").unwrap();
-    app.restart();
-    app.update(hypoid::tui::keys::Action::Continuation);
-    let s = hypoid_core::ContinuationSettings {
-        from: 0.6,
-        to: 0.9,
-        ..Default::default()
-    };
-    let (branches, _) = hypoid_core::branches(
-        &hypoid_core::Family::in_omega(&app.setup.params, s),
-        &app.setup.settings,
-        &[],
-        &|| false,
-    );
-    assert!(!branches.is_empty());
+    let (mut app, branches) = screen::fig03_continuing(0.6, 0.9);
     let mut glyphs = Vec::new();
     for event in drawn_events() {
         let mut one = branches.clone();

@@ -2,6 +2,7 @@
 //! sizes, in colour and without), and the real worker filling it.
 
 use crate::util::common;
+use crate::util::screen::last_message;
 use common::template;
 use hypoid::tui::app::{App, Effect, Focus, MapRow, fill_order};
 use hypoid::tui::keys::Action;
@@ -104,14 +105,7 @@ fn m_maps_the_selected_parameter_coarse_rows_first_and_only_other_changes_resolv
     // not a parameter: refused with a hint
     select(&mut app, Row::Step);
     assert!(map_job(&app.update(Action::Map)).is_none());
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains("select a parameter")
-    );
+    assert!(last_message(&app).contains("select a parameter"));
     select(&mut app, Row::Param(ParamId::Rk));
     let fx = app.update(Action::Map);
     let job = map_job(&fx).unwrap().clone();

@@ -5,6 +5,7 @@
 //! rest are in `tui_polish_keys.rs`.
 
 use crate::util::screen;
+use crate::util::screen::last_message;
 use hypoid::tui::app::{App, Continuation, Orbits, TraceState};
 use hypoid::tui::keys::Action;
 use hypoid::tui::rows::Row;
@@ -269,7 +270,7 @@ fn a_sharp_ltv_peak_at_the_cursor_is_drawn_over_it() {
 }
 
 fn message_window(app: &App) -> (f64, f64) {
-    let m = &app.messages.last.as_ref().unwrap().text;
+    let m = last_message(app);
     let nums: Vec<f64> = m
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
         .filter_map(|t| t.parse().ok())

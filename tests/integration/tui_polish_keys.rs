@@ -3,6 +3,7 @@
 //! on an unchanged preset, the config printout and the map's legend.
 
 use crate::util::screen;
+use crate::util::screen::last_message;
 use hypoid::tui::app::App;
 use hypoid::tui::keymap::Keymap;
 use hypoid::tui::keys::{Action, Mode};
@@ -30,14 +31,7 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
         |app: &mut App, c: char| app.on_key(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     assert!(!z(&mut app, 'z').is_empty(), "an undo sweeps again");
     assert_eq!(app.setup, second);
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .starts_with("undone: rk back to")
-    );
+    assert!(last_message(&app).starts_with("undone: rk back to"));
     z(&mut app, 'z');
     assert_eq!(app.setup, first);
     z(&mut app, 'z');
@@ -48,14 +42,7 @@ fn z_undoes_the_last_change_and_shift_z_redoes_it() {
     app.update(Action::Left);
     assert_eq!(app.setup, first);
     z(&mut app, 'Z');
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains("nothing to redo")
-    );
+    assert!(last_message(&app).contains("nothing to redo"));
     z(&mut app, 'z');
     assert_eq!(app.setup, second);
     // `r` is undone like any change; a new preset starts afresh

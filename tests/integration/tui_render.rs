@@ -162,21 +162,7 @@ fn points_near_a_bifurcation_are_marked_and_multipliers_shown() {
 
 #[test]
 fn continued_branches_are_drawn_with_their_events() {
-    let mut app = App::load("fig03").unwrap();
-    app.restart();
-    app.update(hypoid::tui::keys::Action::Continuation);
-    let s = hypoid_core::ContinuationSettings {
-        from: 0.2,
-        to: 2.0,
-        ..Default::default()
-    };
-    let (branches, _) = hypoid_core::branches(
-        &hypoid_core::Family::in_omega(&app.setup.params, s),
-        &app.setup.settings,
-        &[],
-        &|| false,
-    );
-    assert!(!branches.is_empty());
+    let (mut app, branches) = screen::fig03_continuing(0.2, 2.0);
     let (_, changed) = app.on_report(Report {
         ticket: app.ticket(Lane::Solve),
         output: Output::Continuation {

@@ -39,19 +39,9 @@ impl From<Vec<Violation>> for RowError {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Row, Setup};
+    use super::super::Row;
+    use super::super::tests::setup;
     use super::*;
-    use hypoid_core::{Params, SweepSettings};
-
-    fn setup() -> Setup {
-        Setup {
-            params: Params::default(),
-            settings: SweepSettings::default(),
-            metric: Metric::FRms,
-            map: None,
-            gear: None,
-        }
-    }
 
     #[test]
     fn each_refusal_is_its_own_kind_with_the_text_the_status_line_shows() {

@@ -392,7 +392,8 @@ impl Row {
 mod tests {
     use super::*;
 
-    fn setup() -> Setup {
+    /// The default setup, shared with the other row tests.
+    pub(super) fn setup() -> Setup {
         Setup {
             params: Params::default(),
             settings: SweepSettings::default(),

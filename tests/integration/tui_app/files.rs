@@ -28,14 +28,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     assert_eq!(app.prompt().unwrap().text, "table1-heavy-sweep.csv");
     press(&mut app, KeyCode::Enter);
     let csv = dir.join("table1-heavy-sweep.csv");
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains(&csv.display().to_string())
-    );
+    assert!(last_message(&app).contains(&csv.display().to_string()));
     let text = std::fs::read_to_string(&csv).unwrap();
     // what made it first, as `# key: value` lines, then the header and the point
     let (meta, rows): (Vec<&str>, Vec<&str>) = text.lines().partition(|l| l.starts_with('#'));
@@ -57,14 +50,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Char('s'));
     press(&mut app, KeyCode::Enter);
     let ron = dir.join("table1-heavy-modified.ron");
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains(&ron.display().to_string())
-    );
+    assert!(last_message(&app).contains(&ron.display().to_string()));
     let (_, saved) = hypoid_core::preset::Preset::load(ron.to_str().unwrap()).unwrap();
     assert!((saved.params.rk - 1.25).abs() < 1e-12);
     // again: the file exists, so it asks; n keeps the old one
@@ -79,14 +65,7 @@ fn save_and_export_write_files_and_show_their_paths() {
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Enter);
     assert!(app.prompt().unwrap().replacing);
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains("replace it?")
-    );
+    assert!(last_message(&app).contains("replace it?"));
     press(&mut app, KeyCode::Char('n'));
     assert_eq!(
         std::fs::read_to_string(&csv).unwrap(),
@@ -186,7 +165,7 @@ fn a_value_the_model_ignores_is_a_warning_when_the_preset_is_loaded() {
     // from the picker's path: after "loaded", so the status line keeps it
     let mut other = App::load("table1-heavy").unwrap();
     other.load_preset(path);
-    assert_eq!(other.messages.last.as_ref().unwrap().text, want);
+    assert_eq!(last_message(&other), want);
     let texts: Vec<&str> = other
         .messages
         .history

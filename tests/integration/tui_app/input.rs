@@ -9,27 +9,13 @@ fn a_paste_goes_into_the_editor_capped_and_is_ignored_elsewhere() {
     // in normal mode a paste is not keys: "q" does not quit, "s" does not save
     app.on_paste("see the plot? q");
     assert!(!app.quit);
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains("paste ignored")
-    );
+    assert!(last_message(&app).contains("paste ignored"));
     select(&mut app, Row::Param(ParamId::Zeta));
     press(&mut app, KeyCode::Enter);
     app.on_paste(&"5".repeat(5000));
     let ed = app.edit.editor.as_ref().unwrap();
     assert_eq!(ed.text.chars().count(), 64);
-    assert!(
-        app.messages
-            .last
-            .as_ref()
-            .unwrap()
-            .text
-            .contains("cut to 64")
-    );
+    assert!(last_message(&app).contains("cut to 64"));
     // and input goes on: Esc closes the editor
     press(&mut app, KeyCode::Esc);
     assert!(app.edit.editor.is_none());

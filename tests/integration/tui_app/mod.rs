@@ -1,6 +1,7 @@
 //! App state transitions driven by key events: no terminal, no threads.
 
 use crate::util::common;
+use crate::util::screen::last_message;
 mod files;
 mod input;
 use common::template;
@@ -110,7 +111,7 @@ fn enter_with_bad_text_keeps_the_old_value_and_says_why() {
     typed(&mut app, "-2");
     press(&mut app, KeyCode::Enter);
     assert_eq!(app.setup.params.rk, 1.24);
-    assert!(app.messages.last.as_ref().unwrap().text.contains("rk"));
+    assert!(last_message(&app).contains("rk"));
     press(&mut app, KeyCode::Esc);
     assert!(app.edit.editor.is_none());
     // and a good one is taken, in units of π for an angle

@@ -99,3 +99,29 @@ pub fn solved_app() -> App {
     };
     app
 }
+
+/// The text of the explorer's last status message (there must be one).
+pub fn last_message(app: &App) -> &str {
+    &app.messages.last.as_ref().expect("a status message").text
+}
+
+/// fig03 in the explorer with its branches asked for (`C`), and those
+/// branches continued over ω in `from..to` by the core, not yet reported.
+pub fn fig03_continuing(from: f64, to: f64) -> (App, Vec<hypoid_core::Branch>) {
+    let mut app = App::load("fig03").unwrap();
+    app.restart();
+    app.update(hypoid::tui::keys::Action::Continuation);
+    let s = hypoid_core::ContinuationSettings {
+        from,
+        to,
+        ..Default::default()
+    };
+    let (branches, _) = hypoid_core::branches(
+        &hypoid_core::Family::in_omega(&app.setup.params, s),
+        &app.setup.settings,
+        &[],
+        &|| false,
+    );
+    assert!(!branches.is_empty());
+    (app, branches)
+}
