@@ -18,7 +18,9 @@ fn columns_help() -> String {
         out += &format!("  {:<8} {} [{}]\n", m.name(), m.description(), m.unit());
     }
     out += "then impact, periods, period, rhs_evals, status, solved_by, newton_iterations,\n\
-            max_multiplier, stable. Units: F in k·b (mean mesh stiffness × backlash\n\
+            max_multiplier, stable, kind (periodic, chaotic, quasi_periodic or\n\
+            unsettled: a transient over its budget, left out of jumps and bands),\n\
+            lyapunov (largest exponent, per unit of time), chaos01 (0–1 test). Units: F in k·b (mean mesh stiffness × backlash\n\
             half-width), p in b.";
     out
 }

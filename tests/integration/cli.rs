@@ -28,7 +28,7 @@ fn sweep_writes_one_csv_row_per_point_and_direction() {
     // the columns scripts read: unchanged since the first version
     assert_eq!(
         lines[0],
-        "omega,direction,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,periods,period,rhs_evals,status,solved_by,newton_iterations,max_multiplier,stable"
+        "omega,direction,f_rms,f_mean,f_max,f_min,p_rms,p_mean,p_max,p_min,impact,periods,period,rhs_evals,status,solved_by,newton_iterations,max_multiplier,stable,kind,lyapunov,chaos01"
     );
     assert_eq!(lines.len(), 1 + 2 * 5);
     assert!(lines[1].starts_with("0.5,up,"));

@@ -46,7 +46,7 @@ impl Serialize for Row<'_> {
 }
 
 /// How many fields [`point_fields`] serializes.
-pub(crate) const POINT_FIELDS: usize = Metric::ALL.len() + 11;
+pub(crate) const POINT_FIELDS: usize = Metric::ALL.len() + 14;
 
 /// A point's columns, in the order of `sweep`'s CSV: also the middle of a
 /// map's row.
@@ -66,6 +66,9 @@ pub(crate) fn point_fields<S: SerializeStruct>(s: &mut S, p: &SweepPoint) -> Res
     s.serialize_field("newton_iterations", &p.newton_iterations)?;
     s.serialize_field("max_multiplier", &p.floquet.map(|f| f.max_modulus()))?;
     s.serialize_field("stable", &p.floquet.map(|f| f.stable()))?;
+    s.serialize_field("kind", &p.kind)?;
+    s.serialize_field("lyapunov", &p.lyapunov.map(|l| l.largest))?;
+    s.serialize_field("chaos01", &p.chaos01)?;
     Ok(())
 }
 

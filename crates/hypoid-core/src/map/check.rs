@@ -6,7 +6,7 @@
 
 use super::{Axis, ReadError};
 use crate::names::Named;
-use crate::sweep::{Direction, Grid, Impact, SolvedBy, Status};
+use crate::sweep::{Direction, Grid, Impact, Kind, SolvedBy, Status};
 
 /// What a cell of a column may hold.
 #[derive(Clone, Copy)]
@@ -30,6 +30,7 @@ fn cell_of(column: &str) -> Cell {
         "impact" => named::<Impact>(),
         "status" => named::<Status>(),
         "solved_by" => named::<SolvedBy>(),
+        "kind" => named::<Kind>(),
         "stable" | "hysteresis" => Cell::Flag,
         _ => Cell::Number,
     }

@@ -8,7 +8,7 @@ use crate::integrate::{State, Work};
 use crate::model::Mode;
 use crate::param::ParamId;
 use crate::sweep::{
-    Direction, Grid, Impact, Metrics, SolvedBy, Status, SweepPoint, grid::MAX_POINTS,
+    Direction, Grid, Impact, Kind, Metrics, SolvedBy, Status, SweepPoint, grid::MAX_POINTS,
 };
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 use std::io::{BufRead, Read};
@@ -69,6 +69,9 @@ pub fn header(map: &Map) -> String {
         solved_by: SolvedBy::March,
         newton_iterations: 0,
         floquet: None,
+        kind: Kind::Unsettled,
+        lyapunov: None,
+        chaos01: None,
     };
     let line = MapLine {
         y: map.y.param,

@@ -104,7 +104,10 @@ fn a_row_is_the_sweep_at_its_value_between_y_and_the_hysteresis_flag() {
     }
     let head = header(&map);
     assert!(head.starts_with("rk,omega,direction,"), "{head}");
-    assert!(head.ends_with(",stable,hysteresis\n"), "{head}");
+    assert!(
+        head.ends_with(",stable,kind,lyapunov,chaos01,hysteresis\n"),
+        "{head}"
+    );
 }
 
 #[test]

@@ -10,6 +10,7 @@
 
 mod affine;
 pub mod grid;
+pub mod kind;
 mod least;
 pub mod measure;
 pub(crate) mod period;
@@ -20,6 +21,7 @@ mod solve;
 pub mod trace;
 
 pub use grid::{Direction, Grid};
+pub use kind::{Kind, Lyapunov};
 pub use measure::{Impact, Metrics};
 
 pub use solve::{Start, solve_point};
@@ -247,6 +249,13 @@ pub struct SweepPoint {
     pub newton_iterations: u32,
     /// Stability of the periodic orbit, where one was found and examined.
     pub floquet: Option<Floquet>,
+    /// What the steady state is; `Unsettled` for a failed point too.
+    pub kind: Kind,
+    /// Its Lyapunov exponents, where they were measured.
+    pub lyapunov: Option<Lyapunov>,
+    /// The 0–1 test for chaos on the strobe samples (near 1 chaotic, near
+    /// 0 regular), where it was run.
+    pub chaos01: Option<f64>,
 }
 
 /// At rest at the static deflection, in drive contact.

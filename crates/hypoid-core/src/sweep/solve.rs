@@ -3,7 +3,8 @@
 
 use super::point::{PointSolver, Stop, march_point};
 use super::{
-    Direction, Impact, Method, Metrics, Settle, SolvedBy, Status, SweepPoint, SweepSettings, shoot,
+    Direction, Impact, Kind, Lyapunov, Method, Metrics, Settle, SolvedBy, Status, SweepPoint,
+    SweepSettings, shoot,
 };
 use crate::integrate::State;
 use crate::model::{Gear, Params};
@@ -56,6 +57,8 @@ pub fn solve_point(
         }
         Ok(o)
     });
+    let period_of = |o: &super::point::Outcome| o.period.map(|m| m as u32);
+    let t = ps.gear.period();
     let (metrics, status, o) = match result {
         Ok(o) => (o.metrics, Status::Ok, Some(o)),
         Err(Stop::Cancelled) => (Metrics::NAN, Status::Cancelled, None),
@@ -73,12 +76,21 @@ pub fn solve_point(
             Impact::None
         },
         periods: ps.periods,
-        period: o.as_ref().and_then(|o| o.period).map(|m| m as u32),
+        period: o.as_ref().and_then(period_of),
         work: ps.work,
         status,
         end: ps.at.x,
         solved_by: o.as_ref().map_or(SolvedBy::March, |o| o.solved_by),
         newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
+        kind: match &o {
+            Some(o) if o.period.is_some() => Kind::Periodic,
+            _ => Kind::Unsettled,
+        },
+        lyapunov: o.as_ref().and_then(|o| {
+            let (f, m) = (o.floquet?, period_of(o)?);
+            Some(Lyapunov::of_orbit(&f, m, t))
+        }),
+        chaos01: None,
         floquet: o.and_then(|o| o.floquet),
     }
 }
