@@ -1,6 +1,7 @@
 //! The frequency response as the paper draws it: the metric against ω, the
 //! increasing sweep solid, the decreasing one dashed, every point marked by
-//! its impact class; optionally the continued branches (stable solid,
+//! its impact class, an unsettled one (a transient) by an open ring instead;
+//! optionally the continued branches (stable solid,
 //! unstable dotted) with their events lettered. Panels of one paper figure
 //! share a grid; each panel's legend names everything it draws.
 
@@ -84,6 +85,17 @@ fn ok(p: &SweepPoint) -> bool {
     p.status == Status::Ok && p.metrics.f_rms.is_finite()
 }
 
+/// The open ring around an unsettled point, in pixels: wider than the
+/// impact circles (2) so that it reads as a ring, not as the down sweep's
+/// hollow single-sided mark.
+pub(super) const UNSETTLED_RING: f64 = 4.5;
+
+/// An unsettled point's metrics are a transient's: no impact class is drawn
+/// for it, and no steady-state reading uses it.
+fn settled(p: &SweepPoint) -> bool {
+    p.kind.settled()
+}
+
 /// The classes marked, and how: single-sided circles, double-sided triangles.
 const MARKED: [Impact; 2] = [Impact::Single, Impact::Double];
 
@@ -99,6 +111,8 @@ pub(super) struct Drawn {
     pub(super) runs: Vec<(bool, Vec<(f64, f64)>)>,
     /// Markers: sweep, class, where.
     pub(super) marks: Vec<Marks>,
+    /// The unsettled points of both sweeps: open rings.
+    pub(super) unsettled: Vec<(f64, f64)>,
     pub(super) unmarked: bool,
     pub(super) events: Vec<(Event, (f64, f64))>,
 }
@@ -143,7 +157,7 @@ impl Panel {
                 let all: Vec<(f64, f64)> = self
                     .points(dir)
                     .iter()
-                    .filter(|p| ok(p) && p.impact == class)
+                    .filter(|p| ok(p) && settled(p) && p.impact == class)
                     .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
                     .collect();
                 // at most about 60 markers a series, so that dense grids stay legible
@@ -167,11 +181,18 @@ impl Panel {
             ltv: self.line(&self.ltv),
             runs: self.branch_runs(),
             marks,
+            unsettled: self
+                .up
+                .iter()
+                .chain(&self.down)
+                .filter(|p| ok(p) && !settled(p))
+                .map(|p| self.xy(p.omega, self.metric.of(&p.metrics)))
+                .collect(),
             unmarked: self
                 .up
                 .iter()
                 .chain(&self.down)
-                .any(|p| ok(p) && !MARKED.contains(&p.impact)),
+                .any(|p| ok(p) && settled(p) && !MARKED.contains(&p.impact)),
             events,
         }
     }
@@ -230,6 +251,12 @@ impl Panel {
                 e.push(Entry::new(s, format!("{} impact", class.name())));
             }
         }
+        if !d.unsettled.is_empty() {
+            e.push(Entry::new(
+                Swatch::Dot(BLACK, UNSETTLED_RING, false),
+                "unsettled (transient)",
+            ));
+        }
         if d.unmarked {
             e.push(Entry::new(
                 Swatch::Dot(WHITE, 1.0, true),
@@ -286,7 +313,9 @@ impl Panel {
                 dots: d
                     .marks
                     .iter()
-                    .flat_map(|m| m.2.iter().map(|&p| axes::px(c, p)))
+                    .flat_map(|m| m.2.iter())
+                    .chain(&d.unsettled)
+                    .map(|&p| axes::px(c, p))
                     .collect(),
                 boxes: lettered(c).iter().map(|p| p.cell).collect(),
             }
@@ -329,6 +358,12 @@ impl Panel {
             };
             chart.draw_series(at.iter().map(|&c| marker(*class, c, s, style)))?;
         }
+        let ring = style.stroke(BLACK, 1.0);
+        chart.draw_series(
+            d.unsettled
+                .iter()
+                .map(|&c| Circle::new(c, style.px(UNSETTLED_RING), ring)),
+        )?;
         letters::draw(&area, &lettered(&chart), style)?;
         axes::legend(&area, &key, &spot, &chart, style)
     }

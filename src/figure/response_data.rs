@@ -6,6 +6,7 @@ use super::letters;
 use super::response::{BRANCH, DASHED, DOTTED, DOWN, GREY, Panel, UP};
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Impact};
+use plotters::style::colors::BLACK;
 
 impl Panel {
     /// The panel's data for `--data`, its files named after `prefix`.
@@ -80,6 +81,15 @@ impl Panel {
                 Look::Dots(color, m, filled),
                 [xh, yh],
                 at,
+            ));
+        }
+        if !d.unsettled.is_empty() {
+            series.push(Series::xy(
+                &n("unsettled"),
+                Some("unsettled (transient)"),
+                Look::Dots(BLACK, 'o', false),
+                [xh, yh],
+                &d.unsettled,
             ));
         }
         if !d.events.is_empty() {

@@ -44,3 +44,4 @@ mod tui_ticks;
 mod tui_units;
 mod tui_worker;
 mod units;
+mod unsettled;

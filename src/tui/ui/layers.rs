@@ -1,6 +1,6 @@
 //! The chart's data as polylines and marks: each sweep's solved points,
-//! its impact classes thinned to symbols, points near a bifurcation, and
-//! continued branches cut by stability.
+//! its impact classes thinned to symbols, its unsettled points (hollow),
+//! points near a bifurcation, and continued branches cut by stability.
 
 use super::super::theme::Stroke;
 use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
@@ -22,6 +22,21 @@ pub fn near_bifurcation(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)
         .collect()
 }
 
+/// The hollow mark of a point that did not settle within its budget: a
+/// dotted ring, one cell, apart from the impact symbols (`○` is the down
+/// sweep's single-sided impact); its metrics are a transient's.
+pub const UNSETTLED_GLYPH: char = '◌';
+
+/// (ω, value) of the solved points of one sweep that are unsettled.
+pub fn unsettled(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
+    points
+        .iter()
+        .filter(|p| p.status == Status::Ok && !p.kind.settled())
+        .map(|p| (p.omega, metric.of(&p.metrics)))
+        .filter(|(_, y)| y.is_finite())
+        .collect()
+}
+
 /// (ω, value) of the solved points of one sweep, in sweep order.
 pub fn line(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
     points
@@ -34,6 +49,8 @@ pub fn line(points: &[SweepPoint], metric: Metric) -> Vec<(f64, f64)> {
 
 /// Points of one impact class, thinned so that symbols do not fill every
 /// cell and hide the line; a point where the class changes is always kept.
+/// Unsettled points carry the hollow mark instead: a transient's class is
+/// no steady state's.
 /// The two sweeps are thinned out of phase, so that where they coincide the
 /// symbols of both show.
 pub fn class_points(
@@ -49,7 +66,7 @@ pub fn class_points(
     let mut out = Vec::new();
     let mut prev: Option<Impact> = None;
     for p in points {
-        if p.status != Status::Ok {
+        if p.status != Status::Ok || !p.kind.settled() {
             prev = None;
             continue;
         }

@@ -7,10 +7,14 @@ use crate::sweep::{Status, SweepPoint};
 
 /// Whether the up and down sweeps differ at one cell: another impact class,
 /// another period, or F RMS apart by more than 1e-3 relative. Unknown where
-/// either point failed or neither settled to a period (a chaotic response
+/// either point failed, either is unsettled (a transient is no branch, so
+/// it makes no band), or neither settled to a period (a chaotic response
 /// differs from run to run without being another branch).
 pub fn differ(up: &SweepPoint, down: &SweepPoint) -> Option<bool> {
     if up.status != Status::Ok || down.status != Status::Ok {
+        return None;
+    }
+    if !(up.kind.settled() && down.kind.settled()) {
         return None;
     }
     if up.period.is_none() && down.period.is_none() {

@@ -204,6 +204,24 @@ fn hysteresis_is_unknown_without_a_period_and_false_on_one_orbit() {
 }
 
 #[test]
+fn an_unsettled_point_makes_no_hysteresis_where_its_values_would() {
+    let map = tiny();
+    let up = map.solve(1, Direction::Up, &|| false).unwrap();
+    let mut other = up[0];
+    other.metrics.f_rms *= 1.01;
+    assert_eq!(differ(&up[0], &other), Some(true));
+    // a transient over its budget is no branch: unknown, either side
+    let mut transient = other;
+    transient.kind = crate::sweep::Kind::Unsettled;
+    assert_eq!(differ(&up[0], &transient), None);
+    assert_eq!(differ(&transient, &up[0]), None);
+    // chaotic against periodic keeps its reading
+    let mut chaotic = other;
+    chaotic.kind = crate::sweep::Kind::Chaotic;
+    assert_eq!(differ(&up[0], &chaotic), Some(true));
+}
+
+#[test]
 fn shards_of_maps_with_other_settings_name_the_setting_and_both_values() {
     let map = tiny();
     let mut other = map.clone();

@@ -2,7 +2,9 @@
 //! plain points, put them in the view's units (log10 where asked), and the
 //! y range that follows the data in the ω window.
 
-use super::super::layers::{CLASSES, class_points, events, line, near_bifurcation, runs};
+use super::super::layers::{
+    CLASSES, class_points, events, line, near_bifurcation, runs, unsettled,
+};
 use super::super::view::View;
 use crate::tui::app::{App, DIRECTIONS};
 use crate::worker::Curve;
@@ -22,6 +24,8 @@ pub struct Curves {
     pub near: Vec<Points>,
     /// The impact symbols, one list a sweep and class.
     pub markers: Vec<(Direction, Impact, Points)>,
+    /// The unsettled points (hollow marks), one list a sweep.
+    pub unsettled: Vec<(Direction, Points)>,
     /// The continued branches' runs, stable or not.
     pub branch_runs: Vec<(bool, Points)>,
     pub branch_events: Vec<(Event, (f64, f64))>,
@@ -72,6 +76,10 @@ pub fn gather(app: &App, metric: Metric, view: &View, (stride, n): (usize, usize
                 CLASSES.map(|c| (d, c, class_points(main.get(d), metric, c, (stride, n))))
             })
             .collect(),
+        unsettled: DIRECTIONS
+            .iter()
+            .map(|&d| (d, unsettled(main.get(d), metric)))
+            .collect(),
         branch_runs: app
             .branches()
             .iter()
@@ -95,6 +103,7 @@ impl Curves {
             .chain(self.ltv.iter_mut())
             .chain(self.near.iter_mut())
             .chain(self.markers.iter_mut().map(|(_, _, l)| l))
+            .chain(self.unsettled.iter_mut().map(|(_, l)| l))
             .chain(self.branch_runs.iter_mut().map(|(_, r)| r));
         for l in lists {
             view.scale(l);

@@ -11,7 +11,7 @@ mod sets;
 use super::super::app::{App, DIRECTIONS, Focus};
 use super::super::theme::{Series, Theme, arrow, impact_glyph};
 use super::axis;
-use super::layers::{CLASSES, event_glyph};
+use super::layers::{CLASSES, UNSETTLED_GLYPH, event_glyph};
 use super::pins::{emptier_corner, pin_values};
 use super::view::View;
 use hypoid_core::names::Named;
@@ -42,6 +42,10 @@ fn value_span(
                     theme.impact(dir, p.impact),
                 ),
             ];
+            // a transient's value: marked as the chart marks it
+            if !p.kind.settled() {
+                spans.push(Span::styled(format!(" {UNSETTLED_GLYPH}"), theme.dim));
+            }
             if with_multiplier && let Some(f) = p.floquet {
                 let near = f.near_bifurcation();
                 spans.push(Span::styled(

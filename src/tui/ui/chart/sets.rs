@@ -1,8 +1,9 @@
 //! The chart's last step, pure: the curves (in the view's units) as ratatui
 //! datasets, beneath to above: the cursor, the pins, the dashed LTV and
-//! branches, the sweeps, then the symbols.
+//! branches, the sweeps, then the symbols, the unsettled points' hollow
+//! marks over them.
 
-use super::super::layers::{BIFURCATION_GLYPH, event_glyph, stroked};
+use super::super::layers::{BIFURCATION_GLYPH, UNSETTLED_GLYPH, event_glyph, stroked};
 use super::super::pins::pin_digit;
 use super::curves::{Curves, Points};
 use crate::tui::theme::{Series, Stroke, Theme, impact_glyph};
@@ -10,6 +11,9 @@ use hypoid_core::{Direction, Event};
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::widgets::{Dataset, GraphType};
+
+/// The legend box's name of the hollow marks.
+pub const UNSETTLED_LEGEND: &str = "◌ unsettled (transient)";
 
 /// What the datasets draw beside the curves: the dashed ones as dots, the
 /// pins' digits, the events as one-point lists.
@@ -144,6 +148,22 @@ pub fn datasets<'a>(
             .iter()
             .map(|(d, i, pts)| scatter(pts, impact_glyph(*d, *i), theme.impact(*d, *i))),
     );
+    // the first sweep with unsettled points names them in the legend box
+    let named = c.unsettled.iter().position(|(_, pts)| !pts.is_empty());
+    sets.extend(
+        c.unsettled
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, pts))| !pts.is_empty())
+            .map(|(i, (d, pts))| {
+                let s = scatter(pts, UNSETTLED_GLYPH, theme.sweep(*d));
+                if Some(i) == named {
+                    s.name(UNSETTLED_LEGEND)
+                } else {
+                    s
+                }
+            }),
+    );
     sets.extend(
         c.near
             .iter()
@@ -204,6 +224,21 @@ mod tests {
         for theme in [Theme::color(), Theme::mono()] {
             assert_eq!(count(&curves(0), &theme), 7);
         }
+    }
+
+    #[test]
+    fn unsettled_points_are_one_named_dataset_a_sweep_over_the_symbols() {
+        let theme = Theme::color();
+        let base = count(&curves(0), &theme);
+        let mut c = curves(0);
+        c.unsettled = vec![
+            (Direction::Up, vec![(1.0, 2.0)]),
+            (Direction::Down, vec![(2.0, 3.0), (3.0, 4.0)]),
+        ];
+        assert_eq!(count(&c, &theme), base + 2);
+        // none unsettled: no dataset, so no legend entry
+        c.unsettled = vec![(Direction::Up, Vec::new()), (Direction::Down, Vec::new())];
+        assert_eq!(count(&c, &theme), base);
     }
 
     #[test]
