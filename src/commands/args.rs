@@ -5,7 +5,7 @@ use crate::error::BadValue;
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::preset;
-use hypoid_core::{Method, Settle, SweepSettings};
+use hypoid_core::{DownStart, Method, Settle, SweepSettings};
 
 /// Which case to solve.
 #[derive(Args, Debug, Clone)]
@@ -49,6 +49,12 @@ pub struct SolveArgs {
     /// a point that needs more is flagged `over_budget` in `status`.
     #[arg(long, default_value_t = SweepSettings::default().max_evals, value_parser = at_least::<1>, allow_hyphen_values = true)]
     pub max_evals: u64,
+    /// Where the down sweep starts: `rest` (at the static deflection at the
+    /// top ω, as the up sweep starts at the bottom; both run at once) or
+    /// `up-end` (from the up sweep's end state, as a run-down test continues
+    /// a run-up; the down sweep waits for the up one).
+    #[arg(long, default_value = "rest", value_parser = named::<DownStart>)]
+    pub down_start: DownStart,
     /// Relative and absolute local error tolerance of the integrator
     /// (1e-14 to 1e-3).
     #[arg(long, default_value_t = SweepSettings::default().tol.rtol, allow_hyphen_values = true)]

@@ -105,6 +105,7 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         measure: solve.measure,
         method: solve.method,
         max_evals: solve.max_evals,
+        down_start: solve.down_start,
         tol: Tolerances {
             rtol: solve.rtol,
             atol: solve.rtol,

@@ -59,9 +59,9 @@ pub use sweep::period::{PeriodMap, period_map};
 pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.
 pub use sweep::{
-    Direction, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION, Settle,
-    SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both, run, solve_point,
-    static_state,
+    Direction, DownStart, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION,
+    Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both, run,
+    solve_point, static_state,
 };
 /// What validation reports.
 pub use violation::{Violation, short};

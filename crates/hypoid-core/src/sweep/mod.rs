@@ -5,6 +5,10 @@
 //! starts from the static deflection. Where the response is multi-valued the
 //! up and down sweeps therefore follow different branches: the jumps.
 //!
+//! The down sweep starts from rest at the top of the range, unless
+//! [`DownStart::UpEnd`] chains it to the up sweep's end state (a run-down
+//! test after a run-up): the paper does not say which it used.
+//!
 //! Points are handed out one at a time through a callback, and a cancel check
 //! runs every period, so the CLI and the TUI drive the very same code.
 
@@ -54,6 +58,20 @@ pub enum Method {
     /// `Settle::Auto` only (a fixed settling length means marching).
     #[default]
     Shoot,
+}
+
+/// Where the down sweep starts. Multi-valued ranges make it matter: fig09c's
+/// period-2 band at high ω is reached from rest, not from the up sweep's end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default, VariantArray)]
+#[serde(rename_all = "kebab-case")]
+pub enum DownStart {
+    /// At rest at the static deflection, at the top ω: both directions are
+    /// independent, and run at once.
+    #[default]
+    Rest,
+    /// From the up sweep's last solved state, at the same top ω: the down
+    /// sweep waits for the up sweep.
+    UpEnd,
 }
 
 /// How a point was solved.
@@ -139,6 +157,8 @@ pub struct SweepSettings {
     /// Most right-hand-side evaluations one point may take (about a second):
     /// no point stalls a sweep or the explorer.
     pub max_evals: u64,
+    /// Where the down sweep starts.
+    pub down_start: DownStart,
 }
 
 impl Default for SweepSettings {
@@ -155,6 +175,7 @@ impl Default for SweepSettings {
             tol: Tolerances::default(),
             method: Method::default(),
             max_evals: 20_000_000,
+            down_start: DownStart::Rest,
         }
     }
 }
@@ -270,7 +291,8 @@ pub fn static_state(params: &Params, gear: &Gear) -> State {
 
 /// Runs one sweep, handing every point to `on_point` as soon as it is done.
 /// `on_point` may stop the sweep; `cancel` is asked every period.
-/// Returns the number of points completed.
+/// Returns the number of points completed. A down sweep chained to the up
+/// sweep ([`DownStart::UpEnd`]) solves the up sweep first, unreported.
 pub fn run(
     params: &Params,
     settings: &SweepSettings,
@@ -278,7 +300,51 @@ pub fn run(
     cancel: &dyn Fn() -> bool,
     on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
 ) -> usize {
-    let mut start = Start::Rest;
+    let start = match (dir, settings.down_start) {
+        (Direction::Down, DownStart::UpEnd) => {
+            let mut last = None;
+            run_from(
+                params,
+                settings,
+                Direction::Up,
+                Start::Rest,
+                cancel,
+                &mut |p| {
+                    last = Some(p);
+                    ControlFlow::Continue(())
+                },
+            );
+            if cancel() {
+                return 0;
+            }
+            end_start(last.as_slice())
+        }
+        _ => Start::Rest,
+    };
+    run_from(params, settings, dir, start, cancel, on_point)
+}
+
+/// Where a sweep continuing `points` starts: from the state its last point
+/// ended in if that point was solved, else from rest.
+fn end_start(points: &[SweepPoint]) -> Start {
+    match points.last() {
+        Some(p) if p.status == Status::Ok => Start::Continue {
+            state: p.end,
+            period: p.period,
+        },
+        _ => Start::Rest,
+    }
+}
+
+/// [`run`] with the first point starting at `start`.
+fn run_from(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    mut start: Start,
+    cancel: &dyn Fn() -> bool,
+    on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
+) -> usize {
     let mut done = 0;
     for (index, omega) in settings.grid.omegas(dir).into_iter().enumerate() {
         let point = solve_point(params, settings, (index, dir, omega), start, cancel);
@@ -312,11 +378,32 @@ pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec
     pts
 }
 
-/// Both directions, on two threads.
+/// A sweep from `start` to completion, its points.
+fn collect_from(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    start: Start,
+) -> Vec<SweepPoint> {
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    run_from(params, settings, dir, start, &|| false, &mut |p| {
+        pts.push(p);
+        ControlFlow::Continue(())
+    });
+    pts
+}
+
+/// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
+/// the down sweep after the up one, from its end.
 pub fn collect_both(
     params: &Params,
     settings: &SweepSettings,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
+    if settings.down_start == DownStart::UpEnd {
+        let up = collect(params, settings, Direction::Up);
+        let down = collect_from(params, settings, Direction::Down, end_start(&up));
+        return (up, down);
+    }
     // Both on threads of their own while this one waits: a sweep on the
     // calling thread made the scheduler start the spawned one on the same
     // core, and the two shared it for milliseconds (whole `hypoid sweep`

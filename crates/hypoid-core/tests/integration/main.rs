@@ -15,6 +15,7 @@ mod checks;
 mod util;
 
 mod continuation;
+mod down_start;
 mod events;
 mod fuzzed;
 mod harmonics;
