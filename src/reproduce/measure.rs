@@ -59,23 +59,15 @@ pub fn pairs<'a>(
         .filter(|(u, d)| u.omega == d.omega)
 }
 
-/// A point that found no period but the other sweep's state within this
-/// (relative F RMS, same impact class) is one orbit not yet settled, not
-/// another branch: the first point of a sweep, or one beside a bifurcation.
-const UNSETTLED: f64 = 1e-2;
-
 /// Whether the sweeps differ at one ω: `map::differ` (as the explorer's
-/// hysteresis marks), except that an unsettled point is unknown.
+/// hysteresis marks), except that it is unknown where either point is
+/// unsettled (`Kind::Unsettled`: over its budget before it settled, a
+/// transient whose F RMS is no steady state's, so no branch of its own).
 pub fn differs(u: &SweepPoint, d: &SweepPoint) -> Option<bool> {
-    let known = differ(u, d)?;
-    let unsettled = (u.period.is_none() || d.period.is_none())
-        && u.impact == d.impact
-        && rel(u.metrics.f_rms, d.metrics.f_rms) <= UNSETTLED;
-    if known && unsettled {
-        None
-    } else {
-        Some(known)
+    if !(u.kind.settled() && d.kind.settled()) {
+        return None;
     }
+    differ(u, d)
 }
 
 /// The bands where the sweeps differ, each of one lean; a point where that
@@ -121,8 +113,7 @@ pub fn bands(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<Band> {
 }
 
 /// Grid points where it is unknown whether the sweeps differ (a point
-/// failed, neither settled to a period, a chaotic response, or one is
-/// unsettled).
+/// failed or is unsettled, or neither settled to a period).
 pub fn unknown(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<f64> {
     pairs(up, down)
         .filter(|(u, d)| differs(u, d).is_none())
@@ -213,11 +204,13 @@ pub fn window_peak(points: &[SweepPoint], lo: f64, hi: f64) -> Option<WindowPeak
 
 /// The largest step of F RMS between neighbouring points of a sweep (in
 /// sweep order) below ω = `below`, and the ω it lands on: the size of its
-/// biggest jump.
+/// biggest jump. A step to or from an unsettled point is no jump between
+/// steady states.
 pub fn biggest_jump(points: &[SweepPoint], below: f64) -> Option<(f64, f64)> {
+    let steady = |p: &SweepPoint| ok(p) && p.kind.settled();
     points
         .windows(2)
-        .filter(|w| ok(&w[0]) && ok(&w[1]) && w[0].omega < below && w[1].omega < below)
+        .filter(|w| steady(&w[0]) && steady(&w[1]) && w[0].omega < below && w[1].omega < below)
         .map(|w| (w[1].omega, w[1].metrics.f_rms - w[0].metrics.f_rms))
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
 }
@@ -263,4 +256,55 @@ pub fn compare(
 /// Neither point hits the coast flank.
 pub fn no_double(x: &SweepPoint, y: &SweepPoint) -> bool {
     x.impact != Impact::Double && y.impact != Impact::Double
+}
+
+/// How far one panel's F RMS lies from another's point by point: the
+/// reading of "little change" that a single peak (often the tip of a
+/// hardening branch, which a small shift of its fold moves a lot) cannot
+/// give.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Spread {
+    /// Points compared: solved and settled in both, both sweeps.
+    pub points: usize,
+    /// Of them, within `tol` relative.
+    pub within: usize,
+    /// The median relative difference.
+    pub median: f64,
+}
+
+impl Spread {
+    /// The share of the points within the tolerance (1 when none compared:
+    /// nothing differs).
+    pub fn share(&self) -> f64 {
+        if self.points == 0 {
+            1.0
+        } else {
+            self.within as f64 / self.points as f64
+        }
+    }
+}
+
+/// The spread of `b` about `a` (each an up and a down sweep on one grid):
+/// up against up, down against down, at each ω both solved and settled.
+pub fn spread(a: [&[SweepPoint]; 2], b: [&[SweepPoint]; 2], tol: f64) -> Spread {
+    let steady = |p: &SweepPoint| ok(p) && p.kind.settled();
+    let mut d: Vec<f64> = a
+        .iter()
+        .zip(b)
+        .flat_map(|(x, y)| x.iter().zip(y))
+        .filter(|(x, y)| x.omega == y.omega && steady(x) && steady(y))
+        .map(|(x, y)| rel(x.metrics.f_rms, y.metrics.f_rms))
+        .collect();
+    d.sort_by(f64::total_cmp);
+    let n = d.len();
+    let median = match n {
+        0 => 0.0,
+        _ if n % 2 == 1 => d[n / 2],
+        _ => 0.5 * (d[n / 2 - 1] + d[n / 2]),
+    };
+    Spread {
+        points: n,
+        within: d.iter().filter(|r| **r <= tol).count(),
+        median,
+    }
 }

@@ -5,9 +5,12 @@
 mod claims;
 mod events;
 mod measure;
+#[cfg(test)]
+mod readings_tests;
 mod report;
 mod solve;
 mod text;
+mod variants;
 
 use crate::error::CliError;
 use std::path::Path;
@@ -21,6 +24,7 @@ pub fn write_report(ids: &[String], dir: &Path) -> Result<(), CliError> {
     let start = Instant::now();
     let mut done: Vec<solve::Solved> = Vec::new();
     let mut sections = Vec::new();
+    let mut scores = Vec::new();
     for id in ids {
         let fig = solve::solve(id, dir)?;
         let (title, claims) = claims::of(&fig, &done);
@@ -35,10 +39,11 @@ pub fn write_report(ids: &[String], dir: &Path) -> Result<(), CliError> {
             claims.len()
         ));
         sections.push(report::section(&fig, &title, &claims));
+        scores.push(report::Score::of(&title, &claims));
         done.push(fig);
     }
     let readme = dir.join("README.md");
-    let text = report::document(&sections);
+    let text = report::document(&scores, &sections);
     crate::files::atomic_write(&readme, text.as_bytes())?;
     crate::out::stderr(&format!(
         "wrote {} in {:.1} s",

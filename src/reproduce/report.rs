@@ -1,16 +1,19 @@
 //! The report's Markdown: for each figure its images, a table of what was
 //! measured of every panel, and the paper's claims beside the measurements.
 
-use super::claims::Claim;
+use super::claims::{Claim, Verdict};
 use super::events::{self, fold_pairs};
 use super::measure::{self, bands, class_runs, peak, total_width};
 use super::solve::{Case, Solved};
 use super::text::{self, continue_cmd, f, span, sweep_cmd, w};
 use hypoid_core::{Event, Impact};
 
-const HEAD: &str = "\
-# What the paper's figures show, reproduced
+/// The paper whose figures these are (docs/MODEL.md §1).
+pub const PAPER: &str = "Effect of tooth mesh stiffness asymmetric nonlinearity for drive and coast sides on hypoid gear dynamics";
 
+const TITLE: &str = "# What the paper's figures show, reproduced\n";
+
+const HEAD: &str = "\
 Every figure of the paper this program reproduces (a hypoid gear pair
 with asymmetric drive/coast mesh stiffness and backlash; docs/MODEL.md)
 solved again with its presets, and each of the paper's statements about
@@ -23,9 +26,10 @@ How to read the tables:
   paper's ordinate), ↑ the increasing-frequency sweep, ↓ the decreasing one.
 - **up ≠ down** are the bands of ω where the two sweeps end on different
   steady states (another F RMS by more than 0.1 %, another impact class or
-  period): the multi-valued regions between the jumps. (A point where one
-  sweep found no period but the other's F RMS within 1 % and the same
-  impact class is unsettled, not another branch.) A band is
+  period): the multi-valued regions between the jumps. A point whose
+  steady state is unsettled (the `kind` column: over its budget before it
+  settled, a transient) is no branch: it is left out of the bands and the
+  jumps and counted as unknown. A band is
   *softening* where the increasing sweep is on the lower branch (it jumps
   up at the band's top), *hardening* where it is on the upper one. Its
   width counts one grid step (0.01) per point.
@@ -33,8 +37,17 @@ How to read the tables:
   unstable middle (`hypoid continue`): the exact ends of a multi-valued
   band. No fold pair where the sweeps differ means the difference is
   something else (another period, a chaotic band).
+- **the jump region** of a resonance is read two ways, and a claim that
+  it widens or narrows gets a verdict under each (holds under both, in
+  part under one): the span from its first fold to its last, and the
+  union of its fold pairs. Their widths summed would count twice the ω
+  where a softening and a hardening pair overlap.
+- **little change** is read point by point: the share of the grid points
+  (both sweeps) whose F RMS lies within 10 % of the baseline's, and the
+  median difference, not the ratio of two peaks (a peak at the tip of a
+  hardening branch moves a lot with a small shift of its fold).
 - **biggest jump** is the largest change of F RMS between neighbouring
-  points of a sweep, and the ω it lands on.
+  settled points of a sweep, and the ω it lands on.
 - **double-sided** lists where a sweep hits the coast flank too (in the
   models without backlash, where the flanks never separate: where the
   coast flank carries the load for part of the period, p < 0).
@@ -43,6 +56,43 @@ Each claim names the commands that recompute its numbers; `hypoid
 reproduce -o DIR` writes this folder again (`--only fig12,fig05` for some
 figures). Every panel is solved on its preset's grid.
 ";
+
+/// How many of a figure's claims hold, hold in part and do not.
+pub struct Score {
+    pub title: String,
+    pub holds: usize,
+    pub partly: usize,
+    pub no: usize,
+}
+
+impl Score {
+    pub fn of(title: &str, claims: &[Claim]) -> Score {
+        let n = |v| claims.iter().filter(|c| c.verdict == v).count();
+        Score {
+            title: title.to_string(),
+            holds: n(Verdict::Holds),
+            partly: n(Verdict::Partly),
+            no: n(Verdict::No),
+        }
+    }
+}
+
+/// The scorecard: each figure's verdicts, and the total.
+fn scorecard(scores: &[Score]) -> String {
+    let mut s =
+        String::from("| figure | holds | holds in part | does not hold |\n|---|---|---|---|\n");
+    for c in scores {
+        s += &format!("| {} | {} | {} | {} |\n", c.title, c.holds, c.partly, c.no);
+    }
+    let sum = |f: fn(&Score) -> usize| scores.iter().map(f).sum::<usize>();
+    s += &format!(
+        "| **all** | **{}** | **{}** | **{}** |\n",
+        sum(|c| c.holds),
+        sum(|c| c.partly),
+        sum(|c| c.no)
+    );
+    s
+}
 
 fn runs(points: &[hypoid_core::SweepPoint], class: Impact) -> String {
     let items = class_runs(points, class)
@@ -172,7 +222,7 @@ pub fn section(fig: &Solved, title: &str, claims: &[Claim]) -> String {
     let names: Vec<&str> = fig.cases.iter().map(|c| c.name).collect();
     let g = fig.cases[0].settings.grid;
     s += &format!(
-        "Image: `hypoid figure {} --branches -o {}`{}. {}: `{}`, `{}`{}. Grid: ω {}–{} in steps of {}.\n\n",
+        "Image: `hypoid figure {} --branches -o {}`{}. {}: `{}`, `{}`{}. Grid: ω {}–{} in steps of {}; {}.\n\n",
         if fig.cases.len() > 1 {
             fig.id.clone()
         } else {
@@ -201,7 +251,8 @@ pub fn section(fig: &Solved, title: &str, claims: &[Claim]) -> String {
         },
         g.from,
         g.to,
-        g.step
+        g.step,
+        text::down_start(&fig.cases[0].settings)
     );
     s += &table(fig);
     s += &ltv(fig);
@@ -216,9 +267,14 @@ pub fn section(fig: &Solved, title: &str, claims: &[Claim]) -> String {
     s
 }
 
-/// The whole README: the head, then the figures' sections.
-pub fn document(sections: &[String]) -> String {
-    let mut s = HEAD.to_string();
+/// The whole README: the title, the paper, the scorecard, the head, then
+/// the figures' sections.
+pub fn document(scores: &[Score], sections: &[String]) -> String {
+    let mut s = format!("{TITLE}\nThe paper: *\"{PAPER}\"*.\n\n");
+    s += "How far each figure's claims hold, as measured below:\n\n";
+    s += &scorecard(scores);
+    s.push('\n');
+    s += HEAD;
     for sec in sections {
         s += sec;
     }

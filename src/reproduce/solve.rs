@@ -39,6 +39,9 @@ pub struct Solved {
     pub cases: Vec<Case>,
     pub traces: Vec<Traced>,
     pub images: Vec<String>,
+    /// The panels again at small and zero variation, where the figure is
+    /// about the phase angles (`variants.rs`); empty otherwise.
+    pub at_k: Vec<super::variants::AtK>,
     pub seconds: f64,
 }
 
@@ -147,11 +150,13 @@ pub fn solve(id: &str, dir: &Path) -> Result<Solved, CliError> {
     write(dir, &image, &svg)?;
     let mut images = vec![image];
     images.extend(traces.iter().map(|t| t.image.clone()));
+    let at_k = super::variants::solve(id, &cases);
     Ok(Solved {
         id: id.to_string(),
         cases,
         traces,
         images,
+        at_k,
         seconds: start.elapsed().as_secs_f64(),
     })
 }

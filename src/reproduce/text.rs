@@ -3,7 +3,7 @@
 
 use super::events::FoldPair;
 use super::measure::Band;
-use hypoid_core::Impact;
+use hypoid_core::{Impact, SweepSettings};
 
 /// A frequency on the grid (0.01 steps print as such).
 pub fn w(omega: f64) -> String {
@@ -92,6 +92,11 @@ pub fn sweep_cmd(preset: &str) -> String {
     format!("hypoid sweep --preset {preset} -f table")
 }
 
+/// The sweeps of a preset with its variations k1a = k2a set to `k`.
+pub fn sweep_at_cmd(preset: &str, k: f64) -> String {
+    format!("hypoid sweep --preset {preset} --set k1a={k} --set k2a={k} -f table")
+}
+
 /// The command that prints the branches and events a panel's figure draws.
 pub fn continue_cmd(preset: &str) -> String {
     format!("hypoid continue --preset {preset} --ends-only -f table")
@@ -105,6 +110,17 @@ pub fn ltv_cmd(preset: &str) -> String {
 /// The command for a time history.
 pub fn trace_cmd(preset: &str, omega: f64) -> String {
     format!("hypoid trace --preset {preset} --omega {omega}")
+}
+
+/// Where the decreasing sweep started, as the report says it.
+///
+/// DOWN-START: the one place the report reads the down sweep's start. Today
+/// the down sweep always starts from rest at the top of the range; when
+/// the sweep settings get their `down_start` (`--down-start rest|up-end`),
+/// match on it here and add the sentence for `up-end` (the decreasing
+/// sweep starts from the increasing sweep's last state).
+pub fn down_start(_settings: &SweepSettings) -> &'static str {
+    "the decreasing sweep starts from rest at the top of the range"
 }
 
 /// The panel letter of a preset (`fig05c` → `(c)`), or the name itself.

@@ -27,6 +27,7 @@ mod preset_names;
 mod readme;
 mod readme_top;
 mod reproduce;
+mod reproduce_readings;
 mod shells;
 mod trace;
 mod tui_app;

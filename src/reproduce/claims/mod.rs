@@ -2,10 +2,14 @@
 //! measured for it and how far it holds. The per-figure modules state the
 //! claims; this one holds what they measure with.
 
+mod little;
 mod look;
 mod models;
 mod phase;
+pub mod region;
 mod rk;
+mod small;
+mod unequal;
 mod variation;
 
 pub use look::{
@@ -101,7 +105,10 @@ pub fn of(fig: &Solved, done: &[Solved]) -> (String, Vec<Claim>) {
             variation::fig06(fig, other("fig05")),
         ),
         "fig07" => ("k1a ≠ k2a, light load", variation::fig07(fig)),
-        "fig08" => ("k1a ≠ k2a, heavy load", variation::fig08(fig)),
+        "fig08" => (
+            "k1a ≠ k2a, heavy load",
+            variation::fig08(fig, other("fig07")),
+        ),
         "fig09" => ("phase angles φk1, φk2, light load", phase::fig09(fig)),
         "fig10" => (
             "phase angles φk1, φk2, heavy load",
@@ -127,16 +134,9 @@ const PANELS: [(&str, usize); 10] = [
     ("fig12", 6),
 ];
 
-/// Claims read "little change" of a peak as at most this relative change,
-/// "in part" up to `LITTLE_PART`, and beyond it as a change.
+/// Claims read "little change" as F RMS within this relative difference
+/// (`little.rs` says over how many points).
 pub const LITTLE: f64 = 0.10;
-pub const LITTLE_PART: f64 = 0.25;
-
-/// Verdict on "little change": `ratio` of two peaks.
-fn little(ratio: f64) -> Verdict {
-    let d = (ratio - 1.0).abs();
-    Verdict::of(d <= LITTLE, d <= LITTLE_PART)
-}
 
 /// A hardening jump whose folds lie closer than this is a sliver: one grid
 /// point of the sweeps, invisible in a figure at the paper's resolution.

@@ -2,6 +2,7 @@
 //! both, each against its linear time-varying (LTV) counterpart (Fig. 12:
 //! (a)–(c) light load, (d)–(f) heavy).
 
+use super::region::{Trend, region_claim, trend};
 use super::{Claim, Look, Verdict, all_of, claim, describe_resonance, jump_pair};
 use crate::reproduce::measure::{self, pairs};
 use crate::reproduce::solve::Solved;
@@ -111,17 +112,10 @@ pub fn fig12(fig: &Solved) -> Vec<Claim> {
             Verdict::of(vb.shift() < 0.0, false),
             with_ltv(&[b]),
         ),
-        claim(
+        region_claim(
             "(c) Both together widen the region between the jumps.",
-            format!(
-                "fold pairs of the resonance {} wide at (b), {} at (c); at grid resolution {:.2} and {:.2}.",
-                text::w4(b.resonance_fold_width()),
-                text::w4(c.resonance_fold_width()),
-                b.resonance_width(),
-                c.resonance_width()
-            ),
-            Verdict::of(c.resonance_fold_width() > b.resonance_fold_width(), false),
-            all_of(&[b, c]),
+            &[b, c],
+            Trend::Wider,
         ),
     ];
     let heavy = [
@@ -132,8 +126,8 @@ pub fn fig12(fig: &Solved) -> Vec<Claim> {
         ),
         ("(e) resonance below the LTV one", ve.shift() < 0.0),
         (
-            "(f) wider than (e)",
-            f.resonance_fold_width() > e.resonance_fold_width(),
+            "(f) wider than (e) under both readings of the jump region",
+            trend(&[e, f], Trend::Wider).0 == Verdict::Holds,
         ),
     ];
     let held: Vec<&str> = heavy.iter().filter(|h| h.1).map(|h| h.0).collect();
@@ -141,14 +135,24 @@ pub fn fig12(fig: &Solved) -> Vec<Claim> {
     out.push(claim(
         "(d)–(f) At heavy load the trends are the same.",
         format!(
-            "{} of the 4 light-load trends recur: {}; not: {}. {words_d}; {}; {}; (f) fold pairs {} wide against (e) {}.",
+            "{} of the 4 light-load trends recur: {}; not: {}. {words_d}; {}; {}; {}.",
             held.len(),
-            text::list(held.iter().map(std::string::ToString::to_string).collect(), 4, "none"),
-            text::list(failed.iter().map(std::string::ToString::to_string).collect(), 4, "none"),
+            text::list(
+                held.iter().map(std::string::ToString::to_string).collect(),
+                4,
+                "none"
+            ),
+            text::list(
+                failed
+                    .iter()
+                    .map(std::string::ToString::to_string)
+                    .collect(),
+                4,
+                "none"
+            ),
             describe_resonance(e),
             ve.words(e),
-            text::w4(f.resonance_fold_width()),
-            text::w4(e.resonance_fold_width())
+            trend(&[e, f], Trend::Wider).1
         ),
         Verdict::of(failed.is_empty(), !held.is_empty()),
         with_ltv(&[d, e, f]),

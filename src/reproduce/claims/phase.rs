@@ -1,9 +1,11 @@
 //! Section 3.3: the mesh stiffness phase angles φk1 and φk2, with
 //! k1a = k2a = 0.2 (Figs. 9 and 10). Panels (b)–(d) move φk1, (e)–(g) φk2.
 
+use super::little::little_change;
+use super::region::{Trend, region_claim};
 use super::{
-    Claim, Look, Verdict, all_of, claim, describe_resonance, little, looks, only_double_sided,
-    peaks, sweeps_of,
+    Claim, Look, Verdict, all_of, claim, describe_resonance, looks, only_double_sided, peaks,
+    sweeps_of,
 };
 use crate::reproduce::measure::Lean;
 use crate::reproduce::solve::Solved;
@@ -19,16 +21,6 @@ fn factor(base: &Look, ls: &[&Look]) -> f64 {
             r.max(1.0 / r)
         })
         .fold(1.0, f64::max)
-}
-
-fn wider(paper: &str, base: &Look, l: &Look, want_wider: bool) -> Claim {
-    let (w0, w1) = (base.resonance_fold_width(), l.resonance_fold_width());
-    claim(
-        paper,
-        format!("{}; {}.", describe_resonance(base), describe_resonance(l)),
-        Verdict::of(if want_wider { w1 > w0 } else { w1 < w0 }, false),
-        all_of(&[base, l]),
-    )
 }
 
 /// Jumps larger: the biggest jump of the resonance and the width between
@@ -96,7 +88,7 @@ pub fn fig09(fig: &Solved) -> Vec<Claim> {
     let l = looks(fig);
     let [a, b, c, d, e, f, g] = [&l[0], &l[1], &l[2], &l[3], &l[4], &l[5], &l[6]];
     let jumps = !a.bands.is_empty() && a.count(Impact::Double, 0.0) > 0;
-    vec![
+    let mut out = vec![
         claim(
             "At the baseline angles there are jumps and tooth impacts.",
             format!(
@@ -123,11 +115,10 @@ pub fn fig09(fig: &Solved) -> Vec<Claim> {
             ),
             all_of(&[a, b]),
         ),
-        wider(
+        region_claim(
             "φk1 = 0.43π: the jump region at the resonance narrows.",
-            a,
-            c,
-            false,
+            &[a, c],
+            Trend::Narrower,
         ),
         claim(
             "φk1 = 0.43π: no jump at higher frequencies.",
@@ -162,27 +153,16 @@ pub fn fig09(fig: &Solved) -> Vec<Claim> {
             ),
             all_of(&[c, d]),
         ),
-        {
-            let r = e.peak_f() / a.peak_f();
-            claim(
-                "φk2 = −0.25π: no significant change from the baseline.",
-                format!(
-                    "peak F RMS {} ({}); {}; {}.",
-                    peaks(&[a, e]),
-                    pct(r),
-                    describe_resonance(a),
-                    describe_resonance(e)
-                ),
-                little(r),
-                all_of(&[a, e]),
-            )
-        },
-        amplitude("φk2 = 0.25π: the amplitude grows.", a, f, true),
-        wider(
-            "φk2 = 0.75π: the jump region at the resonance widens.",
+        little_change(
+            "φk2 = −0.25π: no significant change from the baseline.",
             a,
-            g,
-            true,
+            &[e],
+        ),
+        amplitude("φk2 = 0.25π: the amplitude grows.", a, f, true),
+        region_claim(
+            "φk2 = 0.75π: the jump region at the resonance widens.",
+            &[a, g],
+            Trend::Wider,
         ),
         amplitude("φk2 = 0.75π: the amplitude grows further.", f, g, true),
         only_double_sided(
@@ -191,7 +171,10 @@ pub fn fig09(fig: &Solved) -> Vec<Claim> {
             &[e, f, g],
         ),
         phi_k1_more(&l),
-    ]
+    ];
+    out.extend(super::small::small(fig, "light load"));
+    out.extend(super::small::zero(fig, "light load"));
+    out
 }
 
 pub fn fig10(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
@@ -293,5 +276,7 @@ pub fn fig10(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
         &[e, f, g],
     ));
     out.push(phi_k1_more(&l));
+    out.extend(super::small::small(fig, "heavy load"));
+    out.extend(super::small::zero(fig, "heavy load"));
     out
 }

@@ -1,7 +1,9 @@
 //! Section 3.1: the mean mesh stiffness ratio rk (Figs. 2–4).
 
+use super::little::{self, spread_of};
+use super::region::{Trend, region_claim};
 use super::{
-    Claim, Look, Verdict, all_of, claim, describe_resonance, increasing, jump_pair, little, looks,
+    Claim, Look, Verdict, claim, describe_resonance, increasing, jump_pair, looks,
     only_double_sided, peaks, sweeps_of,
 };
 use crate::reproduce::measure::Lean;
@@ -27,24 +29,10 @@ pub fn fig02(fig: &Solved) -> Vec<Claim> {
         b,
     ));
 
-    let widths: Vec<f64> = [b, c, d].iter().map(|l| l.resonance_fold_width()).collect();
-    out.push(claim(
+    out.push(region_claim(
         "As rk grows from 0.5 to 2 the multi-valued region between the jumps widens.",
-        format!(
-            "total width of the fold pairs of the resonance: {}; at grid resolution {}.",
-            [a, b, c, d]
-                .iter()
-                .map(|l| format!("{} {}", l.letter(), text::w4(l.resonance_fold_width())))
-                .collect::<Vec<_>>()
-                .join(", "),
-            [a, b, c, d]
-                .iter()
-                .map(|l| format!("{} {:.2}", l.letter(), l.resonance_width()))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-        Verdict::of(increasing(&widths), widths[2] > widths[0]),
-        all_of(&[b, c, d]),
+        &[b, c, d],
+        Trend::Wider,
     ));
 
     let p: Vec<f64> = [a, b, c, d].iter().map(|l| l.peak_f()).collect();
@@ -156,17 +144,25 @@ pub fn fig04(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
         ),
         None => "; run with fig02 to compare with light load".into(),
     };
+    let spreads: Vec<_> = [b, c, d].iter().map(|l| spread_of(a, l)).collect();
+    let each: Vec<String> = [b, c, d]
+        .iter()
+        .zip(&spreads)
+        .map(|(l, s)| little::words(&format!("{} against (a):", l.letter()), s))
+        .collect();
     out.push(claim(
         "At heavy load rk hardly changes the response.",
         format!(
-            "peak F RMS {} ({} from rk = 0.25 to 2){compared}. {}; {}.",
+            "{} ({}). Peak F RMS {} ({} from rk = 0.25 to 2){compared}. {}; {}.",
+            each.join("; "),
+            little::reading(),
             peaks(&[a, b, c, d]),
             pct(ratio),
             describe_resonance(a),
             describe_resonance(d)
         ),
-        little(ratio),
-        sweeps_of(&[a, d]),
+        little::verdict(&spreads),
+        sweeps_of(&[a, b, c, d]),
     ));
     if let Some(r) = light_ratio {
         out.push(claim(

@@ -1,8 +1,10 @@
 //! Section 3.2: the mesh stiffness variations k1a and k2a (Figs. 5–8).
 
+use super::little::little_change;
+use super::region::{Trend, region_claim};
 use super::{
     Claim, Look, RESONANCE_END, SUPER, Verdict, all_of, claim, describe_resonance, increasing,
-    jump_pair, little, looks, only_double_sided, peaks, sweeps_of,
+    jump_pair, looks, only_double_sided, peaks, sweeps_of,
 };
 use crate::reproduce::measure::Lean;
 use crate::reproduce::solve::Solved;
@@ -84,27 +86,6 @@ fn more_at_high(paper: &str, base: &Look, l: &Look) -> Claim {
     )
 }
 
-fn little_change(paper: &str, from: &Look, to: &[&Look]) -> Claim {
-    let worst = to
-        .iter()
-        .map(|l| l.peak_f() / from.peak_f())
-        .max_by(|x, y| (x - 1.0).abs().total_cmp(&(y - 1.0).abs()))
-        .unwrap_or(1.0);
-    let mut all = vec![from];
-    all.extend_from_slice(to);
-    claim(
-        paper,
-        format!(
-            "peak F RMS {} (largest change {}; \"little\" is read as within {:.0} %).",
-            peaks(&all),
-            pct(worst),
-            100.0 * super::LITTLE
-        ),
-        little(worst),
-        sweeps_of(&all),
-    )
-}
-
 fn grows(paper: &str, ls: &[&Look]) -> Claim {
     let p: Vec<f64> = ls.iter().map(|l| l.peak_f()).collect();
     claim(
@@ -176,17 +157,10 @@ pub fn fig06(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
         c,
     ));
     out.push(jump_pair("At 0.2 both jumps occur at the resonance.", d));
-    out.push(claim(
+    out.push(region_claim(
         "At 0.2 the region between the jumps is wider than at 0.1.",
-        format!(
-            "fold pairs of the resonance {} wide at (c), {} at (d); at grid resolution {:.2} and {:.2}.",
-            text::w4(c.resonance_fold_width()),
-            text::w4(d.resonance_fold_width()),
-            c.resonance_width(),
-            d.resonance_width()
-        ),
-        Verdict::of(d.resonance_fold_width() > c.resonance_fold_width(), false),
-        all_of(&[c, d]),
+        &[c, d],
+        Trend::Wider,
     ));
     let prom = |l: &Look| l.superharmonic().map_or(0.0, |p| p.prominence);
     out.push(claim(
@@ -261,11 +235,10 @@ pub fn fig07(fig: &Solved) -> Vec<Claim> {
             a,
             &[b],
         ),
-        claim(
+        region_claim(
             "At k1a = 0.2 the jump region at the resonance widens.",
-            format!("{}; {}.", describe_resonance(a), describe_resonance(c)),
-            Verdict::of(c.resonance_fold_width() > a.resonance_fold_width(), false),
-            all_of(&[a, c]),
+            &[a, c],
+            Trend::Wider,
         ),
         more_at_high(
             "At k1a = 0.2 more jumps and double-sided impacts occur at higher frequencies.",
@@ -283,11 +256,12 @@ pub fn fig07(fig: &Solved) -> Vec<Claim> {
             &[a, b, c],
         ),
     ];
+    out.insert(0, super::unequal::clear_jumps(a));
     k2a_and_k1a(&mut out, &l);
     out
 }
 
-pub fn fig08(fig: &Solved) -> Vec<Claim> {
+pub fn fig08(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
     let l = looks(fig);
     let [a, b, c] = [&l[0], &l[1], &l[2]];
     let soft = |l: &Look| !l.leaning(Lean::Softening).is_empty();
@@ -328,5 +302,8 @@ pub fn fig08(fig: &Solved) -> Vec<Claim> {
         ),
     ];
     k2a_and_k1a(&mut out, &l);
+    if let Some(light) = light {
+        out.push(super::unequal::especially_heavy(&looks(light), &l));
+    }
     out
 }
