@@ -51,9 +51,12 @@ impl Against {
     }
 }
 
-/// The largest relative difference of F RMS between the two sweeps.
+/// The largest relative difference of F RMS between the two sweeps, where
+/// both are settled.
 fn apart(l: &Look) -> (f64, f64) {
     pairs(&l.case.panel.up, &l.case.panel.down)
+        // a transient is neither sweep's steady state
+        .filter(|(u, d)| u.kind.settled() && d.kind.settled())
         .map(|(u, d)| {
             let (a, b) = (u.metrics.f_rms, d.metrics.f_rms);
             ((a - b).abs() / a.abs().max(b.abs()).max(1e-12), u.omega)
