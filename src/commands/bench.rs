@@ -305,9 +305,10 @@ fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usiz
     worst
 }
 
-/// Times every branch through the grid's range in ω, best of `repeat`.
+/// Times every branch through the grid's range in ω (the sweeps that seed
+/// them included, as `continue` runs them), best of `repeat`.
 fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
-    use hypoid_core::{ContinuationSettings, Family, branches};
+    use hypoid_core::{ContinuationSettings, Family, branches_complete};
     let cs = ContinuationSettings {
         from: s.grid.from,
         to: s.grid.to,
@@ -318,7 +319,7 @@ fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
     let mut found = (Vec::new(), hypoid_core::Work::default());
     for _ in 0..repeat {
         let t0 = Instant::now();
-        found = branches(&Family::in_omega(params, cs), s, &[], &|| false);
+        found = branches_complete(&Family::in_omega(params, cs), s, &|| false);
         best = best.min(t0.elapsed().as_secs_f64());
     }
     let (bs, work) = found;

@@ -9,8 +9,8 @@ use crate::error::CliError;
 use clap::Args;
 use hypoid_core::names::Named;
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Family, Grid, MAX_BRANCH_POINTS, MAX_EVALS, Seed,
-    Status, SweepSettings, Tolerances, branches, collect_both, export, short,
+    Branch, ContParam, ContinuationSettings, Family, Grid, MAX_BRANCH_POINTS, MAX_EVALS,
+    SweepSettings, Tolerances, branches, branches_complete, export, short,
 };
 use std::path::PathBuf;
 
@@ -60,7 +60,9 @@ pub struct ContinueCmd {
     /// section (see `hypoid presets show automotive-light`).
     #[arg(long, value_enum, default_value = "model")]
     pub units: Units,
-    /// One row per branch point (csv, json) or aligned columns (table).
+    /// One row per branch point and one per event, at the event's own
+    /// orbit between the two points it lies between (csv, json), or
+    /// aligned columns (table).
     /// Nothing to continue (no periodic orbit to start from) writes the
     /// header (csv) or no points (json), says why, and exits 1.
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
@@ -69,6 +71,14 @@ pub struct ContinueCmd {
     /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
+    /// Also write the events to this CSV file (`-`: standard output), one
+    /// row each: branch,kind,omega,multiplier_re,multiplier_im,p_min,
+    /// stable_before,stable_after, with the parameter's column after omega
+    /// when it is not ω (omega is then the fixed frequency). The multiplier
+    /// is the one that crossed; stable_before/after: the branch's points on
+    /// either side.
+    #[arg(long, value_name = "FILE")]
+    pub events: Option<PathBuf>,
 }
 
 impl Run for ContinueCmd {
@@ -156,24 +166,8 @@ fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     }));
     let bar = progress("continue: the sweeps");
     let from_sweeps = cmd.param == ContParam::Omega && !cmd.ends_only;
-    let seeds: Vec<Seed> = if from_sweeps {
-        let (up, down) = collect_both(&preset.params, &sweep);
-        up.iter()
-            .chain(&down)
-            .filter(|p| p.status == Status::Ok)
-            .filter_map(|p| {
-                Some(Seed {
-                    x: [p.end.p, p.end.v],
-                    mu: p.omega,
-                    m: p.period? as usize,
-                })
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    bar.set_prefix("continue");
     let tick = || {
+        bar.set_prefix("continue");
         bar.inc(1);
         false
     };
@@ -183,7 +177,11 @@ fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         omega,
         settings: s,
     };
-    let (found, work) = branches(&family, &sweep, &seeds, &tick);
+    let (found, work) = if from_sweeps {
+        branches_complete(&family, &sweep, &tick)
+    } else {
+        branches(&family, &sweep, &[], &tick)
+    };
     bar.finish_and_clear();
     for (i, b) in found.iter().enumerate() {
         crate::out::stderr(&summary(i, b, cmd.param));
@@ -198,6 +196,9 @@ fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
         Format::Table => export::branches_table(&found),
     };
     emit(&cmd.output, &text)?;
+    if cmd.events.is_some() {
+        emit(&cmd.events, &export::events_csv(cmd.param, omega, &found))?;
+    }
     if let Some(e) = over_budget(&work, &s) {
         return Err(e);
     }

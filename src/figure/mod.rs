@@ -33,6 +33,7 @@ pub use style::{Place, Style};
 
 use hypoid_core::{
     ContinuationSettings, Family, Metric, Preset, SweepSettings, branches, collect_both, preset,
+    seeds_of,
 };
 
 /// The panels of a paper figure: the embedded presets `<figure><letter>`.
@@ -57,7 +58,9 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
             tol: s.tol,
             ..ContinuationSettings::default()
         };
-        branches(&Family::in_omega(&preset.params, cs), s, &[], &|| false).0
+        // every periodic point of the two sweeps seeds, as `continue` does
+        let seeds = seeds_of(up.iter().chain(&down));
+        branches(&Family::in_omega(&preset.params, cs), s, &seeds, &|| false).0
     } else {
         Vec::new()
     };

@@ -2,10 +2,12 @@
 //! through the grid's range of ω.
 
 use super::{Env, Job, Lane, Output, caught};
-use hypoid_core::{ContinuationSettings, Family, Params, SweepSettings, branches};
+use hypoid_core::{ContinuationSettings, Family, Params, SweepSettings, branches_complete};
 use std::time::Instant;
 
-/// Every branch of periodic orbits through the grid's range of ω.
+/// Every branch of periodic orbits through the grid's range of ω, seeded
+/// as `continue` seeds them: from the range's ends and every periodic
+/// point of the up and down sweeps.
 #[derive(Clone, Debug)]
 pub struct ContinuationJob {
     pub generation: u64,
@@ -31,10 +33,9 @@ impl Job for ContinuationJob {
             ..ContinuationSettings::default()
         };
         let Some(result) = caught("continuation", env.stale, || {
-            branches(
+            branches_complete(
                 &Family::in_omega(&self.params, s),
                 &self.settings,
-                &[],
                 env.stale,
             )
             .0

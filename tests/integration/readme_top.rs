@@ -116,6 +116,7 @@ fn event_glyphs() -> Vec<(Event, char)> {
                 event,
                 mu,
                 index: 1,
+                point: None,
             }];
         }
         app.on_report(Report {

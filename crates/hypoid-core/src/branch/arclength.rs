@@ -164,8 +164,8 @@ impl<'a> Continuer<'a> {
         }
     }
 
-    /// Measures the orbit at `lin` and adds it with the events located
-    /// since the last point; the end if it is unbounded or back on the
+    /// Measures the orbit at `lin` and adds it; the events since the last
+    /// point are located, each with its own orbit; the end if it is unbounded or back on the
     /// branch of a shorter period.
     fn add_point(&mut self, lin: &Linear, work: &mut Work) -> ControlFlow<End> {
         let Ok(mut point) = self.problem.measured(lin, work) else {
@@ -179,6 +179,7 @@ impl<'a> Continuer<'a> {
                 event: Event::BranchPoint,
                 mu: lin.u[2],
                 index,
+                point: Some(point),
             });
             self.branch.points.push(point);
             return Break(End::Rejoined);
@@ -191,7 +192,7 @@ impl<'a> Continuer<'a> {
         let prev = self.branch.points[index - 1];
         let (here, t) = (&self.here, self.t);
         for (event, guess) in between((&prev, here.phi), (&point, lin.phi), self.surfaces) {
-            let mu = locate(
+            let at = locate(
                 &self.problem,
                 event,
                 (here, t),
@@ -199,12 +200,43 @@ impl<'a> Continuer<'a> {
                 self.surfaces,
                 guess,
                 work,
-            );
-            self.branch.events.push(EventAt { event, mu, index });
-            point.event.get_or_insert(event);
+            )
+            .or_else(|| self.at_mu(lin, guess, work));
+            // the event's own orbit, measured where it is
+            let orbit = at
+                .and_then(|l| self.problem.measured(&l, work).ok())
+                .map(|p| BranchPoint {
+                    event: Some(event),
+                    ..p
+                });
+            let mu = orbit.map_or(guess, |p| p.mu);
+            self.branch.events.push(EventAt {
+                event,
+                mu,
+                index,
+                point: orbit,
+            });
         }
         self.branch.points.push(point);
         Continue(())
+    }
+
+    /// The orbit at μ = `mu` between `here` and `lin`, corrected at that μ
+    /// from the chord: where following the test function failed.
+    fn at_mu(&self, lin: &Linear, mu: f64, work: &mut Work) -> Option<Linear> {
+        let here = &self.here;
+        let f = (mu - here.u[2]) / (lin.u[2] - here.u[2]);
+        if !f.is_finite() {
+            return None;
+        }
+        let x = [0, 1].map(|i| here.u[i] + f * (lin.u[i] - here.u[i]));
+        match self
+            .problem
+            .correct([x[0], x[1], mu], [0.0, 0.0, 1.0], work)
+        {
+            Ok(Some((l, _))) => Some(l),
+            _ => None,
+        }
     }
 
     /// The end if the branch is back where it started (a closed curve) or

@@ -9,7 +9,7 @@
 
 use super::BranchPoint;
 use crate::linalg::{Mat2, Mat2Ops};
-use crate::sweep::Impact;
+use crate::sweep::{Floquet, Impact};
 use serde::{Deserialize, Serialize};
 
 /// What happens on a branch between two of its points.
@@ -27,12 +27,53 @@ pub enum Event {
 }
 
 /// An event, where the parameter has it, and the index of the branch point
-/// after it.
+/// after it (of the point itself for a branch point, which is a point of
+/// the branch).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EventAt {
     pub event: Event,
     pub mu: f64,
     pub index: usize,
+    /// The orbit at the event, corrected onto the branch at `mu` and
+    /// measured there; `None` only where no correction converged (then
+    /// `mu` is the linear estimate).
+    pub point: Option<BranchPoint>,
+}
+
+impl Event {
+    /// The multiplier of `f` that crosses the unit circle at this event, as
+    /// (re, im): the one nearest +1 at a fold or a branch point, nearest −1
+    /// at a period doubling, the one of positive imaginary part at a
+    /// Neimark–Sacker point; at a grazing (no multiplier crosses: the map
+    /// is not smooth there) and an end, the largest in modulus.
+    pub fn crossing(self, f: &Floquet) -> (f64, f64) {
+        let [a, b] = f.multipliers;
+        let nearest = |to: f64| {
+            if (a.0 - to).hypot(a.1) <= (b.0 - to).hypot(b.1) {
+                a
+            } else {
+                b
+            }
+        };
+        match self {
+            Event::Fold | Event::BranchPoint => nearest(1.0),
+            Event::PeriodDoubling => nearest(-1.0),
+            Event::NeimarkSacker => {
+                if a.1 >= b.1 {
+                    a
+                } else {
+                    b
+                }
+            }
+            Event::Grazing | Event::End => {
+                if a.0.hypot(a.1) >= b.0.hypot(b.1) {
+                    a
+                } else {
+                    b
+                }
+            }
+        }
+    }
 }
 
 /// The test functions of a point's period map: fold, period doubling,

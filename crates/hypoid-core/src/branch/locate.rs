@@ -1,6 +1,8 @@
 //! Events located on the branch itself: the test function is followed along
 //! the arclength between the two points that bracket its sign change, each
-//! trial point corrected onto the branch, until μ moves less than `MU_TOL`.
+//! trial point corrected onto the branch, until μ and the arclength move
+//! less than `MU_TOL`;
+//! the last corrected point is the event's orbit.
 
 use super::corrector::{Linear, Problem};
 use super::events::{Event, test_value};
@@ -26,8 +28,10 @@ fn value(
     test_value(event, lin.phi, p_min, surfaces)
 }
 
-/// μ of `event` between `a` (with its tangent `t`) and `b`, whose test
-/// values bracket zero; the linear estimate `guess` where that fails.
+/// The orbit on the branch where `event` is, between `a` (with its tangent
+/// `t`) and `b`, whose test values bracket zero; `None` where a trial point
+/// cannot be corrected or its test function evaluated before any is.
+/// `guess`, the linear estimate of μ, is the first trial's reference.
 pub(crate) fn locate(
     problem: &Problem,
     event: Event,
@@ -36,17 +40,14 @@ pub(crate) fn locate(
     surfaces: Option<f64>,
     guess: f64,
     work: &mut Work,
-) -> f64 {
+) -> Option<Linear> {
     let sb: f64 = (0..3).map(|i| t[i] * (b.u[i] - a.u[i])).sum();
-    let (Some(fa), Some(fb)) = (
-        value(problem, event, a, surfaces, work),
-        value(problem, event, b, surfaces, work),
-    ) else {
-        return guess;
-    };
+    let fa = value(problem, event, a, surfaces, work)?;
+    let fb = value(problem, event, b, surfaces, work)?;
     // Illinois on the arclength σ ∈ [0, sb]
     let (mut lo, mut flo, mut hi, mut fhi) = (0.0, fa, sb, fb);
-    let (mut mu, mut side) = (guess, 0);
+    let (mut last, mut side): (Option<Linear>, i8) = (None, 0);
+    let mut prev_s = f64::INFINITY;
     for _ in 0..MAX_TRIALS {
         let s = (lo * fhi - hi * flo) / (fhi - flo);
         if !s.is_finite() {
@@ -59,10 +60,13 @@ pub(crate) fn locate(
         let Some(f) = value(problem, event, &lin, surfaces, work) else {
             break;
         };
-        let moved = (lin.u[2] - mu).abs();
-        mu = lin.u[2];
-        if moved < MU_TOL || f == 0.0 {
-            return mu;
+        // at a fold μ is stationary along the arc: it settles long before
+        // the orbit does, so the arclength's move is the test too
+        let moved = (lin.u[2] - last.map_or(guess, |l| l.u[2])).abs();
+        let slid = (s - prev_s).abs();
+        (last, prev_s) = (Some(lin), s);
+        if (moved < MU_TOL && slid < MU_TOL) || f == 0.0 {
+            return last;
         }
         if (f < 0.0) == (flo < 0.0) {
             (lo, flo) = (s, f);
@@ -78,5 +82,5 @@ pub(crate) fn locate(
             side = 1;
         }
     }
-    mu
+    last
 }

@@ -9,13 +9,15 @@
 //! - `arclength.rs`: the tangent predictor and the step control, as a
 //!   [`Continuer`] that takes one step at a time;
 //! - `settings.rs`: the range, steps, caps and budget, and their bounds;
-//! - `events.rs`: the test functions between neighbouring points.
+//! - `events.rs`: the test functions between neighbouring points;
+//! - `seeds.rs`: where every run's branches start (ends and sweeps).
 
 mod arclength;
 mod boundaries;
 mod corrector;
 mod events;
 mod locate;
+mod seeds;
 mod settings;
 mod starts;
 mod two;
@@ -23,6 +25,7 @@ mod two;
 pub use arclength::{Continuer, continue_from, stable_orbits_at};
 pub use boundaries::{boundaries, boundaries_within};
 pub use events::{Event, EventAt};
+pub use seeds::{branches_complete, seeds_of};
 pub use settings::{ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS};
 pub use starts::branches;
 pub use two::{Boundary, BoundaryPoint, BoundaryStart, boundary};

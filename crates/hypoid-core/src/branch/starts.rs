@@ -78,19 +78,25 @@ fn both_ways(family: &Family, seed: Seed, work: &mut Work, cancel: &dyn Fn() -> 
         p.event = None;
     }
     // an event found going down lay between points k−1 and k of down, that
-    // is between back − k and back − k + 1 here
+    // is between back − k and back − k + 1 here; a branch point is point k
+    // itself, back − k here
     let mut events: Vec<EventAt> = down
         .events
         .iter()
+        .rev()
         .map(|e| EventAt {
-            index: back + 1 - e.index,
+            index: if e.event == Event::BranchPoint {
+                back - e.index
+            } else {
+                back + 1 - e.index
+            },
             ..*e
         })
         .collect();
-    for e in &events {
-        points[e.index].event.get_or_insert(e.event);
+    for e in events.iter().filter(|e| e.event == Event::BranchPoint) {
+        points[e.index].event = Some(e.event);
     }
-    points[0].event = Some(Event::End);
+    points[0].event.get_or_insert(Event::End);
     let offset = back;
     points.extend(up.points.iter().skip(1).copied());
     events.extend(up.events.iter().map(|e| EventAt {
@@ -201,12 +207,16 @@ pub const MAX_PERIOD: usize = 16;
 /// a step from the event along the eigenvector of the −1 multiplier,
 /// corrected on the 2m-period map with the arclength condition across it.
 fn switch(problem: &Problem, b: &Branch, e: &EventAt, work: &mut Work) -> Option<Seed> {
-    let (a, c) = (
-        b.points.get(e.index.checked_sub(1)?)?,
-        b.points.get(e.index)?,
-    );
-    let f = (e.mu - a.mu) / (c.mu - a.mu);
-    let x = [0, 1].map(|i| a.x[i] + f * (c.x[i] - a.x[i]));
+    let x = if let Some(p) = e.point {
+        p.x
+    } else {
+        let (a, c) = (
+            b.points.get(e.index.checked_sub(1)?)?,
+            b.points.get(e.index)?,
+        );
+        let f = (e.mu - a.mu) / (c.mu - a.mu);
+        [0, 1].map(|i| a.x[i] + f * (c.x[i] - a.x[i]))
+    };
     let (at, _) = problem
         .correct([x[0], x[1], e.mu], [0.0, 0.0, 1.0], work)
         .ok()??;

@@ -2,7 +2,7 @@
 //! rows still has its header, so that a reader sees the columns.
 
 use super::{csv_of, finite};
-use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, End, Event};
+use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, End, Event, EventAt};
 use crate::metric::{Metric, Metrics};
 use crate::param::ParamId;
 use crate::sweep::{Floquet, Impact};
@@ -11,18 +11,21 @@ use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 /// A branch point as a row: `branch`, `index`, the parameter (named as in
 /// files: `omega`, `rk`, …), the metric columns, `impact`, `period`,
-/// `max_multiplier`, `stable`, `event`.
+/// `max_multiplier`, `stable`, `event`. An event is a row of its own at its
+/// located orbit, between the two computed points it lies between, with no
+/// `index` (that numbers the computed points); a computed point's `event`
+/// is one at the point itself: the branch's end or a branch point.
 struct Row<'a> {
     branch: usize,
-    index: usize,
+    index: Option<usize>,
     param: ContParam,
-    point: &'a BranchPoint,
+    point: BranchPoint,
     units: Option<&'a Scales>,
 }
 
 impl Serialize for Row<'_> {
     fn serialize<S: Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
-        let p = self.point;
+        let p = &self.point;
         let mut s = ser.serialize_struct("BranchRow", Metric::ALL.len() + 8 + super::SI_FIELDS)?;
         s.serialize_field("branch", &self.branch)?;
         s.serialize_field("index", &self.index)?;
@@ -32,8 +35,11 @@ impl Serialize for Row<'_> {
         }
         s.serialize_field("impact", &p.impact)?;
         s.serialize_field("period", &p.period)?;
-        s.serialize_field("max_multiplier", &p.floquet.max_modulus())?;
-        s.serialize_field("stable", &p.stable())?;
+        s.serialize_field("max_multiplier", &finite(p.floquet.max_modulus()))?;
+        s.serialize_field(
+            "stable",
+            &p.floquet.max_modulus().is_finite().then(|| p.stable()),
+        )?;
         s.serialize_field("event", &p.event)?;
         if let Some(u) = self.units {
             let omega = (self.param == ContParam::Omega).then_some(p.mu);
@@ -43,14 +49,53 @@ impl Serialize for Row<'_> {
     }
 }
 
+/// The located events of `br` between its points `index − 1` and `index`,
+/// in the order the branch passes them, each as its orbit (where no orbit
+/// converged, only μ is known: the metrics are empty).
+pub(super) fn events_before(br: &Branch, index: usize) -> Vec<(&EventAt, BranchPoint)> {
+    let Some(prev) = index.checked_sub(1).and_then(|i| br.points.get(i)) else {
+        return Vec::new();
+    };
+    let from = |p: &BranchPoint| {
+        (p.x[0] - prev.x[0])
+            .hypot(p.x[1] - prev.x[1])
+            .hypot(p.mu - prev.mu)
+    };
+    let mut out: Vec<(&EventAt, BranchPoint)> = br
+        .events
+        .iter()
+        .filter(|e| e.index == index && e.event != Event::BranchPoint)
+        .map(|e| {
+            let p = e.point.unwrap_or(BranchPoint {
+                mu: e.mu,
+                event: Some(e.event),
+                period: prev.period,
+                impact: prev.impact,
+                ..PLACEHOLDER
+            });
+            (e, p)
+        })
+        .collect();
+    out.sort_by(|a, b| from(&a.1).total_cmp(&from(&b.1)));
+    out
+}
+
 fn rows<'a>(branches: &'a [Branch], units: Option<&'a Scales>) -> impl Iterator<Item = Row<'a>> {
     branches.iter().enumerate().flat_map(move |(b, br)| {
-        br.points.iter().enumerate().map(move |(i, point)| Row {
-            branch: b,
-            index: i,
-            param: br.param,
-            point,
-            units,
+        br.points.iter().enumerate().flat_map(move |(i, point)| {
+            let row = |index, point| Row {
+                branch: b,
+                index,
+                param: br.param,
+                point,
+                units,
+            };
+            let mut out: Vec<Row> = events_before(br, i)
+                .into_iter()
+                .map(|(_, p)| row(None, p))
+                .collect();
+            out.push(row(Some(i), *point));
+            out
         })
     })
 }
@@ -79,7 +124,7 @@ fn header_of<T: Serialize>(row: T) -> String {
 }
 
 /// A point of no branch: its row gives the columns.
-const PLACEHOLDER: BranchPoint = BranchPoint {
+pub(super) const PLACEHOLDER: BranchPoint = BranchPoint {
     mu: f64::NAN,
     x: [f64::NAN; 2],
     period: 1,
@@ -97,9 +142,9 @@ pub fn branches_csv(param: ContParam, branches: &[Branch], units: Option<&Scales
     if branches.iter().all(|b| b.points.is_empty()) {
         return header_of(Row {
             branch: 0,
-            index: 0,
+            index: Some(0),
             param,
-            point: &PLACEHOLDER,
+            point: PLACEHOLDER,
             units,
         });
     }
@@ -134,20 +179,29 @@ pub fn branches_table(branches: &[Branch]) -> String {
             "event"
         );
         for (i, p) in br.points.iter().enumerate() {
-            out += &format!(
-                "{i:>5} {:>9.5} {:>10.5} {:>10.5} {:<7} {:>2} {:>8.4} {:<8} {}\n",
-                p.mu,
-                p.metrics.f_rms,
-                p.metrics.p_min,
-                p.impact.name(),
-                p.period,
-                p.floquet.max_modulus(),
-                if p.stable() { "stable" } else { "UNSTABLE" },
-                p.event.map_or("", super::super::names::Named::name)
-            );
+            for (_, e) in events_before(br, i) {
+                out += &table_line("-", &e);
+            }
+            out += &table_line(&i.to_string(), p);
         }
     }
     out
+}
+
+/// One point of [`branches_table`].
+fn table_line(index: &str, p: &BranchPoint) -> String {
+    use crate::names::Named;
+    format!(
+        "{index:>5} {:>9.5} {:>10.5} {:>10.5} {:<7} {:>2} {:>8.4} {:<8} {}\n",
+        p.mu,
+        p.metrics.f_rms,
+        p.metrics.p_min,
+        p.impact.name(),
+        p.period,
+        p.floquet.max_modulus(),
+        if p.stable() { "stable" } else { "UNSTABLE" },
+        p.event.map_or("", super::super::names::Named::name)
+    )
 }
 
 /// A boundary point as a row: `curve`, `kind`, `omega`, the parameter,

@@ -3,8 +3,10 @@
 //! (`hypoid::files`), as trippy-core keeps no file formats of its own.
 
 mod branch;
+mod events;
 
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
+pub use events::events_csv;
 
 use crate::metric::Metric;
 use crate::names::Named;

@@ -15,6 +15,7 @@ mod checks;
 mod util;
 
 mod continuation;
+mod event_orbits;
 mod events;
 mod fuzzed;
 mod harmonics;
