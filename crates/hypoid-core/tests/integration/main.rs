@@ -16,6 +16,7 @@ mod util;
 
 mod continuation;
 mod down_start;
+mod event_orbits;
 mod events;
 mod fuzzed;
 mod harmonics;
