@@ -53,7 +53,7 @@ pub struct SolveArgs {
     /// top ω, as the up sweep starts at the bottom; both run at once) or
     /// `up-end` (from the up sweep's end state, as a run-down test continues
     /// a run-up; the down sweep waits for the up one).
-    #[arg(long, default_value = "rest", value_parser = named::<DownStart>)]
+    #[arg(long, default_value = "rest", value_parser = down_start)]
     pub down_start: DownStart,
     /// Relative and absolute local error tolerance of the integrator
     /// (1e-14 to 1e-3).
@@ -74,6 +74,12 @@ pub fn at_least<const LO: u64>(s: &str) -> Result<u64, BadValue> {
 /// A core enum from its serde name (`shoot`, `up`), listing the names when wrong.
 pub fn named<T: Named>(s: &str) -> Result<T, BadValue> {
     T::parse(s).ok_or_else(|| BadValue(format!("expected {}", T::choices())))
+}
+
+/// `--down-start`'s value: `rest` or `up-end` (the serde name with `-`).
+pub fn down_start(s: &str) -> Result<DownStart, BadValue> {
+    DownStart::from_flag(s)
+        .ok_or_else(|| BadValue(format!("expected {}", DownStart::flag_choices())))
 }
 
 fn parse_settle(s: &str) -> Result<Settle, BadValue> {

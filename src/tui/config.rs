@@ -5,6 +5,7 @@
 use super::keymap::Refused;
 use super::term;
 use super::theme::{MarkerKind, Theme};
+use hypoid_core::DownStart;
 use hypoid_core::preset::PresetError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -40,6 +41,8 @@ pub struct Config {
     pub mouse: bool,
     /// Keys rebound: a binding's name (`save`, `picker.close`) to its keys.
     pub keys: BTreeMap<String, String>,
+    /// Where the down sweep starts, for every case opened.
+    pub down_start: DownStart,
 }
 
 impl Default for Config {
@@ -52,6 +55,7 @@ impl Default for Config {
             theme: ThemeChoice::Auto,
             mouse: false,
             keys: BTreeMap::new(),
+            down_start: DownStart::Rest,
         }
     }
 }
@@ -85,9 +89,19 @@ pub struct TuiOptions {
     /// Colour: auto (none under NO_COLOR), color or mono [default: auto].
     #[arg(long, value_enum)]
     pub theme: Option<ThemeChoice>,
+    /// Where the down sweep starts: rest (at the top ω, as the up sweep
+    /// starts at the bottom) or up-end (from the up sweep's end state)
+    /// [default: rest].
+    #[arg(long, value_parser = down_start)]
+    pub down_start: Option<DownStart>,
     /// Print the options in effect (flags over the config file) and exit.
     #[arg(long)]
     pub print_config: bool,
+}
+
+/// `--down-start`'s value (`rest`, `up-end`).
+fn down_start(s: &str) -> Result<DownStart, String> {
+    DownStart::from_flag(s).ok_or_else(|| format!("expected {}", DownStart::flag_choices()))
 }
 
 impl Config {
@@ -105,6 +119,7 @@ impl Config {
             theme: o.theme.unwrap_or(self.theme),
             mouse: o.mouse || self.mouse,
             keys: self.keys,
+            down_start: o.down_start.unwrap_or(self.down_start),
         }
     }
 

@@ -163,6 +163,7 @@ pub fn run(opts: Config) -> Result<Option<i32>, ExplorerError> {
         return Err(ExplorerError::Terminal(why));
     }
     let mut app = App::load(&opts.preset)?;
+    app.set_down_start(opts.down_start);
     app.chart.marker = opts.marker;
     app.keys = keymap::Keymap::with(&opts.keys).map_err(ExplorerError::Keys)?;
     let theme = opts.theme();

@@ -14,6 +14,7 @@ mod util;
 mod cli;
 mod cli_continue;
 mod continue_inputs;
+mod down_start;
 mod figure;
 mod figure_legend;
 mod figure_options;

@@ -10,7 +10,7 @@ use crate::tui::rows::{self, Setup};
 use crate::tui::sweeps::Sweeps;
 use crate::tui::theme::MarkerKind;
 use hypoid_core::preset::{PresetError, Warning};
-use hypoid_core::{Direction, Grid, Metric, Preset, SweepSettings};
+use hypoid_core::{Direction, DownStart, Grid, Metric, Preset, SweepSettings};
 use std::path::PathBuf;
 
 fn setup_of(preset: &Preset) -> Setup {
@@ -90,13 +90,23 @@ impl App {
         }
     }
 
-    /// Takes a freshly loaded preset over (keeps steps, focus, pins).
+    /// Where the down sweep starts, for this case and every one opened
+    /// after it (call [`App::restart`] to sweep again).
+    pub fn set_down_start(&mut self, d: DownStart) {
+        self.case.original.settings.down_start = d;
+        self.setup.settings.down_start = d;
+    }
+
+    /// Takes a freshly loaded preset over (keeps steps, focus, pins, and
+    /// where the down sweep starts).
     fn adopt(&mut self, name: String, preset: Preset) {
         self.case.name = name;
         // (the changes were of the old case)
         self.changes.clear();
+        let down_start = self.setup.settings.down_start;
         self.case.original = setup_of(&preset);
         self.setup = self.case.original.clone();
+        self.set_down_start(down_start);
         // (the map, if shown, is of the old case)
         self.results.map_view = None;
         self.edit.rows = rows::all(self.setup.gear.is_some());

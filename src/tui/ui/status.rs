@@ -1,11 +1,12 @@
 //! The status line: preset and whether it is modified, each sweep's
-//! progress, every other job while it runs, the solver state and the last
+//! progress (and the down sweep's start, when chained to the up sweep's end), every other job while it runs, the solver state and the last
 //! message; below it the key hints
 //! of the current mode, from the key table.
 
 use super::super::app::{App, DIRECTIONS, RunState};
 use super::super::theme::{Theme, arrow};
 use crate::worker::Curve;
+use hypoid_core::{Direction, DownStart};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -42,6 +43,14 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
     top.push(Span::raw("  "));
     top.extend(progress_spans(app, Curve::Main, theme));
+    // from rest is the default, and the paper's reading: said only when not
+    if app.setup.settings.down_start == DownStart::UpEnd {
+        let down = arrow(Direction::Down);
+        top.push(Span::styled(
+            format!("{down}from the up end "),
+            theme.sweep(Direction::Down),
+        ));
+    }
     if app.chart.show_ltv {
         top.push(Span::styled("LTV ", theme.ltv));
         top.extend(progress_spans(app, Curve::Ltv, theme));

@@ -63,7 +63,7 @@ pub enum Method {
 /// Where the down sweep starts. Multi-valued ranges make it matter: fig09c's
 /// period-2 band at high ω is reached from rest, not from the up sweep's end.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default, VariantArray)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum DownStart {
     /// At rest at the static deflection, at the top ω: both directions are
     /// independent, and run at once.
@@ -72,6 +72,19 @@ pub enum DownStart {
     /// From the up sweep's last solved state, at the same top ω: the down
     /// sweep waits for the up sweep.
     UpEnd,
+}
+
+impl DownStart {
+    /// From a flag's value: the serde name with `-` for `_` (`up-end`), as
+    /// clap spells every other choice.
+    pub fn from_flag(s: &str) -> Option<DownStart> {
+        crate::names::Named::parse(&s.replace('-', "_"))
+    }
+
+    /// The choices as flags take them: "rest or up-end".
+    pub fn flag_choices() -> String {
+        <DownStart as crate::names::Named>::choices().replace('_', "-")
+    }
 }
 
 /// How a point was solved.
