@@ -82,6 +82,7 @@ pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: boo
             .gear
             .as_ref()
             .map(hypoid_core::units::GearData::scales),
+        down_start: s.down_start,
     }
 }
 

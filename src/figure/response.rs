@@ -13,7 +13,7 @@ use super::legend::{Entry, Ink, Key, Swatch};
 use super::letters;
 use super::style::Style;
 use hypoid_core::names::Named;
-use hypoid_core::{Branch, Direction, Event, Impact, Metric, Status, SweepPoint};
+use hypoid_core::{Branch, Direction, DownStart, Event, Impact, Metric, Status, SweepPoint};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -39,6 +39,8 @@ pub struct Panel {
     pub ltv: Vec<SweepPoint>,
     /// With a gear section: axes in pinion rpm and N (or µm).
     pub units: Option<hypoid_core::units::Scales>,
+    /// Where its down sweep started: the legend says so when chained.
+    pub down_start: DownStart,
 }
 
 /// Panels in a grid of `cols` columns.
@@ -221,12 +223,14 @@ impl Panel {
     }
 
     /// The legend: one entry for each kind of thing drawn.
-    fn entries(d: &Drawn) -> Vec<Entry> {
+    fn entries(&self, d: &Drawn) -> Vec<Entry> {
         let mut e = vec![Entry::new(Swatch::Line(UP, 2.0, None), "increasing ω")];
-        e.push(Entry::new(
-            Swatch::Line(DOWN, 2.0, Some(DASHED)),
-            "decreasing ω (dashed)",
-        ));
+        // from rest is the default (README): said only when chained
+        let down = match self.down_start {
+            DownStart::Rest => "decreasing ω (dashed)",
+            DownStart::UpEnd => "decreasing ω (dashed), from the up end",
+        };
+        e.push(Entry::new(Swatch::Line(DOWN, 2.0, Some(DASHED)), down));
         if !d.ltv.is_empty() {
             e.push(Entry::new(
                 Swatch::Line(GREY, 1.0, Some((3.0, 3.0))),
@@ -291,7 +295,7 @@ impl Panel {
         let d = self.drawn();
         let (x, y) = bounds(&d);
         let area = area.titled(&self.title, style.title())?;
-        let entries = Self::entries(&d);
+        let entries = self.entries(&d);
         let key = Key::new(&area, &entries, style)?;
         let cell = letters::cell(&area, style)?;
         let lettered = |c: &axes::Chart<'_, DB>| {

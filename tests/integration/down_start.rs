@@ -45,7 +45,7 @@ fn a_bad_down_start_is_bad_input_naming_the_choices() {
 }
 
 #[test]
-fn the_map_and_the_figure_take_it() {
+fn the_map_and_the_figure_take_it_and_the_figure_says_so() {
     let dir = scratch("down-start");
     let map = dir.join("m.csv");
     let (code, _, err) = hypoid(&[
@@ -79,6 +79,23 @@ fn the_map_and_the_figure_take_it() {
         svg.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
+    let legend = std::fs::read_to_string(&svg).unwrap();
+    assert!(legend.contains("decreasing ω (dashed), from the up end"));
+    // from rest, the default, the legend is as it always was
+    let (code, _, err) = hypoid(&[
+        "figure",
+        "--preset",
+        "fig03",
+        "--from",
+        "0.84",
+        "--to",
+        "0.88",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let legend = std::fs::read_to_string(&svg).unwrap();
+    assert!(legend.contains("decreasing ω (dashed)") && !legend.contains("up end"));
 }
 
 #[test]

@@ -76,6 +76,7 @@ fn figure(odd: Option<usize>) -> String {
         metric: Metric::FRms,
         ltv: Vec::new(),
         units: None,
+        down_start: hypoid_core::DownStart::Rest,
     };
     let r = Response {
         panels: vec![panel],

@@ -54,6 +54,7 @@ impl App {
                     .as_ref()
                     .filter(|_| self.chart.si)
                     .map(hypoid_core::units::GearData::scales),
+                down_start: self.setup.settings.down_start,
             };
             let fig = Response {
                 panels: vec![panel],
