@@ -48,15 +48,25 @@ pub fn reading() -> String {
     )
 }
 
-/// The claim that going from `from` to each of `to` changes the response
-/// little; the peaks are stated beside it.
-pub fn little_change(paper: &str, from: &Look, to: &[&Look]) -> Claim {
+/// Point by point, how little each of `to` differs from `from`: the words
+/// (with how "little" is read) and the verdict.
+pub fn pointwise(from: &Look, to: &[&Look]) -> (String, Verdict) {
     let spreads: Vec<Spread> = to.iter().map(|l| spread_of(from, l)).collect();
     let each: Vec<String> = to
         .iter()
         .zip(&spreads)
         .map(|(l, s)| words(&format!("{} against {}:", l.letter(), from.letter()), s))
         .collect();
+    (
+        format!("{} ({})", each.join("; "), reading()),
+        verdict(&spreads),
+    )
+}
+
+/// The claim that going from `from` to each of `to` changes the response
+/// little; the peaks are stated beside it.
+pub fn little_change(paper: &str, from: &Look, to: &[&Look]) -> Claim {
+    let (each, verdict) = pointwise(from, to);
     let worst = to
         .iter()
         .map(|l| l.peak_f() / from.peak_f())
@@ -67,13 +77,11 @@ pub fn little_change(paper: &str, from: &Look, to: &[&Look]) -> Claim {
     claim(
         paper,
         format!(
-            "{} ({}). Peak F RMS {} (largest change {}).",
-            each.join("; "),
-            reading(),
+            "{each}. Peak F RMS {} (largest change {}).",
             peaks(&all),
             pct(worst)
         ),
-        verdict(&spreads),
+        verdict,
         sweeps_of(&all),
     )
 }

@@ -254,10 +254,12 @@ pub fn fig10(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
     let ws: Vec<f64> = [e, f, g].iter().map(|l| l.resonance_fold_width()).collect();
     let up = rs.iter().filter(|r| **r > 1.0).count();
     let larger = ws.iter().filter(|w| **w > a.resonance_fold_width()).count();
+    // the little change is the rest of the response: point by point
+    let (rest, little) = super::little::pointwise(a, &[e, f, g]);
     out.push(claim(
         "φk2 from −0.25π to 0.75π: little change except a little larger jumps and a higher amplitude.",
         format!(
-            "peak F RMS {} ({}, {}, {}); fold pairs of the resonance (a) {}, (e) {}, (f) {}, (g) {}.",
+            "peak F RMS {} ({}, {}, {}); fold pairs of the resonance (a) {}, (e) {}, (f) {}, (g) {}. The rest of the response: {rest}.",
             peaks(&[a, e, f, g]),
             pct(rs[0]),
             pct(rs[1]),
@@ -267,7 +269,7 @@ pub fn fig10(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
             text::w4(ws[1]),
             text::w4(ws[2])
         ),
-        Verdict::of(up == 3 && larger == 3, up + larger > 0),
+        Verdict::of(up == 3 && larger == 3, up + larger > 0).and(little),
         all_of(&[a, e, f, g]),
     ));
     out.push(only_double_sided(

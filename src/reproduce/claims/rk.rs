@@ -1,6 +1,6 @@
 //! Section 3.1: the mean mesh stiffness ratio rk (Figs. 2–4).
 
-use super::little::{self, spread_of};
+use super::little;
 use super::region::{Trend, region_claim};
 use super::{
     Claim, Look, Verdict, claim, describe_resonance, increasing, jump_pair, looks,
@@ -144,24 +144,17 @@ pub fn fig04(fig: &Solved, light: Option<&Solved>) -> Vec<Claim> {
         ),
         None => "; run with fig02 to compare with light load".into(),
     };
-    let spreads: Vec<_> = [b, c, d].iter().map(|l| spread_of(a, l)).collect();
-    let each: Vec<String> = [b, c, d]
-        .iter()
-        .zip(&spreads)
-        .map(|(l, s)| little::words(&format!("{} against (a):", l.letter()), s))
-        .collect();
+    let (each, verdict) = little::pointwise(a, &[b, c, d]);
     out.push(claim(
         "At heavy load rk hardly changes the response.",
         format!(
-            "{} ({}). Peak F RMS {} ({} from rk = 0.25 to 2){compared}. {}; {}.",
-            each.join("; "),
-            little::reading(),
+            "{each}. Peak F RMS {} ({} from rk = 0.25 to 2){compared}. {}; {}.",
             peaks(&[a, b, c, d]),
             pct(ratio),
             describe_resonance(a),
             describe_resonance(d)
         ),
-        little::verdict(&spreads),
+        verdict,
         sweeps_of(&[a, b, c, d]),
     ));
     if let Some(r) = light_ratio {
