@@ -153,6 +153,7 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> R
                 generation: g,
                 params: p,
                 settings: s.clone(),
+                through: None,
             });
         }
         let (mut got_first, mut finished, mut got_branches) = (None, 0, !branches);

@@ -30,6 +30,9 @@ pub enum Action {
     Pin,
     Ltv,
     Continuation,
+    /// The branch through the orbit at the cursor, in ω or the selected
+    /// parameter.
+    ContinueHere,
     Orbits,
     /// The map of the selected parameter against ω.
     Map,
@@ -97,6 +100,7 @@ impl Action {
             Action::Pin => "pin",
             Action::Ltv => "ltv",
             Action::Continuation => "branches",
+            Action::ContinueHere => "continue_here",
             Action::Orbits => "orbits",
             Action::Map => "map",
             Action::Figure => "figure",
@@ -236,6 +240,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('P')], "P", Action::PinList, "list the pins, remove them", None),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
+    b(Mode::Normal, &[Char('B')], "B", Action::ContinueHere, "branch through the cursor's orbit (ω / parameter)", None),
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),

@@ -18,7 +18,7 @@ mod strobe;
 mod sweep;
 mod trace;
 
-pub use continuation::ContinuationJob;
+pub use continuation::{ContinuationJob, Through};
 pub use job::{Env, Failure, Job, Lane, Sink, Ticket};
 pub(crate) use job::{caught, panic_message};
 pub use map::MapJob;

@@ -27,6 +27,7 @@ mod preset_names;
 mod readme;
 mod readme_top;
 mod reproduce;
+mod seeding;
 mod shells;
 mod trace;
 mod tui_app;

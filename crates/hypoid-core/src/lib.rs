@@ -42,8 +42,8 @@ pub mod preset;
 pub use branch::{
     Boundary, BoundaryPoint, BoundaryStart, Branch, BranchPoint, ContParam, ContinuationSettings,
     Continuer, End, Event, EventAt, Family, MAX_BRANCH_POINTS, MAX_EVALS, Seed, boundaries,
-    boundaries_within, boundary, branches, branches_complete, continue_from, seeds_of,
-    stable_orbits_at,
+    boundaries_within, boundary, branch_through, branches, branches_complete, continue_from,
+    seeds_of, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, FailureKind, State, Tolerances, Work};

@@ -30,6 +30,7 @@ impl App {
             generation: self.jobs.tickets.current(Lane::Solve).generation,
             params: self.setup.params.clone(),
             settings: self.setup.settings.clone(),
+            through: None,
         }))
     }
 
@@ -53,6 +54,11 @@ impl App {
     ) -> bool {
         if self.results.continuation == Continuation::Hidden {
             return false;
+        }
+        if let Ok(b) = &result
+            && self.tell_parameter_branches(b)
+        {
+            return true;
         }
         self.results.continuation = match result {
             Ok(branches) => Continuation::Ready {

@@ -19,6 +19,7 @@ mod overlay;
 mod pins;
 mod prompt;
 mod state;
+mod through;
 mod undo;
 mod zoom;
 
@@ -275,6 +276,7 @@ impl App {
             Action::Pin => self.pin(),
             Action::PinList => self.open(Overlay::Pins { selected: 0 }),
             Action::Continuation => return self.toggle_continuation(),
+            Action::ContinueHere => return self.continue_here(),
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
             Action::Figure => self.figure(),

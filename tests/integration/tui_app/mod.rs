@@ -4,6 +4,7 @@ use crate::util::common;
 use crate::util::screen::last_message;
 mod files;
 mod input;
+mod through;
 use common::template;
 use hypoid::tui::app::{App, Effect, Focus, TraceState};
 use hypoid::tui::keys::Mode;
@@ -14,7 +15,7 @@ use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use hypoid_core::{Metric, ParamId};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
+pub(super) fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
     app.on_key(&KeyEvent::new(code, KeyModifiers::NONE))
 }
 
@@ -31,7 +32,7 @@ fn app() -> App {
     app
 }
 
-fn select(app: &mut App, row: Row) {
+pub(super) fn select(app: &mut App, row: Row) {
     while app.row() != row {
         press(app, KeyCode::Down);
     }

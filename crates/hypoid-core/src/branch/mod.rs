@@ -27,7 +27,7 @@ pub use boundaries::{boundaries, boundaries_within};
 pub use events::{Event, EventAt};
 pub use seeds::{branches_complete, seeds_of};
 pub use settings::{ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS};
-pub use starts::branches;
+pub use starts::{branch_through, branches};
 pub use two::{Boundary, BoundaryPoint, BoundaryStart, boundary};
 
 use crate::metric::Metrics;

@@ -112,6 +112,14 @@ fn both_ways(family: &Family, seed: Seed, work: &mut Work, cancel: &dyn Fn() -> 
     }
 }
 
+/// The branch through the orbit `seed`, traced both ways from it (the
+/// explorer's "continue from here").
+pub fn branch_through(family: &Family, seed: Seed, cancel: &dyn Fn() -> bool) -> (Branch, Work) {
+    let mut work = Work::default();
+    let b = both_ways(family, seed, &mut work, cancel);
+    (b, work)
+}
+
 /// Why a branch traced both ways ended: leaving the range is the ordinary
 /// end, so the other half's reason, if it has another, is the one to tell.
 fn ends(up: End, down: End) -> End {
