@@ -13,6 +13,7 @@ mod util;
 
 mod cli;
 mod cli_continue;
+mod continue_events;
 mod continue_inputs;
 mod figure;
 mod figure_legend;
