@@ -13,6 +13,7 @@ mod util;
 
 mod cli;
 mod cli_continue;
+mod continue_events;
 mod continue_inputs;
 mod down_start;
 mod figure;
@@ -29,6 +30,7 @@ mod readme;
 mod readme_top;
 mod reproduce;
 mod reproduce_readings;
+mod seeding;
 mod shells;
 mod trace;
 mod tui_app;
