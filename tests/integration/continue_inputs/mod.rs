@@ -190,10 +190,13 @@ fn a_branch_keeps_to_its_cap_on_points_and_says_it_was_cut() {
     ]);
     assert_eq!(code, 0, "{err}");
     let mut per_branch = std::collections::BTreeMap::<&str, usize>::new();
+    // the computed points: an event's row, between two of them, has no index
     for row in out.lines().skip(1) {
-        *per_branch
-            .entry(row.split(',').next().unwrap())
-            .or_default() += 1;
+        let mut cells = row.split(',');
+        let (branch, index) = (cells.next().unwrap(), cells.next().unwrap());
+        if !index.is_empty() {
+            *per_branch.entry(branch).or_default() += 1;
+        }
     }
     assert!(per_branch.len() > 1, "{out}");
     assert!(per_branch.values().all(|&n| n <= 7), "{per_branch:?}");
