@@ -240,7 +240,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('P')], "P", Action::PinList, "list the pins, remove them", None),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
     b(Mode::Normal, &[Char('C')], "C", Action::Continuation, "show / hide all branches", Some("branches")),
-    b(Mode::Normal, &[Char('B')], "B", Action::ContinueHere, "continue from the cursor", None),
+    b(Mode::Normal, &[Char('T')], "T", Action::ContinueHere, "continue through the cursor", None),
     b(Mode::Normal, &[Char('O')], "O", Action::Orbits, "orbit diagram / response", Some("orbits")),
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),

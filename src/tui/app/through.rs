@@ -1,4 +1,4 @@
-//! Continuing from here (`B`): the branch through the orbit at the cursor
+//! Continuing from here (`T`): the branch through the orbit at the cursor
 //! (the nearest solved periodic point of the sweep the trace follows), in ω
 //! over the grid, or, with a parameter's row selected, in that parameter
 //! at the cursor's ω over the map's range of it. A branch in ω is drawn as

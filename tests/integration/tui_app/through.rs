@@ -1,4 +1,4 @@
-//! `B`: the branch through the orbit at the cursor, in ω or in the
+//! `T`: the branch through the orbit at the cursor, in ω or in the
 //! selected parameter, checked against the sweeps the explorer solved.
 
 use super::{press, select};
@@ -49,7 +49,7 @@ fn solved_fig03() -> App {
     app
 }
 
-/// The job `B` asks for, run by the explorer's worker, and its report.
+/// The job `T` asks for, run by the explorer's worker, and its report.
 fn run(app: &App, job: ContinuationJob) -> Report {
     let worker = Worker::spawn();
     let generation = job.generation;
@@ -78,10 +78,10 @@ fn branches_of(r: &Report) -> Vec<Branch> {
 }
 
 #[test]
-fn b_continues_in_omega_the_branch_through_the_cursors_orbit() {
+fn t_continues_in_omega_the_branch_through_the_cursors_orbit() {
     let mut app = solved_fig03();
     let w = app.cursor_omega();
-    let job = the_job(&press(&mut app, KeyCode::Char('B')));
+    let job = the_job(&press(&mut app, KeyCode::Char('T')));
     let t = job.through.expect("the branch through one orbit");
     assert_eq!(t.param, ContParam::Omega);
     assert!((t.seed.mu - w).abs() < 1e-12, "{} against {w}", t.seed.mu);
@@ -122,12 +122,12 @@ fn b_continues_in_omega_the_branch_through_the_cursors_orbit() {
 }
 
 #[test]
-fn b_on_a_parameters_row_continues_in_that_parameter_at_the_cursor() {
+fn t_on_a_parameters_row_continues_in_that_parameter_at_the_cursor() {
     let mut app = solved_fig03();
     let w = app.cursor_omega();
     select(&mut app, Row::Param(ParamId::Rk));
     let rk = app.setup.params.rk;
-    let job = the_job(&press(&mut app, KeyCode::Char('B')));
+    let job = the_job(&press(&mut app, KeyCode::Char('T')));
     let t = job.through.expect("the branch through one orbit");
     assert_eq!(t.param, ContParam::Param(ParamId::Rk));
     assert_eq!(t.seed.mu, rk);
