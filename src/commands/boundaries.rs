@@ -5,13 +5,13 @@ use super::continuation::{
     BUDGET_HELP, Given, check, check_param, check_range, either, max_step, over_budget, param,
     progress,
 };
-use super::{CaseArgs, Format, Run, at_least, csv_with, emit, load_case, named};
+use super::{CaseArgs, Run, at_least, csv_with, emit, load_case, named};
 use crate::error::CliError;
-use clap::Args;
+use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::{
-    Boundary, ContParam, ContinuationSettings, Event, MAX_EVALS, ParamId, SweepSettings, export,
-    short,
+    Boundary, Codim2Point, ContParam, ContinuationSettings, End, Event, MAX_EVALS, ParamId,
+    SweepSettings, export, short,
 };
 use std::path::PathBuf;
 
@@ -20,7 +20,8 @@ pub struct BoundariesCmd {
     #[command(flatten)]
     pub case: CaseArgs,
     /// The second parameter (rk, tp, k1a, …): the events of the ω-branches
-    /// at --from are continued in it up to --to.
+    /// at --from, --to, the preset's value and a scan between are each
+    /// continued both ways in it, from --from to --to.
     #[arg(long, value_parser = param)]
     pub param: ContParam,
     #[arg(long, allow_hyphen_values = true)]
@@ -42,14 +43,31 @@ pub struct BoundariesCmd {
     /// carries them as `meta`. pandas reads it with `comment="#"`.
     #[arg(long)]
     pub meta: bool,
-    /// One row per curve point (csv, json). No event to continue writes the
-    /// header (csv) or no points (json), says why, and exits 1.
+    /// One row per curve point (csv, json), or the curves' events (events:
+    /// the CSV of --events). No event to continue writes the header (csv)
+    /// or no points (json), says why, and exits 1.
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
-    pub format: Format,
+    pub format: BoundariesFormat,
+    /// Also write the curves' events here: one row per codimension-2 point
+    /// (cusp, turn, fold_grazing, pd_grazing) and per curve end (why it
+    /// ends: range, max_points, …), columns branch, kind, omega, the
+    /// parameter, multiplier_re, multiplier_im, p_min, stable_before,
+    /// stable_after.
+    #[arg(long)]
+    pub events: Option<PathBuf>,
     /// Write to this file instead of standard output (`-`: standard output);
     /// a regular file is replaced atomically, a device written in place.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
+}
+
+/// What `-f` writes.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoundariesFormat {
+    Csv,
+    Json,
+    /// The codimension-2 points and curve ends, as `--events` writes them.
+    Events,
 }
 
 impl Run for BoundariesCmd {
@@ -124,11 +142,16 @@ fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     );
     bar.finish_and_clear();
     for (i, c) in curves.iter().enumerate() {
-        crate::out::stderr(&summary(i, c, id, cmd.from));
+        crate::out::stderr(&summary(i, c, id));
+    }
+    let events = || csv_with(&meta, cmd.meta, export::boundary_events_csv(id, &curves));
+    if let Some(path) = &cmd.events {
+        emit(&Some(path.clone()), &events())?;
     }
     let text = match cmd.format {
-        Format::Json => export::boundaries_json(&curves, &meta),
-        _ => csv_with(&meta, cmd.meta, export::boundaries_csv(id, &curves)),
+        BoundariesFormat::Json => export::boundaries_json(&curves, &meta),
+        BoundariesFormat::Csv => csv_with(&meta, cmd.meta, export::boundaries_csv(id, &curves)),
+        BoundariesFormat::Events => events(),
     };
     emit(&cmd.output, &text)?;
     if let Some(e) = over_budget(&work, &s) {
@@ -154,28 +177,51 @@ fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A curve on standard error: where it starts, its points, why it ended.
-fn summary(i: usize, c: &Boundary, id: ParamId, from: f64) -> String {
-    let (kind, at) = (c.kind.name(), format!("{} = {}", id.name(), short(from)));
-    match c.points.first() {
-        Some(p) => format!(
-            "curve {i}: {kind} from ω = {:.6} at {at}: {} points, ended: {}",
-            p.omega,
-            c.points.len(),
-            c.end.name()
-        ),
-        None => format!(
-            "curve {i}: {kind} located at ω = {:.6} at {at}, not continued: ended: {}",
-            c.located,
-            c.end.name()
-        ),
+/// Why a curve ends at one end: at a codimension-2 point, its kind.
+fn why(end: End, at: Option<&Codim2Point>) -> &'static str {
+    match (end, at) {
+        (End::Codim2, Some(p)) => p.kind.name(),
+        _ => end.name(),
     }
+}
+
+/// A curve on standard error: its two ends, its points, why it ends at
+/// each, then its codimension-2 points.
+fn summary(i: usize, c: &Boundary, id: ParamId) -> String {
+    let kind = c.kind.name();
+    let name = id.name();
+    let (Some(a), Some(b)) = (c.points.first(), c.points.last()) else {
+        return format!(
+            "curve {i}: {kind} located at ω = {:.6} at {name} = {}, not continued: ended: {}",
+            c.located,
+            short(c.seed),
+            c.end.name()
+        );
+    };
+    let mut out = format!(
+        "curve {i}: {kind} from ω = {:.6} at {name} = {} to ω = {:.6} at {name} = {}: {} points, ended: {}, {}",
+        a.omega,
+        short(a.mu),
+        b.omega,
+        short(b.mu),
+        c.points.len(),
+        why(c.begin, c.codim2.first()),
+        why(c.end, c.codim2.last())
+    );
+    for p in &c.codim2 {
+        out += &format!(
+            "\n  {} at ω = {:.6}, {name} = {:.6}",
+            p.kind.name(),
+            p.omega,
+            p.mu
+        );
+    }
+    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hypoid_core::End;
 
     /// A curve that could not be corrected at its start says where its
     /// event was located, never "from ω = NaN".
@@ -186,10 +232,13 @@ mod tests {
             param: ParamId::Rk,
             period: 1,
             located: 0.8123456,
+            seed: 0.3,
             points: Vec::new(),
+            codim2: Vec::new(),
+            begin: End::NewtonFailed,
             end: End::NewtonFailed,
         };
-        let line = summary(2, &c, ParamId::Rk, 0.3);
+        let line = summary(2, &c, ParamId::Rk);
         assert_eq!(
             line,
             "curve 2: fold located at ω = 0.812346 at rk = 0.3, not continued: ended: newton_failed"

@@ -93,3 +93,39 @@ fn boundaries_continue_the_events_in_a_second_parameter() {
     ]);
     assert_eq!(code, 2);
 }
+
+/// The hardening fold pair of fig02c is born at a cusp inside the range: its
+/// row in the events names both parameters, `--events FILE` and `-f events`
+/// write the same, and a descending range traces its curves as far.
+#[test]
+fn boundaries_events_name_the_cusp_of_the_fold_pair() {
+    let file = run::scratch("events").join("events.csv");
+    let args = ["boundaries", "--preset", "fig02c", "--param", "rk"];
+    let range = ["--from", "0.25", "--to", "2"];
+    let events = ["--events", file.to_str().unwrap(), "-f", "events"];
+    let (code, out, err) = hypoid(&[&args[..], &range, &events].concat());
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), out);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "branch,kind,omega,rk,multiplier_re,multiplier_im,p_min,stable_before,stable_after"
+    );
+    let cusp: Vec<f64> = lines
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|c| c[1] == "cusp")
+        .map(|c| c[3].parse().unwrap())
+        .collect();
+    assert!(cusp.len() == 1 && cusp[0] > 0.25 && cusp[0] < 1.0, "{out}");
+    assert!(err.contains("cusp at ω = 0.7"), "{err}");
+    // descending: every curve from one end of the range to the other
+    let (code, out, err) = hypoid(&[&args[..], &["--from", "2", "--to", "0.25"]].concat());
+    assert_eq!(code, 0, "{err}");
+    for c in 0..7 {
+        let rows = out
+            .lines()
+            .filter(|l| l.starts_with(&format!("{c},")))
+            .count();
+        assert!(rows >= 10, "curve {c}: {rows} rows\n{err}");
+    }
+}

@@ -40,9 +40,9 @@ pub mod preset;
 
 /// Continuation of periodic orbits in ω or a parameter.
 pub use branch::{
-    Boundary, BoundaryPoint, BoundaryStart, Branch, BranchPoint, ContParam, ContinuationSettings,
-    Continuer, End, Event, EventAt, Family, MAX_BRANCH_POINTS, MAX_EVALS, Seed, boundaries,
-    boundaries_within, boundary, branches, continue_from, stable_orbits_at,
+    Boundary, BoundaryPoint, BoundaryStart, Branch, BranchPoint, Codim2, Codim2Point, ContParam,
+    ContinuationSettings, Continuer, End, Event, EventAt, Family, MAX_BRANCH_POINTS, MAX_EVALS,
+    Seed, boundaries, boundaries_within, boundary, branches, continue_from, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, FailureKind, State, Tolerances, Work};

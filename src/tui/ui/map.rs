@@ -195,11 +195,14 @@ fn boundaries(buf: &mut Buffer, geo: &Geometry, v: &MapView, theme: &Theme) {
             Event::PeriodDoubling => '◆',
             _ => '•',
         };
-        for p in &c.points {
-            let inside = (geo.omega.0..=geo.omega.1).contains(&p.omega)
-                && (geo.y.0..=geo.y.1).contains(&p.mu);
+        // the codimension-2 points (a cusp, a fold meeting a grazing) last,
+        // over the curves
+        let points = c.points.iter().map(|p| (p.omega, p.mu, glyph));
+        for (omega, mu, glyph) in points.chain(c.codim2.iter().map(|p| (p.omega, p.mu, '✱'))) {
+            let inside =
+                (geo.omega.0..=geo.omega.1).contains(&omega) && (geo.y.0..=geo.y.1).contains(&mu);
             if inside {
-                let (cx, cy) = (geo.column(p.omega), geo.row(p.mu));
+                let (cx, cy) = (geo.column(omega), geo.row(mu));
                 let cell = &mut buf[(geo.plot.x + cx, geo.plot.y + cy)];
                 cell.set_char(glyph);
                 if !theme.mono {
@@ -311,7 +314,12 @@ fn legend(theme: &Theme, width: u16) -> Line<'static> {
     parts.push(vec![Span::raw(hyst)]);
     parts.push(key(Class::NoPeriod));
     parts.push(key(Class::Failed));
-    for (g, what) in [('●', "fold "), ('◆', "PD "), ('•', "grazing ")] {
+    for (g, what) in [
+        ('●', "fold "),
+        ('◆', "PD "),
+        ('•', "grazing "),
+        ('✱', "cusp/codim-2 "),
+    ] {
         parts.push(vec![Span::raw(format!("{g}{what}"))]);
     }
     let mut spans = vec![Span::raw(" ")];

@@ -13,19 +13,23 @@
 
 mod arclength;
 mod boundaries;
+mod codim2;
 mod corrector;
 mod events;
 mod locate;
 mod settings;
 mod starts;
+mod trace;
 mod two;
 
 pub use arclength::{Continuer, continue_from, stable_orbits_at};
 pub use boundaries::{boundaries, boundaries_within};
+pub use codim2::{Codim2, Codim2Point};
 pub use events::{Event, EventAt};
 pub use settings::{ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS};
 pub use starts::branches;
-pub use two::{Boundary, BoundaryPoint, BoundaryStart, boundary};
+pub use trace::boundary;
+pub use two::{Boundary, BoundaryPoint, BoundaryStart};
 
 use crate::metric::Metrics;
 use crate::model::{Gear, Params};
@@ -157,6 +161,9 @@ pub enum End {
     Cancelled,
     /// The run's budget of evaluations (`max_evals`) was spent.
     Budget,
+    /// A boundary curve ended at a codimension-2 point: its last located
+    /// point on that side names the kind.
+    Codim2,
 }
 
 /// A continued branch: its points in arclength order, its events, and why

@@ -5,6 +5,7 @@
 //! Jacobian is [Φ − I | ∂P/∂ω | ∂P/∂μ] over ∇τ, the last three columns and
 //! ∇τ by one-sided differences (the solution is G = 0, τ = 0 regardless).
 
+use super::codim2::Codim2Point;
 use super::events::{Event, test_value};
 use super::{ContinuationSettings, End, Seed};
 use crate::integrate::{Failure, Work};
@@ -41,10 +42,16 @@ pub struct Boundary {
     pub kind: Event,
     pub param: ParamId,
     pub period: usize,
-    /// The ω the event was located at on the ω-branch, at the first μ: the
-    /// curve's start, also when not one point of it could be corrected.
+    /// The ω the event was located at on the ω-branch at μ = `seed`: the
+    /// curve's seed, also when not one point of it could be corrected.
     pub located: f64,
+    pub seed: f64,
+    /// In the curve's order, from one end to the other.
     pub points: Vec<BoundaryPoint>,
+    /// Its codimension-2 points, in the curve's order.
+    pub codim2: Vec<Codim2Point>,
+    /// Why it ends at its first point, and at its last.
+    pub begin: End,
     pub end: End,
 }
 
@@ -58,24 +65,40 @@ pub struct BoundaryStart {
     pub orbit: Seed,
 }
 
-struct System<'a> {
-    params: &'a Params,
-    param: ParamId,
-    m: usize,
-    kind: Event,
+pub(super) struct System<'a> {
+    pub(super) params: &'a Params,
+    pub(super) param: ParamId,
+    pub(super) m: usize,
+    pub(super) kind: Event,
     /// The contact surface a grazing is on.
-    surface: f64,
-    s: &'a ContinuationSettings,
+    pub(super) surface: f64,
+    pub(super) s: &'a ContinuationSettings,
+}
+
+/// A corrected point with the Jacobian and monodromy there.
+#[derive(Clone, Copy)]
+pub(super) struct Corrected {
+    pub(super) point: BoundaryPoint,
+    pub(super) j: Jacobian,
+    pub(super) phi: Mat2,
+}
+
+impl Corrected {
+    /// (p, v, ω, μ).
+    pub(super) fn z(&self) -> [f64; 4] {
+        let p = &self.point;
+        [p.x[0], p.x[1], p.omega, p.mu]
+    }
 }
 
 /// The Jacobian of (G, τ): three rows over (p, v, ω, μ).
-type Jacobian = [[f64; 4]; 3];
+pub(super) type Jacobian = [[f64; 4]; 3];
 
-struct Value {
+pub(super) struct Value {
     g: [f64; 2],
     phi: Mat2,
     tau: f64,
-    p_min: f64,
+    pub(super) p_min: f64,
 }
 
 impl System<'_> {
@@ -85,7 +108,7 @@ impl System<'_> {
         (Gear::new(&p, z[2]), p)
     }
 
-    fn value(&self, z: &[f64; 4], work: &mut Work) -> Result<Value, Failure> {
+    pub(super) fn value(&self, z: &[f64; 4], work: &mut Work) -> Result<Value, Failure> {
         let (gear, params) = self.gear(z);
         let mut meas = Measure::new(&gear, &params);
         let x = [z[0], z[1]];
@@ -134,12 +157,12 @@ impl System<'_> {
     }
 
     /// Newton on (G, τ) = 0 and t·(z − pred) = 0.
-    fn correct(
+    pub(super) fn correct(
         &self,
         pred: [f64; 4],
         t: [f64; 4],
         work: &mut Work,
-    ) -> Result<Option<(BoundaryPoint, Jacobian)>, Failure> {
+    ) -> Result<Option<Corrected>, Failure> {
         let mut z = pred;
         for _ in 0..MAX_ITERATIONS {
             let v = self.value(&z, work)?;
@@ -172,7 +195,11 @@ impl System<'_> {
                     p_min: v.p_min,
                     other_multiplier: other,
                 };
-                return Ok(Some((point, j)));
+                return Ok(Some(Corrected {
+                    point,
+                    j,
+                    phi: v.phi,
+                }));
             }
             z = [0, 1, 2, 3].map(|i| z[i] + d[i]);
         }
@@ -181,7 +208,7 @@ impl System<'_> {
 }
 
 /// The unit null vector of a 3×4 matrix (signed 3×3 minors).
-fn null4(j: &Jacobian) -> [f64; 4] {
+pub(super) fn null4(j: &Jacobian) -> [f64; 4] {
     let minor = |skip: usize| {
         let c: Vec<usize> = (0..4).filter(|&k| k != skip).collect();
         let m = |r: usize, k: usize| j[r][c[k]];
@@ -221,116 +248,10 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
     Some(x)
 }
 
-/// Continues the event `start.kind` found on an ω-branch at the orbit
-/// (x, ω) of period m, at μ = `s.from` of `start.param`, through μ up to
-/// `s.to` (and ω within `omega_range`).
-pub fn boundary(
-    params: &Params,
-    start: BoundaryStart,
-    omega_range: (f64, f64),
-    s: &ContinuationSettings,
-    work: &mut Work,
-    cancel: &dyn Fn() -> bool,
-) -> Boundary {
-    let BoundaryStart { param, kind, orbit } = start;
-    let (x, omega, m) = (orbit.x, orbit.mu, orbit.m);
-    let mut out = Boundary {
-        kind,
-        param,
-        period: m,
-        located: omega,
-        points: Vec::new(),
-        end: End::Range,
-    };
-    let mu0 = params.get(param);
-    // the grazing's surface: the one nearest the orbit's lowest p
-    let d = Gear::new(params, omega).d;
-    let sys0 = System {
-        params,
-        param,
-        m,
-        kind,
-        surface: 0.0,
-        s,
-    };
-    let surface = match sys0.value(&[x[0], x[1], omega, mu0], work) {
-        Ok(v) if (v.p_min - d).abs() < (v.p_min + d).abs() => d,
-        Ok(_) => -d,
-        Err(_) => {
-            return Boundary {
-                end: End::Diverged,
-                ..out
-            };
-        }
-    };
-    let sys = System { surface, ..sys0 };
-    let first = match sys.correct([x[0], x[1], omega, mu0], [0.0, 0.0, 0.0, 1.0], work) {
-        Ok(Some(r)) => r,
-        Ok(None) => {
-            return Boundary {
-                end: End::NewtonFailed,
-                ..out
-            };
-        }
-        Err(_) => {
-            return Boundary {
-                end: End::Diverged,
-                ..out
-            };
-        }
-    };
-    let mut t = null4(&first.1);
-    if t[3] < 0.0 {
-        t = t.map(|c| -c);
-    }
-    let mut z = [first.0.x[0], first.0.x[1], first.0.omega, first.0.mu];
-    out.points.push(first.0);
-    let mut h = s.initial_step;
-    let (lo, hi) = (s.from.min(s.to), s.from.max(s.to));
-    loop {
-        if out.points.len() >= s.max_points {
-            out.end = End::MaxPoints;
-            break;
-        }
-        if cancel() {
-            out.end = End::Cancelled;
-            break;
-        }
-        if s.spent(work) {
-            out.end = End::Budget;
-            break;
-        }
-        let pred = [0, 1, 2, 3].map(|i| z[i] + h * t[i]);
-        let Ok(next) = sys.correct(pred, t, work) else {
-            out.end = End::Diverged;
-            break;
-        };
-        let Some((p, j)) = next else {
-            h *= 0.5;
-            if h < s.min_step {
-                out.end = End::NewtonFailed;
-                break;
-            }
-            continue;
-        };
-        if !(lo..=hi).contains(&p.mu) || !(omega_range.0..=omega_range.1).contains(&p.omega) {
-            out.end = End::Range;
-            break;
-        }
-        let tn = null4(&j);
-        let dot: f64 = (0..4).map(|i| tn[i] * t[i]).sum();
-        t = if dot < 0.0 { tn.map(|c| -c) } else { tn };
-        z = [p.x[0], p.x[1], p.omega, p.mu];
-        out.points.push(p);
-        h = (h * 1.5).min(s.max_step);
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::branch::{Family, branches};
+    use crate::branch::{Family, boundary, branches};
     use crate::sweep::SweepSettings;
 
     /// A curve cut by the cap on points says so, and where it started.

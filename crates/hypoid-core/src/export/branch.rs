@@ -196,7 +196,10 @@ pub fn boundaries_csv(param: ParamId, curves: &[Boundary]) -> String {
             param,
             period: 1,
             located: f64::NAN,
+            seed: f64::NAN,
             points: Vec::new(),
+            codim2: Vec::new(),
+            begin: End::Range,
             end: End::Range,
         };
         return header_of(BoundaryRow {

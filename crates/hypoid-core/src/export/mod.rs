@@ -3,8 +3,10 @@
 //! (`hypoid::files`), as trippy-core keeps no file formats of its own.
 
 mod branch;
+mod codim2;
 
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
+pub use codim2::boundary_events_csv;
 
 use crate::metric::Metric;
 use crate::names::Named;

@@ -14,6 +14,7 @@
 mod checks;
 mod util;
 
+mod boundaries;
 mod continuation;
 mod events;
 mod fuzzed;
