@@ -31,8 +31,11 @@ pub fn boundaries(
 
 /// Seeds: the range's two ends, the case's own value of the parameter and
 /// this many equal parts of the range, so that a curve born inside the
-/// range (at a cusp) is seeded where it exists.
-const SCAN: usize = 8;
+/// range (at a cusp) is seeded where it exists. Few: each costs the
+/// ω-branches, and a curve that fails early is seeded again at every part
+/// it would have crossed (eight parts took fig02c's rk run from 0.05 s to
+/// about twice what four take).
+const SCAN: usize = 4;
 /// Two events of a kind at one μ are one where their ω agree this well (a
 /// period-m branch passes its events once per phase copy; a curve's landed
 /// crossing of a seed's μ is corrected to far better than this).
