@@ -142,5 +142,18 @@ pub fn boundaries_within(
             }
         }
     }
-    (curves.into_iter().map(|(c, _)| c).collect(), work)
+    // a seed that could not be corrected, on a curve traced from another
+    let traced_ones: Vec<_> = curves
+        .iter()
+        .filter(|(c, _)| !c.points.is_empty())
+        .cloned()
+        .collect();
+    let kept = curves
+        .into_iter()
+        .map(|(c, _)| c)
+        .filter(|c| {
+            !c.points.is_empty() || !traced(&traced_ones, c.kind, c.period, (c.located, c.seed))
+        })
+        .collect();
+    (kept, work)
 }

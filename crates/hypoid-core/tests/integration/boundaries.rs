@@ -187,3 +187,53 @@ fn a_curve_ends_on_the_range_edge_when_it_says_range() {
         }
     }
 }
+
+/// Every event of fig03's ω-branches at the range's start lies on exactly
+/// one curve (a seed that failed there and a curve traced from another
+/// seed through it are one).
+#[test]
+fn every_event_at_the_start_is_on_exactly_one_curve() {
+    let mut params = case("fig03");
+    params.rk = 0.5;
+    let mut events: Vec<(Event, f64)> = Vec::new();
+    for b in continued(&params, 0.2, 2.0) {
+        for e in b.events.iter().filter(|e| KINDS.contains(&e.event)) {
+            if !events
+                .iter()
+                .any(|(k, w)| *k == e.event && (w - e.mu).abs() < 1e-5)
+            {
+                events.push((e.event, e.mu));
+            }
+        }
+    }
+    assert!(events.len() >= 4, "{events:?}");
+    let s = ContinuationSettings {
+        max_step: 0.1,
+        ..ContinuationSettings::default()
+    };
+    let cs = boundaries_within(
+        &case("fig03"),
+        ParamId::Rk,
+        &KINDS,
+        (0.5, 1.5),
+        (0.2, 2.0),
+        &s,
+        &|| false,
+    )
+    .0;
+    for (kind, w) in events {
+        let on = cs
+            .iter()
+            .filter(|c| c.kind == kind)
+            .filter(|c| {
+                let at = c.points.iter().filter(|p| p.mu == 0.5).map(|p| p.omega);
+                let mut at: Vec<f64> = at.chain(omegas_at(c, 0.5)).collect();
+                if c.points.is_empty() && c.seed == 0.5 {
+                    at.push(c.located);
+                }
+                at.iter().any(|x| (x - w).abs() < 1e-5)
+            })
+            .count();
+        assert_eq!(on, 1, "{kind:?} at ω {w}: on {on} curves");
+    }
+}
