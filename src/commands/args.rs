@@ -33,10 +33,14 @@ pub struct SolveArgs {
     /// Cap on settling periods per point in auto mode.
     #[arg(long, default_value_t = SweepSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
     pub max_periods: u32,
-    /// Cap on periods per point with --method shoot where no periodic orbit
-    /// was found (chaotic bands).
+    /// Periods a point shoots (--method shoot) before one that found no
+    /// periodic orbit is examined for chaos (Lyapunov exponent, 0–1 test).
     #[arg(long, default_value_t = SweepSettings::default().shoot_max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
     pub shoot_max_periods: u32,
+    /// Periods more that a point without a period, not clearly chaotic,
+    /// marches on (trying Newton) before it is `unsettled` or `quasi_periodic`.
+    #[arg(long, default_value_t = SweepSettings::default().transient_max_periods, value_parser = clap::value_parser!(u32).range(0..), allow_hyphen_values = true)]
+    pub transient_max_periods: u32,
     /// Periods measured, 1 to 10000 (rounded up to a multiple of the detected period).
     #[arg(long, default_value_t = SweepSettings::default().measure, value_parser = clap::value_parser!(u32).range(1..=10_000), allow_hyphen_values = true)]
     pub measure: u32,

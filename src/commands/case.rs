@@ -102,6 +102,7 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
         settle_tol: solve.settle_tol,
         max_periods: solve.max_periods,
         shoot_max_periods: solve.shoot_max_periods,
+        transient_max_periods: solve.transient_max_periods,
         measure: solve.measure,
         method: solve.method,
         max_evals: solve.max_evals,

@@ -9,9 +9,12 @@
 //! runs every period, so the CLI and the TUI drive the very same code.
 
 mod affine;
+pub mod chaos01;
+mod classify;
 pub mod grid;
 pub mod kind;
 mod least;
+pub mod lyapunov;
 pub mod measure;
 pub(crate) mod period;
 pub(crate) mod point;
@@ -125,9 +128,17 @@ pub struct SweepSettings {
     pub settle_first: u32,
     /// Cap on settling periods per point in auto mode.
     pub max_periods: u32,
-    /// Cap on periods per point when shooting found no orbit: Newton handles
-    /// the slowly settling points, so what still marches is mostly chaos.
+    /// Periods a point shoots (Newton, marching between tries) before one
+    /// that found no orbit is examined for chaos: Newton handles the slowly
+    /// settling points, so what still marches is mostly chaos. 60: every
+    /// table1-heavy point is periodic by then (the slowest takes 63 in all,
+    /// measuring included), so none pays for the tangent flow.
     pub shoot_max_periods: u32,
+    /// Periods more that a point not clearly chaotic then marches on
+    /// (trying Newton) before it is quasi-periodic or unsettled. 400: the
+    /// slow transients of the figures settle within it (fig06d at ω = 1.00
+    /// up after 390 in all), and fig05d's sweep stays as fast as before.
+    pub transient_max_periods: u32,
     /// Convergence tolerance of the stroboscopic map (relative to the state's size).
     pub settle_tol: f64,
     /// Periods measured (rounded up to a multiple of the detected period).
@@ -148,7 +159,8 @@ impl Default for SweepSettings {
             settle: Settle::Auto,
             settle_first: 300,
             max_periods: 400,
-            shoot_max_periods: 120,
+            shoot_max_periods: 60,
+            transient_max_periods: 400,
             settle_tol: 1e-8,
             measure: 1,
             measure_unsettled: 32,
@@ -331,5 +343,7 @@ pub fn collect_both(
     })
 }
 
+#[cfg(test)]
+mod kind_tests;
 #[cfg(test)]
 mod tests;

@@ -2,10 +2,11 @@
 //! marching to a steady state, detecting the period, measuring; and the
 //! marching way to solve a point (`shoot.rs` is the other).
 
+use super::classify::{Resume, finish_unsettled};
 use super::measure::Measure;
 use super::period::one_period;
 use super::settle::Strobe;
-use super::{Metrics, Settle, SolvedBy, SweepSettings};
+use super::{Kind, Lyapunov, Metrics, Settle, SolvedBy, SweepSettings};
 use crate::integrate::{Failure, Observer, State, Work};
 use crate::model::{Gear, Params};
 
@@ -42,6 +43,9 @@ pub(super) struct PointSolver<'a> {
     pub periods: u32,
     /// Period of the branch being continued, if known.
     pub period_hint: Option<usize>,
+    /// p at every period boundary the march reached (the 0–1 test's
+    /// input), kept out of `Position`, which is saved and restored.
+    pub samples: Vec<f64>,
 }
 
 impl<'a> PointSolver<'a> {
@@ -64,6 +68,7 @@ impl<'a> PointSolver<'a> {
                 strobe,
                 phase: 0,
             },
+            samples: Vec::new(),
             work: Work::default(),
             periods: 0,
             period_hint: None,
@@ -104,8 +109,14 @@ impl<'a> PointSolver<'a> {
         let nx = self.period_from(self.at.x, obs)?;
         self.at.x = nx;
         self.at.phase += 1;
-        self.at.strobe.push([nx.p, nx.v]);
+        self.reached(nx);
         Ok(())
+    }
+
+    /// Records a state the march reached at a period boundary.
+    pub fn reached(&mut self, x: State) {
+        self.at.strobe.push([x.p, x.v]);
+        self.samples.push(x.p);
     }
 
     /// Marches up to `cap` periods in all; in auto mode stops once the
@@ -155,6 +166,16 @@ pub(super) struct Outcome {
     pub solved_by: SolvedBy,
     pub newton_iterations: u32,
     pub floquet: Option<super::Floquet>,
+    /// What a point without a period is (`None`: periodic).
+    pub verdict: Option<Verdict>,
+}
+
+/// The kind of a point that found no period, and the evidence.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Verdict {
+    pub kind: Kind,
+    pub lyapunov: Lyapunov,
+    pub chaos01: Option<f64>,
 }
 
 /// Time-marching: settle, then measure.
@@ -165,13 +186,21 @@ pub(super) fn march_point(ps: &mut PointSolver, first: bool) -> Result<Outcome, 
         Settle::Auto => s.max_periods.max(min),
         Settle::Fixed(n) => n.max(min),
     };
-    let period = ps.march(min, cap)?;
-    let metrics = ps.measure(ps.window(period))?;
+    let Some(period) = ps.march(min, cap)? else {
+        // (a fixed settling length is the caller's: no marching on)
+        let resume = match s.settle {
+            Settle::Auto => Resume::March,
+            Settle::Fixed(_) => Resume::No,
+        };
+        return finish_unsettled(ps, resume);
+    };
+    let metrics = ps.measure(ps.window(Some(period)))?;
     Ok(Outcome {
         metrics,
-        period,
+        period: Some(period),
         solved_by: SolvedBy::March,
         newton_iterations: 0,
         floquet: None,
+        verdict: None,
     })
 }

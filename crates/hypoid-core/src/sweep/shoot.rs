@@ -10,6 +10,7 @@
 
 use super::Metrics;
 use super::affine::Recorder;
+use super::classify::{Resume, finish_unsettled};
 use super::least::least_period;
 use super::measure::Measure;
 use super::period::period_map;
@@ -201,10 +202,24 @@ fn march_toward(
 /// sweep). Shooting runs with `Settle::Auto` only, so `ps.march` here stops
 /// once the stroboscopic map has converged.
 pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
-    let mut m = ps.period_hint.unwrap_or(1);
-    let cap = ps.settings.shoot_max_periods;
+    let m = ps.period_hint.unwrap_or(1);
+    match shoot_until(ps, m, ps.settings.shoot_max_periods, 0)? {
+        Some(o) => Ok(o),
+        None => finish_unsettled(ps, Resume::Shoot),
+    }
+}
+
+/// Newton from the current state, marching between failed attempts, until
+/// an orbit is taken or the point has taken `cap` periods (then `None`).
+/// Attempts from `first_attempt` on count as after a jump.
+pub(super) fn shoot_until(
+    ps: &mut PointSolver,
+    mut m: usize,
+    cap: u32,
+    first_attempt: u32,
+) -> Result<Option<Outcome>, Stop> {
     let mut gap = MARCH_BETWEEN;
-    for attempt in 0.. {
+    for attempt in first_attempt.. {
         let x0 = [ps.at.x.p, ps.at.x.v];
         let orbit = newton(ps, x0, m)?;
         // Where the march from x0 has got to, whatever Newton found.
@@ -262,7 +277,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                     true
                 };
                 if reached {
-                    return Ok(Outcome {
+                    return Ok(Some(Outcome {
                         metrics,
                         period: Some(o.period),
                         solved_by: if attempt == 0 {
@@ -272,7 +287,8 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                         },
                         newton_iterations: o.iterations,
                         floquet: Some(o.floquet),
-                    });
+                        verdict: None,
+                    }));
                 }
                 ps.at = saved;
             }
@@ -288,10 +304,12 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 mode: ps.gear.mode_of(f[0], f[1]),
             };
             ps.at.phase += ahead;
-            ps.at.strobe.push(f);
+            ps.reached(ps.at.x);
         }
-        if let Some(mm) = ps.march(0, ps.periods + gap)? {
-            return finish_marched(ps, mm);
+        if let Some(mm) = ps.march(0, ps.periods + gap)?
+            && let Some(o) = finish_marched(ps, mm)?
+        {
+            return Ok(Some(o));
         }
         if ps.periods >= cap {
             break;
@@ -300,7 +318,7 @@ pub(super) fn solve(ps: &mut PointSolver) -> Result<Outcome, Stop> {
         gap = (2 * gap).min(MAX_MARCH_BETWEEN);
         m = ps.at.strobe.likely_period();
     }
-    finish_unsettled(ps)
+    Ok(None)
 }
 
 /// The first point of a sweep, from rest: marching settles it (for at least
@@ -325,6 +343,7 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
                 solved_by: SolvedBy::Newton,
                 newton_iterations: o.iterations,
                 floquet: Some(o.floquet),
+                verdict: None,
             });
         }
     }
@@ -336,25 +355,18 @@ pub(super) fn solve_from_rest(ps: &mut PointSolver) -> Result<Outcome, Stop> {
     }
     let converged = ps.at.strobe.converged(s.settle_tol);
     match converged.map_or_else(|| ps.march(0, cap), |m| Ok(Some(m)))? {
-        Some(m) => finish_marched(ps, m),
-        None => finish_unsettled(ps),
+        Some(m) => match finish_marched(ps, m)? {
+            Some(o) => Ok(o),
+            None => finish_unsettled(ps, Resume::Shoot),
+        },
+        None => finish_unsettled(ps, Resume::Shoot),
     }
 }
 
-/// A point that marched to the cap without settling: measured over the long window.
-fn finish_unsettled(ps: &mut PointSolver) -> Result<Outcome, Stop> {
-    let metrics = ps.measure(ps.window(None))?;
-    Ok(Outcome {
-        metrics,
-        period: None,
-        solved_by: SolvedBy::March,
-        newton_iterations: 0,
-        floquet: None,
-    })
-}
-
-/// A point that settled by marching: measure it, and examine its stability.
-fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
+/// A point that settled by marching: examine its stability, and measure it.
+/// `None` if the orbit is unstable: a chaotic march shadowing an unstable
+/// orbit for a while converges on the strobe map too, but has not settled.
+fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Option<Outcome>, Stop> {
     let x = [ps.at.x.p, ps.at.x.v];
     ps.periods += m as u32;
     let floquet = period_map(
@@ -367,12 +379,16 @@ fn finish_marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
     )
     .ok()
     .map(|pm| Floquet::from_monodromy(pm.phi));
+    if floquet.is_some_and(|f| !f.stable()) {
+        return Ok(None);
+    }
     let metrics = ps.measure(ps.window(Some(m)))?;
-    Ok(Outcome {
+    Ok(Some(Outcome {
         metrics,
         period: Some(m),
         solved_by: SolvedBy::March,
         newton_iterations: 0,
         floquet,
-    })
+        verdict: None,
+    }))
 }

@@ -84,13 +84,17 @@ pub fn solve_point(
         newton_iterations: o.as_ref().map_or(0, |o| o.newton_iterations),
         kind: match &o {
             Some(o) if o.period.is_some() => Kind::Periodic,
-            _ => Kind::Unsettled,
+            Some(o) => o.verdict.map_or(Kind::Unsettled, |v| v.kind),
+            None => Kind::Unsettled,
         },
-        lyapunov: o.as_ref().and_then(|o| {
-            let (f, m) = (o.floquet?, period_of(o)?);
-            Some(Lyapunov::of_orbit(&f, m, t))
+        lyapunov: o.as_ref().and_then(|o| match o.verdict {
+            Some(v) => Some(v.lyapunov),
+            None => {
+                let (f, m) = (o.floquet?, period_of(o)?);
+                Some(Lyapunov::of_orbit(&f, m, t))
+            }
         }),
-        chaos01: None,
+        chaos01: o.as_ref().and_then(|o| o.verdict?.chaos01),
         floquet: o.and_then(|o| o.floquet),
     }
 }

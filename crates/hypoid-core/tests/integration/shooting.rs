@@ -118,7 +118,10 @@ fn floquet_multipliers_of_known_matrices() {
 }
 
 /// Shooting and marching 600 periods give the same branch, impact class and
-/// F RMS (1e-6) at every point where both find a periodic response.
+/// F RMS (1e-6) at every point where both find a periodic response from the
+/// same start. (Out of a chaotic band the two leave from different states
+/// of the attractor, and where orbits coexist, as period 1 and 2 on fig05d
+/// at ω = 1.4, each may land on either.)
 fn same_sweep_as_long_marching(name: &str, grid: Grid) {
     let (_, p) = Preset::load(name).unwrap();
     let shoot = SweepSettings {
@@ -131,16 +134,21 @@ fn same_sweep_as_long_marching(name: &str, grid: Grid) {
         settle: Settle::Fixed(600),
         ..SweepSettings::default()
     };
-    let mut newton = 0;
+    let (mut newton, mut compared, mut periodic) = (0, 0, 0);
     for dir in [Direction::Up, Direction::Down] {
         let a = hypoid_core::collect(&p.params, &shoot, dir);
         let b = hypoid_core::collect(&p.params, &march, dir);
+        let mut same_start = true;
         for (x, y) in a.iter().zip(&b) {
             assert_eq!(x.status, Status::Ok);
             let both_periodic = x.period.is_some() && y.period.is_some();
-            if !both_periodic {
+            let from_same_start = same_start;
+            same_start = (x.end.p - y.end.p).abs().max((x.end.v - y.end.v).abs()) < 1e-5;
+            periodic += usize::from(both_periodic);
+            if !both_periodic || !from_same_start {
                 continue;
             }
+            compared += 1;
             assert_eq!(x.impact, y.impact, "{name} ω = {} {dir:?}", x.omega);
             let rel = (x.metrics.f_rms - y.metrics.f_rms).abs() / y.metrics.f_rms;
             assert!(
@@ -159,6 +167,11 @@ fn same_sweep_as_long_marching(name: &str, grid: Grid) {
         }
     }
     assert!(newton > 0, "{name}: shooting never used");
+    // the start differs only after chaos, on a few points
+    assert!(
+        compared * 10 >= periodic * 9,
+        "{name}: {compared} of {periodic} periodic points compared"
+    );
 }
 
 #[test]
