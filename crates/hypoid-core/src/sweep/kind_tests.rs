@@ -280,3 +280,18 @@ fn marching_classifies_chaos_too() {
     assert!(pt.lyapunov.unwrap().largest > 0.0);
     assert!(pt.chaos01.is_some());
 }
+
+#[test]
+fn a_transient_over_its_cap_is_unsettled_not_a_steady_state() {
+    // fig06d at ω = 1.00 up needs ~400 periods; without marching on, the
+    // point is a transient: neither periodic nor (its λ1 < 0) chaotic.
+    let params = preset("fig06d").0;
+    let (_, mut s) = preset("fig06d");
+    s.grid.to = 1.0;
+    s.transient_max_periods = 0;
+    let pt = *collect(&params, &s, Direction::Up).last().unwrap();
+    assert_eq!(pt.kind, Kind::Unsettled, "{pt:?}");
+    assert!(!pt.kind.settled() && pt.period.is_none());
+    let l = pt.lyapunov.expect("measured by the tangent flow");
+    assert!(l.error.is_finite() && l.error > 0.0, "{l:?}");
+}
