@@ -252,7 +252,7 @@ pub fn section(fig: &Solved, title: &str, claims: &[Claim]) -> String {
         g.from,
         g.to,
         g.step,
-        text::down_start(&fig.cases[0].settings)
+        text::down_start(&fig.cases)
     );
     s += &table(fig);
     s += &ltv(fig);

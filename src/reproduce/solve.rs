@@ -20,6 +20,9 @@ pub struct Case {
     /// The increasing sweep of the linear time-varying counterpart, where
     /// the paper draws it beside the case (Fig. 12; linear: one sweep is all).
     pub ltv: Option<Vec<SweepPoint>>,
+    /// The decreasing sweep again, chained to the increasing one's end
+    /// (`--down-start up-end`): the paper does not say which it drew.
+    pub chained_down: Vec<SweepPoint>,
 }
 
 /// A steady state whose time history the paper shows (Fig. 3 b–d).
@@ -94,12 +97,19 @@ fn solve_case(name: &'static str) -> Result<Case, CliError> {
     };
     let panel = figure::panel(figure::short_title(&preset.title), &preset, &settings, true);
     let ltv = preset.compare_ltv.then(|| panel.ltv.clone());
+    let chained_down = hypoid_core::collect_from(
+        &preset.params,
+        &settings,
+        hypoid_core::Direction::Down,
+        hypoid_core::end_start(&panel.up),
+    );
     Ok(Case {
         name,
         preset,
         settings,
         panel,
         ltv,
+        chained_down,
     })
 }
 

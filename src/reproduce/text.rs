@@ -3,7 +3,8 @@
 
 use super::events::FoldPair;
 use super::measure::Band;
-use hypoid_core::{Impact, SweepSettings};
+use super::solve::Case;
+use hypoid_core::{Impact, export};
 
 /// A frequency on the grid (0.01 steps print as such).
 pub fn w(omega: f64) -> String {
@@ -112,15 +113,48 @@ pub fn trace_cmd(preset: &str, omega: f64) -> String {
     format!("hypoid trace --preset {preset} --omega {omega}")
 }
 
-/// Where the decreasing sweep started, as the report says it.
-///
-/// DOWN-START: the one place the report reads the down sweep's start. Today
-/// the down sweep always starts from rest at the top of the range; when
-/// the sweep settings get their `down_start` (`--down-start rest|up-end`),
-/// match on it here and add the sentence for `up-end` (the decreasing
-/// sweep starts from the increasing sweep's last state).
-pub fn down_start(_settings: &SweepSettings) -> &'static str {
-    "the decreasing sweep starts from rest at the top of the range"
+/// Where the decreasing sweep started, and what the other start changes:
+/// each panel's decreasing sweep again, chained to the increasing one's end,
+/// compared point by point as the bands are (unsettled points unknown).
+pub fn down_start(cases: &[Case]) -> String {
+    let base = "the decreasing sweep starts from rest at the top of the range";
+    let other = "chained to the increasing sweep's end (`--down-start up-end`)";
+    let differing: Vec<String> = cases
+        .iter()
+        .filter_map(|c| {
+            let at: Vec<f64> = c
+                .panel
+                .down
+                .iter()
+                .zip(&c.chained_down)
+                .filter(|(a, b)| export::differ(a, b) == Some(true))
+                .map(|(a, _)| a.omega)
+                .collect();
+            let (lo, hi) = at
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                    (l.min(x), h.max(x))
+                });
+            (!at.is_empty()).then(|| {
+                let n = at.len();
+                let span = if n == 1 {
+                    format!("ω {}", w(lo))
+                } else {
+                    format!("ω {}–{}", w(lo), w(hi))
+                };
+                format!("{} at {n} point{} ({span})", letter(c.name), plural(n))
+            })
+        })
+        .collect();
+    if differing.is_empty() {
+        format!("{base}; {other} it gives the same response at every settled point")
+    } else {
+        format!("{base}; {other} it differs: {}", differing.join(", "))
+    }
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
 }
 
 /// The panel letter of a preset (`fig05c` → `(c)`), or the name itself.

@@ -4,7 +4,9 @@
 //! recomputed from the report's own fold-pair table; the scorecard and the
 //! paper's title at the top; the down sweep's start said.
 
-use hypoid_core::{Preset, SweepPoint, SweepSettings, collect_both};
+use hypoid_core::{
+    Direction, DownStart, Preset, SweepPoint, SweepSettings, collect, collect_both, export,
+};
 use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_hypoid");
@@ -170,7 +172,32 @@ fn the_report_reads_the_jump_region_two_ways_and_opens_with_a_scorecard() {
     // with no variation the angles have no effect: holds
     let zero = &body[body.find("no effect at all").unwrap()..];
     assert!(zero[zero.find("**So:**").unwrap()..].starts_with("**So:** holds."));
-    // which down-sweep start was used
+    // which down-sweep start was used, and where the other one differs:
+    // each panel's chained down sweep solved again through `collect_both`
+    // with `DownStart::UpEnd` (the command's path), counted as bands are
     assert!(body.contains("the decreasing sweep starts from rest at the top of the range"));
+    let said = &body[body.find("(`--down-start up-end`) it ").unwrap()..];
+    let said = &said[..said.find("\n").unwrap()];
+    for l in "abcdefg".chars() {
+        let name = format!("fig09{l}");
+        let (_, p) = Preset::load(&name).unwrap();
+        let s = SweepSettings {
+            grid: p.grid,
+            ..SweepSettings::default()
+        };
+        let chained = SweepSettings {
+            down_start: DownStart::UpEnd,
+            ..s.clone()
+        };
+        let rest = collect(&p.params, &s, Direction::Down);
+        let (_, up_end) = collect_both(&p.params, &chained);
+        let n = rest
+            .iter()
+            .zip(&up_end)
+            .filter(|(a, b)| export::differ(a, b) == Some(true))
+            .count();
+        let listed = said.contains(&format!("({l}) at {n} point"));
+        assert_eq!(n > 0, listed, "{name}: {n} points differ; {said}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -61,8 +61,8 @@ pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.
 pub use sweep::{
     Direction, DownStart, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION,
-    Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both, run,
-    solve_point, static_state,
+    Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both,
+    collect_from, end_start, run, solve_point, static_state,
 };
 /// What validation reports.
 pub use violation::{Violation, short};

@@ -351,7 +351,7 @@ pub fn run(
 
 /// Where a sweep continuing `points` starts: from the state its last point
 /// ended in if that point was solved, else from rest.
-fn end_start(points: &[SweepPoint]) -> Start {
+pub fn end_start(points: &[SweepPoint]) -> Start {
     match points.last() {
         Some(p) if p.status == Status::Ok => Start::Continue {
             state: p.end,
@@ -404,7 +404,7 @@ pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec
 }
 
 /// A sweep from `start` to completion, its points.
-fn collect_from(
+pub fn collect_from(
     params: &Params,
     settings: &SweepSettings,
     dir: Direction,
