@@ -177,7 +177,7 @@ fn the_report_reads_the_jump_region_two_ways_and_opens_with_a_scorecard() {
     // with `DownStart::UpEnd` (the command's path), counted as bands are
     assert!(body.contains("the decreasing sweep starts from rest at the top of the range"));
     let said = &body[body.find("(`--down-start up-end`) it ").unwrap()..];
-    let said = &said[..said.find("\n").unwrap()];
+    let said = &said[..said.find('\n').unwrap()];
     for l in "abcdefg".chars() {
         let name = format!("fig09{l}");
         let (_, p) = Preset::load(&name).unwrap();
