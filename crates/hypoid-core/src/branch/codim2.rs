@@ -7,6 +7,7 @@
 //!   orbit's lowest p reaches a contact surface; on a grazing curve the
 //!   fold or period-doubling test function vanishes.
 
+use super::bracket::Bracket;
 use super::events::Event;
 use super::two::{Corrected, System, null4};
 use crate::integrate::Work;
@@ -171,13 +172,12 @@ fn locate(
 ) -> Option<Corrected> {
     let (za, zb) = (a.z(), b.z());
     let sb: f64 = (0..4).map(|i| a.t[i] * (zb[i] - za[i])).sum();
-    let (mut lo, mut flo, mut hi, mut fhi) = (0.0, fa, sb, fb);
-    let (mut best, mut side, mut last) = (None, 0, [f64::NAN; 2]);
+    let mut bracket = Bracket::new((0.0, fa), (sb, fb));
+    let (mut best, mut last) = (None, [f64::NAN; 2]);
     for _ in 0..MAX_TRIALS {
-        let s = (lo * fhi - hi * flo) / (fhi - flo);
-        if !s.is_finite() {
+        let Some(s) = bracket.trial() else {
             break;
-        }
+        };
         let pred = [0, 1, 2, 3].map(|i| za[i] + s * a.t[i]);
         let Ok(Some(c)) = sys.correct(pred, a.t, work) else {
             break;
@@ -190,19 +190,7 @@ fn locate(
         if moved < TOL || f == 0.0 {
             break;
         }
-        if (f < 0.0) == (flo < 0.0) {
-            (lo, flo) = (s, f);
-            if side == -1 {
-                fhi *= 0.5;
-            }
-            side = -1;
-        } else {
-            (hi, fhi) = (s, f);
-            if side == 1 {
-                flo *= 0.5;
-            }
-            side = 1;
-        }
+        bracket.narrow(s, f);
     }
     best
 }

@@ -4,6 +4,7 @@
 //! less than `MU_TOL`;
 //! the last corrected point is the event's orbit.
 
+use super::bracket::Bracket;
 use super::corrector::{Linear, Problem};
 use super::events::{Event, test_value};
 use crate::integrate::Work;
@@ -45,14 +46,13 @@ pub(crate) fn locate(
     let fa = value(problem, event, a, surfaces, work)?;
     let fb = value(problem, event, b, surfaces, work)?;
     // Illinois on the arclength σ ∈ [0, sb]
-    let (mut lo, mut flo, mut hi, mut fhi) = (0.0, fa, sb, fb);
-    let (mut last, mut side): (Option<Linear>, i8) = (None, 0);
+    let mut bracket = Bracket::new((0.0, fa), (sb, fb));
+    let mut last: Option<Linear> = None;
     let mut prev_s = f64::INFINITY;
     for _ in 0..MAX_TRIALS {
-        let s = (lo * fhi - hi * flo) / (fhi - flo);
-        if !s.is_finite() {
+        let Some(s) = bracket.trial() else {
             break;
-        }
+        };
         let pred = [0, 1, 2].map(|i| a.u[i] + s * t[i]);
         let Ok(Some((lin, _))) = problem.correct(pred, t, work) else {
             break;
@@ -68,19 +68,7 @@ pub(crate) fn locate(
         if (moved < MU_TOL && slid < MU_TOL) || f == 0.0 {
             return last;
         }
-        if (f < 0.0) == (flo < 0.0) {
-            (lo, flo) = (s, f);
-            if side == -1 {
-                fhi *= 0.5;
-            }
-            side = -1;
-        } else {
-            (hi, fhi) = (s, f);
-            if side == 1 {
-                flo *= 0.5;
-            }
-            side = 1;
-        }
+        bracket.narrow(s, f);
     }
     last
 }

@@ -14,6 +14,7 @@
 
 mod arclength;
 mod boundaries;
+mod bracket;
 mod codim2;
 mod corrector;
 mod events;
