@@ -116,7 +116,7 @@ fn tidy(x: f64) -> f64 {
 }
 
 /// The header line of a CSV of `T` rows, from one placeholder row.
-fn header_of<T: Serialize>(row: T) -> String {
+pub(super) fn header_of<T: Serialize>(row: T) -> String {
     let text = csv_of([row]);
     text.lines()
         .next()

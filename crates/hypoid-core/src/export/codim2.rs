@@ -2,6 +2,7 @@
 //! curve end, `hypoid boundaries --events`. A CSV of no rows still has its
 //! header.
 
+use super::branch::header_of;
 use super::csv_of;
 use crate::branch::{Boundary, BoundaryPoint, Codim2Point, End, Event};
 use crate::names::Named;
@@ -94,16 +95,12 @@ pub fn boundary_events_csv(param: ParamId, curves: &[Boundary]) -> String {
             stable_before: None,
             stable_after: None,
         };
-        let text = csv_of([EventRow {
+        return header_of(EventRow {
             branch: 0,
             param,
             point: nan,
             end: None,
-        }]);
-        return text
-            .lines()
-            .next()
-            .map_or(String::new(), |h| h.to_string() + "\n");
+        });
     }
     csv_of(rows)
 }

@@ -5,7 +5,7 @@
 //! points before and after the event, in the branch's order). The branch's
 //! last point is no event. A CSV of no events still has its header.
 
-use super::branch::events_before;
+use super::branch::{events_before, header_of};
 use super::{csv_of, finite};
 use crate::branch::{Branch, BranchPoint, ContParam, Event, EventAt};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
@@ -84,20 +84,24 @@ pub fn events_csv(param: ContParam, omega: f64, branches: &[Branch]) -> String {
         .flat_map(|(b, br)| rows_of(b, br, omega))
         .collect();
     if rows.is_empty() {
-        return header(param);
+        // the columns from the serializer, so they cannot drift from the rows
+        let none = EventAt {
+            event: Event::Fold,
+            mu: f64::NAN,
+            index: 0,
+            point: None,
+        };
+        return header_of(EventRow {
+            branch: 0,
+            param,
+            omega: f64::NAN,
+            event: &none,
+            point: None,
+            before: None,
+            after: None,
+        });
     }
     csv_of(rows)
-}
-
-/// The columns, for a CSV of no events.
-fn header(param: ContParam) -> String {
-    let named = match param {
-        ContParam::Omega => String::new(),
-        ContParam::Param(id) => format!("{},", id.name()),
-    };
-    format!(
-        "branch,kind,omega,{named}multiplier_re,multiplier_im,p_min,stable_before,stable_after\n"
-    )
 }
 
 #[cfg(test)]
