@@ -10,7 +10,7 @@
 
 use super::chaos01::chaos01;
 use super::lyapunov::{Tangent, Window, measure_window};
-use super::point::{Outcome, PointSolver, Stop, Verdict};
+use super::point::{Outcome, PointSolver, Stop, Verdict, marched};
 use super::shoot::shoot_until;
 use super::{Kind, Lyapunov, SolvedBy};
 
@@ -130,14 +130,7 @@ pub(super) fn finish_unsettled(ps: &mut PointSolver, resume: Resume) -> Result<O
                 shoot_until(ps, m, until, 1)?
             }
             Resume::March => match ps.march(0, until)? {
-                Some(m) => Some(Outcome {
-                    metrics: ps.measure(ps.window(Some(m)))?,
-                    period: Some(m),
-                    solved_by: SolvedBy::March,
-                    newton_iterations: 0,
-                    floquet: None,
-                    verdict: None,
-                }),
+                Some(m) => Some(marched(ps, m)?),
                 None => None,
             },
             Resume::No => None,

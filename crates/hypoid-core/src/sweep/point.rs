@@ -194,10 +194,15 @@ pub(super) fn march_point(ps: &mut PointSolver, first: bool) -> Result<Outcome, 
         };
         return finish_unsettled(ps, resume);
     };
-    let metrics = ps.measure(ps.window(Some(period)))?;
+    marched(ps, period)
+}
+
+/// A point the march settled with period `m`, measured over its window.
+pub(super) fn marched(ps: &mut PointSolver, m: usize) -> Result<Outcome, Stop> {
+    let metrics = ps.measure(ps.window(Some(m)))?;
     Ok(Outcome {
         metrics,
-        period: Some(period),
+        period: Some(m),
         solved_by: SolvedBy::March,
         newton_iterations: 0,
         floquet: None,
