@@ -18,6 +18,8 @@ pub trait Mat2Ops {
     /// x with a·x = b by Cramer's rule; `None` where |det a| < `least` or
     /// det a is not finite.
     fn solve(&self, b: Vec2, least: f64) -> Option<Vec2>;
+    /// The matrix times `v`.
+    fn apply(&self, v: Vec2) -> Vec2;
 }
 
 impl Mat2Ops for Mat2 {
@@ -47,6 +49,14 @@ impl Mat2Ops for Mat2 {
             (self[0][0] * b[1] - self[1][0] * b[0]) / det,
         ])
     }
+
+    #[inline]
+    fn apply(&self, v: Vec2) -> Vec2 {
+        [
+            self[0][0] * v[0] + self[0][1] * v[1],
+            self[1][0] * v[0] + self[1][1] * v[1],
+        ]
+    }
 }
 
 #[cfg(test)]
@@ -69,6 +79,13 @@ mod tests {
         let a: Mat2 = [[2.0, 5.0], [0.0, -3.0]];
         assert_eq!(a.shifted(-1.0), [[1.0, 5.0], [0.0, -4.0]]);
         assert_eq!(a.shifted(-1.0).det(), -4.0);
+    }
+
+    /// [[2, 1], [1, 3]]·(1, −2) = (0, −5), by hand.
+    #[test]
+    fn apply_multiplies_row_by_column() {
+        let a: Mat2 = [[2.0, 1.0], [1.0, 3.0]];
+        assert_eq!(a.apply([1.0, -2.0]), [0.0, -5.0]);
     }
 
     /// [[2, 1], [1, 3]]·(1, −2) = (0, −5): solving gives (1, −2) back; a

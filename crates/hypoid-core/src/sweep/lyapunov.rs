@@ -14,7 +14,7 @@ use super::period::initial_step;
 use super::point::{PointSolver, Stop};
 use crate::integrate::variational::{self, Variational};
 use crate::integrate::{self, Failure, Observer, Span, State, Tolerances, Work};
-use crate::linalg::Mat2;
+use crate::linalg::{Mat2, Mat2Ops};
 use crate::metric::Metrics;
 use crate::model::Gear;
 
@@ -78,14 +78,8 @@ impl Tangent {
     pub fn push(&mut self, phi: &Mat2) {
         let q = &self.q;
         // M = Φ·Q, column by column
-        let a = [
-            phi[0][0] * q[0][0] + phi[0][1] * q[1][0],
-            phi[1][0] * q[0][0] + phi[1][1] * q[1][0],
-        ];
-        let b = [
-            phi[0][0] * q[0][1] + phi[0][1] * q[1][1],
-            phi[1][0] * q[0][1] + phi[1][1] * q[1][1],
-        ];
+        let a = phi.apply([q[0][0], q[1][0]]);
+        let b = phi.apply([q[0][1], q[1][1]]);
         let r11 = a[0].hypot(a[1]);
         let q1 = [a[0] / r11, a[1] / r11];
         let r12 = q1[0] * b[0] + q1[1] * b[1];

@@ -229,10 +229,7 @@ pub(super) fn shoot_until(
             frontier = Some((o.first_image, m as u32));
             let e0 = max_norm(x0, o.x);
             // The march from x0 must behave as the linearisation predicts.
-            let pred = [
-                o.phi[0][0] * (x0[0] - o.x[0]) + o.phi[0][1] * (x0[1] - o.x[1]),
-                o.phi[1][0] * (x0[0] - o.x[0]) + o.phi[1][1] * (x0[1] - o.x[1]),
-            ];
+            let pred = o.phi.apply([x0[0] - o.x[0], x0[1] - o.x[1]]);
             let e1 = [o.first_image[0] - o.x[0], o.first_image[1] - o.x[1]];
             let linear = max_norm(e1, pred) <= 0.25 * e0 + 1e-9;
             if linear {
