@@ -47,6 +47,12 @@ fn ok(p: &SweepPoint) -> bool {
     p.status == Status::Ok && p.metrics.f_rms.is_finite()
 }
 
+/// Solved and settled: a steady state whose readings count (an unsettled
+/// point is a transient).
+fn steady(p: &SweepPoint) -> bool {
+    ok(p) && p.kind.settled()
+}
+
 /// The up point and the down point at each ω of the grid, in increasing ω
 /// (both sweeps hold their points in sweep order, so down runs backwards).
 pub fn pairs<'a>(
@@ -57,17 +63,6 @@ pub fn pairs<'a>(
     (0..n)
         .map(move |i| (&up[i], &down[down.len() - 1 - i]))
         .filter(|(u, d)| u.omega == d.omega)
-}
-
-/// Whether the sweeps differ at one ω: `map::differ` (as the explorer's
-/// hysteresis marks), except that it is unknown where either point is
-/// unsettled (`Kind::Unsettled`: over its budget before it settled, a
-/// transient whose F RMS is no steady state's, so no branch of its own).
-pub fn differs(u: &SweepPoint, d: &SweepPoint) -> Option<bool> {
-    if !(u.kind.settled() && d.kind.settled()) {
-        return None;
-    }
-    differ(u, d)
 }
 
 /// The bands where the sweeps differ, each of one lean; a point where that
@@ -97,7 +92,7 @@ pub fn bands(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<Band> {
     };
     let above = |(u, d): (&SweepPoint, &SweepPoint)| u.metrics.f_rms >= d.metrics.f_rms;
     for (u, d) in pairs(up, down) {
-        if differs(u, d) != Some(true) {
+        if differ(u, d) != Some(true) {
             close(&mut run);
             continue;
         }
@@ -116,7 +111,7 @@ pub fn bands(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<Band> {
 /// failed or is unsettled, or neither settled to a period).
 pub fn unknown(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<f64> {
     pairs(up, down)
-        .filter(|(u, d)| differs(u, d).is_none())
+        .filter(|(u, d)| differ(u, d).is_none())
         .map(|(u, _)| u.omega)
         .collect()
 }
@@ -207,7 +202,6 @@ pub fn window_peak(points: &[SweepPoint], lo: f64, hi: f64) -> Option<WindowPeak
 /// biggest jump. A step to or from an unsettled point is no jump between
 /// steady states.
 pub fn biggest_jump(points: &[SweepPoint], below: f64) -> Option<(f64, f64)> {
-    let steady = |p: &SweepPoint| ok(p) && p.kind.settled();
     points
         .windows(2)
         .filter(|w| steady(&w[0]) && steady(&w[1]) && w[0].omega < below && w[1].omega < below)
@@ -287,7 +281,6 @@ impl Spread {
 /// The spread of `b` about `a` (each an up and a down sweep on one grid):
 /// up against up, down against down, at each ω both solved and settled.
 pub fn spread(a: [&[SweepPoint]; 2], b: [&[SweepPoint]; 2], tol: f64) -> Spread {
-    let steady = |p: &SweepPoint| ok(p) && p.kind.settled();
     let mut d: Vec<f64> = a
         .iter()
         .zip(b)
