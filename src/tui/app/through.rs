@@ -9,19 +9,15 @@ use super::{App, Continuation, Effect};
 use crate::tui::rows::{MapRange, Row};
 use crate::worker::{ContinuationJob, Lane, Through};
 use hypoid_core::names::Named;
-use hypoid_core::{Branch, ContParam, Seed, Status, short};
+use hypoid_core::{Branch, ContParam, Seed, seeds_of, short};
 
 impl App {
     pub(super) fn continue_here(&mut self) -> Vec<Effect> {
         let w = self.cursor_omega();
         let dir = self.chart.branch;
-        let Some(p) = self
-            .results
-            .main
-            .get(dir)
-            .iter()
-            .filter(|p| p.status == Status::Ok && p.period.is_some())
-            .min_by(|a, b| (a.omega - w).abs().total_cmp(&(b.omega - w).abs()))
+        let Some(seed) = seeds_of(self.results.main.get(dir))
+            .into_iter()
+            .min_by(|a, b| (a.mu - w).abs().total_cmp(&(b.mu - w).abs()))
         else {
             self.error(format!(
                 "no periodic orbit of the {} sweep solved yet: nothing to continue",
@@ -29,9 +25,7 @@ impl App {
             ));
             return Vec::new();
         };
-        let x = [p.end.p, p.end.v];
-        let m = p.period.map_or(1, |m| m as usize);
-        let omega = p.omega;
+        let Seed { x, mu: omega, m } = seed;
         let grid = self.setup.settings.grid;
         let (param, mu, from, to) = match self.row() {
             Row::Param(id) => {
