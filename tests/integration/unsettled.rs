@@ -4,11 +4,10 @@
 //! naming it.
 
 use crate::util::common::template;
-use crate::util::screen::{point, render, text};
+use crate::util::screen::{deliver, point, render, text};
 use hypoid::figure::{Kind as Format, Panel, Response, render as paint};
 use hypoid::tui::app::App;
 use hypoid::tui::theme::Theme;
-use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::map::differ;
 use hypoid_core::{Direction, Impact, Kind, Metric, SweepPoint};
 
@@ -114,13 +113,7 @@ fn explorer(odd: usize) -> (App, f64) {
             } else {
                 p
             };
-            app.on_report(Report {
-                ticket: app.ticket(Lane::Solve),
-                output: Output::Point {
-                    curve: Curve::Main,
-                    point: p,
-                },
-            });
+            deliver(&mut app, [p]);
         }
     }
     (app, grid.omega(odd))

@@ -2,6 +2,7 @@
 //! selected parameter, checked against the sweeps the explorer solved.
 
 use super::{press, select};
+use crate::util::screen::{deliver, finish};
 use hypoid::tui::app::{App, Effect};
 use hypoid::tui::rows::Row;
 use hypoid::worker::{ContinuationJob, Curve, Lane, Output, Report, Worker};
@@ -19,24 +20,8 @@ fn solved_fig03() -> App {
     let (up, down) = collect_both(&app.setup.params, &app.setup.settings);
     for (dir, points) in [(Direction::Up, up), (Direction::Down, down)] {
         let n = points.len();
-        for point in points {
-            app.on_report(Report {
-                ticket: app.ticket(Lane::Solve),
-                output: Output::Point {
-                    curve: Curve::Main,
-                    point,
-                },
-            });
-        }
-        app.on_report(Report {
-            ticket: app.ticket(Lane::Solve),
-            output: Output::Finished {
-                curve: Curve::Main,
-                direction: dir,
-                points: n,
-                elapsed_ms: 1,
-            },
-        });
+        deliver(&mut app, points);
+        finish(&mut app, dir, n, 1);
     }
     let grid = app.setup.settings.grid;
     app.chart.cursor = (0..grid.len())

@@ -67,23 +67,9 @@ pub fn solved_app() -> App {
                 _ => Impact::None,
             };
             let bump = if dir == Direction::Down { 0.3 } else { 0.0 };
-            app.on_report(Report {
-                ticket: app.ticket(Lane::Solve),
-                output: Output::Point {
-                    curve: Curve::Main,
-                    point: point(dir, k, w, peak + bump, impact),
-                },
-            });
+            deliver(&mut app, [point(dir, k, w, peak + bump, impact)]);
         }
-        app.on_report(Report {
-            ticket: app.ticket(Lane::Solve),
-            output: Output::Finished {
-                curve: Curve::Main,
-                direction: dir,
-                points: n,
-                elapsed_ms: 123,
-            },
-        });
+        finish(&mut app, dir, n, 123);
     }
     let t: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.1).collect();
     app.results.trace = TraceState::Ready {
@@ -98,6 +84,32 @@ pub fn solved_app() -> App {
         },
     };
     app
+}
+
+/// The points reported to the explorer as its worker's main sweeps would.
+pub fn deliver(app: &mut App, points: impl IntoIterator<Item = SweepPoint>) {
+    for point in points {
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Point {
+                curve: Curve::Main,
+                point,
+            },
+        });
+    }
+}
+
+/// The explorer told that the `dir` sweep finished with `points` points.
+pub fn finish(app: &mut App, dir: Direction, points: usize, elapsed_ms: u64) {
+    app.on_report(Report {
+        ticket: app.ticket(Lane::Solve),
+        output: Output::Finished {
+            curve: Curve::Main,
+            direction: dir,
+            points,
+            elapsed_ms,
+        },
+    });
 }
 
 /// The text of the explorer's last status message (there must be one).
