@@ -19,6 +19,7 @@
 //! assert!(Metric::FRms.of(&up[0].metrics) > 0.0);
 //! ```
 
+pub mod basin;
 mod branch;
 pub mod harmonics;
 mod integrate;

@@ -307,6 +307,28 @@ pub fn stable_orbits_at(
     mu: f64,
     s: &ContinuationSettings,
 ) -> Vec<BranchPoint> {
+    crossing(b, (params, omega), mu, s, true)
+}
+
+/// Every orbit of `b` at parameter value `mu`, stable or not: each segment
+/// that brackets `mu`, corrected there (the basins' saddles).
+pub fn orbits_at(
+    b: &Branch,
+    params: &Params,
+    omega: f64,
+    mu: f64,
+    s: &ContinuationSettings,
+) -> Vec<BranchPoint> {
+    crossing(b, (params, omega), mu, s, false)
+}
+
+fn crossing(
+    b: &Branch,
+    (params, omega): (&Params, f64),
+    mu: f64,
+    s: &ContinuationSettings,
+    stable_only: bool,
+) -> Vec<BranchPoint> {
     let mut work = Work::default();
     let mut out = Vec::new();
     for w in b.points.windows(2) {
@@ -314,7 +336,8 @@ pub fn stable_orbits_at(
         let (lo, hi) = (a.mu.min(c.mu), a.mu.max(c.mu));
         // (a segment across a fold or a stability change counts too: the
         // orbit found there is kept if it is stable)
-        if !((a.stable() || c.stable()) && lo <= mu && mu <= hi && lo < hi) {
+        let wanted = !stable_only || a.stable() || c.stable();
+        if !(wanted && lo <= mu && mu <= hi && lo < hi) {
             continue;
         }
         let problem = Problem {
@@ -333,7 +356,7 @@ pub fn stable_orbits_at(
             if let Ok(Some((lin, _))) =
                 problem.correct([x[0], x[1], mu], [0.0, 0.0, 1.0], &mut work)
                 && let Ok(p) = problem.measured(&lin, &mut work)
-                && p.stable()
+                && (p.stable() || !stable_only)
             {
                 out.push(p);
                 break;

@@ -25,7 +25,7 @@ mod starts;
 mod trace;
 mod two;
 
-pub use arclength::{Continuer, continue_from, stable_orbits_at};
+pub use arclength::{Continuer, continue_from, orbits_at, stable_orbits_at};
 pub use boundaries::{boundaries, boundaries_within};
 pub use codim2::{Codim2, Codim2Point};
 pub use events::{Event, EventAt};

@@ -26,7 +26,7 @@ pub struct Strobe {
     states: VecDeque<[f64; 2]>,
 }
 
-pub(super) fn dist(a: &[f64; 2], b: &[f64; 2]) -> f64 {
+pub(crate) fn dist(a: &[f64; 2], b: &[f64; 2]) -> f64 {
     // relative to the size of the motion, absolute near zero
     let scale = 1.0f64.max(a[0].abs()).max(a[1].abs());
     (a[0] - b[0]).abs().max((a[1] - b[1]).abs()) / scale
