@@ -183,7 +183,9 @@ impl Basins {
 
     /// The attractor a label names.
     pub fn attractor(&self, label: i32) -> Option<&Attractor> {
-        usize::try_from(label).ok().and_then(|i| self.attractors.get(i))
+        usize::try_from(label)
+            .ok()
+            .and_then(|i| self.attractors.get(i))
     }
 }
 

@@ -39,7 +39,8 @@ pub fn orbits_at_omega(
                 continue;
             };
             let known = out.iter().any(|o| {
-                o.point.period == point.period && o.cycle.iter().any(|c| dist(c, &point.x) < SAME_ORBIT)
+                o.point.period == point.period
+                    && o.cycle.iter().any(|c| dist(c, &point.x) < SAME_ORBIT)
             });
             if !known {
                 out.push(BranchOrbit {
@@ -100,7 +101,10 @@ pub fn unstable_orbits(orbits: &[BranchOrbit]) -> Vec<Attractor> {
 /// Sets each periodic attractor's branch: the branch whose orbit at this ω
 /// is the same orbit (a point of one cycle on the other).
 pub fn match_branches(attractors: &mut [Attractor], orbits: &[BranchOrbit]) {
-    for a in attractors.iter_mut().filter(|a| a.kind == AttractorKind::Periodic) {
+    for a in attractors
+        .iter_mut()
+        .filter(|a| a.kind == AttractorKind::Periodic)
+    {
         a.branch = orbits
             .iter()
             .find(|o| {

@@ -4,9 +4,9 @@
 
 use super::follow::{Ending, Known, Neighbourhood, follow};
 use super::identify::{Identified, identify, same};
+use super::rng::SplitMix64;
 use super::store::Store;
 use super::{Attractor, AttractorKind, BasinSettings, Basins, Cell, NO_ATTRACTOR, NOT_DONE};
-use super::rng::SplitMix64;
 use crate::integrate::Work;
 use crate::model::{Gear, Params};
 use crate::sweep::Grid;
@@ -339,6 +339,10 @@ mod tests {
         }
         // 201 × 241: the first 16 nodes are the stride-64 lattice.
         let order = coarse_to_fine(201, 241);
-        assert!(order[..16].iter().all(|k| (k % 201) % 64 == 0 && (k / 201) % 64 == 0));
+        assert!(
+            order[..16]
+                .iter()
+                .all(|k| (k % 201) % 64 == 0 && (k / 201) % 64 == 0)
+        );
     }
 }

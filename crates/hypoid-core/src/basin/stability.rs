@@ -44,15 +44,28 @@ pub fn stability(
             cancel,
             on_batch: &mut |_| ControlFlow::Continue(()),
         };
-        let mut b = samples(params, settings, omega, (p, v), (n, seed), &others, &mut progress);
+        let mut b = samples(
+            params,
+            settings,
+            omega,
+            (p, v),
+            (n, seed),
+            &others,
+            &mut progress,
+        );
         if b.done < b.cells.len() {
             break;
         }
         match_branches(&mut b.attractors, &orbits);
-        rows.extend(b.attractors.iter().filter(|a| a.kind.attracts()).map(|a| StabilityRow {
-            omega,
-            attractor: a.clone(),
-        }));
+        rows.extend(
+            b.attractors
+                .iter()
+                .filter(|a| a.kind.attracts())
+                .map(|a| StabilityRow {
+                    omega,
+                    attractor: a.clone(),
+                }),
+        );
         if on_omega(&b).is_break() {
             break;
         }

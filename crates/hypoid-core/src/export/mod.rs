@@ -2,10 +2,15 @@
 //! Writing files (atomically, under a lock, piece by piece) is the shell's
 //! (`hypoid::files`), as trippy-core keeps no file formats of its own.
 
+mod basins;
 mod branch;
 mod codim2;
 mod events;
 
+pub use basins::{
+    attractors_csv, attractors_json, attractors_table, basins_csv, basins_json, stability_csv,
+    stability_json,
+};
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
 pub use codim2::boundary_events_csv;
 pub use events::events_csv;
