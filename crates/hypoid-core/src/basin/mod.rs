@@ -13,6 +13,7 @@
 //! batches): the trajectories of one level see only the labels of the
 //! levels before, so the result is the same for any number of threads.
 
+mod bounds;
 mod follow;
 mod identify;
 mod orbits;
@@ -21,6 +22,7 @@ mod run;
 mod stability;
 mod store;
 
+pub use bounds::default_box;
 pub use orbits::{BranchOrbit, match_branches, orbits_at_omega, unstable_orbits};
 pub use rng::SplitMix64;
 pub use run::{Progress, basins, samples};

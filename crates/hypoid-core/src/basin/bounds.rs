@@ -1,0 +1,73 @@
+//! The box of initial states when none is given: the motions known at the
+//! frequency (their p range, and the speeds a harmonic motion of that
+//! range has), twice as wide, on a grid of round steps.
+
+use crate::sweep::{Grid, Metrics};
+
+/// Nodes across the default box, about.
+const NODES: f64 = 100.0;
+
+/// A box around the steady states whose `metrics` are known at `omega`
+/// (sweep points, branch orbits); a unit box about 0 if none is.
+pub fn default_box(metrics: &[Metrics], omega: f64) -> (Grid, Grid) {
+    let finite = metrics
+        .iter()
+        .filter(|m| m.p_min.is_finite() && m.p_max.is_finite());
+    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), m| {
+        (lo.min(m.p_min), hi.max(m.p_max))
+    });
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (-1.0, 1.0) };
+    let half = ((hi - lo) / 2.0).max(0.5);
+    let mid = f64::midpoint(lo, hi);
+    let v = (omega * half).max(0.5);
+    (
+        grid(mid - 2.0 * half, mid + 2.0 * half),
+        grid(-2.0 * v, 2.0 * v),
+    )
+}
+
+/// From `a` to `b` in a round step (1, 2 or 5 times a power of ten), the
+/// ends on multiples of it.
+fn grid(a: f64, b: f64) -> Grid {
+    let raw = (b - a) / NODES;
+    let pow = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|k| k * pow)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * pow);
+    let from = (a / step).floor() * step;
+    let to = (b / step).ceil() * step;
+    // (printed through the grid's decimals: 0.30000000000000004 reads 0.3)
+    Grid { from, to, step }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_box_holds_every_motion_with_room_on_each_side() {
+        let mut a = Metrics::NAN;
+        (a.p_min, a.p_max) = (-1.2, 3.4);
+        let mut b = Metrics::NAN;
+        (b.p_min, b.p_max) = (0.5, 6.0);
+        let (p, v) = default_box(&[a, b], 0.9);
+        // p spans −1.2 … 6.0: half-width 3.6, widened to twice that
+        assert!(p.from <= 2.4 - 7.2 && p.to >= 2.4 + 7.2, "{p:?}");
+        assert!(
+            v.from <= -2.0 * 0.9 * 3.6 && v.to >= 2.0 * 0.9 * 3.6,
+            "{v:?}"
+        );
+        // round steps, about 100 nodes
+        for g in [p, v] {
+            let n = g.len();
+            assert!((50..=260).contains(&n), "{g:?}: {n} nodes");
+            let mant = g.step / 10f64.powf(g.step.log10().floor());
+            assert!(
+                [1.0, 2.0, 5.0].iter().any(|k| (mant - k).abs() < 1e-9),
+                "{g:?}"
+            );
+        }
+    }
+}
