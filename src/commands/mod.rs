@@ -14,6 +14,7 @@
 //! naming its flag).
 
 mod args;
+mod basin_args;
 mod bench;
 mod boundaries;
 mod case;
@@ -31,6 +32,7 @@ mod sweep;
 mod trace;
 
 pub use args::{CaseArgs, Format, GridArgs, SolveArgs, Units, Which, at_least, named};
+pub use basin_args::{BoxArgs, SampleArgs};
 pub use bench::BenchCmd;
 pub use boundaries::BoundariesCmd;
 pub use case::{csv_with, derived_here, load_case, refused, scales, settings, solve_sweeps};

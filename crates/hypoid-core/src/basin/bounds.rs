@@ -71,3 +71,62 @@ mod tests {
         }
     }
 }
+
+/// Nodes along one axis of initial states at most.
+pub const MAX_NODES: usize = 10_000;
+
+/// `FROM:TO:STEP` of initial states (`what`: the flag, for messages), both
+/// ends included, as the map's axes are written.
+pub fn parse_span(what: &str, s: &str) -> Result<Grid, crate::map::BadValue> {
+    let bad = |why: &str| crate::map::BadValue(format!("{what} {s}: {why}"));
+    let parts: Vec<&str> = s.split(':').collect();
+    let [a, b, st] = parts[..] else {
+        return Err(bad("expected FROM:TO:STEP (e.g. -2:8:0.05)"));
+    };
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| bad(&format!("`{t}` is not a finite number")))
+    };
+    let g = Grid {
+        from: num(a)?,
+        to: num(b)?,
+        step: num(st)?,
+    };
+    if g.step <= 0.0 {
+        return Err(bad("the step must be > 0"));
+    }
+    if g.to <= g.from {
+        return Err(bad("TO must be above FROM"));
+    }
+    if (g.to - g.from) / g.step + 1.0 > MAX_NODES as f64 {
+        return Err(bad(&format!("more than {MAX_NODES} nodes along the axis")));
+    }
+    Ok(g)
+}
+
+#[cfg(test)]
+mod parse_tests {
+    use super::*;
+
+    #[test]
+    fn spans_are_read_with_both_ends_and_refused_with_the_reason() {
+        let g = parse_span("--p", "-2:8:0.05").unwrap();
+        assert_eq!((g.from, g.to, g.step, g.len()), (-2.0, 8.0, 0.05, 201));
+        for (s, why) in [
+            ("1:2", "expected FROM:TO:STEP"),
+            ("1:x:0.1", "`x` is not a finite number"),
+            ("1:2:0", "step must be > 0"),
+            ("2:1:0.1", "TO must be above FROM"),
+            ("0:1:1e-6", "more than 10000 nodes"),
+        ] {
+            let e = parse_span("--v", s).unwrap_err().0;
+            assert!(
+                e.starts_with(&format!("--v {s}: ")) && e.contains(why),
+                "{e}"
+            );
+        }
+    }
+}

@@ -22,7 +22,7 @@ mod run;
 mod stability;
 mod store;
 
-pub use bounds::default_box;
+pub use bounds::{MAX_NODES, default_box, parse_span};
 pub use orbits::{BranchOrbit, match_branches, orbits_at_omega, unstable_orbits};
 pub use rng::SplitMix64;
 pub use run::{Progress, basins, samples};
