@@ -91,7 +91,10 @@ pub struct Attractor {
     /// error √(f(1−f)/N).
     pub fraction: f64,
     pub fraction_se: f64,
-    /// The continuation branch it lies on, where branches were traced.
+    /// The piece of continuation branch it lies on (between changes of
+    /// stability, [`BranchOrbit::piece`]), where branches were traced: two
+    /// attractors on one S-shaped branch are told apart, and one attractor
+    /// keeps its piece along ω.
     pub branch: Option<usize>,
 }
 

@@ -2,12 +2,12 @@
 //! the labels of the levels before, then merged in a fixed order, so the
 //! result does not depend on the thread count.
 
-use super::follow::{Ending, Known, Neighbourhood, follow};
+use super::follow::{Ending, Followed, Known, Neighbourhood, follow};
 use super::identify::{Identified, identify, same};
 use super::rng::SplitMix64;
 use super::store::Store;
 use super::{Attractor, AttractorKind, BasinSettings, Basins, Cell, NO_ATTRACTOR, NOT_DONE};
-use crate::integrate::Work;
+use crate::integrate::{State, Work};
 use crate::model::{Gear, Params};
 use crate::sweep::Grid;
 use crate::sweep::settle::dist;
@@ -171,65 +171,106 @@ impl<'a> Run<'a> {
         }
     }
 
-    /// Follows and labels one batch; false if cancelled.
+    /// Follows and labels one batch; false if cancelled (and then nothing
+    /// of the batch is labelled: a report holds whole batches only).
     fn batch(&mut self, batch: &[usize], cancel: &(dyn Fn() -> bool + Sync)) -> bool {
+        if cancel() {
+            return false;
+        }
+        let followed = self.follow_all(batch, cancel);
+        if followed
+            .iter()
+            .any(|f| matches!(f.ending, Ending::Cancelled))
+        {
+            return false;
+        }
+        let found = self.identify_unknown(&followed, cancel);
+        if found
+            .iter()
+            .any(|(id, _)| matches!(id, Identified::Cancelled))
+        {
+            return false;
+        }
+        self.merge(batch, followed, found);
+        true
+    }
+
+    /// The batch's trajectories, on the worker threads, against the labels
+    /// of the batches before (none without early termination: then every
+    /// trajectory is identified from its start).
+    fn follow_all(&self, batch: &[usize], cancel: &(dyn Fn() -> bool + Sync)) -> Vec<Followed> {
         let s = self.settings;
         let starts: Vec<[f64; 2]> = batch
             .iter()
             .map(|&k| [self.out.cells[k].p0, self.out.cells[k].v0])
             .collect();
-        let known = Known {
-            store: &self.store,
-            near: &self.near,
-        };
-        let max = if s.early { s.max_periods } else { 0 };
         let empty = Store::new(&self.out.p, &self.out.v);
         let known = if s.early {
-            known
+            Known {
+                store: &self.store,
+                near: &self.near,
+            }
         } else {
             Known {
                 store: &empty,
                 near: &[],
             }
         };
+        let max = if s.early { s.max_periods } else { 0 };
         let gear = self.gear;
-        let followed = par_map(s.threads, &starts, |x| {
+        par_map(s.threads, &starts, |x| {
             follow((&gear, s.sweep.tol), *x, &known, max, cancel)
-        });
-        let unknown: Vec<usize> = (0..followed.len())
-            .filter(|&i| matches!(followed[i].ending, Ending::Unknown(_)))
+        })
+    }
+
+    /// What the trajectories that reached nothing known settle on, in
+    /// their order.
+    fn identify_unknown(
+        &self,
+        followed: &[Followed],
+        cancel: &(dyn Fn() -> bool + Sync),
+    ) -> Vec<(Identified, Work)> {
+        let unknown: Vec<State> = followed
+            .iter()
+            .filter_map(|f| match f.ending {
+                Ending::Unknown(x) => Some(x),
+                _ => None,
+            })
             .collect();
-        let (params, omega) = (self.params, self.out.omega);
-        let found = par_map(s.threads, &unknown, |&i| match followed[i].ending {
-            Ending::Unknown(x) => identify(params, s, omega, x, cancel),
-            _ => unreachable!("only unknown endings are identified"),
-        });
+        let (params, s, omega) = (self.params, self.settings, self.out.omega);
+        par_map(s.threads, &unknown, |&x| {
+            identify(params, s, omega, x, cancel)
+        })
+    }
+
+    /// Labels the batch's cells (and the cells their trajectories passed
+    /// through), in the batch's order: new attractors take the next ids.
+    fn merge(&mut self, batch: &[usize], followed: Vec<Followed>, found: Vec<(Identified, Work)>) {
         let mut found = found.into_iter();
         for (f, &k) in followed.into_iter().zip(batch) {
             self.out.work += f.work;
             let label = match f.ending {
                 Ending::Label(l) => l,
-                Ending::Cancelled => return false,
                 Ending::Unknown(_) => {
                     let (id, w) = found.next().expect("one identification per unknown");
                     self.out.work += w;
                     match id {
                         Identified::Found(a) => self.add(*a),
                         Identified::Label(l) => l,
-                        Identified::Cancelled => return false,
+                        Identified::Cancelled => unreachable!("a cancelled batch is not merged"),
                     }
                 }
+                Ending::Cancelled => unreachable!("a cancelled batch is not merged"),
             };
             let c = &mut self.out.cells[k];
             c.attractor = label;
             c.periods = f.periods;
-            if s.early && label != NO_ATTRACTOR {
+            if self.settings.early && label != NO_ATTRACTOR {
                 for key in f.path {
                     self.store.label(key, label);
                 }
             }
         }
-        true
     }
 
     /// The attractor's id, a new one's if it is new.

@@ -14,6 +14,7 @@
 mod checks;
 mod util;
 
+mod basins;
 mod boundaries;
 mod continuation;
 mod down_start;
