@@ -7,7 +7,7 @@ use super::identify::{Identified, identify, same};
 use super::rng::SplitMix64;
 use super::store::Store;
 use super::{Attractor, AttractorKind, BasinSettings, Basins, Cell, NO_ATTRACTOR, NOT_DONE};
-use crate::integrate::{State, Work};
+use crate::integrate::{State, Tolerances, Work};
 use crate::model::{Gear, Params};
 use crate::sweep::Grid;
 use crate::sweep::settle::dist;
@@ -24,6 +24,18 @@ const NEAR_SHARE: f64 = 0.25;
 const BATCH: usize = 2048;
 /// The coarsest level of a grid has at least this many nodes.
 const FIRST_LEVEL: usize = 16;
+
+/// Trajectories are followed to this tolerance at least (the sweep's
+/// when tighter): a label needs the trajectory only to a cell's size, and
+/// what reaches nothing known is identified at the sweep's tolerance.
+const FOLLOW_TOL: f64 = 1e-6;
+
+fn follow_tol(t: Tolerances) -> Tolerances {
+    Tolerances {
+        rtol: t.rtol.max(FOLLOW_TOL),
+        atol: t.atol.max(FOLLOW_TOL),
+    }
+}
 
 /// What a long run reports to and asks of its caller.
 pub struct Progress<'a> {
@@ -155,9 +167,10 @@ impl<'a> Run<'a> {
     fn all(&mut self, order: &[usize], progress: &mut Progress) {
         let mut first = 0;
         while first < order.len() {
-            // Batches double from the first level's size: the first ones
-            // find the attractors, the later ones mostly stop at once.
-            let size = first.clamp(FIRST_LEVEL, BATCH);
+            // Batches double from one trajectory: the first ones find the
+            // attractors (one is followed to its end before the next start
+            // sees its neighbourhood), the later ones mostly stop at once.
+            let size = first.clamp(1, BATCH);
             let batch = &order[first..(first + size).min(order.len())];
             if !self.batch(batch, progress.cancel) {
                 return;
@@ -217,9 +230,9 @@ impl<'a> Run<'a> {
             }
         };
         let max = if s.early { s.max_periods } else { 0 };
-        let gear = self.gear;
+        let (gear, tol) = (self.gear, follow_tol(s.sweep.tol));
         par_map(s.threads, &starts, |x| {
-            follow((&gear, s.sweep.tol), *x, &known, max, cancel)
+            follow((&gear, tol), *x, &known, max, cancel)
         })
     }
 

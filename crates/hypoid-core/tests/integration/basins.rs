@@ -545,3 +545,38 @@ fn speed_of_the_basins_and_the_stability() {
         );
     }
 }
+
+#[test]
+#[ignore = "profile"]
+fn profile_samples() {
+    use std::time::Instant;
+    let fig03 = case("fig03");
+    for w in [0.62, 0.7, 0.85, 0.95] {
+        for threads in [1, 2] {
+            let t = Instant::now();
+            let b = sample_run(
+                &fig03,
+                &settings(threads),
+                w,
+                (g(-2.0, 8.0, 0.05), g(-6.0, 6.0, 0.05)),
+                (1000, 1),
+            );
+            let dt = t.elapsed().as_secs_f64();
+            let periods: u64 = b.cells.iter().map(|c| u64::from(c.periods)).sum();
+            let maxed = b.cells.iter().filter(|c| c.periods >= 120).count();
+            let zero = b.cells.iter().filter(|c| c.periods == 0).count();
+            let mut hist = [0usize; 8];
+            for c in &b.cells {
+                hist[(c.periods as usize).min(127) / 16] += 1;
+            }
+            eprintln!(
+                "ω {w} thr {threads}: {dt:.3} s, periods {periods}, maxed {maxed}, zero {zero}, rhs {}, hist16 {hist:?}, attractors {:?}",
+                b.work.rhs_evals,
+                b.attractors
+                    .iter()
+                    .map(|a| (a.kind, a.metrics.f_rms, a.fraction))
+                    .collect::<Vec<_>>()
+            );
+        }
+    }
+}
