@@ -17,6 +17,7 @@ mod bounds;
 mod follow;
 mod identify;
 mod orbits;
+mod par;
 mod rng;
 mod run;
 mod stability;

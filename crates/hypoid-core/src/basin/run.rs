@@ -4,6 +4,7 @@
 
 use super::follow::{Ending, Followed, Known, Neighbourhood, follow};
 use super::identify::{Identified, identify, same};
+use super::par::par_map;
 use super::rng::SplitMix64;
 use super::store::Store;
 use super::{Attractor, AttractorKind, BasinSettings, Basins, Cell, NO_ATTRACTOR, NOT_DONE};
@@ -12,7 +13,6 @@ use crate::model::{Gear, Params};
 use crate::sweep::Grid;
 use crate::sweep::settle::dist;
 use std::ops::ControlFlow;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A stable orbit's neighbourhood is this times (1 − |μ|max) wide
 /// (relative): contracting fast, wide; near a fold, thin.
@@ -343,40 +343,6 @@ impl<'a> Run<'a> {
             }));
         self.out
     }
-}
-
-/// `f` over `items` on `threads` threads, the results in the items' order.
-fn par_map<T: Sync, R: Send>(threads: usize, items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    if threads <= 1 || items.len() < 2 {
-        return items.iter().map(f).collect();
-    }
-    let next = AtomicUsize::new(0);
-    let mut out: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
-    std::thread::scope(|s| {
-        let workers: Vec<_> = (0..threads.min(items.len()))
-            .map(|_| {
-                s.spawn(|| {
-                    let mut mine = Vec::new();
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(x) = items.get(i) else {
-                            return mine;
-                        };
-                        mine.push((i, f(x)));
-                    }
-                })
-            })
-            .collect();
-        for w in workers {
-            let done = w.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
-            for (i, r) in done {
-                out[i] = Some(r);
-            }
-        }
-    });
-    out.into_iter()
-        .map(|r| r.expect("every item is mapped"))
-        .collect()
 }
 
 #[cfg(test)]
