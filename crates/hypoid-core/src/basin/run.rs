@@ -28,7 +28,11 @@ const FIRST_LEVEL: usize = 16;
 /// Trajectories are followed to this tolerance at least (the sweep's
 /// when tighter): a label needs the trajectory only to a cell's size, and
 /// what reaches nothing known is identified at the sweep's tolerance.
-const FOLLOW_TOL: f64 = 1e-6;
+/// Measured against every node solved alone at 1e-8 on 0.25 grids: 2009
+/// of 2009 labels equal (fig03, 0.85) and 2006 of 2009 (table1-heavy,
+/// 0.91), as at 1e-6; 1e-6 took 0.46 times the evaluations of 1e-8 (1,000
+/// samples of fig03), 1e-5 0.73 times those of 1e-6.
+const FOLLOW_TOL: f64 = 1e-5;
 
 fn follow_tol(t: Tolerances) -> Tolerances {
     Tolerances {

@@ -1,8 +1,8 @@
 //! Basin stability along ω, and the times of the issue's speed table.
 
-use super::{branches_of, g, grid_run, settings};
+use super::{branches_of, g, settings};
 use crate::util::common::case;
-use hypoid_core::basin::{Attractor, orbits_at_omega, stability};
+use hypoid_core::basin::{Attractor, Basins, Progress, basins, orbits_at_omega, stability};
 use hypoid_core::{ContinuationSettings, Impact, SweepSettings, collect_both};
 use std::ops::ControlFlow;
 
@@ -106,18 +106,27 @@ fn speed_of_the_basins_and_the_stability() {
     let sweep = t.elapsed().as_secs_f64();
     eprintln!("sweep of table1-heavy, 0.005 (722 points): {sweep:.4} s");
     let t = Instant::now();
-    let b = grid_run(
-        &heavy,
-        &settings(2),
-        0.91,
-        (g(-2.0, 8.0, 0.05), g(-6.0, 6.0, 0.06)),
-        &[],
-    );
+    let mut first = None;
+    let mut on = |b: &Basins| {
+        if first.is_none() && b.done >= 16 {
+            first = Some(t.elapsed().as_secs_f64());
+        }
+        ControlFlow::Continue(())
+    };
+    let mut pr = Progress {
+        cancel: &|| false,
+        on_batch: &mut on,
+    };
+    let pv = (g(-2.0, 8.0, 0.05), g(-6.0, 6.0, 0.06));
+    let b = basins(&heavy, &settings(2), 0.91, pv, &[], &mut pr);
     let dt = t.elapsed().as_secs_f64();
     eprintln!(
-        "basins table1-heavy 0.91, {} cells, 2 threads: {dt:.3} s = {:.1}× the sweep; {:?}",
+        "basins table1-heavy 0.91, {} cells, 2 threads: {dt:.3} s = {:.1}× the sweep \
+         (the first 16 cells: {:.4} s = {:.1}×); {:?}",
         b.cells.len(),
         dt / sweep,
+        first.unwrap_or(f64::NAN),
+        first.unwrap_or(f64::NAN) / sweep,
         b.attractors
             .iter()
             .map(|a| (a.metrics.f_rms, a.fraction))
