@@ -61,6 +61,22 @@ fn a_spent_budget_is_unknown_and_a_blown_up_state_diverged() {
     fractions_leave_out_failures(&b);
 }
 
+/// A cancelled run holds whole batches (1, 1, 2, 4, … trajectories, so
+/// `done` is 0 or a power of two below 2048), every one of them labelled
+/// and none of the next.
+fn whole_batches(b: &Basins) {
+    assert!(b.done < b.cells.len(), "{} of {}", b.done, b.cells.len());
+    assert!(b.done == 0 || b.done.is_power_of_two(), "done {}", b.done);
+    let done = b.cells.iter().filter(|c| c.is_done()).count();
+    assert_eq!(
+        done, b.done,
+        "every cell of a whole batch, none of the next"
+    );
+    for c in b.cells.iter().filter(|c| !c.is_done()) {
+        assert_eq!(c.attractor, NO_ATTRACTOR);
+    }
+}
+
 #[test]
 fn a_cancel_leaves_whole_batches() {
     let params = case("fig03");
@@ -78,18 +94,37 @@ fn a_cancel_leaves_whole_batches() {
         on_batch: &mut on,
     };
     let b = basins(&params, &settings(2), 0.85, fig03_box(), &[], &mut pr);
-    assert!(b.done < b.cells.len(), "{} of {}", b.done, b.cells.len());
     assert_eq!(
         batches.load(Ordering::Relaxed),
         3,
         "no batch after the cancel"
     );
-    let done = b.cells.iter().filter(|c| c.is_done()).count();
-    assert_eq!(
-        done, b.done,
-        "every cell of a whole batch, none of the next"
-    );
-    for c in b.cells.iter().filter(|c| !c.is_done()) {
-        assert_eq!(c.attractor, NO_ATTRACTOR);
+    whole_batches(&b);
+}
+
+/// A cancel in the middle of a batch (after so many periods followed)
+/// drops the whole batch.
+#[test]
+fn a_cancel_within_a_batch_drops_it() {
+    let params = case("fig03");
+    for calls in [50, 400, 1500] {
+        let asked = AtomicUsize::new(0);
+        let cancel = || asked.fetch_add(1, Ordering::Relaxed) >= calls;
+        let mut reports = 0;
+        let mut on = |b: &Basins| {
+            reports += 1;
+            assert!(b.done.is_power_of_two(), "a report after {} cells", b.done);
+            ControlFlow::Continue(())
+        };
+        let mut pr = Progress {
+            cancel: &cancel,
+            on_batch: &mut on,
+        };
+        let b = basins(&params, &settings(2), 0.85, fig03_box(), &[], &mut pr);
+        whole_batches(&b);
+        assert_eq!(
+            reports,
+            b.done.max(1).ilog2() as usize + usize::from(b.done > 0)
+        );
     }
 }
