@@ -309,4 +309,27 @@ fn fig05d_at_1_75_is_one_chaotic_attractor() {
     let l = a.lyapunov.expect("a chaotic attractor's exponents");
     assert!(l.largest > 2.0 * l.error, "λ1 {} ± {}", l.largest, l.error);
     assert!(a.strobe.len() > 100, "a cloud of strobe points");
+    // followed 8 periods only, most trajectories are identified on their
+    // own: every cloud is matched to the first, one attractor still
+    let short = BasinSettings {
+        max_periods: 8,
+        ..settings(2)
+    };
+    let b = grid_run(
+        &params,
+        &short,
+        1.75,
+        (g(-2.0, 8.0, 2.0), g(-6.0, 6.0, 2.0)),
+        &[],
+    );
+    let alone = b.cells.iter().filter(|c| c.periods == 8).count();
+    assert!(alone > 5, "{alone} trajectories identified");
+    assert_eq!(
+        b.attractors.len(),
+        1,
+        "{:?}",
+        b.attractors.iter().map(|a| a.kind).collect::<Vec<_>>()
+    );
+    assert_eq!(b.attractors[0].kind, AttractorKind::Chaotic);
+    assert!(b.cells.iter().all(|c| c.attractor == 0), "{:?}", b.cells);
 }
