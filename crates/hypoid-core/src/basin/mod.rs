@@ -9,9 +9,10 @@
 //! as the sweeps identify a point (Newton shooting, Lyapunov exponents) and
 //! becomes a new attractor.
 //!
-//! Work is done in levels (the grid coarse to fine, or random samples in
-//! batches): the trajectories of one level see only the labels of the
-//! levels before, so the result is the same for any number of threads.
+//! Work is done in batches of 1, 1, 2, 4, … 2048 trajectories (a grid's
+//! nodes coarse to fine): the trajectories of one batch see only the
+//! labels of the batches before, so the result is the same for any number
+//! of threads.
 
 mod bounds;
 mod follow;

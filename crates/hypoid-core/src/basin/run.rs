@@ -1,6 +1,7 @@
-//! Levels of trajectories: each followed on the worker threads against
-//! the labels of the levels before, then merged in a fixed order, so the
-//! result does not depend on the thread count.
+//! Batches of trajectories (1, 1, 2, 4, … 2048; a grid's nodes coarse to
+//! fine): each followed on the worker threads against the labels of the
+//! batches before, then merged in a fixed order, so the result does not
+//! depend on the thread count.
 
 use super::follow::{Ending, Followed, Known, Neighbourhood, follow};
 use super::identify::{Identified, identify, same};

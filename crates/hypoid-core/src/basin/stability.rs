@@ -4,6 +4,7 @@
 //! the continuation branch they lie on.
 
 use super::orbits::{match_branches, orbits_at_omega, unstable_orbits};
+use super::par::par_map;
 use super::run::{Progress, samples};
 use super::{Attractor, BasinSettings, Basins};
 use crate::branch::{Branch, ContinuationSettings};
@@ -20,8 +21,11 @@ pub struct StabilityRow {
 
 /// The attractors and their fractions at every ω of `omegas` (in the
 /// order given), from `n` samples of the box `p` × `v` drawn with `seed`.
-/// `on_omega` hears each frequency's basins as they are done and may stop
-/// the run.
+/// `on_omega` hears each frequency's basins as they are done, in order, and
+/// may stop the run. The frequencies are shared out over the threads (each
+/// one's samples on one thread: its first trajectories, followed one at a
+/// time, would leave the others idle); the result is the same for any
+/// thread count.
 #[allow(clippy::too_many_arguments)]
 pub fn stability(
     params: &Params,
@@ -33,42 +37,78 @@ pub fn stability(
     cancel: &(dyn Fn() -> bool + Sync),
     on_omega: &mut dyn FnMut(&Basins) -> ControlFlow<()>,
 ) -> Vec<StabilityRow> {
+    let threads = settings.threads.max(1);
+    let one = BasinSettings {
+        threads: 1,
+        ..settings.clone()
+    };
     let mut rows = Vec::new();
-    for &omega in omegas {
+    for chunk in omegas.chunks(threads) {
         if cancel() {
             break;
         }
-        let orbits = orbits_at_omega(branches, params, omega, cs);
-        let others = unstable_orbits(&orbits);
-        let mut progress = Progress {
-            cancel,
-            on_batch: &mut |_| ControlFlow::Continue(()),
-        };
-        let mut b = samples(
-            params,
-            settings,
-            omega,
-            (p, v),
-            (n, seed),
-            &others,
-            &mut progress,
-        );
-        if b.done < b.cells.len() {
-            break;
-        }
-        match_branches(&mut b.attractors, &orbits);
-        rows.extend(
-            b.attractors
-                .iter()
-                .filter(|a| a.kind.attracts())
-                .map(|a| StabilityRow {
-                    omega,
-                    attractor: a.clone(),
-                }),
-        );
-        if on_omega(&b).is_break() {
-            break;
+        let done = par_map(threads, chunk, |&omega| {
+            at_omega(
+                params,
+                &one,
+                omega,
+                (p, v),
+                (n, seed),
+                (branches, cs),
+                cancel,
+            )
+        });
+        for (&omega, b) in chunk.iter().zip(done) {
+            let Some(b) = b else {
+                return rows;
+            };
+            rows.extend(
+                b.attractors
+                    .iter()
+                    .filter(|a| a.kind.attracts())
+                    .map(|a| StabilityRow {
+                        omega,
+                        attractor: a.clone(),
+                    }),
+            );
+            if on_omega(&b).is_break() {
+                return rows;
+            }
         }
     }
     rows
+}
+
+/// The samples' basins at one ω, their attractors matched to the pieces
+/// of branch; `None` if cancelled.
+fn at_omega(
+    params: &Params,
+    settings: &BasinSettings,
+    omega: f64,
+    (p, v): (Grid, Grid),
+    (n, seed): (usize, u64),
+    (branches, cs): (&[Branch], &ContinuationSettings),
+    cancel: &(dyn Fn() -> bool + Sync),
+) -> Option<Basins> {
+    let orbits = orbits_at_omega(branches, params, omega, cs);
+    let others = unstable_orbits(&orbits);
+    let mut quiet = |_: &Basins| ControlFlow::Continue(());
+    let mut progress = Progress {
+        cancel,
+        on_batch: &mut quiet,
+    };
+    let mut b = samples(
+        params,
+        settings,
+        omega,
+        (p, v),
+        (n, seed),
+        &others,
+        &mut progress,
+    );
+    if b.done < b.cells.len() {
+        return None;
+    }
+    match_branches(&mut b.attractors, &orbits);
+    Some(b)
 }

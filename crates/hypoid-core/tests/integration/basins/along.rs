@@ -88,6 +88,30 @@ fn stability_follows_the_branches_through_the_coexistence_band() {
     }
 }
 
+/// The frequencies are shared out over the threads: the same rows on 1
+/// and 3 threads.
+#[test]
+fn stability_is_the_same_on_any_thread_count() {
+    let params = case("fig03");
+    let branches = branches_of(&params);
+    let cs = ContinuationSettings::default();
+    let run = |threads: usize| {
+        stability(
+            &params,
+            &settings(threads),
+            &[0.80, 0.84, 0.86, 0.90],
+            (g(-2.0, 8.0, 0.1), g(-6.0, 6.0, 0.1)),
+            (60, 3),
+            (&branches, &cs),
+            &|| false,
+            &mut |_| ControlFlow::Continue(()),
+        )
+    };
+    let one = run(1);
+    assert!(one.len() >= 4);
+    assert_eq!(one, run(3));
+}
+
 /// Times for the speed table (run with `--ignored --nocapture`;
 /// no assertion on time).
 #[test]
