@@ -11,9 +11,11 @@ pub(super) type Key = (i64, i64);
 
 /// Cells across the box at least, whatever the grid's step: a trajectory
 /// that enters a cell takes the label of another state up to a cell away,
-/// so coarse cells blur the basins' boundaries. fig03 at ω = 0.85 with
-/// 0.25 steps: 97.1 % of the cells as marched alone with the grid's cells,
-/// 99.5 % with 200 across.
+/// so coarse cells blur the basins' boundaries. Labels equal to those of
+/// every node solved alone, fig03 at ω = 0.85 on 0.25 steps: 97.1 % with
+/// the grid's cells, 99.5 % with 100 across, 100 % with 200; fig03 at 0.7
+/// on 0.5 steps: 96.9 % with 100, 99.6 % with 200. (100 across would
+/// follow 1,000 random samples for 0.6 times the periods.)
 const CELLS: f64 = 200.0;
 
 #[derive(Clone, Debug)]
