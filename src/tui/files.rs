@@ -74,6 +74,12 @@ pub fn export_map(dir: &Path, preset_name: &str, map: &Map, text: String) -> Fil
     (path, text.into_bytes())
 }
 
+/// Basin cells' CSV as `<stem>-basins-<ω>.csv` in `dir`.
+pub fn export_basins(dir: &Path, preset_name: &str, omega: f64, text: String) -> File {
+    let path = dir.join(format!("{}-basins-{omega}.csv", stem(preset_name)));
+    (path, text.into_bytes())
+}
+
 /// A figure as `<stem>-<what>.svg` in `dir`.
 pub fn export_figure(dir: &Path, preset_name: &str, what: &str, bytes: Vec<u8>) -> File {
     (dir.join(format!("{}-{what}.svg", stem(preset_name))), bytes)

@@ -17,6 +17,10 @@ pub enum Lane {
     Solve,
     Trace,
     Map,
+    /// The basin map at one ω (`B`).
+    Basin,
+    /// Basin stability along ω (`K`).
+    Stability,
 }
 
 /// Who a report answers: the receiver keeps it only while this is the

@@ -11,17 +11,21 @@
 //! A new kind of job is one file with its `impl Job` and one line in
 //! [`jobs!`] below; the compiler then asks for its outputs' handling.
 
+mod basin;
 mod continuation;
 mod job;
 mod map;
+mod stability;
 mod strobe;
 mod sweep;
 mod trace;
 
+pub use basin::{BASIN_THREADS, BasinJob};
 pub use continuation::{ContinuationJob, Through};
 pub use job::{Env, Failure, Job, Lane, Sink, Ticket};
 pub(crate) use job::{caught, panic_message};
 pub use map::MapJob;
+pub use stability::StabilityJob;
 pub use strobe::{STROBE_POINTS, Strobe, StrobeJob};
 pub use sweep::SweepJob;
 pub use trace::TraceJob;
@@ -29,6 +33,7 @@ pub use trace::TraceJob;
 use crate::lane::Lane as Slot;
 use crossbeam_channel::{Receiver, Sender, unbounded};
 use hypoid_core::Trace;
+use hypoid_core::basin::{Attractor, Basins};
 use hypoid_core::{self as core, Boundary, Branch, Direction, Params, SweepPoint, SweepSettings};
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -107,6 +112,22 @@ pub enum Output {
     MapBoundaries {
         result: Result<Vec<Boundary>, Failure>,
     },
+    /// A snapshot of the basin map (`done`: the last, complete one).
+    Basins {
+        basins: Basins,
+        done: bool,
+        elapsed_ms: u64,
+    },
+    BasinsFailed(Failure),
+    /// The attractors at one ω of the stability strip, with their
+    /// fractions and branches.
+    StabilityAt {
+        omega: f64,
+        attractors: Vec<Attractor>,
+    },
+    StabilityDone {
+        result: Result<(), Failure>,
+    },
 }
 
 /// The kinds of job: `Effect` (what the explorer asks for), and the
@@ -147,6 +168,8 @@ jobs! {
     Continuation(ContinuationJob),
     Strobe(StrobeJob),
     Map(MapJob),
+    Basin(BasinJob),
+    Stability(StabilityJob),
 }
 
 /// A job handed to one thread, given what the thread has: its staleness

@@ -34,6 +34,7 @@ mod seeding;
 mod shells;
 mod trace;
 mod tui_app;
+mod tui_basins;
 mod tui_e2e;
 mod tui_fallback;
 mod tui_map;

@@ -11,6 +11,7 @@
 //! `INSTA_UPDATE=always cargo test --release --test integration
 //! tui_snapshots` and read the diff of the `.snap` files before committing.
 
+use crate::tui_basins::{synthetic, with_strip};
 use crate::tui_map::mapped;
 use crate::util::screen::{render, solved_app, text};
 use hypoid::tui::app::App;
@@ -22,7 +23,11 @@ const SIZES: [(u16, u16); 2] = [(80, 24), (120, 40)];
 /// The screen's rows, each quoted so that an editor that trims lines leaves
 /// the snapshot as it was, with the one clock of these screens stopped.
 fn screen(app: &App, w: u16, h: u16) -> String {
-    text(&render(app, &Theme::color(), w, h))
+    screen_in(app, &Theme::color(), w, h)
+}
+
+fn screen_in(app: &App, theme: &Theme, w: u16, h: u16) -> String {
+    text(&render(app, theme, w, h))
         .lines()
         .map(|row| format!("\"{}\"\n", stopped(row)))
         .collect()
@@ -89,4 +94,25 @@ fn the_trace_with_its_spectrum() {
 #[test]
 fn the_map_view() {
     assert_screens("map", &mapped());
+}
+
+#[test]
+fn the_basin_map() {
+    assert_screens("basins", &synthetic());
+    // without colour each cell is its attractor's digit
+    let (w, h) = SIZES[1];
+    insta::assert_snapshot!(
+        "basins_mono_120x40",
+        screen_in(&synthetic(), &Theme::mono(), w, h)
+    );
+}
+
+#[test]
+fn the_stability_strip() {
+    assert_screens("stability", &with_strip());
+    let (w, h) = SIZES[1];
+    insta::assert_snapshot!(
+        "stability_mono_120x40",
+        screen_in(&with_strip(), &Theme::mono(), w, h)
+    );
 }

@@ -53,8 +53,17 @@ impl App {
         } else {
             None
         };
-        let map = if rerun_main { self.map_job() } else { None };
-        std::iter::once(sweep).chain(branches).chain(map).collect()
+        let (map, basins, stability) = if rerun_main {
+            (self.map_job(), self.basin_job(), self.stability_job())
+        } else {
+            (None, None, None)
+        };
+        std::iter::once(sweep)
+            .chain(branches)
+            .chain(map)
+            .chain(basins)
+            .chain(stability)
+            .collect()
     }
 
     /// A trace at the cursor on the chosen branch, once its point is solved.
@@ -102,12 +111,24 @@ impl App {
             Output::MapDone { coarse_ms, done_ms } => self.on_map_done(coarse_ms, done_ms),
             Output::MapBoundaries { result } => self.on_map_boundaries(result),
             Output::Strobe { result } => self.on_strobe(result),
+            Output::Basins {
+                basins,
+                done,
+                elapsed_ms,
+            } => self.on_basins(basins, done, elapsed_ms),
+            Output::BasinsFailed(f) => self.on_basins_failed(f),
+            Output::StabilityAt { omega, attractors } => self.on_stability_at(omega, attractors),
+            Output::StabilityDone { result } => self.on_stability_done(result),
             Output::Continuation { result, elapsed_ms } => self.on_continuation(result, elapsed_ms),
             Output::Point { curve, point } => {
                 let dir = point.direction;
                 self.sweeps_mut(curve).get_mut(dir).push(point);
                 self.jobs.progress.get_mut(curve, dir).done += 1;
-                return (self.request_trace().into_iter().collect(), true);
+                let basins = self.waiting_basin_job();
+                return (
+                    self.request_trace().into_iter().chain(basins).collect(),
+                    true,
+                );
             }
             Output::Finished {
                 curve,
@@ -116,8 +137,10 @@ impl App {
                 ..
             } => {
                 self.jobs.progress.get_mut(curve, direction).state = RunState::Done { elapsed_ms };
-                // the orbit diagram waits for both sweeps
-                return (self.strobe_job().into_iter().collect(), true);
+                // the orbit diagram and the stability strip wait for both sweeps
+                let strobe = self.strobe_job();
+                let strip = self.waiting_stability_job();
+                return (strobe.into_iter().chain(strip).collect(), true);
             }
             Output::Failed {
                 curve,
@@ -160,6 +183,8 @@ pub struct Tickets {
     solve: u64,
     trace: u64,
     map: u64,
+    basin: u64,
+    stability: u64,
 }
 
 impl Tickets {
@@ -169,6 +194,8 @@ impl Tickets {
             Lane::Solve => self.solve,
             Lane::Trace => self.trace,
             Lane::Map => self.map,
+            Lane::Basin => self.basin,
+            Lane::Stability => self.stability,
         };
         Ticket { lane, generation }
     }
@@ -179,6 +206,8 @@ impl Tickets {
             Lane::Solve => &mut self.solve,
             Lane::Trace => &mut self.trace,
             Lane::Map => &mut self.map,
+            Lane::Basin => &mut self.basin,
+            Lane::Stability => &mut self.stability,
         };
         *g += 1;
         *g
@@ -198,6 +227,8 @@ pub struct Began {
     pub map: Option<Instant>,
     pub boundaries: Option<Instant>,
     pub trace: Option<Instant>,
+    pub basins: Option<Instant>,
+    pub stability: Option<Instant>,
 }
 
 /// A background job while it runs, as the status line shows it.
@@ -253,6 +284,26 @@ impl App {
                     secs: secs(self.jobs.began.boundaries),
                 });
             }
+        }
+        if let Some(v) = self
+            .results
+            .basins
+            .as_ref()
+            .filter(|v| !v.done && v.failed.is_none())
+        {
+            let count = v.basins.as_ref().map(|b| (b.done, b.cells.len()));
+            jobs.push(Job {
+                what: "basin cells",
+                count,
+                secs: secs(self.jobs.began.basins.filter(|_| v.grids.is_some())),
+            });
+        }
+        if let Some(v) = self.results.stability.as_ref().filter(|v| v.done.is_none()) {
+            jobs.push(Job {
+                what: "basin stability",
+                count: v.grids.map(|_| (v.solved(), v.at.len())),
+                secs: secs(self.jobs.began.stability.filter(|_| v.grids.is_some())),
+            });
         }
         if matches!(self.results.trace, TraceState::Pending { .. }) {
             jobs.push(Job {

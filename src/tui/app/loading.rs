@@ -66,6 +66,8 @@ impl App {
                 continuation: super::Continuation::Hidden,
                 orbits: super::Orbits::Hidden,
                 map_view: None,
+                basins: None,
+                stability: None,
                 trace: TraceState::Empty,
             },
             messages: Messages::default(),
@@ -155,7 +157,7 @@ impl App {
 }
 
 /// Grid index nearest to `omega`.
-pub(super) fn nearest_index(grid: &Grid, omega: f64) -> usize {
+pub(crate) fn nearest_index(grid: &Grid, omega: f64) -> usize {
     let i = ((omega - grid.from) / grid.step).round();
     (i.max(0.0) as usize).min(grid.len().saturating_sub(1))
 }

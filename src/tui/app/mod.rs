@@ -4,6 +4,7 @@
 //! [`Effect`]s (jobs) for the worker; worker reports come back through
 //! `on_report`, which drops every report whose ticket is not the newest.
 
+mod basin;
 mod continuation;
 mod editor;
 mod figure;
@@ -18,6 +19,7 @@ mod outputs;
 mod overlay;
 mod pins;
 mod prompt;
+mod stability;
 mod state;
 mod through;
 mod undo;
@@ -32,12 +34,14 @@ use super::rows::{self, Row, Setup};
 pub use super::sweeps::{Board, DIRECTIONS, Progress, RunState, Sweeps};
 pub use crate::worker::Effect;
 use crate::worker::{Curve, Failure, Lane, Ticket};
+pub use basin::{BasinView, LEGEND_ROWS, fitted, label_at as basin_label_at};
 pub use continuation::Continuation;
 pub use editor::Editor;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Trace};
 use jobs::Jobs;
 pub use jobs::{Began, Job, Tickets};
+pub(crate) use loading::nearest_index as nearest_grid_index;
 pub use map::{MapRow, MapView, fill_order};
 pub use mouse::Hits;
 pub use orbits::Orbits;
@@ -45,6 +49,7 @@ pub use overlay::Overlay;
 pub use pins::{MAX_PINS, Pin};
 pub use prompt::Prompt;
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
+pub use stability::{STABILITY_SAMPLES, STABILITY_SEED, StabilityView};
 pub use state::{Case, ChartView, Editing, Messages, Results};
 use std::path::{Path, PathBuf};
 pub use undo::Changes;
@@ -217,6 +222,17 @@ impl App {
         match action {
             Action::Quit => self.quit = true,
             Action::Help => self.open(Overlay::Help { page: 0 }),
+            Action::Up | Action::Down | Action::Left | Action::Right
+                if self.edit.focus == Focus::Chart && self.basins_shown() =>
+            {
+                let (dp, dv) = match action {
+                    Action::Left => (-1, 0),
+                    Action::Right => (1, 0),
+                    Action::Up => (0, 1),
+                    _ => (0, -1),
+                };
+                self.move_basin_cell(dp, dv);
+            }
             Action::Up | Action::Down if self.edit.focus == Focus::Chart && self.map_shown() => {
                 return self.move_map_cursor(if action == Action::Up { 1 } else { -1 });
             }
@@ -271,6 +287,7 @@ impl App {
                 self.open(Overlay::Picker(Picker::open(&dirs, &self.case.name)));
             }
             Action::Save => self.save(),
+            Action::Export if self.basins_shown() => self.export_basins(),
             Action::Export if self.map_shown() => self.export_map(),
             Action::Export => self.export(),
             Action::Pin => self.pin(),
@@ -279,6 +296,9 @@ impl App {
             Action::ContinueHere => return self.continue_here(),
             Action::Orbits => return self.toggle_orbits(),
             Action::Map => return self.toggle_map(),
+            Action::Basins => return self.toggle_basins(),
+            Action::Close if self.basins_shown() => return self.toggle_basins(),
+            Action::Stability => return self.toggle_stability(),
             Action::Figure => self.figure(),
             Action::Messages => self.open(Overlay::Messages),
             Action::Units => match &self.setup.gear {

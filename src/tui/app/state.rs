@@ -2,7 +2,10 @@
 //! rows being edited, how the chart is viewed, what the jobs produced, and
 //! the messages. Plain data: the transitions are `App`'s.
 
-use super::{Continuation, Editor, Focus, MapView, Message, Orbits, Pin, TraceState};
+use super::{
+    BasinView, Continuation, Editor, Focus, MapView, Message, Orbits, Pin, StabilityView,
+    TraceState,
+};
 use crate::tui::rows::{Row, Setup};
 use crate::tui::sweeps::Sweeps;
 use crate::tui::theme::MarkerKind;
@@ -57,6 +60,10 @@ pub struct Results {
     pub orbits: Orbits,
     /// The map view's rows, while `setup.map` is set.
     pub map_view: Option<MapView>,
+    /// The basin map at one ω (`B`), covering the chart while shown.
+    pub basins: Option<BasinView>,
+    /// The basin stability strip under the chart (`K`).
+    pub stability: Option<StabilityView>,
     pub trace: TraceState,
 }
 

@@ -11,6 +11,7 @@
 
 pub mod ascii;
 mod axis;
+pub mod basin;
 mod chart;
 mod help;
 mod layers;
@@ -22,6 +23,7 @@ mod picker;
 mod pins;
 mod prompt;
 mod spectrum;
+mod stability;
 mod status;
 mod trace;
 mod view;
@@ -51,13 +53,28 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
             Layout::horizontal([Constraint::Length(PARAMS_WIDTH), Constraint::Fill(1)]).areas(body);
         let [chart_area, trace_area] =
             Layout::vertical([Constraint::Percentage(60), Constraint::Fill(1)]).areas(right);
+        // the stability strip under the chart, when shown and there is room
+        let (chart_area, strip_area) =
+            if app.stability_shown() && chart_area.height >= stability::HEIGHT + 6 {
+                let [c, s] =
+                    Layout::vertical([Constraint::Fill(1), Constraint::Length(stability::HEIGHT)])
+                        .areas(chart_area);
+                (c, Some(s))
+            } else {
+                (chart_area, None)
+            };
         params::render(frame, params_area, app, theme);
-        if app.map_shown() {
+        if app.basins_shown() {
+            basin::render(frame, chart_area, app, theme);
+        } else if app.map_shown() {
             map::render(frame, chart_area, app, theme);
         } else if app.orbits_shown() {
             orbits::render(frame, chart_area, app, theme);
         } else {
             chart::render(frame, chart_area, app, theme);
+        }
+        if let Some(s) = strip_area {
+            stability::render(frame, s, app, theme);
         }
         trace::render(frame, trace_area, app, theme);
         status::render(frame, status_area, app, theme);

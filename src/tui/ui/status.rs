@@ -4,6 +4,7 @@
 //! of the current mode, from the key table.
 
 use super::super::app::{App, DIRECTIONS, RunState};
+use super::super::keys::Mode;
 use super::super::theme::{Theme, arrow};
 use crate::worker::Curve;
 use hypoid_core::{Direction, DownStart};
@@ -97,7 +98,17 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut hints = Vec::new();
     let mut width = 0;
     let chart = app.edit.focus == super::super::app::Focus::Chart;
-    for (key, what) in app.keys.hints_for(app.mode(), chart) {
+    // the basin map's own keys first while it is shown
+    let basin: &[(&str, &str)] = if app.basins_shown() && app.mode() == Mode::Normal {
+        &[("B Esc", "back"), ("Tab ←↑↓→", "cells"), ("e", "csv")]
+    } else {
+        &[]
+    };
+    for (key, what) in basin
+        .iter()
+        .copied()
+        .chain(app.keys.hints_for(app.mode(), chart))
+    {
         let key = theme.spell(key);
         let w = key.chars().count() + what.chars().count() + 3;
         if width + w > area.width as usize + 2 {

@@ -1,0 +1,514 @@
+//! The explorer's basin map (`B`) and basin stability strip (`K`): the
+//! keys and jobs, the real worker filling them, what they draw, a newer
+//! change cancelling them, and the export.
+
+use crate::util::screen::{deliver, finish, last_message, render, text};
+use hypoid::tui::app::{App, BasinView, Effect, Focus, StabilityView, basin_label_at};
+use hypoid::tui::keys::Action;
+use hypoid::tui::rows::Row;
+use hypoid::tui::theme::Theme;
+use hypoid::worker::{BasinJob, Output, Report, StabilityJob, Worker};
+use hypoid_core::basin::{
+    Attractor, AttractorKind, BasinSettings, Basins, Cell, DIVERGED, NO_ATTRACTOR, Progress, basins,
+};
+use hypoid_core::{Direction, Grid, Impact, Metrics, ParamId};
+use std::ops::ControlFlow;
+use std::time::Duration;
+
+/// fig03 with both sweeps solved by the core and the cursor at ω 0.85,
+/// where a double-sided and a single-sided orbit coexist.
+fn fig03_at_085() -> App {
+    let mut app = App::load("fig03").unwrap();
+    app.restart();
+    let (up, down) = hypoid_core::collect_both(&app.setup.params, &app.setup.settings);
+    let n = (up.len(), down.len());
+    deliver(&mut app, up.into_iter().chain(down));
+    finish(&mut app, Direction::Up, n.0, 1);
+    finish(&mut app, Direction::Down, n.1, 1);
+    app.update(Action::Focus);
+    while app.cursor_omega() < 0.85 - 1e-9 {
+        app.update(Action::Right);
+    }
+    app.update(Action::Focus);
+    assert!((app.cursor_omega() - 0.85).abs() < 1e-12);
+    app
+}
+
+fn basin_job(effects: &[Effect]) -> Option<BasinJob> {
+    effects.iter().find_map(|e| match e {
+        Effect::Basin(j) => Some(j.clone()),
+        _ => None,
+    })
+}
+
+/// Runs the job on the real worker and hands every report to the explorer
+/// until the complete map arrives; the reports, in order.
+fn fill(app: &mut App, job: BasinJob) -> Vec<(bool, usize)> {
+    let worker = Worker::spawn();
+    worker.submit(job);
+    let mut seen = Vec::new();
+    loop {
+        let r = worker
+            .reports()
+            .recv_timeout(Duration::from_secs(120))
+            .expect("the basin job reports");
+        if let Output::Basins { basins, done, .. } = &r.output {
+            seen.push((*done, basins.done));
+            let done = *done;
+            app.on_report(r);
+            if done {
+                return seen;
+            }
+        }
+    }
+}
+
+#[test]
+fn b_draws_the_two_basins_of_fig03_at_085_coarse_first_and_names_both_attractors() {
+    let mut app = fig03_at_085();
+    let fx = app.update(Action::Basins);
+    assert!(app.basins_shown());
+    let job = basin_job(&fx).expect("B asks for the basins");
+    assert!((job.omega - 0.85).abs() < 1e-12);
+    // the box holds both orbits the sweeps found there (p from ≈ −1 to 7)
+    let (p, v) = (job.p, job.v);
+    assert!(
+        p.from < -1.0 && p.to > 7.0 && v.from < 0.0 && v.to > 0.0,
+        "{p:?} {v:?}"
+    );
+    let seen = fill(&mut app, job.clone());
+    // coarse first: the first snapshot has few cells done, the last all
+    let cells = p.len() * v.len();
+    assert!(seen.len() > 2 && seen[0].1 < cells / 4, "{seen:?}");
+    assert_eq!(seen.last().unwrap().1, cells);
+    let view = app.results.basins.as_ref().unwrap();
+    let b = view.basins.as_ref().unwrap();
+    let stable: Vec<&Attractor> = b.attractors.iter().filter(|a| a.kind.attracts()).collect();
+    assert_eq!(stable.len(), 2, "{:?}", b.attractors);
+    // the F RMS are the sweeps' at ω 0.85 (a second method): the up sweep
+    // is on the double-sided orbit there, the down sweep on the single
+    let n = app.grid_len();
+    let sweep = |d| {
+        app.results
+            .main
+            .at(d, app.chart.cursor, n)
+            .unwrap()
+            .metrics
+            .f_rms
+    };
+    for (d, impact) in [
+        (Direction::Up, Impact::Double),
+        (Direction::Down, Impact::Single),
+    ] {
+        let a = stable
+            .iter()
+            .find(|a| a.impact == impact)
+            .expect("both classes");
+        assert!(
+            (a.metrics.f_rms - sweep(d)).abs() < 1e-6,
+            "{} vs {}",
+            a.metrics.f_rms,
+            sweep(d)
+        );
+    }
+    // and a core call on another grid (the coarse one) finds them too
+    let mut quiet = |_: &Basins| ControlFlow::Continue(());
+    let core = basins(
+        &app.setup.params,
+        &BasinSettings {
+            sweep: app.setup.settings.clone(),
+            threads: 2,
+            ..BasinSettings::default()
+        },
+        0.85,
+        (
+            Grid {
+                from: -2.0,
+                to: 8.0,
+                step: 0.5,
+            },
+            Grid {
+                from: -6.0,
+                to: 6.0,
+                step: 0.5,
+            },
+        ),
+        &[],
+        &mut Progress {
+            cancel: &|| false,
+            on_batch: &mut quiet,
+        },
+    );
+    for a in &stable {
+        assert!(
+            core.attractors
+                .iter()
+                .any(|c| c.impact == a.impact && (c.metrics.f_rms - a.metrics.f_rms).abs() < 1e-6),
+            "{a:?} not in {:?}",
+            core.attractors
+        );
+    }
+    // both basins are large: neither fraction is near 0 or 1
+    for a in &stable {
+        assert!(a.fraction > 0.02 && a.fraction < 0.98, "{}", a.fraction);
+    }
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    for a in &stable {
+        let f = format!(
+            "F {:.3} {}",
+            a.metrics.f_rms,
+            hypoid_core::names::Named::name(a.impact)
+        );
+        assert!(screen.contains(&f), "{f} not in\n{screen}");
+    }
+    assert!(
+        screen.contains("-1 none") && screen.contains("-2 diverged"),
+        "{screen}"
+    );
+    assert!(screen.contains("basins at ω 0.85"), "{screen}");
+}
+
+#[test]
+fn the_crosshair_moves_over_the_cells_and_the_status_line_reads_its_attractor() {
+    let mut app = synthetic();
+    app.edit.focus = Focus::Chart;
+    let omega = app.cursor_omega();
+    let start = app.results.basins.as_ref().unwrap().cell;
+    app.update(Action::Right);
+    app.update(Action::Up);
+    let v = app.results.basins.as_ref().unwrap();
+    assert_eq!(v.cell, (start.0 + 1, start.1 + 1));
+    let (p, vg) = v.grids.unwrap();
+    let (i, j) = v.cell;
+    // the synthetic map: attractor 1 where p0 > 0
+    let want = if p.omega(i) > 0.0 {
+        "attractor 1, F RMS 2.500000 (double)"
+    } else {
+        "attractor 0"
+    };
+    let msg = last_message(&app);
+    assert!(msg.contains(want), "{msg}");
+    assert!(
+        msg.contains(&format!("p0 {}", hypoid::tui::rows::num(p.omega(i)))),
+        "{msg}"
+    );
+    assert!(
+        msg.contains(&format!("v0 {}", hypoid::tui::rows::num(vg.omega(j)))),
+        "{msg}"
+    );
+    // the cursor ω did not move
+    assert_eq!(app.cursor_omega(), omega);
+    // nor past the grid's edge
+    for _ in 0..500 {
+        app.update(Action::Left);
+    }
+    assert_eq!(app.results.basins.as_ref().unwrap().cell.0, 0);
+}
+
+#[test]
+fn a_newer_change_cancels_the_running_map_and_esc_leaves() {
+    let mut app = fig03_at_085();
+    let first = basin_job(&app.update(Action::Basins)).unwrap();
+    let old = app.ticket(hypoid::worker::Lane::Basin);
+    // ζ one step up: the basins are solved again, on the same box
+    while app.row() != Row::Param(ParamId::Zeta) {
+        app.update(Action::Down);
+    }
+    let fx = app.update(Action::Right);
+    let second = basin_job(&fx).expect("a change re-solves the basins");
+    assert!(second.generation > first.generation);
+    assert_eq!((second.p, second.v), (first.p, first.v));
+    assert!(second.params.zeta > first.params.zeta);
+    // a report of the old job changes nothing now
+    let stale = Report {
+        ticket: old,
+        output: Output::BasinsFailed(hypoid::worker::Failure::Panicked {
+            what: "basins",
+            message: "stale".into(),
+        }),
+    };
+    assert!(!app.on_report(stale).1);
+    // on the worker: the first job, replaced at once, never completes
+    let worker = Worker::spawn();
+    worker.submit(first.clone());
+    worker.submit(second.clone());
+    loop {
+        let r = worker
+            .reports()
+            .recv_timeout(Duration::from_secs(120))
+            .unwrap();
+        let Output::Basins { done, .. } = r.output else {
+            continue;
+        };
+        assert_ne!(
+            (r.ticket.generation, done),
+            (first.generation, true),
+            "the stale job ran to its end"
+        );
+        if done && r.ticket.generation == second.generation {
+            break;
+        }
+    }
+    app.update(Action::Close);
+    assert!(!app.basins_shown());
+    assert!(
+        basin_job(&app.update(Action::Right)).is_none(),
+        "no basins once left"
+    );
+}
+
+#[test]
+fn e_exports_the_cells_as_csv_with_what_made_them_and_never_clobbers() {
+    let dir = std::env::temp_dir().join(format!("hypoid-basins-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut app = synthetic();
+    app.out_dir = dir.clone();
+    app.update(Action::Export);
+    assert_eq!(app.prompt().unwrap().text, "fig03-basins-0.85.csv");
+    app.update(Action::Confirm);
+    let path = dir.join("fig03-basins-0.85.csv");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (meta, rows): (Vec<&str>, Vec<&str>) = text.lines().partition(|l| l.starts_with('#'));
+    assert!(meta.contains(&"# preset: fig03"), "{text}");
+    assert!(
+        meta.iter()
+            .any(|l| l.starts_with("# extra: ") && l.contains("0.85")),
+        "{text}"
+    );
+    assert_eq!(rows[0], "p0,v0,attractor,period,impact,f_rms,periods");
+    let v = app.results.basins.as_ref().unwrap();
+    let b = v.basins.as_ref().unwrap();
+    assert_eq!(rows.len() - 1, b.cells.len());
+    // every row is its cell: v outer, p inner, with the label the map has
+    for (row, c) in rows[1..].iter().zip(&b.cells) {
+        let f: Vec<&str> = row.split(',').collect();
+        assert_eq!(f[0].parse::<f64>().unwrap(), c.p0, "{row}");
+        assert_eq!(f[1].parse::<f64>().unwrap(), c.v0, "{row}");
+        assert_eq!(f[2].parse::<i32>().unwrap(), c.attractor, "{row}");
+    }
+    // again: the file is there, so it asks; n keeps it
+    std::fs::write(&path, "kept").unwrap();
+    app.update(Action::Export);
+    app.update(Action::Confirm);
+    app.update(Action::Type('n'));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "kept");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn cells_not_done_show_their_nearest_done_coarser_node() {
+    let mut b = synthetic_basins();
+    let np = b.p.len();
+    // only the stride-4 nodes done
+    for (k, c) in b.cells.iter_mut().enumerate() {
+        let (i, j) = (k % np, k / np);
+        if i % 4 != 0 || j % 4 != 0 {
+            c.periods = u32::MAX;
+        }
+    }
+    assert!(!b.cells[1].is_done());
+    // (1, 1) is nearest (0, 0); (3, 3) nearest (4, 4)
+    assert_eq!(basin_label_at(&b, 1, 1), Some(b.cells[0].attractor));
+    assert_eq!(
+        basin_label_at(&b, 3, 3),
+        Some(b.cells[4 * np + 4].attractor)
+    );
+    for c in &mut b.cells {
+        c.periods = u32::MAX;
+    }
+    assert_eq!(basin_label_at(&b, 3, 3), None, "blank while none is done");
+}
+
+#[test]
+fn k_shows_basin_stability_under_the_chart_matched_by_branch() {
+    let mut app = App::load("fig03").unwrap();
+    // a narrow grid about the coexistence, so the job is short
+    app.setup.settings.grid = Grid {
+        from: 0.8,
+        to: 0.9,
+        step: 0.05,
+    };
+    app.restart();
+    let fx = app.update(Action::Stability);
+    assert!(app.stability_shown());
+    assert!(
+        fx.iter().all(|e| !matches!(e, Effect::Stability(_))),
+        "it waits for the sweeps"
+    );
+    let (up, down) = hypoid_core::collect_both(&app.setup.params, &app.setup.settings);
+    let n = (up.len(), down.len());
+    deliver(&mut app, up.into_iter().chain(down));
+    finish(&mut app, Direction::Up, n.0, 1);
+    let (fx, _) = app.on_report(Report {
+        ticket: app.ticket(hypoid::worker::Lane::Solve),
+        output: Output::Finished {
+            curve: hypoid::worker::Curve::Main,
+            direction: Direction::Down,
+            points: n.1,
+            elapsed_ms: 1,
+        },
+    });
+    let job: StabilityJob = fx
+        .iter()
+        .find_map(|e| match e {
+            Effect::Stability(j) => Some(j.clone()),
+            _ => None,
+        })
+        .expect("once both sweeps are done");
+    assert_eq!(job.omegas.len(), 3);
+    let worker = Worker::spawn();
+    worker.submit(job);
+    loop {
+        let r = worker
+            .reports()
+            .recv_timeout(Duration::from_secs(300))
+            .unwrap();
+        let end = matches!(r.output, Output::StabilityDone { .. });
+        app.on_report(r);
+        if end {
+            break;
+        }
+    }
+    let v = app.results.stability.as_ref().unwrap();
+    assert_eq!(v.done, Some(Ok(())));
+    let at = v.at[1].as_ref().expect("ω 0.85 solved");
+    // the two coexisting orbits, each on a traced branch (one branch may
+    // hold both, through its folds), their shares summing to what settled
+    let double = at
+        .iter()
+        .find(|a| a.impact == Impact::Double)
+        .expect("double");
+    let single = at
+        .iter()
+        .find(|a| a.impact == Impact::Single)
+        .expect("single");
+    assert!(double.branch.is_some() && single.branch.is_some(), "{at:?}");
+    let total: f64 = at.iter().map(|a| a.fraction).sum();
+    assert!(total <= 1.0 + 1e-12 && total > 0.9, "{total}");
+    // drawn under the chart, the cursor's column read out
+    app.chart.cursor = 1;
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(screen.contains("basin stability"), "{screen}");
+    for a in [double, single] {
+        let share = format!("{:.0}±", 100.0 * a.fraction);
+        assert!(screen.contains(&share), "{share} not in\n{screen}");
+        let name = format!(
+            "branch {} {}",
+            a.branch.unwrap(),
+            hypoid_core::names::Named::name(a.impact)
+        );
+        assert!(screen.contains(&name), "{name} not in\n{screen}");
+    }
+}
+
+/// A synthetic basin map of fig03 at ω 0.85 on a 21 × 11 grid: attractor
+/// 1 (double-sided, F RMS 2.5) where p0 > 0, attractor 0 (single-sided,
+/// 0.9) elsewhere, none in one corner, diverged in another.
+pub(crate) fn synthetic_basins() -> Basins {
+    let p = Grid {
+        from: -5.0,
+        to: 5.0,
+        step: 0.5,
+    };
+    let v = Grid {
+        from: -5.0,
+        to: 5.0,
+        step: 1.0,
+    };
+    let mut cells = Vec::new();
+    for j in 0..v.len() {
+        for i in 0..p.len() {
+            let (p0, v0) = (p.omega(i), v.omega(j));
+            let attractor = match (i, j) {
+                (0, 0) => NO_ATTRACTOR,
+                (20, 10) => DIVERGED,
+                _ if p0 > 0.0 => 1,
+                _ => 0,
+            };
+            cells.push(Cell {
+                p0,
+                v0,
+                attractor,
+                periods: 3,
+            });
+        }
+    }
+    let orbit = |id: usize, f_rms: f64, impact: Impact| Attractor {
+        id,
+        kind: AttractorKind::Periodic,
+        period: Some(1),
+        impact,
+        metrics: Metrics {
+            f_rms,
+            ..Metrics::NAN
+        },
+        x0: [0.0, 0.0],
+        floquet: None,
+        lyapunov: None,
+        strobe: Vec::new(),
+        fraction: 0.0,
+        fraction_se: 0.0,
+        branch: Some(id),
+    };
+    let mut saddle = orbit(2, 1.4, Impact::Single);
+    saddle.kind = AttractorKind::Saddle;
+    let n = cells.len();
+    let mut b = Basins {
+        omega: 0.85,
+        p,
+        v,
+        attractors: vec![
+            orbit(0, 0.9, Impact::Single),
+            orbit(1, 2.5, Impact::Double),
+            saddle,
+        ],
+        cells,
+        done: n,
+        work: hypoid_core::Work::default(),
+    };
+    b.set_fractions();
+    b
+}
+
+/// fig03 with the synthetic basin map shown (no solver, no clock).
+pub(crate) fn synthetic() -> App {
+    let mut app = App::load("fig03").unwrap();
+    app.restart();
+    let b = synthetic_basins();
+    app.results.basins = Some(BasinView {
+        omega: 0.85,
+        grids: Some((b.p, b.v)),
+        size: (b.p.len(), b.v.len()),
+        cell: (b.p.len() / 2, b.v.len() / 2),
+        basins: Some(b),
+        done: true,
+        first_ms: Some(12),
+        elapsed_ms: Some(34),
+        failed: None,
+    });
+    app
+}
+
+/// The solved synthetic response with a synthetic stability strip: two
+/// branches trading places along ω.
+pub(crate) fn with_strip() -> App {
+    let mut app = crate::util::screen::solved_app();
+    let grid = app.setup.settings.grid;
+    let n = grid.len();
+    let b = synthetic_basins();
+    let at = (0..n)
+        .map(|i| {
+            let f = i as f64 / (n - 1) as f64;
+            let mut a = b.attractors[..2].to_vec();
+            a[0].fraction = 1.0 - f;
+            a[1].fraction = f;
+            Some(a)
+        })
+        .collect();
+    app.results.stability = Some(StabilityView {
+        grids: Some((b.p, b.v)),
+        at,
+        done: Some(Ok(())),
+    });
+    app
+}
