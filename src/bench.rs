@@ -143,3 +143,73 @@ pub fn run(
     }
     Ok(())
 }
+
+/// The basin key's timings: (median, slowest) in ms to the first coarse
+/// map and to the whole map, and the grid's nodes (p, v).
+pub struct BasinLatency {
+    pub first: (f64, f64),
+    pub whole: (f64, f64),
+    pub size: (usize, usize),
+}
+
+/// What `hypoid bench --latency` measures of the basin map (`B`): the
+/// explorer at 120×40 with the preset's real sweeps and the cursor at
+/// `omega`, the key's job on the real worker, from its submission to the
+/// first snapshot that names an attractor (the coarse map), and to the
+/// whole map; medians and slowest of `repeat` keys, in ms, and the grid.
+pub fn basin_latency(preset: &str, omega: f64, repeat: u32) -> Result<BasinLatency, CliError> {
+    use crate::worker::Worker;
+    let mut app = solved(preset)?;
+    app.update(Action::Focus);
+    while app.cursor_omega() < omega - 1e-9 && app.chart.cursor + 1 < app.grid_len() {
+        app.update(Action::Right);
+    }
+    // one frame, so that the map is sized to the chart as on screen
+    let mut t = Terminal::new(TestBackend::new(120, 40)).expect("a test backend");
+    let theme = Theme::color();
+    let _ = t.draw(|f| ui::draw(f, &app, &theme));
+    let worker = Worker::spawn();
+    let (mut first, mut whole, mut size) = (Vec::new(), Vec::new(), (0, 0));
+    for _ in 0..repeat.max(1) {
+        app.results.basins = None;
+        let effects = app.update(Action::Basins);
+        let t0 = Instant::now();
+        crate::tui::dispatch(&worker, effects);
+        let ticket = app.ticket(Lane::Basin);
+        let mut got_first = None;
+        loop {
+            let Ok(report) = worker.reports().recv() else {
+                return Ok(BasinLatency {
+                    first: (0.0, 0.0),
+                    whole: (0.0, 0.0),
+                    size,
+                });
+            };
+            if report.ticket != ticket {
+                continue;
+            }
+            if let Output::Basins { basins, done, .. } = &report.output {
+                if got_first.is_none() && basins.attractors.iter().any(|a| a.kind.attracts()) {
+                    got_first = Some(t0.elapsed());
+                }
+                size = (basins.p.len(), basins.v.len());
+                if *done {
+                    whole.push(t0.elapsed().as_secs_f64() * 1e3);
+                    break;
+                }
+            } else if let Output::BasinsFailed(_) = report.output {
+                break;
+            }
+        }
+        first.push(got_first.unwrap_or_default().as_secs_f64() * 1e3);
+    }
+    let stats = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v[v.len() / 2], v[v.len() - 1])
+    };
+    Ok(BasinLatency {
+        first: stats(&mut first),
+        whole: stats(&mut whole),
+        size,
+    })
+}

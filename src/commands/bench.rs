@@ -34,7 +34,8 @@ pub struct BenchCmd {
     pub check: bool,
     /// Also time the explorer's path: a parameter change submitted to the
     /// background worker until its first point arrives, and until the whole
-    /// curve has (as when a key is pressed).
+    /// curve has (as when a key is pressed); and the basin map's key (`B`)
+    /// at ω 0.91 until its first coarse map and its whole map arrive.
     #[arg(long)]
     pub latency: bool,
     /// Also time `hypoid continue` over the grid's range (every branch, its
@@ -109,6 +110,7 @@ fn run_bench(cmd: &BenchCmd) -> Result<()> {
         if cmd.continuation {
             latency(&preset.params, &s, cmd.repeat.max(1), true)?;
         }
+        basin_latency(&cmd.case.preset, &s, best, cmd.repeat.max(1))?;
     }
     if cmd.map {
         map_latency(&cmd.case.preset, cmd.repeat.max(1))?;
@@ -201,6 +203,29 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> R
     let (w_med, w_max) = stats(&mut whole);
     say(format!(
         "worker        first point {f_med:.2} ms median, {f_max:.2} ms max; whole curve ({n} points × 2) {w_med:.1} ms median, {w_max:.1} ms max, over {repeat} jobs"
+    ))
+}
+
+/// The explorer's basin map (`B`) at ω 0.91 (table1-heavy's coexistence;
+/// the grid's middle where the grid does not reach it), as a ratio to the
+/// sweep timed above too.
+fn basin_latency(preset: &str, s: &SweepSettings, sweep_s: f64, repeat: u32) -> Result<()> {
+    let omega = if (s.grid.from..=s.grid.to).contains(&0.91) {
+        0.91
+    } else {
+        f64::midpoint(s.grid.from, s.grid.to)
+    };
+    let draw::BasinLatency {
+        first: (f, f_max),
+        whole: (w, w_max),
+        size: (np, nv),
+    } = draw::basin_latency(preset, omega, repeat)?;
+    let sweep = sweep_s * 1e3;
+    say(format!(
+        "basins        B at ω {omega}, {np}×{nv} cells, {} threads: first coarse map {f:.1} ms median ({f_max:.1} max, {:.2}× the sweep); whole map {w:.0} ms median ({w_max:.0} max, {:.1}× the sweep), over {repeat} keys",
+        crate::worker::BASIN_THREADS,
+        f / sweep,
+        w / sweep
     ))
 }
 

@@ -10,6 +10,9 @@ use crate::worker::{BASIN_THREADS, BasinJob, Failure, Lane};
 use hypoid_core::basin::{BasinSettings, Basins, default_box};
 use hypoid_core::{Direction, Grid, Metrics, Status};
 
+/// The mantissas of a basin grid's step.
+const STEPS: [f64; 10] = [1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0];
+
 /// Rows of the chart the basin view keeps for its legend.
 pub const LEGEND_ROWS: u16 = 3;
 
@@ -31,15 +34,17 @@ pub struct BasinView {
     pub cell: (usize, usize),
 }
 
-/// A grid over `a..b` of at most `n` nodes, in a round step (1, 2 or 5
-/// times a power of ten) with its ends on multiples of it, so the cells'
-/// values print as the decimals they are.
+/// A grid over `a..b` of at most `n` nodes, in a short decimal step (one
+/// of [`STEPS`] times a power of ten) with its ends on multiples of it, so
+/// the cells' values print as the decimals they are, and the grid has
+/// nearly as many nodes as the chart has cells.
 pub fn fitted(a: f64, b: f64, n: usize) -> Grid {
     let n = n.max(2);
     let raw = (b - a) / (n - 1) as f64;
     let pow = 10f64.powf(raw.log10().floor());
-    let mut k = [1.0, 2.0, 5.0, 10.0, 20.0]
+    let mut k = STEPS
         .into_iter()
+        .chain(STEPS.map(|s| 10.0 * s))
         .map(|k| k * pow)
         .filter(|s| *s >= raw);
     loop {
