@@ -8,6 +8,15 @@ use hypoid_core::Direction;
 
 impl App {
     pub(super) fn figure(&mut self) {
+        if let Some(v) = &self.results.basins {
+            // (never the response under it: the basins or nothing)
+            if v.basins.is_none() || !v.done {
+                return self.error("the basins are not done yet: f draws them once they are");
+            }
+            return self.error(
+                "f: this build has no basin figure yet (e exports the cells; `hypoid figure --basins` draws them)",
+            );
+        }
         let (what, drawn) = if let Some(v) = &self.results.map_view {
             let rows: Option<Vec<_>> = v
                 .rows
