@@ -4,7 +4,7 @@
 //! of the current mode, from the key table.
 
 use super::super::app::{App, DIRECTIONS, RunState};
-use super::super::keys::Mode;
+use super::super::keys::{Action, Mode};
 use super::super::theme::{Theme, arrow};
 use crate::worker::Curve;
 use hypoid_core::{Direction, DownStart};
@@ -98,17 +98,28 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut hints = Vec::new();
     let mut width = 0;
     let chart = app.edit.focus == super::super::app::Focus::Chart;
-    // the basin map's own keys first while it is shown
-    let basin: &[(&str, &str)] = if app.basins_shown() && app.mode() == Mode::Normal {
-        &[("B Esc", "back"), ("Tab ←↑↓→", "cells"), ("e", "csv")]
-    } else {
-        &[]
+    // the basin map's own keys first while it is shown, as they are bound
+    let label = |action: Action| {
+        app.keys
+            .bindings()
+            .iter()
+            .find(|b| b.mode == Mode::Normal && b.action == action)
+            .map_or(String::new(), |b| b.label.clone())
     };
-    for (key, what) in basin
-        .iter()
-        .copied()
-        .chain(app.keys.hints_for(app.mode(), chart))
-    {
+    let basin: Vec<(String, &str)> = if app.basins_shown() && app.mode() == Mode::Normal {
+        vec![
+            (
+                format!("{} {}", label(Action::Basins), label(Action::Close)),
+                "back",
+            ),
+            (format!("{} ←↑↓→", label(Action::Focus)), "cells"),
+            (label(Action::Export), "csv"),
+        ]
+    } else {
+        Vec::new()
+    };
+    let normal = app.keys.hints_for(app.mode(), chart);
+    for (key, what) in basin.iter().map(|(k, w)| (k.as_str(), *w)).chain(normal) {
         let key = theme.spell(key);
         let w = key.chars().count() + what.chars().count() + 3;
         if width + w > area.width as usize + 2 {

@@ -426,3 +426,25 @@ fn the_grid_fits_the_chart_in_a_short_decimal_step() {
         assert!(digits <= 3, "{g:?}");
     }
 }
+
+#[test]
+fn the_config_file_rebinds_the_basin_keys_by_name() {
+    use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    let keys = [("basins", "X"), ("stability", "J")]
+        .map(|(a, k)| (a.to_string(), k.to_string()))
+        .into();
+    let mut app = fig03_at_085();
+    app.keys = hypoid::tui::keymap::Keymap::with(&keys).unwrap();
+    let press = |app: &mut App, c| app.on_key(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    assert!(basin_job(&press(&mut app, 'B')).is_none() && !app.basins_shown());
+    assert!(basin_job(&press(&mut app, 'X')).is_some() && app.basins_shown());
+    press(&mut app, 'J');
+    assert!(app.stability_shown());
+    // and the help names them by their new keys
+    app.update(Action::Help);
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(
+        screen.contains("X         basin map at the cursor ω"),
+        "{screen}"
+    );
+}
