@@ -3,6 +3,7 @@
 //! change cancelling them, and the export.
 
 mod fixtures;
+mod strip;
 
 pub(crate) use fixtures::{synthetic, synthetic_basins, with_strip};
 
@@ -11,7 +12,7 @@ use hypoid::tui::app::{App, Effect, Focus, basin_label_at};
 use hypoid::tui::keys::Action;
 use hypoid::tui::rows::Row;
 use hypoid::tui::theme::Theme;
-use hypoid::worker::{BasinJob, Output, Report, StabilityJob, Worker};
+use hypoid::worker::{BasinJob, Output, Report, Worker};
 use hypoid_core::basin::{Attractor, BasinSettings, Basins, Progress, basins};
 use hypoid_core::{Direction, Grid, Impact, ParamId};
 use std::ops::ControlFlow;
@@ -322,88 +323,6 @@ fn cells_not_done_show_their_nearest_done_coarser_node() {
 }
 
 #[test]
-fn k_shows_basin_stability_under_the_chart_matched_by_branch() {
-    let mut app = App::load("fig03").unwrap();
-    // a narrow grid about the coexistence, so the job is short
-    app.setup.settings.grid = Grid {
-        from: 0.8,
-        to: 0.9,
-        step: 0.05,
-    };
-    app.restart();
-    let fx = app.update(Action::Stability);
-    assert!(app.stability_shown());
-    assert!(
-        fx.iter().all(|e| !matches!(e, Effect::Stability(_))),
-        "it waits for the sweeps"
-    );
-    let (up, down) = hypoid_core::collect_both(&app.setup.params, &app.setup.settings);
-    let n = (up.len(), down.len());
-    deliver(&mut app, up.into_iter().chain(down));
-    finish(&mut app, Direction::Up, n.0, 1);
-    let (fx, _) = app.on_report(Report {
-        ticket: app.ticket(hypoid::worker::Lane::Solve),
-        output: Output::Finished {
-            curve: hypoid::worker::Curve::Main,
-            direction: Direction::Down,
-            points: n.1,
-            elapsed_ms: 1,
-        },
-    });
-    let job: StabilityJob = fx
-        .iter()
-        .find_map(|e| match e {
-            Effect::Stability(j) => Some(j.clone()),
-            _ => None,
-        })
-        .expect("once both sweeps are done");
-    assert_eq!(job.omegas.len(), 3);
-    let worker = Worker::spawn();
-    worker.submit(job);
-    loop {
-        let r = worker
-            .reports()
-            .recv_timeout(Duration::from_secs(300))
-            .unwrap();
-        let end = matches!(r.output, Output::StabilityDone { .. });
-        app.on_report(r);
-        if end {
-            break;
-        }
-    }
-    let v = app.results.stability.as_ref().unwrap();
-    assert_eq!(v.done, Some(Ok(())));
-    let at = v.at[1].as_ref().expect("ω 0.85 solved");
-    // the two coexisting orbits, each on a traced branch (one branch may
-    // hold both, through its folds), their shares summing to what settled
-    let double = at
-        .iter()
-        .find(|a| a.impact == Impact::Double)
-        .expect("double");
-    let single = at
-        .iter()
-        .find(|a| a.impact == Impact::Single)
-        .expect("single");
-    assert!(double.branch.is_some() && single.branch.is_some(), "{at:?}");
-    let total: f64 = at.iter().map(|a| a.fraction).sum();
-    assert!(total <= 1.0 + 1e-12 && total > 0.9, "{total}");
-    // drawn under the chart, the cursor's column read out
-    app.chart.cursor = 1;
-    let screen = text(&render(&app, &Theme::color(), 120, 40));
-    assert!(screen.contains("basin stability"), "{screen}");
-    for a in [double, single] {
-        let share = format!("{:.0}±", 100.0 * a.fraction);
-        assert!(screen.contains(&share), "{share} not in\n{screen}");
-        let name = format!(
-            "branch {} {}",
-            a.branch.unwrap(),
-            hypoid_core::names::Named::name(a.impact)
-        );
-        assert!(screen.contains(&name), "{name} not in\n{screen}");
-    }
-}
-
-#[test]
 fn the_grid_fits_the_chart_in_a_short_decimal_step() {
     for (a, b, n) in [
         (-10.0, 10.0, 88),
@@ -447,4 +366,46 @@ fn the_config_file_rebinds_the_basin_keys_by_name() {
         screen.contains("X         basin map at the cursor ω"),
         "{screen}"
     );
+}
+
+#[test]
+fn b_before_the_sweeps_reach_the_cursor_waits_for_both_then_asks() {
+    let mut app = App::load("fig03").unwrap();
+    app.restart();
+    app.update(Action::Focus);
+    while app.cursor_omega() < 0.85 - 1e-9 {
+        app.update(Action::Right);
+    }
+    assert!(basin_job(&app.update(Action::Basins)).is_none());
+    let screen = text(&render(&app, &Theme::color(), 120, 40));
+    assert!(screen.contains("waiting for the sweeps"), "{screen}");
+    let (up, down) = hypoid_core::collect_both(&app.setup.params, &app.setup.settings);
+    let i = app.chart.cursor;
+    // the up sweep past the cursor: still waiting for the down sweep
+    let mut asked = Vec::new();
+    for p in up {
+        let (fx, _) = app.on_report(point_report(&app, p));
+        asked.extend(basin_job(&fx));
+    }
+    assert!(asked.is_empty());
+    let n = down.len();
+    for (k, p) in down.into_iter().enumerate() {
+        let (fx, _) = app.on_report(point_report(&app, p));
+        if let Some(job) = basin_job(&fx) {
+            // asked once the down sweep reaches the cursor
+            assert_eq!(n - 1 - k, i);
+            asked.push(job);
+        }
+    }
+    assert_eq!(asked.len(), 1, "asked once");
+}
+
+fn point_report(app: &App, point: hypoid_core::SweepPoint) -> Report {
+    Report {
+        ticket: app.ticket(hypoid::worker::Lane::Solve),
+        output: Output::Point {
+            curve: hypoid::worker::Curve::Main,
+            point,
+        },
+    }
 }
