@@ -14,5 +14,6 @@ pub mod map;
 pub mod out;
 pub mod palette;
 pub mod reproduce;
+pub mod shards;
 pub mod tui;
 pub mod worker;

@@ -1,7 +1,8 @@
 //! `hypoid merge`: the shards of one map, checked and joined into the map
-//! one run would have written, byte for byte.
+//! one run would have written, byte for byte; or the shards of `basins` or
+//! `stability` (see [`crate::shards`]), told apart by their first line.
 
-use super::{Run, emit_with};
+use super::{Run, emit, emit_with};
 use crate::error::CliError;
 use crate::map::read;
 use clap::Args;
@@ -11,7 +12,8 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct MergeCmd {
-    /// The shard files (`hypoid map --shard K/N -o FILE`), in any order.
+    /// The shard files (`hypoid map|basins|stability --shard K/N -o FILE`),
+    /// in any order.
     #[arg(required = true, value_name = "SHARD")]
     pub shards: Vec<PathBuf>,
     /// Write the map to this file (`-`: standard output); a regular file is
@@ -27,6 +29,10 @@ impl Run for MergeCmd {
 }
 
 fn run_merge(cmd: &MergeCmd) -> Result<(), CliError> {
+    if let Some(kind) = crate::shards::kind_of_file(&cmd.shards[0])? {
+        let paths: Vec<&std::path::Path> = cmd.shards.iter().map(PathBuf::as_path).collect();
+        return emit(&cmd.output, &crate::shards::merge(&paths, kind)?);
+    }
     let names: Vec<String> = cmd.shards.iter().map(|p| p.display().to_string()).collect();
     let mut layouts: Vec<Layout> = Vec::new();
     for p in &cmd.shards {

@@ -14,7 +14,10 @@
 //! naming its flag).
 
 mod args;
+mod attractors;
 mod basin_args;
+mod basin_case;
+mod basins;
 mod bench;
 mod boundaries;
 mod case;
@@ -28,11 +31,14 @@ mod map;
 mod merge;
 mod presets;
 mod reproduce;
+mod stability;
 mod sweep;
 mod trace;
 
 pub use args::{CaseArgs, Format, GridArgs, SolveArgs, Units, Which, at_least, named};
+pub use attractors::AttractorsCmd;
 pub use basin_args::{BoxArgs, SampleArgs};
+pub use basins::BasinsCmd;
 pub use bench::BenchCmd;
 pub use boundaries::BoundariesCmd;
 pub use case::{csv_with, derived_here, load_case, refused, scales, settings, solve_sweeps};
@@ -44,6 +50,7 @@ pub use map::MapCmd;
 pub use merge::MergeCmd;
 pub use presets::PresetsCmd;
 pub use reproduce::ReproduceCmd;
+pub use stability::StabilityCmd;
 pub use sweep::SweepCmd;
 pub use trace::TraceCmd;
 
@@ -88,8 +95,21 @@ pub enum Command {
     /// Map over ω and a second parameter: up and down sweeps at every value
     /// of it, over every core, or in shards for a cluster.
     Map(MapCmd),
-    /// Join the shards of a map into the map one run writes, checking that
-    /// they are of one map and hold every row once.
+    /// Every attractor at one frequency in a box of initial states, with
+    /// its basin's share, and the unstable orbits between them.
+    #[command(long_about = attractors::LONG)]
+    Attractors(AttractorsCmd),
+    /// Basins of attraction on a grid of initial states at one frequency:
+    /// which attractor each settles on.
+    #[command(long_about = basins::LONG)]
+    Basins(BasinsCmd),
+    /// Basin stability along ω: each attractor's share of random initial
+    /// states at every frequency of a grid.
+    #[command(long_about = stability::LONG)]
+    Stability(StabilityCmd),
+    /// Join the shards of a map (or of basins, or of stability) into the
+    /// file one run writes, checking that they are of one run and hold
+    /// every row once.
     Merge(MergeCmd),
     /// Paper-style figures as SVG or PNG: a frequency response, every panel
     /// of a paper figure, a time history, a map.
@@ -127,6 +147,9 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Some(Command::Continue(c)) => c,
         Some(Command::Boundaries(c)) => c,
         Some(Command::Map(c)) => c,
+        Some(Command::Attractors(c)) => c,
+        Some(Command::Basins(c)) => c,
+        Some(Command::Stability(c)) => c,
         Some(Command::Merge(c)) => c,
         Some(Command::Figure(c)) => c,
         Some(Command::Trace(c)) => c,

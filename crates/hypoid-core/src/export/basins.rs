@@ -3,7 +3,9 @@
 //! `max_multiplier`, `lyapunov`, `fraction`, `fraction_se`, `branch`. A
 //! basin cell's: `p0`, `v0`, `attractor`, `period`, `impact`, `f_rms` (of
 //! the attractor reached), `periods`. A stability row: `omega`, then the
-//! attractor's row with `attractor` for its id.
+//! attractor's row with `attractor` for its id. A basins file's head
+//! carries each attractor as a `# attractor: {json}` line, its strobe points
+//! too, so that the shards of one run can be matched attractor by attractor.
 
 use super::{Meta, csv_of, finite};
 use crate::basin::{Attractor, Basins, Cell, StabilityRow};
@@ -110,14 +112,35 @@ pub fn attractors_table(attractors: &[Attractor]) -> String {
     out
 }
 
-/// One row per cell done, in the cells' order (v outer, p inner).
+/// One row per cell done, in the cells' order (v outer, p inner); the
+/// column names alone where none is.
 pub fn basins_csv(b: &Basins) -> String {
-    csv_of(
+    let text = csv_of(
         b.cells
             .iter()
             .filter(|c| c.is_done())
             .map(|c| cell_row(b, c)),
-    )
+    );
+    if text.is_empty() {
+        return first_line(csv_of([CellRow {
+            p0: 0.0,
+            v0: 0.0,
+            attractor: 0,
+            period: None,
+            impact: None,
+            f_rms: None,
+            periods: 0,
+        }]));
+    }
+    text
+}
+
+/// The column names of a CSV text, with the line end.
+fn first_line(csv: String) -> String {
+    csv.lines()
+        .next()
+        .map(|l| format!("{l}\n"))
+        .unwrap_or_default()
 }
 
 /// `{"meta": …, "attractors": [rows], "cells": [rows]}`.
@@ -150,12 +173,70 @@ fn stability_rows(rows: &[StabilityRow]) -> impl Iterator<Item = AttractorRow<'_
     })
 }
 
-/// One row per attractor per ω.
+/// One row per attractor per ω; the column names alone where none is.
 pub fn stability_csv(rows: &[StabilityRow]) -> String {
+    if rows.is_empty() {
+        let blank = Attractor {
+            id: 0,
+            kind: crate::basin::AttractorKind::Periodic,
+            period: None,
+            impact: crate::sweep::Impact::None,
+            metrics: crate::sweep::Metrics::NAN,
+            x0: [0.0; 2],
+            floquet: None,
+            lyapunov: None,
+            strobe: Vec::new(),
+            fraction: 0.0,
+            fraction_se: 0.0,
+            branch: None,
+        };
+        return first_line(csv_of(stability_rows(&[StabilityRow {
+            omega: 0.0,
+            attractor: blank,
+        }])));
+    }
     csv_of(stability_rows(rows))
 }
 
 /// `{"meta": …, "points": [stability rows]}`.
 pub fn stability_json(rows: &[StabilityRow], meta: &Meta) -> String {
     meta.document(stability_rows(rows).collect::<Vec<_>>())
+}
+
+/// `# attractor: {json}`: the attractor's row and its strobe points, one
+/// line (the identity `hypoid merge` matches across shards).
+pub fn attractor_line(a: &Attractor) -> String {
+    let mut v = serde_json::to_value(AttractorRow { omega: None, a }).expect("a row serializes");
+    if let serde_json::Value::Object(m) = &mut v {
+        m.insert("strobe".into(), serde_json::json!(a.strobe));
+    }
+    format!("{ATTRACTOR_LINE}{v}")
+}
+
+/// The prefix of [`attractor_line`].
+pub const ATTRACTOR_LINE: &str = "# attractor: ";
+
+/// Aligned columns for a terminal: one line per attractor per ω.
+pub fn stability_table(rows: &[StabilityRow]) -> String {
+    use crate::names::Named;
+    let mut out = format!(
+        "{:>8} {:>3} {:>6} {:<14} {:>6} {:<7} {:>10} {:>17}\n",
+        "ω", "id", "branch", "kind", "period", "impact", "F RMS", "fraction"
+    );
+    for r in rows {
+        let a = &r.attractor;
+        out += &format!(
+            "{:>8} {:>3} {:>6} {:<14} {:>6} {:<7} {:>10.6} {:>8.4} ± {:.4}\n",
+            crate::short(r.omega),
+            a.id,
+            a.branch.map_or("-".into(), |b| b.to_string()),
+            a.kind.name(),
+            a.period.map_or("-".into(), |m| m.to_string()),
+            a.impact.name(),
+            a.metrics.f_rms,
+            a.fraction,
+            a.fraction_se
+        );
+    }
+    out
 }

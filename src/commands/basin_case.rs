@@ -1,0 +1,172 @@
+//! What `attractors`, `basins` and `stability` share: the case and its
+//! settings, the orbits continuation finds (listed beside the attractors,
+//! and how attractors are matched to branches), the default box of initial
+//! states, the `#` lines of their files and the progress bar.
+
+use super::{BoxArgs, CaseArgs, load_case};
+use crate::error::CliError;
+use hypoid_core::basin::{BasinSettings, BranchOrbit, default_box, orbits_at_omega};
+use hypoid_core::preset::Preset;
+use hypoid_core::{
+    Branch, ContinuationSettings, Family, Grid, Metrics, SweepSettings, branches_complete,
+    collect_both, short,
+};
+
+/// A case loaded for the basin commands.
+pub struct BasinCase {
+    /// The preset as given (name or path).
+    pub name: String,
+    pub preset: Preset,
+    /// The sweeps' settings (the preset's grid): identification and the
+    /// continuation's starts use them.
+    pub sweep: SweepSettings,
+}
+
+pub fn load(case: &CaseArgs) -> Result<BasinCase, CliError> {
+    let (_, preset) = load_case(case)?;
+    let sweep = SweepSettings {
+        grid: preset.grid,
+        ..SweepSettings::default()
+    };
+    Ok(BasinCase {
+        name: case.preset.clone(),
+        preset,
+        sweep,
+    })
+}
+
+/// Refuses an ω that is not a frequency, naming `flag`.
+pub fn check_omega(flag: &str, omega: f64) -> Result<(), CliError> {
+    if omega.is_finite() && omega > 0.0 {
+        Ok(())
+    } else {
+        Err(CliError::Input(format!(
+            "{flag} {}: ω must be a finite number > 0",
+            short(omega)
+        )))
+    }
+}
+
+impl BasinCase {
+    /// How the basins are computed, from the shared flags.
+    pub fn settings(&self, b: &BoxArgs) -> BasinSettings {
+        BasinSettings {
+            sweep: self.sweep.clone(),
+            max_periods: b.follow_periods,
+            threads: b.threads(),
+            early: true,
+        }
+    }
+
+    /// The ω-branches over `from..to` (every periodic point of the up and
+    /// down sweeps a start), and the settings they were traced with.
+    pub fn branches(&self, (from, to): (f64, f64)) -> (Vec<Branch>, ContinuationSettings) {
+        let d = ContinuationSettings::default();
+        let cs = ContinuationSettings {
+            from,
+            to,
+            max_step: d
+                .max_step
+                .max(ContinuationSettings { from, to, ..d }.least_max_step()),
+            ..d
+        };
+        let sweep = SweepSettings {
+            grid: Grid {
+                from,
+                to,
+                step: self.sweep.grid.step,
+            },
+            ..self.sweep.clone()
+        };
+        let bar = spinner("continuation");
+        let tick = || {
+            bar.tick();
+            false
+        };
+        let (found, _) =
+            branches_complete(&Family::in_omega(&self.preset.params, cs), &sweep, &tick);
+        bar.finish_and_clear();
+        (found, cs)
+    }
+
+    /// The range continuation covers for a run at `omegas`: the preset's
+    /// grid, widened to hold them.
+    pub fn range(&self, lo: f64, hi: f64) -> (f64, f64) {
+        let g = self.sweep.grid;
+        (g.from.min(lo), g.to.max(hi))
+    }
+
+    /// The metrics of the sweep points in `lo..=hi` (a step either side)
+    /// and of `orbits`: what the default box is drawn around.
+    pub fn known(&self, (lo, hi): (f64, f64), orbits: &[BranchOrbit]) -> Vec<Metrics> {
+        let step = self.sweep.grid.step;
+        let (up, down) = collect_both(&self.preset.params, &self.sweep);
+        up.iter()
+            .chain(&down)
+            .filter(|p| p.omega >= lo - step * 1.001 && p.omega <= hi + step * 1.001)
+            .map(|p| p.metrics)
+            .chain(orbits.iter().map(|o| o.point.metrics))
+            .collect()
+    }
+
+    /// The orbits of `branches` at `omega`.
+    pub fn orbits(
+        &self,
+        (branches, cs): (&[Branch], &ContinuationSettings),
+        omega: f64,
+    ) -> Vec<BranchOrbit> {
+        orbits_at_omega(branches, &self.preset.params, omega, cs)
+    }
+
+    /// The `#` lines every basin file starts with (without line ends):
+    /// what it is (`what`: basins, stability), the case, then `lines`.
+    pub fn head(&self, what: &str, lines: &[(&str, String)]) -> Vec<String> {
+        let one_line = |s: &str| s.replace(|c: char| c.is_control(), " ");
+        let mut out = vec![
+            format!("# hypoid {} {what}", env!("CARGO_PKG_VERSION")),
+            format!("# preset: {}", one_line(&self.name)),
+            format!("# title: {}", one_line(&self.preset.title)),
+        ];
+        out.extend(lines.iter().map(|(k, v)| format!("# {k}: {v}")));
+        out.push(format!("# params: {}", json(&self.preset.params)));
+        out.push(format!("# settings: {}", json(&self.sweep)));
+        out
+    }
+}
+
+/// A value as one line of JSON.
+fn json(v: &impl serde::Serialize) -> String {
+    serde_json::to_string(v).expect("parameters and settings serialize")
+}
+
+/// `FROM:TO:STEP (N nodes)`, as the flags take it.
+pub fn span(g: &Grid) -> String {
+    format!("{}:{}:{} ({} nodes)", g.from, g.to, g.step, g.len())
+}
+
+/// The box given, each axis not given drawn around the motions `known`.
+pub fn the_box(b: &BoxArgs, known: &[Metrics], omega: f64) -> (Grid, Grid) {
+    let (p, v) = default_box(known, omega);
+    (b.p.unwrap_or(p), b.v.unwrap_or(v))
+}
+
+/// A progress bar on standard error, where it is a terminal (indicatif
+/// hides itself elsewhere).
+pub fn bar(prefix: &str, len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{prefix}} [{{bar:30}}] {{pos}}/{{len}} {what}, {{elapsed}} elapsed, {{eta}} left"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    bar.set_prefix(prefix.to_string());
+    bar
+}
+
+fn spinner(prefix: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.set_prefix(prefix.to_string());
+    bar
+}
