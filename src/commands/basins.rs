@@ -85,6 +85,24 @@ fn shard_rows(v: &Grid, rows: &[usize], n: usize) -> Option<Grid> {
     })
 }
 
+/// Refuses a run of more than [`MAX_CELLS`] nodes (before any work).
+fn check_size(p: &Grid, v: &Grid, shard: Shard) -> Result<(), CliError> {
+    let cells = p.len() * shard.rows(v.len()).len();
+    if cells > MAX_CELLS {
+        let part = if shard.n > 1 {
+            format!(" in shard {}/{}", shard.k, shard.n)
+        } else {
+            String::new()
+        };
+        return Err(CliError::Input(format!(
+            "--p {} × --v {}: {cells} cells{part}, more than the limit of {MAX_CELLS}; take coarser steps, or more shards (--shard K/N)",
+            span(p),
+            span(v)
+        )));
+    }
+    Ok(())
+}
+
 fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
     check_omega("--omega", cmd.omega)?;
     let shard = cmd.shard.unwrap_or(Shard::WHOLE);
@@ -92,6 +110,9 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
         return Err(CliError::Input(
             "--shard writes csv (-f csv), which merge reads".into(),
         ));
+    }
+    if let (Some(p), Some(v)) = (cmd.region.p, cmd.region.v) {
+        check_size(&p, &v, shard)?;
     }
     let case = basin_case::load(&cmd.case)?;
     let omega = cmd.omega;
@@ -101,14 +122,7 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
         (Some(p), Some(v)) => (p, v),
         _ => the_box(&cmd.region, &case.known((omega, omega), &orbits), omega),
     };
-    let cells = p.len() as f64 * v.len() as f64;
-    if cells > MAX_CELLS as f64 {
-        return Err(CliError::Input(format!(
-            "--p {} × --v {}: {cells} cells, more than the limit of {MAX_CELLS}; take coarser steps or a shard (--shard K/N)",
-            span(&p),
-            span(&v)
-        )));
-    }
+    check_size(&p, &v, shard)?;
     let rows = shard.rows(v.len());
     let s = case.settings(&cmd.region);
     let mut found = Basins {

@@ -11,6 +11,7 @@
 
 mod util;
 
+mod basins_cli;
 mod cli;
 mod cli_continue;
 mod continue_events;
