@@ -264,6 +264,42 @@ fn bad_input_exits_2_naming_the_flag() {
     }
 }
 
+/// Renumbers a basins file's attractors 0 and 1 the other way round, in
+/// its attractor lines and its cells.
+fn swap_ids(path: &Path) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let swap = |i: i64| match i {
+        0 => 1,
+        1 => 0,
+        i => i,
+    };
+    let mut head = Vec::new();
+    let mut listed = Vec::new();
+    let mut body = Vec::new();
+    for l in text.lines() {
+        if let Some(j) = l.strip_prefix("# attractor: ") {
+            let mut v: serde_json::Value = serde_json::from_str(j).unwrap();
+            v["id"] = swap(v["id"].as_i64().unwrap()).into();
+            listed.push(v);
+        } else if l.starts_with('#') || body.is_empty() && l.starts_with("p0,") {
+            head.push(l.to_string());
+        } else {
+            let mut f: Vec<String> = l.split(',').map(String::from).collect();
+            f[2] = swap(f[2].parse().unwrap()).to_string();
+            body.push(f.join(","));
+        }
+    }
+    assert!(listed.len() >= 2, "{text}");
+    listed.sort_by_key(|v| v["id"].as_i64());
+    let shard = head
+        .iter()
+        .position(|l| l.starts_with("# shard: "))
+        .unwrap();
+    let lines: Vec<String> = listed.iter().map(|v| format!("# attractor: {v}")).collect();
+    head.splice(shard..shard, lines);
+    std::fs::write(path, head.join("\n") + "\n" + &body.join("\n") + "\n").unwrap();
+}
+
 /// Shards 0..n of `cmd`, written to `dir`, in reverse order of their names.
 fn shards(dir: &Path, cmd: &[&str], n: usize, stem: &str) -> Vec<String> {
     let mut names = Vec::new();
@@ -282,6 +318,9 @@ fn basins_shards_merge_to_one_runs_labels_and_bad_sets_are_refused() {
     let cmd = args("basins", &[&AT, &GRID]);
     let whole = ok(&cmd);
     let parts = shards(&d, &cmd, 3, "b");
+    // each shard numbers what it finds itself: shard 1 numbers them the
+    // other way round, which the merge must undo
+    swap_ids(Path::new(&parts[1]));
     let merged = d.join("merged.csv");
     let mut merge = vec!["merge"];
     merge.extend(parts.iter().map(String::as_str));
