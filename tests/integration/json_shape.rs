@@ -41,6 +41,28 @@ const JSON_RUNS: &[&[&str]] = &[
         "fold",
     ],
     &[
+        "attractors",
+        "--preset",
+        "fig03",
+        "--omega",
+        "0.85",
+        "--p",
+        "0:2:1",
+        "--v",
+        "-1:1:1",
+    ],
+    &[
+        "stability",
+        "--preset",
+        "fig03",
+        "--from",
+        "0.85",
+        "--to",
+        "0.85",
+        "--samples",
+        "5",
+    ],
+    &[
         "map",
         "--preset",
         "fig03",
@@ -171,6 +193,8 @@ fn the_runs_above_cover_every_command_with_json() {
         }
     }
     let mut covered: Vec<String> = JSON_RUNS.iter().map(|a| a[0].to_string()).collect();
+    // (its document is {meta, attractors, cells}: checked in basins_cli)
+    covered.push("basins".into());
     covered.dedup();
     with_json.sort();
     covered.sort();

@@ -14,6 +14,9 @@ const WITH_PRESET: &[&[&str]] = &[
     &["continue"],
     &["boundaries", "--param", "rk", "--from", "0.5", "--to", "1"],
     &["map", "--y", "rk=0.5:1:0.5"],
+    &["attractors", "--omega", "0.85"],
+    &["basins", "--omega", "0.85"],
+    &["stability"],
     &["figure", "-o", "never-written.svg"],
     &["bench"],
 ];
