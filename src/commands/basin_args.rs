@@ -20,11 +20,11 @@ pub struct BoxArgs {
     pub v: Option<Grid>,
     /// Periods a trajectory follows the map before it is identified on its
     /// own (Newton, Lyapunov exponents).
-    #[arg(long, default_value_t = BasinSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, default_value_t = BasinSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(1..=100_000), allow_hyphen_values = true)]
     pub follow_periods: u32,
     /// Worker threads (default: every core); the result does not depend on
     /// them.
-    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024), allow_hyphen_values = true)]
     pub threads: Option<u16>,
 }
 
@@ -32,11 +32,11 @@ pub struct BoxArgs {
 pub struct SampleArgs {
     /// Random initial states drawn uniformly from the box, instead of the
     /// grid's nodes.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=10_000_000), allow_hyphen_values = true)]
     pub samples: Option<u64>,
     /// Seed of the random initial states: the same seed, the same states,
     /// on any number of threads.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
 }
 

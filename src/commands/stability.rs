@@ -46,11 +46,11 @@ pub struct StabilityCmd {
     #[command(flatten)]
     pub region: BoxArgs,
     /// Random initial states at each ω.
-    #[arg(long, default_value_t = SAMPLES, value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    #[arg(long, default_value_t = SAMPLES, value_parser = clap::value_parser!(u64).range(1..=10_000_000), allow_hyphen_values = true)]
     pub samples: u64,
     /// Seed of the random initial states: the same seed, the same states,
     /// on any number of threads.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Compute only the frequencies K, K+N, K+2N, … of the grid (0 <= K <
     /// N): one part for `hypoid merge` (csv only).

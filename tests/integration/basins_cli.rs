@@ -519,7 +519,16 @@ fn a_write_protected_target_is_refused_and_left_as_it_was() {
             use std::os::unix::process::CommandExt;
             c.uid(NOBODY).gid(NOBODY);
         }
-        let out = c.output().unwrap();
+        // (a copy just written may be open in a child another test forks:
+        // the kernel says ETXTBSY until that child has exec'd)
+        let out = loop {
+            match c.output() {
+                Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy => {
+                    std::thread::sleep(std::time::Duration::from_millis(50));
+                }
+                r => break r.unwrap(),
+            }
+        };
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{cmd:?}: {err}");
         assert!(

@@ -17,6 +17,9 @@ fn commands() -> Vec<clap::Command> {
         named("continue", c::ContinueCmd::augment_args),
         named("boundaries", c::BoundariesCmd::augment_args),
         named("map", c::MapCmd::augment_args),
+        named("attractors", c::AttractorsCmd::augment_args),
+        named("basins", c::BasinsCmd::augment_args),
+        named("stability", c::StabilityCmd::augment_args),
         named("merge", c::MergeCmd::augment_args),
         named("figure", c::FigureCmd::augment_args),
         named("trace", c::TraceCmd::augment_args),
@@ -49,7 +52,7 @@ fn takes_a_number(arg: &clap::Arg) -> bool {
 /// What a subcommand needs besides the flag under test to reach its checks.
 fn required(sub: &str, out: &str) -> Vec<String> {
     let v: &[&str] = match sub {
-        "trace" => &["--omega", "0.8"],
+        "trace" | "attractors" | "basins" => &["--omega", "0.8"],
         "boundaries" => &["--param", "rk", "--from", "0.3", "--to", "1"],
         "map" => &["--y", "rk=1:1.1:0.1"],
         "figure" | "reproduce" => &["-o", out],
