@@ -240,3 +240,38 @@ pub fn stability_table(rows: &[StabilityRow]) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::Grid;
+
+    #[test]
+    fn files_with_no_rows_still_name_their_columns_as_the_issue_lists_them() {
+        let g = Grid {
+            from: 0.0,
+            to: 1.0,
+            step: 0.5,
+        };
+        let empty = Basins {
+            omega: 1.0,
+            p: g,
+            v: g,
+            attractors: Vec::new(),
+            cells: Vec::new(),
+            done: 0,
+            work: crate::integrate::Work::default(),
+        };
+        assert_eq!(
+            basins_csv(&empty),
+            "p0,v0,attractor,period,impact,f_rms,periods\n"
+        );
+        let head = stability_csv(&[]);
+        assert!(
+            head.starts_with("omega,attractor,kind,period,impact,f_rms,")
+                && head.ends_with(",fraction,fraction_se,branch\n")
+                && head.lines().count() == 1,
+            "{head}"
+        );
+    }
+}
