@@ -48,7 +48,7 @@ pub fn join(parts: &[Part], n: usize) -> Result<String, ReadError> {
     for attracting in [true, false] {
         for (k, list) in found.iter().enumerate() {
             for (i, (value, id)) in list.iter().enumerate() {
-                if id.kind.attracts() != attracting {
+                if id.attracts() != attracting {
                     continue;
                 }
                 ids[k][i] = match merged.iter().position(|m| same(&m.id, id)) {

@@ -110,28 +110,35 @@ fn cloud(
     Some(out)
 }
 
-/// Whether `a` and `b` are one attractor.
-pub(super) fn same(a: &Attractor, b: &Attractor) -> bool {
-    match (a.kind, b.kind) {
-        (AttractorKind::Periodic, AttractorKind::Periodic) => {
-            a.period == b.period && a.strobe.iter().any(|c| dist(c, &b.x0) < SAME_ORBIT)
-        }
-        (AttractorKind::Periodic, _) | (_, AttractorKind::Periodic) => false,
-        _ => {
-            let near = CLOUD_NEAR * diagonal(&a.strobe);
-            let close = |x: &[f64; 2]| {
-                a.strobe
-                    .iter()
-                    .any(|c| (c[0] - x[0]).hypot(c[1] - x[1]) <= near)
-            };
-            let k = b.strobe.iter().filter(|x| close(x)).count();
-            k as f64 >= CLOUD_SHARE * b.strobe.len() as f64
-        }
+/// Whether `a` and `b` are one attractor (or one listed unstable orbit):
+/// an orbit by its kind, period and cycle (a point of one cycle on the
+/// other), a chaotic or quasi-periodic attractor by the overlap of the two
+/// strobe clouds. The one rule, for runs and for merged shards.
+pub fn same_attractor(a: &Attractor, b: &Attractor) -> bool {
+    if a.kind != b.kind {
+        return false;
     }
+    if a.period.is_some() || b.period.is_some() {
+        let on = |c: &[[f64; 2]], x: &[f64; 2]| c.iter().any(|y| dist(y, x) < SAME_ORBIT);
+        return a.period == b.period && (on(&a.strobe, &b.x0) || on(&b.strobe, &a.x0));
+    }
+    covers(a, b) || covers(b, a)
+}
+
+/// Whether most of `b`'s cloud lies near `a`'s.
+fn covers(a: &Attractor, b: &Attractor) -> bool {
+    let near = CLOUD_NEAR * diagonal(&a.strobe);
+    let close = |x: &[f64; 2]| {
+        a.strobe
+            .iter()
+            .any(|c| (c[0] - x[0]).hypot(c[1] - x[1]) <= near)
+    };
+    let k = b.strobe.iter().filter(|x| close(x)).count();
+    !b.strobe.is_empty() && k as f64 >= CLOUD_SHARE * b.strobe.len() as f64
 }
 
 /// The diagonal of the points' bounding box.
-pub(super) fn diagonal(points: &[[f64; 2]]) -> f64 {
+fn diagonal(points: &[[f64; 2]]) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for x in points {
         for i in 0..2 {
@@ -140,4 +147,71 @@ pub(super) fn diagonal(points: &[[f64; 2]]) -> f64 {
         }
     }
     (hi[0] - lo[0]).hypot(hi[1] - lo[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::Metrics;
+
+    fn entry(
+        kind: AttractorKind,
+        period: Option<u32>,
+        strobe: &[[f64; 2]],
+        at: usize,
+    ) -> Attractor {
+        Attractor {
+            id: 0,
+            kind,
+            period,
+            impact: Impact::None,
+            metrics: Metrics::NAN,
+            x0: strobe[at],
+            floquet: None,
+            lyapunov: None,
+            strobe: strobe.to_vec(),
+            fraction: 0.0,
+            fraction_se: 0.0,
+            branch: None,
+        }
+    }
+
+    #[test]
+    fn an_orbit_is_itself_from_any_point_of_its_cycle_and_not_a_neighbour() {
+        let orbit = |m, c: &[[f64; 2]]| entry(AttractorKind::Periodic, Some(m), c, 0);
+        let cycle = [[1.0, 2.0], [3.0, -1.0]];
+        // the same period-2 orbit, entered at its other point, converged to 1e-8
+        let moved = [[3.0 + 3e-8, -1.0], [1.0, 2.0 - 2e-8]];
+        assert!(same_attractor(&orbit(2, &cycle), &orbit(2, &moved)));
+        // 1e-3 away (relative to |x| = 3): another orbit
+        let other = [[3.003, -1.0], [1.001, 2.0]];
+        assert!(!same_attractor(&orbit(2, &cycle), &orbit(2, &other)));
+        // the same point as a period-1 orbit: another period
+        assert!(!same_attractor(&orbit(2, &cycle), &orbit(1, &cycle[..1])));
+        // a saddle at the same place is not the attractor
+        let saddle = entry(AttractorKind::Saddle, Some(2), &cycle, 0);
+        assert!(!same_attractor(&orbit(2, &cycle), &saddle));
+    }
+
+    #[test]
+    fn clouds_are_one_attractor_when_they_overlap() {
+        // two samplings of one circle (different phases), and a circle far off
+        let ring = |phase: f64, centre: f64| -> Vec<[f64; 2]> {
+            (0..200)
+                .map(|k| {
+                    let t = phase + f64::from(k) * std::f64::consts::TAU / 200.0;
+                    [centre + t.cos(), t.sin()]
+                })
+                .collect()
+        };
+        let cloud = |pts: Vec<[f64; 2]>| entry(AttractorKind::Chaotic, None, &pts, 0);
+        assert!(same_attractor(
+            &cloud(ring(0.0, 0.0)),
+            &cloud(ring(0.013, 0.0))
+        ));
+        assert!(!same_attractor(
+            &cloud(ring(0.0, 0.0)),
+            &cloud(ring(0.0, 5.0))
+        ));
+    }
 }

@@ -4,7 +4,7 @@
 //! depend on the thread count.
 
 use super::follow::{Ending, Followed, Known, Neighbourhood, follow};
-use super::identify::{Identified, identify, same};
+use super::identify::{Identified, identify, same_attractor};
 use super::par::par_map;
 use super::rng::SplitMix64;
 use super::store::Store;
@@ -293,7 +293,7 @@ impl<'a> Run<'a> {
 
     /// The attractor's id, a new one's if it is new.
     fn add(&mut self, mut a: Attractor) -> i32 {
-        if let Some(e) = self.out.attractors.iter().find(|e| same(e, &a)) {
+        if let Some(e) = self.out.attractors.iter().find(|e| same_attractor(e, &a)) {
             return e.id as i32;
         }
         a.id = self.out.attractors.len();

@@ -29,7 +29,15 @@ impl Store {
     pub fn new(p: &Grid, v: &Grid) -> Store {
         Store {
             origin: [p.from, v.from],
-            size: [p, v].map(|g| g.step.min((g.to - g.from).abs() / CELLS)),
+            // (a single row, as a shard may have, keeps its step)
+            size: [p, v].map(|g| {
+                let span = (g.to - g.from).abs();
+                if span > 0.0 {
+                    g.step.min(span / CELLS)
+                } else {
+                    g.step
+                }
+            }),
             labels: HashMap::new(),
         }
     }
