@@ -2,9 +2,13 @@
 //! are [`crate::figure`]'s). The request is checked whole before anything
 //! is solved (one mode at a time, no option the mode would ignore, the
 //! format known), then the figure drawn, written atomically, and its data
-//! beside it if asked.
+//! beside it if asked. The basin map and basin stability are `attractors`'.
 
-use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settings};
+mod attractors;
+
+use super::{
+    BoxArgs, CaseArgs, GridArgs, Run, SampleArgs, SolveArgs, Units, load_case, scales, settings,
+};
 use crate::error::{BadValue, CliError};
 use crate::figure::style::{BASE_DPI, FONT};
 use crate::figure::{
@@ -49,6 +53,18 @@ pub struct FigureCmd {
     /// Draw the map over ω and this parameter instead (NAME=FROM:TO:STEP).
     #[arg(long, value_name = "NAME=FROM:TO:STEP", value_parser = Axis::parse, allow_hyphen_values = true)]
     pub map: Option<Axis>,
+    /// Draw the basin map at this ω instead: every initial state (p0, p0′)
+    /// of the --p × --v grid coloured by the attractor it settles on.
+    #[arg(long, value_name = "OMEGA", allow_hyphen_values = true)]
+    pub basins: Option<f64>,
+    /// Draw basin stability instead: each attractor's share of --samples
+    /// random initial states (default 300) at every ω of the grid.
+    #[arg(long)]
+    pub stability: bool,
+    #[command(flatten)]
+    pub region: BoxArgs,
+    #[command(flatten)]
+    pub sample: SampleArgs,
     /// Size of one panel in pixels, WIDTHxHEIGHT (at 100 dpi: 8 × 5.6 in).
     #[arg(long, default_value = "800x560", value_parser = size)]
     pub size: (u32, u32),
@@ -106,6 +122,8 @@ enum Mode {
     Trace(f64),
     Orbits,
     Map(hypoid_core::map::Axis),
+    Basins(f64),
+    Stability,
 }
 
 /// The mode asked for; two modes, or an option the mode ignores, refused.
@@ -115,24 +133,29 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
         cmd.trace.map(|_| "--trace"),
         cmd.orbits.then_some("--orbits"),
         cmd.map.map(|_| "--map"),
+        cmd.basins.map(|_| "--basins"),
+        cmd.stability.then_some("--stability"),
     ]
     .into_iter()
     .flatten()
     .collect();
     if given.len() > 1 {
         return Err(CliError::Input(format!(
-            "{}: one figure at a time (a response, a paper figure, --trace, --orbits or --map)",
+            "{}: one figure at a time (a response, a paper figure, --trace, --orbits, --map, --basins or --stability)",
             given.join(" with ")
         )));
     }
-    let mode = match (cmd.trace, cmd.orbits, cmd.map) {
-        (Some(w), _, _) => Mode::Trace(w),
-        (_, true, _) => Mode::Orbits,
-        (_, _, Some(y)) => Mode::Map(y),
+    let mode = match (cmd.trace, cmd.orbits, cmd.map, cmd.basins) {
+        (Some(w), _, _, _) => Mode::Trace(w),
+        (_, true, _, _) => Mode::Orbits,
+        (_, _, Some(y), _) => Mode::Map(y),
+        (_, _, _, Some(w)) => Mode::Basins(w),
+        _ if cmd.stability => Mode::Stability,
         _ => Mode::Response,
     };
-    let what = given.first().copied().unwrap_or("");
+    let what = given.first().copied().unwrap_or("a response");
     let refuse = |flag: &str, why: &str| Err(CliError::Input(format!("{flag} with {what}: {why}")));
+    attractors::refused(cmd, &mode, what)?;
     if !matches!(mode, Mode::Response) {
         if cmd.branches {
             return refuse(
@@ -328,6 +351,8 @@ fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
             let fig = heat::Heat { map, rows: solved };
             finish(cmd, kind, (w + heat::KEY, h), &fig)
         }
+        Mode::Basins(omega) => attractors::basin_map(cmd, kind, &preset, &s, omega),
+        Mode::Stability => attractors::stability(cmd, kind, &preset, &s),
         Mode::Response => {
             let units = scales(&preset, units)?;
             let mut p = panel(&preset.title, &preset, &s, cmd.branches);

@@ -1,12 +1,15 @@
 //! The painters of paper-style figures, as SVG, PNG or PDF: the frequency
 //! response of a case, or of every panel of a paper figure in one grid,
 //! optionally with its continued branches; a steady state's time history
-//! and phase portrait; the orbit diagram; a map's heat map. `hypoid figure`
+//! and phase portrait; the orbit diagram; a map's heat map; the basin map
+//! at one ω and basin stability along ω. `hypoid figure`
 //! (in `commands`), `hypoid reproduce` and the explorer draw with them; no
 //! argument parsing here.
 
 mod axes;
+pub mod basins;
 mod canvas;
+pub mod census;
 pub mod data;
 mod error;
 mod font;
@@ -21,14 +24,17 @@ mod pdf_font;
 mod rect;
 pub mod response;
 mod response_data;
+pub mod stability;
 pub mod style;
 
+pub use basins::{BasinMap, basin_figure};
 pub use canvas::{FONT, Kind, Painter, render, render_with};
 pub use error::{DrawError, Painted};
 pub use heat::Heat;
 pub use history::History;
 pub use orbits::Orbits;
 pub use response::{Panel, Response};
+pub use stability::Stability;
 pub use style::{Place, Style};
 
 use hypoid_core::{
@@ -48,16 +54,22 @@ pub fn panels_of(figure: &str) -> Vec<&'static str> {
         .collect()
 }
 
+/// How a figure's branches are continued: over the sweep's grid, at its
+/// tolerances.
+pub fn continuation_settings(s: &SweepSettings) -> ContinuationSettings {
+    ContinuationSettings {
+        from: s.grid.from,
+        to: s.grid.to,
+        tol: s.tol,
+        ..ContinuationSettings::default()
+    }
+}
+
 /// A case's panel: both sweeps and, if asked, every branch over its grid.
 pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: bool) -> Panel {
     let (up, down) = collect_both(&preset.params, s);
     let found = if with_branches {
-        let cs = ContinuationSettings {
-            from: s.grid.from,
-            to: s.grid.to,
-            tol: s.tol,
-            ..ContinuationSettings::default()
-        };
+        let cs = continuation_settings(s);
         // every periodic point of the two sweeps seeds, as `continue` does
         let seeds = seeds_of(up.iter().chain(&down));
         branches(&Family::in_omega(&preset.params, cs), s, &seeds, &|| false).0

@@ -2,9 +2,10 @@
 //! again, its images written, and a README that sets the paper's claims
 //! about each figure beside what was measured.
 
+pub mod basins;
 mod claims;
 mod events;
-mod measure;
+pub mod measure;
 #[cfg(test)]
 mod readings_tests;
 mod report;

@@ -257,6 +257,7 @@ pub fn section(fig: &Solved, title: &str, claims: &[Claim]) -> String {
     s += &table(fig);
     s += &ltv(fig);
     s += &traces(fig);
+    s += &super::basins::section(fig);
     if !claims.is_empty() {
         s += "\n### The paper's claims and what was measured\n\n";
         for (i, c) in claims.iter().enumerate() {

@@ -3,6 +3,7 @@
 //! the paper draws it, and the time histories of Fig. 3; the images written
 //! into the report folder.
 
+use super::basins;
 use crate::error::CliError;
 use crate::figure::{self, Kind, Panel, Response, render};
 use hypoid_core::{Preset, SweepPoint, SweepSettings, preset};
@@ -45,6 +46,11 @@ pub struct Solved {
     /// The panels again at small and zero variation, where the figure is
     /// about the phase angles (`variants.rs`); empty otherwise.
     pub at_k: Vec<super::variants::AtK>,
+    /// Each panel's coexistence readings, in the panels' order (empty but
+    /// for the figures of [`super::basins::FIGURES`]).
+    pub coexistence: Vec<Vec<super::basins::Reading>>,
+    /// The basin map's image, for Fig. 3.
+    pub basin_map: Option<String>,
     pub seconds: f64,
 }
 
@@ -138,6 +144,34 @@ fn trace(case: &Case, omega: f64, dir: &Path) -> Result<Traced, CliError> {
     })
 }
 
+/// The coexistence readings of a figure of [`basins::FIGURES`] and, for
+/// Fig. 3, its basin map (written into `dir`).
+fn coexist(
+    id: &str,
+    cases: &[Case],
+    dir: &Path,
+) -> Result<(Vec<Vec<basins::Reading>>, Option<String>), CliError> {
+    if !basins::FIGURES.contains(&id) {
+        return Ok((cases.iter().map(|_| Vec::new()).collect(), None));
+    }
+    let mut readings = Vec::new();
+    let mut map = None;
+    for c in cases {
+        let k = basins::known_of(&c.panel, &c.settings);
+        readings.push(basins::readings(&c.preset.params, &c.settings, &k));
+        if c.name == "fig03" {
+            let title = figure::short_title(&c.preset.title);
+            map = Some(basins::map_image(
+                c.name,
+                title,
+                (&c.preset.params, &c.settings, &k),
+                dir,
+            )?);
+        }
+    }
+    Ok((readings, map))
+}
+
 /// Solves figure `id` and writes its images into `dir`.
 pub fn solve(id: &str, dir: &Path) -> Result<Solved, CliError> {
     let start = Instant::now();
@@ -161,12 +195,16 @@ pub fn solve(id: &str, dir: &Path) -> Result<Solved, CliError> {
     let mut images = vec![image];
     images.extend(traces.iter().map(|t| t.image.clone()));
     let at_k = super::variants::solve(id, &cases);
+    let (coexistence, basin_map) = coexist(id, &cases, dir)?;
+    images.extend(basin_map.clone());
     Ok(Solved {
         id: id.to_string(),
         cases,
         traces,
         images,
         at_k,
+        coexistence,
+        basin_map,
         seconds: start.elapsed().as_secs_f64(),
     })
 }

@@ -17,6 +17,7 @@ mod continue_events;
 mod continue_inputs;
 mod down_start;
 mod figure;
+mod figure_basins;
 mod figure_legend;
 mod figure_options;
 mod figure_text;

@@ -1,0 +1,115 @@
+//! What the basin figures solve from a case: its two sweeps and its
+//! branches (seeded as `continue` seeds them), then at one ω the basins
+//! with the unstable orbits there listed and each attractor matched to its
+//! branch, or along ω the basin stability. The box of initial states, when
+//! none is given, is `default_box`'s around the motions known at ω.
+
+use super::continuation_settings;
+use hypoid_core::basin::{
+    BasinSettings, Basins, Progress, StabilityRow, basins, default_box, match_branches,
+    orbits_at_omega, stability, unstable_orbits,
+};
+use hypoid_core::{
+    Branch, ContinuationSettings, Family, Grid, Metrics, Params, SweepPoint, SweepSettings,
+    branches, collect_both, seeds_of,
+};
+use std::ops::ControlFlow;
+
+/// A case's sweeps and branches over its grid.
+pub struct Known {
+    pub up: Vec<SweepPoint>,
+    pub down: Vec<SweepPoint>,
+    pub branches: Vec<Branch>,
+    pub cs: ContinuationSettings,
+}
+
+/// Both sweeps over `s`'s grid and every branch they seed.
+pub fn known(params: &Params, s: &SweepSettings, cancel: &dyn Fn() -> bool) -> Known {
+    let (up, down) = collect_both(params, s);
+    let cs = continuation_settings(s);
+    let seeds = seeds_of(up.iter().chain(&down));
+    let found = branches(&Family::in_omega(params, cs), s, &seeds, cancel).0;
+    Known {
+        up,
+        down,
+        branches: found,
+        cs,
+    }
+}
+
+/// The solved sweep points' metrics nearest `omega` (one a sweep).
+fn nearest(points: &[SweepPoint], omega: f64) -> Option<Metrics> {
+    points
+        .iter()
+        .filter(|p| p.metrics.f_rms.is_finite())
+        .min_by(|a, b| (a.omega - omega).abs().total_cmp(&(b.omega - omega).abs()))
+        .map(|p| p.metrics)
+}
+
+impl Known {
+    /// The default box at `omega`: around the branches' orbits there and
+    /// the sweeps' points nearest it.
+    pub fn box_at(&self, params: &Params, omega: f64) -> (Grid, Grid) {
+        let orbits = orbits_at_omega(&self.branches, params, omega, &self.cs);
+        let mut m: Vec<Metrics> = orbits.iter().map(|o| o.point.metrics).collect();
+        m.extend(nearest(&self.up, omega));
+        m.extend(nearest(&self.down, omega));
+        default_box(&m, omega)
+    }
+
+    /// The default box of a run along ω: around every solved point of both
+    /// sweeps, its speeds those at the top of the range.
+    pub fn box_over(&self, top: f64) -> (Grid, Grid) {
+        let m: Vec<Metrics> = self
+            .up
+            .iter()
+            .chain(&self.down)
+            .map(|p| p.metrics)
+            .collect();
+        default_box(&m, top)
+    }
+
+    /// The basins at `omega` on the grid `boxes`, the unstable orbits there
+    /// listed and the attractors matched to their branches.
+    pub fn basins_at(
+        &self,
+        params: &Params,
+        settings: &BasinSettings,
+        omega: f64,
+        boxes: (Grid, Grid),
+        cancel: &(dyn Fn() -> bool + Sync),
+    ) -> Basins {
+        let orbits = orbits_at_omega(&self.branches, params, omega, &self.cs);
+        let others = unstable_orbits(&orbits);
+        let mut progress = Progress {
+            cancel,
+            on_batch: &mut |_| ControlFlow::Continue(()),
+        };
+        let mut b = basins(params, settings, omega, boxes, &others, &mut progress);
+        match_branches(&mut b.attractors, &orbits);
+        b
+    }
+
+    /// Basin stability at every ω of `omegas`, `n` samples of `boxes` drawn
+    /// with `seed` at each.
+    pub fn stability(
+        &self,
+        params: &Params,
+        settings: &BasinSettings,
+        omegas: &[f64],
+        boxes: (Grid, Grid),
+        (n, seed): (usize, u64),
+        cancel: &(dyn Fn() -> bool + Sync),
+    ) -> Vec<StabilityRow> {
+        stability(
+            params,
+            settings,
+            omegas,
+            boxes,
+            (n, seed),
+            (&self.branches, &self.cs),
+            cancel,
+            &mut |_| ControlFlow::Continue(()),
+        )
+    }
+}

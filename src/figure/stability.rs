@@ -1,0 +1,297 @@
+//! Basin stability's figure: each attractor's fraction against ω with its
+//! ±SE bars, one curve per stable piece of a continuation branch (a
+//! branch with folds holds two coexisting attractors, one on either side
+//! of its unstable middle, so the branch alone does not tell them apart),
+//! the double-sided curves drawn thick, the bands where the up and down
+//! sweeps differ shaded.
+
+use super::axes;
+use super::basins::{PALETTE, class};
+use super::canvas::Painter;
+use super::data::{Axes, Look, Series, Sketch, num};
+use super::error::Painted;
+use super::legend::{Entry, Ink, Key, Swatch};
+use super::style::Style;
+use hypoid_core::basin::{AttractorKind, StabilityRow};
+use hypoid_core::{Branch, Impact};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// What one curve follows along ω.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Follows {
+    /// The `piece`-th stable run of branch `branch` (counted along it).
+    Piece { branch: usize, piece: usize },
+    /// An attractor on no branch: by its kind and period.
+    Free { kind: u8, period: u32 },
+}
+
+/// One attractor's fractions along ω.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
+    pub follows: Follows,
+    pub label: String,
+    /// Some point of it hits both flanks.
+    pub double: bool,
+    /// (ω, fraction, its SE), in increasing ω.
+    pub points: Vec<(f64, f64, f64)>,
+}
+
+/// The stable run of `b` that the orbit through `strobe` at `omega` lies
+/// on: the segment spanning ω nearest to it, and how many changes of
+/// stability lie before that segment.
+pub fn piece(b: &Branch, omega: f64, strobe: &[[f64; 2]]) -> usize {
+    let near = b
+        .points
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[0].mu.min(w[1].mu) <= omega && omega <= w[0].mu.max(w[1].mu))
+        .map(|(k, w)| {
+            let f = if w[1].mu == w[0].mu {
+                0.0
+            } else {
+                (omega - w[0].mu) / (w[1].mu - w[0].mu)
+            };
+            let x = [0, 1].map(|i| w[0].x[i] + f * (w[1].x[i] - w[0].x[i]));
+            let d = strobe
+                .iter()
+                .map(|s| (s[0] - x[0]).hypot(s[1] - x[1]))
+                .fold(f64::INFINITY, f64::min);
+            (k, d)
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let Some((k, _)) = near else { return 0 };
+    b.points[..=k]
+        .windows(2)
+        .filter(|w| w[0].stable() != w[1].stable())
+        .count()
+}
+
+/// The rows grouped into curves, attractors matched across ω by the
+/// stable piece of the branch they lie on; two attractors of one curve at
+/// one ω (a symmetric pair) are summed, their SE that of the sum out of
+/// `samples`.
+pub fn curves(rows: &[StabilityRow], branches: &[Branch], samples: usize) -> Vec<Curve> {
+    let mut out: Vec<Curve> = Vec::new();
+    let n = samples.max(1) as f64;
+    for r in rows {
+        let a = &r.attractor;
+        let follows = match a.branch.and_then(|i| branches.get(i).map(|b| (i, b))) {
+            Some((branch, b)) => Follows::Piece {
+                branch,
+                piece: piece(b, r.omega, &a.strobe),
+            },
+            None => Follows::Free {
+                kind: a.kind as u8,
+                period: a.period.unwrap_or(0),
+            },
+        };
+        let i = match out.iter().position(|c| c.follows == follows) {
+            Some(i) => i,
+            None => {
+                out.push(Curve {
+                    follows,
+                    label: String::new(),
+                    double: false,
+                    points: Vec::new(),
+                });
+                out.len() - 1
+            }
+        };
+        let c = &mut out[i];
+        c.double |= a.impact == Impact::Double;
+        match c.points.iter_mut().find(|p| p.0 == r.omega) {
+            Some(p) => {
+                p.1 += a.fraction;
+                p.2 = (p.1 * (1.0 - p.1) / n).sqrt();
+            }
+            None => c.points.push((r.omega, a.fraction, a.fraction_se)),
+        }
+    }
+    for c in &mut out {
+        c.points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        c.label = label(c, rows, branches);
+    }
+    out.sort_by_key(|c| c.follows);
+    out
+}
+
+fn label(c: &Curve, rows: &[StabilityRow], branches: &[Branch]) -> String {
+    let mine: Vec<&StabilityRow> = rows
+        .iter()
+        .filter(|r| {
+            let a = &r.attractor;
+            match c.follows {
+                Follows::Piece { branch, piece: k } => {
+                    a.branch == Some(branch) && piece(&branches[branch], r.omega, &a.strobe) == k
+                }
+                Follows::Free { kind, period } => {
+                    a.branch.is_none() && a.kind as u8 == kind && a.period.unwrap_or(0) == period
+                }
+            }
+        })
+        .collect();
+    let mut classes: Vec<Impact> = mine.iter().map(|r| r.attractor.impact).collect();
+    classes.sort_by_key(|i| *i as u8);
+    classes.dedup();
+    let classes: Vec<&str> = classes.into_iter().map(class).collect();
+    let what = match mine.first().map(|r| (r.attractor.kind, r.attractor.period)) {
+        Some((AttractorKind::Periodic, Some(m))) => format!("period {m}"),
+        Some((AttractorKind::Chaotic, _)) => "chaotic".into(),
+        Some((AttractorKind::QuasiPeriodic, _)) => "quasi-periodic".into(),
+        _ => "orbit".into(),
+    };
+    let on = match c.follows {
+        Follows::Piece { branch, piece } => format!("branch {branch}.{piece}: "),
+        Follows::Free { .. } => String::new(),
+    };
+    format!("{on}{what}, {}", classes.join("/"))
+}
+
+/// The figure: curves over the ω range, bands shaded.
+pub struct Stability {
+    pub title: String,
+    pub curves: Vec<Curve>,
+    /// Where the up and down sweeps differ: (first, last ω of the band).
+    pub bands: Vec<(f64, f64)>,
+    /// The ω grid: its range and step (a band is shaded half a step
+    /// beyond its end points).
+    pub from: f64,
+    pub to: f64,
+    pub step: f64,
+}
+
+const BAND: RGBColor = RGBColor(225, 225, 225);
+const X_DESC: &str = "ω (excitation / natural frequency)";
+const Y_DESC: &str = "basin fraction";
+
+fn curve_colour(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+fn width(c: &Curve) -> f64 {
+    if c.double { 3.0 } else { 1.5 }
+}
+
+/// The pieces of a curve between ω where it is missing (one grid step
+/// apart at most).
+fn runs(c: &Curve, step: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut last = f64::NEG_INFINITY;
+    for &(w, f, _) in &c.points {
+        if w - last > 1.5 * step || out.is_empty() {
+            out.push(Vec::new());
+        }
+        out.last_mut().expect("a run").push((w, f));
+        last = w;
+    }
+    out
+}
+
+impl Painter for Stability {
+    fn paint<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, style: &Style) -> Painted {
+        let area = area.titled(&self.title, style.title())?;
+        let mut entries: Vec<Entry> = self
+            .curves
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let thick = if c.double { " (thick)" } else { "" };
+                Entry::new(
+                    Swatch::Line(curve_colour(i), width(c), None),
+                    format!("{}{thick}", c.label),
+                )
+            })
+            .collect();
+        if !self.bands.is_empty() {
+            entries.push(Entry::new(
+                Swatch::Line(BAND, 10.0, None),
+                "up ≠ down (coexistence)",
+            ));
+        }
+        let key = Key::new(&area, &entries, style)?;
+        let pad = self.step / 2.0;
+        let (x, y) = (self.from - pad..self.to + pad, -0.02..1.05);
+        let ink = |ch: &axes::Chart<'_, DB>| Ink {
+            lines: self
+                .curves
+                .iter()
+                .flat_map(|c| runs(c, self.step))
+                .map(|r| r.iter().map(|&p| axes::px(ch, p)).collect())
+                .collect(),
+            ..Ink::default()
+        };
+        let (plot, spot) = axes::layout(&area, &key, (x.clone(), y.clone()), style, ink)?;
+        let mut chart = axes::build(&plot, x, y, style)?;
+        chart.draw_series(
+            self.bands
+                .iter()
+                .map(|&(a, b)| Rectangle::new([(a - pad, 0.0), (b + pad, 1.0)], BAND.filled())),
+        )?;
+        axes::mesh(&mut chart, X_DESC, Y_DESC, style)?;
+        for (i, c) in self.curves.iter().enumerate() {
+            let col = curve_colour(i);
+            let bar = pad / 3.0;
+            for &(w, f, se) in &c.points {
+                let (lo, hi) = ((f - se).max(0.0), (f + se).min(1.0));
+                chart.draw_series([
+                    PathElement::new(vec![(w, lo), (w, hi)], style.stroke(col, 1.0)),
+                    PathElement::new(vec![(w - bar, lo), (w + bar, lo)], style.stroke(col, 1.0)),
+                    PathElement::new(vec![(w - bar, hi), (w + bar, hi)], style.stroke(col, 1.0)),
+                ])?;
+            }
+            for r in runs(c, self.step) {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    r,
+                    style.stroke(col, width(c)),
+                )))?;
+            }
+        }
+        axes::legend(&area, &key, &spot, &chart, style)
+    }
+
+    fn sketch(&self) -> Sketch {
+        let mut series = Vec::new();
+        for (i, c) in self.curves.iter().enumerate() {
+            let col = curve_colour(i);
+            series.push(Series {
+                name: format!("curve-{i}"),
+                label: Some(c.label.clone()),
+                look: Look::Line(col, width(c), None),
+                header: ["run", "omega", "fraction"].map(String::from).to_vec(),
+                rows: runs(c, self.step)
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(k, r)| {
+                        r.iter()
+                            .map(move |&(w, f)| vec![k.to_string(), num(w), num(f)])
+                    })
+                    .collect(),
+            });
+            series.push(Series {
+                name: format!("curve-{i}-se"),
+                label: None,
+                look: Look::Line(col, 1.0, None),
+                header: ["run", "omega", "fraction"].map(String::from).to_vec(),
+                rows: c
+                    .points
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(k, &(w, f, se))| {
+                        [f - se, f + se].map(|y| vec![k.to_string(), num(w), num(y)])
+                    })
+                    .collect(),
+            });
+        }
+        Sketch {
+            title: None,
+            cols: 1,
+            axes: vec![Axes {
+                title: self.title.clone(),
+                x: X_DESC.into(),
+                y: Y_DESC.into(),
+                series,
+            }],
+        }
+    }
+}

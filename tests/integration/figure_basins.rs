@@ -1,0 +1,370 @@
+//! `figure --basins` and `figure --stability`, and the report's
+//! coexistence readings, each against a second source: the sweeps' steady
+//! states, the issue's numbers, the core's `stability`, a grid's fractions.
+
+use crate::util::run::{hypoid, scratch};
+use hypoid::figure::census::known;
+use hypoid::reproduce::basins::{SAMPLES, double_share, middle, readings};
+use hypoid::reproduce::measure::{Band, Lean, bands};
+use hypoid_core::basin::{BasinSettings, stability};
+use hypoid_core::{
+    ContinuationSettings, Family, Grid, Impact, Preset, SweepSettings, branches_complete,
+    collect_both,
+};
+use std::collections::BTreeSet;
+use std::ops::ControlFlow;
+
+fn num(n: roxmltree::Node, a: &str) -> f64 {
+    n.attribute(a)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN)
+}
+
+fn settings(p: &Preset) -> SweepSettings {
+    SweepSettings {
+        grid: p.grid,
+        ..SweepSettings::default()
+    }
+}
+
+#[test]
+fn the_basin_map_has_a_colour_per_attractor_a_legend_entry_each_and_rings_at_the_orbits() {
+    let d = scratch("map");
+    let out = d.join("b.svg");
+    let (code, _, err) = hypoid(&[
+        "figure",
+        "--preset",
+        "fig03",
+        "--basins",
+        "0.85",
+        "--p",
+        "-2:8:0.25",
+        "--v",
+        "-6:6:0.25",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    let els: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(roxmltree::Node::is_element)
+        .collect();
+    let texts: Vec<String> = els
+        .iter()
+        .filter(|n| n.tag_name().name() == "text")
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect();
+    // the issue's two stable orbits and the saddle between them, named
+    for f in ["2.787", "0.883"] {
+        let entry = texts
+            .iter()
+            .find(|t| t.starts_with('#') && t.contains(&format!("F RMS {f}")))
+            .unwrap_or_else(|| panic!("no legend entry of F RMS {f}: {texts:?}"));
+        assert!(
+            entry.contains("period 1") && entry.contains(" ± "),
+            "{entry}"
+        );
+    }
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.contains("double-sided, F RMS 2.787"))
+    );
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.contains("single-sided, F RMS 0.883"))
+    );
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("saddle") && t.contains("F RMS 1.429"))
+    );
+    // the cells: every rectangle but the white page; two colour classes, one
+    // per attractor, the legend's swatches the same two colours
+    let rects: Vec<(f64, f64, f64, f64, &str)> = els
+        .iter()
+        .filter(|n| n.tag_name().name() == "rect")
+        .filter_map(|n| {
+            let fill = n.attribute("fill")?;
+            (fill != "#FFFFFF").then(|| {
+                (
+                    num(*n, "x"),
+                    num(*n, "y"),
+                    num(*n, "width"),
+                    num(*n, "height"),
+                    fill,
+                )
+            })
+        })
+        .filter(|r| r.4 != "none" && r.4 != "#000000")
+        .collect();
+    let fills: BTreeSet<&str> = rects.iter().map(|r| r.4).collect();
+    let swatches: BTreeSet<&str> = els
+        .iter()
+        .filter(|n| n.tag_name().name() == "circle" && num(**n, "r") == 5.0)
+        .filter_map(|n| n.attribute("fill"))
+        .filter(|f| *f != "none")
+        .collect();
+    assert_eq!(fills.len(), 2, "{fills:?}");
+    assert_eq!(fills, swatches);
+    // the cells fill the axes: p −2.125 … 8.125, v −6.125 … 6.125
+    let left = rects.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+    let right = rects.iter().map(|r| r.0 + r.2).fold(0.0, f64::max);
+    let top = rects.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
+    let bottom = rects.iter().map(|r| r.1 + r.3).fold(0.0, f64::max);
+    let at = |p: f64, v: f64| {
+        (
+            left + (p + 2.125) / 10.25 * (right - left),
+            bottom - (v + 6.125) / 12.25 * (bottom - top),
+        )
+    };
+    let rings: Vec<(f64, f64)> = els
+        .iter()
+        .filter(|n| n.tag_name().name() == "circle" && n.attribute("stroke") == Some("#000000"))
+        .map(|n| (num(*n, "cx"), num(*n, "cy")))
+        .collect();
+    // the second source: the sweeps end on the two orbits at ω = 0.85
+    let (_, p) = Preset::load("fig03").unwrap();
+    let (up, down) = collect_both(&p.params, &settings(&p));
+    let at_085: Vec<[f64; 2]> = up
+        .iter()
+        .chain(&down)
+        .filter(|q| (q.omega - 0.85).abs() < 1e-9)
+        .map(|q| [q.end.p, q.end.v])
+        .collect();
+    assert_eq!(at_085.len(), 2);
+    for x in at_085 {
+        let (px, py) = at(x[0], x[1]);
+        assert!(
+            rings
+                .iter()
+                .any(|r| (r.0 - px).abs() <= 2.0 && (r.1 - py).abs() <= 2.0),
+            "no ring at the orbit {x:?} (pixel {px:.1}, {py:.1}): {rings:?}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn the_stability_figure_draws_a_curve_per_attractor_at_the_cores_fractions() {
+    let d = scratch("stability");
+    let (out, data) = (d.join("s.svg"), d.join("data"));
+    let (code, _, err) = hypoid(&[
+        "figure",
+        "--preset",
+        "fig03",
+        "--stability",
+        "--from",
+        "0.8",
+        "--to",
+        "0.9",
+        "--step",
+        "0.05",
+        "--samples",
+        "120",
+        "--seed",
+        "7",
+        "--p",
+        "-2:8:0.1",
+        "--v",
+        "-6:6:0.1",
+        "--data",
+        data.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // the second path: the core's stability, branches as `continue` finds them
+    let (_, p) = Preset::load("fig03").unwrap();
+    let mut s = settings(&p);
+    (s.grid.from, s.grid.to, s.grid.step) = (0.8, 0.9, 0.05);
+    let cs = ContinuationSettings {
+        from: 0.8,
+        to: 0.9,
+        tol: s.tol,
+        ..ContinuationSettings::default()
+    };
+    let (branches, _) = branches_complete(&Family::in_omega(&p.params, cs), &s, &|| false);
+    let bs = BasinSettings {
+        sweep: s.clone(),
+        ..BasinSettings::default()
+    };
+    let g = |from: f64, to: f64| Grid {
+        from,
+        to,
+        step: 0.1,
+    };
+    let rows = stability(
+        &p.params,
+        &bs,
+        &[0.8, 0.85, 0.9],
+        (g(-2.0, 8.0), g(-6.0, 6.0)),
+        (120, 7),
+        (&branches, &cs),
+        &|| false,
+        &mut |_| ControlFlow::Continue(()),
+    );
+    assert!(rows.iter().filter(|r| r.omega == 0.85).count() >= 2);
+    // every curve's points, from its data file
+    let mut curves: Vec<Vec<(f64, f64)>> = Vec::new();
+    for i in 0.. {
+        let Ok(csv) = std::fs::read_to_string(data.join(format!("curve-{i}.csv"))) else {
+            break;
+        };
+        curves.push(
+            csv.lines()
+                .skip(1)
+                .map(|l| {
+                    let c: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+                    (c[1], c[2])
+                })
+                .collect(),
+        );
+    }
+    // each attractor's fraction is a point of one curve at its ω, and no
+    // curve has two points at one ω
+    for r in &rows {
+        let on: Vec<usize> = (0..curves.len())
+            .filter(|&i| curves[i].contains(&(r.omega, r.attractor.fraction)))
+            .collect();
+        assert_eq!(
+            on.len(),
+            1,
+            "ω {} f {}: {on:?}",
+            r.omega,
+            r.attractor.fraction
+        );
+    }
+    let points: usize = curves.iter().map(Vec::len).sum();
+    assert_eq!(points, rows.len(), "{curves:?}");
+    for c in &curves {
+        let ws: BTreeSet<u64> = c.iter().map(|p| p.0.to_bits()).collect();
+        assert_eq!(ws.len(), c.len(), "{c:?}");
+    }
+    // and the SVG draws each curve in a colour of its own
+    let text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let strokes: BTreeSet<&str> = doc
+        .descendants()
+        .filter(|n| n.tag_name().name() == "polyline")
+        .filter_map(|n| n.attribute("stroke"))
+        .filter(|s| *s != "#000000")
+        .collect();
+    assert!(strokes.len() >= curves.len(), "{strokes:?}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn a_bands_middle_is_its_middle_grid_point() {
+    let b = |from: f64, points: usize| Band {
+        from,
+        to: from + (points - 1) as f64 * 0.01,
+        points,
+        lean: Lean::Softening,
+        periods_differ: false,
+    };
+    let g = Grid {
+        from: 0.3,
+        to: 1.2,
+        step: 0.01,
+    };
+    // the grid's own decimals: 0.71, not 0.7100000000000001
+    assert_eq!(middle(&b(0.65, 13), g), 0.71);
+    assert_eq!(middle(&b(0.82, 8), g), 0.85);
+    assert_eq!(middle(&b(0.5, 1), g), 0.5);
+}
+
+#[test]
+fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_errors() {
+    let (_, p) = Preset::load("fig03").unwrap();
+    let s = settings(&p);
+    let k = known(&p.params, &s, &|| false);
+    let rs = readings(&p.params, &s, &k);
+    assert!(!rs.is_empty(), "fig03 has coexistence bands");
+    let bs = BasinSettings {
+        sweep: s.clone(),
+        threads: 2,
+        ..BasinSettings::default()
+    };
+    let mut double_somewhere = false;
+    for r in &rs {
+        assert_eq!(r.basins.cells.len(), SAMPLES);
+        // the second method: every node of the box's grid
+        let grid = k.basins_at(
+            &p.params,
+            &bs,
+            r.omega,
+            k.box_at(&p.params, r.omega),
+            &|| false,
+        );
+        let (fg, seg) = double_share(&grid.attractors, grid.cells.len());
+        let (fs, ses) = r.double;
+        double_somewhere |= fs > 0.0;
+        let tol = 3.0 * ses.hypot(seg);
+        assert!(
+            (fs - fg).abs() <= tol.max(1.0 / SAMPLES as f64),
+            "ω {}: samples {fs} ± {ses}, grid {fg} ± {seg}",
+            r.omega
+        );
+    }
+    assert!(double_somewhere, "a double-sided attractor in some band");
+}
+
+/// The lead's table: every preset's coexistence bands and the double-sided
+/// attractor's share at each band's middle
+/// (`cargo test --release --test integration every_preset -- --ignored --nocapture`).
+#[test]
+#[ignore = "a table for the notes: every preset solved (about a minute)"]
+fn every_presets_coexistence_bands_and_double_sided_share() {
+    println!("| preset | up ≠ down | middle ω | double-sided share | attractors |");
+    println!("|---|---|---|---|---|");
+    for (name, _) in hypoid_core::preset::embedded() {
+        let (_, p) = Preset::load(name).unwrap();
+        let s = settings(&p);
+        let k = known(&p.params, &s, &|| false);
+        if bands(&k.up, &k.down).is_empty() {
+            println!("| {name} | none | | | |");
+            continue;
+        }
+        for r in readings(&p.params, &s, &k) {
+            let attracting: Vec<_> = r
+                .basins
+                .attractors
+                .iter()
+                .filter(|a| a.kind.attracts())
+                .collect();
+            let total: f64 = attracting.iter().map(|a| a.fraction).sum();
+            assert!(total <= 1.0 + 1e-12 && r.double.0 <= total + 1e-12);
+            let doubles = attracting
+                .iter()
+                .filter(|a| a.impact == Impact::Double)
+                .count();
+            let list: Vec<String> = attracting
+                .iter()
+                .map(|a| {
+                    format!(
+                        "{} {:.1}%",
+                        hypoid::figure::basins::describe(a),
+                        100.0 * a.fraction
+                    )
+                })
+                .collect();
+            println!(
+                "| {name} | {:.2}–{:.2} {} | {:.2} | {} | {} |",
+                r.band.from,
+                r.band.to,
+                r.band.lean.word(),
+                r.omega,
+                if doubles == 0 {
+                    "no double-sided attractor".to_string()
+                } else {
+                    format!("{:.1} ± {:.1} %", 100.0 * r.double.0, 100.0 * r.double.1)
+                },
+                list.join("; ")
+            );
+        }
+    }
+}
