@@ -368,3 +368,45 @@ fn every_presets_coexistence_bands_and_double_sided_share() {
         }
     }
 }
+
+#[test]
+fn box_and_sample_flags_are_refused_where_the_figure_takes_none() {
+    let d = scratch("refuse");
+    let out = d.join("x.svg");
+    let o = out.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["--p", "-2:8:0.1"],
+            "--p with a response: only --basins and --stability follow initial states",
+        ),
+        (
+            vec!["--trace", "0.85", "--threads", "2"],
+            "--threads 2 with --trace: only --basins and --stability",
+        ),
+        (
+            vec!["--basins", "0.85", "--samples", "10"],
+            "--samples 10 with --basins: the basin map is of the --p × --v grid's nodes",
+        ),
+        (
+            vec!["--orbits", "--seed", "3"],
+            "--seed 3 with --orbits: only --stability draws random initial states",
+        ),
+        (
+            vec!["--basins", "0.85", "--stability"],
+            "--basins with --stability: one figure at a time",
+        ),
+        (vec!["--basins", "-1"], "--basins -1: ω must be > 0"),
+        (
+            vec!["--stability", "--metric", "f_max"],
+            "--metric f_max with --stability",
+        ),
+    ] {
+        let mut all = vec!["figure", "--preset", "fig03", "-o", o];
+        all.extend(args.iter().copied());
+        let (code, _, err) = hypoid(&all);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} wrote a figure");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
