@@ -1,15 +1,11 @@
-//! `figure --basins` and `figure --stability`, and the report's
-//! coexistence readings, each against a second source: the sweeps' steady
-//! states, the numbers, the core's `stability`, a grid's fractions.
+//! `figure --basins` and `figure --stability`, each against a second
+//! source: the sweeps' steady states, the numbers, the core's
+//! `stability`; and the flags refused where no initial states are followed.
 
 use crate::util::run::{hypoid, scratch};
-use hypoid::figure::census::known;
-use hypoid::reproduce::basins::{SAMPLES, double_share, middle, readings};
-use hypoid::reproduce::measure::{Band, Lean, bands};
 use hypoid_core::basin::{BasinSettings, stability};
 use hypoid_core::{
-    ContinuationSettings, Family, Grid, Impact, Preset, SweepSettings, branches_complete,
-    collect_both,
+    ContinuationSettings, Family, Grid, Preset, SweepSettings, branches_complete, collect_both,
 };
 use std::collections::BTreeSet;
 use std::ops::ControlFlow;
@@ -255,118 +251,6 @@ fn the_stability_figure_draws_a_curve_per_attractor_at_the_cores_fractions() {
         .collect();
     assert!(strokes.len() >= curves.len(), "{strokes:?}");
     let _ = std::fs::remove_dir_all(&d);
-}
-
-#[test]
-fn a_bands_middle_is_its_middle_grid_point() {
-    let b = |from: f64, points: usize| Band {
-        from,
-        to: from + (points - 1) as f64 * 0.01,
-        points,
-        lean: Lean::Softening,
-        periods_differ: false,
-    };
-    let g = Grid {
-        from: 0.3,
-        to: 1.2,
-        step: 0.01,
-    };
-    // the grid's own decimals: 0.71, not 0.7100000000000001
-    assert_eq!(middle(&b(0.65, 13), g), 0.71);
-    assert_eq!(middle(&b(0.82, 8), g), 0.85);
-    assert_eq!(middle(&b(0.5, 1), g), 0.5);
-}
-
-#[test]
-fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_errors() {
-    let (_, p) = Preset::load("fig03").unwrap();
-    let s = settings(&p);
-    let k = known(&p.params, &s, &|| false);
-    let rs = readings(&p.params, &s, &k);
-    assert!(!rs.is_empty(), "fig03 has coexistence bands");
-    let bs = BasinSettings {
-        sweep: s.clone(),
-        threads: 2,
-        ..BasinSettings::default()
-    };
-    let mut double_somewhere = false;
-    for r in &rs {
-        assert_eq!(r.basins.cells.len(), SAMPLES);
-        // the second method: every node of the box's grid
-        let grid = k.basins_at(
-            &p.params,
-            &bs,
-            r.omega,
-            k.box_at(&p.params, r.omega),
-            &|| false,
-        );
-        let (fg, seg) = double_share(&grid.attractors, grid.cells.len());
-        let (fs, ses) = r.double;
-        double_somewhere |= fs > 0.0;
-        let tol = 3.0 * ses.hypot(seg);
-        assert!(
-            (fs - fg).abs() <= tol.max(1.0 / SAMPLES as f64),
-            "ω {}: samples {fs} ± {ses}, grid {fg} ± {seg}",
-            r.omega
-        );
-    }
-    assert!(double_somewhere, "a double-sided attractor in some band");
-}
-
-/// The lead's table: every preset's coexistence bands and the double-sided
-/// attractor's share at each band's middle
-/// (`cargo test --release --test integration every_preset -- --ignored --nocapture`).
-#[test]
-#[ignore = "a table for the notes: every preset solved (about a minute)"]
-fn every_presets_coexistence_bands_and_double_sided_share() {
-    println!("| preset | up ≠ down | middle ω | double-sided share | attractors |");
-    println!("|---|---|---|---|---|");
-    for (name, _) in hypoid_core::preset::embedded() {
-        let (_, p) = Preset::load(name).unwrap();
-        let s = settings(&p);
-        let k = known(&p.params, &s, &|| false);
-        if bands(&k.up, &k.down).is_empty() {
-            println!("| {name} | none | | | |");
-            continue;
-        }
-        for r in readings(&p.params, &s, &k) {
-            let attracting: Vec<_> = r
-                .basins
-                .attractors
-                .iter()
-                .filter(|a| a.kind.attracts())
-                .collect();
-            let total: f64 = attracting.iter().map(|a| a.fraction).sum();
-            assert!(total <= 1.0 + 1e-12 && r.double.0 <= total + 1e-12);
-            let doubles = attracting
-                .iter()
-                .filter(|a| a.impact == Impact::Double)
-                .count();
-            let list: Vec<String> = attracting
-                .iter()
-                .map(|a| {
-                    format!(
-                        "{} {:.1}%",
-                        hypoid::figure::basins::describe(a),
-                        100.0 * a.fraction
-                    )
-                })
-                .collect();
-            println!(
-                "| {name} | {:.2}–{:.2} {} | {:.2} | {} | {} |",
-                r.band.from,
-                r.band.to,
-                r.band.lean.word(),
-                r.omega,
-                if doubles == 0 {
-                    "no double-sided attractor".to_string()
-                } else {
-                    format!("{:.1} ± {:.1} %", 100.0 * r.double.0, 100.0 * r.double.1)
-                },
-                list.join("; ")
-            );
-        }
-    }
 }
 
 #[test]

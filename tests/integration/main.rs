@@ -30,6 +30,7 @@ mod preset_names;
 mod readme;
 mod readme_top;
 mod reproduce;
+mod reproduce_basins;
 mod reproduce_readings;
 mod seeding;
 mod shells;
