@@ -17,6 +17,7 @@ use std::ops::ControlFlow;
 
 /// A case's sweeps and branches over its grid.
 pub struct Known {
+    pub params: Params,
     pub up: Vec<SweepPoint>,
     pub down: Vec<SweepPoint>,
     pub branches: Vec<Branch>,
@@ -30,6 +31,7 @@ pub fn known(params: &Params, s: &SweepSettings, cancel: &dyn Fn() -> bool) -> K
     let seeds = seeds_of(up.iter().chain(&down));
     let found = branches(&Family::in_omega(params, cs), s, &seeds, cancel).0;
     Known {
+        params: params.clone(),
         up,
         down,
         branches: found,
@@ -49,8 +51,8 @@ fn nearest(points: &[SweepPoint], omega: f64) -> Option<Metrics> {
 impl Known {
     /// The default box at `omega`: around the branches' orbits there and
     /// the sweeps' points nearest it.
-    pub fn box_at(&self, params: &Params, omega: f64) -> (Grid, Grid) {
-        let orbits = orbits_at_omega(&self.branches, params, omega, &self.cs);
+    pub fn box_at(&self, omega: f64) -> (Grid, Grid) {
+        let orbits = orbits_at_omega(&self.branches, &self.params, omega, &self.cs);
         let mut m: Vec<Metrics> = orbits.iter().map(|o| o.point.metrics).collect();
         m.extend(nearest(&self.up, omega));
         m.extend(nearest(&self.down, omega));
@@ -73,43 +75,45 @@ impl Known {
     /// listed and the attractors matched to their branches.
     pub fn basins_at(
         &self,
-        params: &Params,
         settings: &BasinSettings,
         omega: f64,
         boxes: (Grid, Grid),
         cancel: &(dyn Fn() -> bool + Sync),
     ) -> Basins {
-        let orbits = orbits_at_omega(&self.branches, params, omega, &self.cs);
+        let orbits = orbits_at_omega(&self.branches, &self.params, omega, &self.cs);
         let others = unstable_orbits(&orbits);
         let mut progress = Progress {
             cancel,
             on_batch: &mut |_| ControlFlow::Continue(()),
         };
-        let mut b = basins(params, settings, omega, boxes, &others, &mut progress);
+        let mut b = basins(&self.params, settings, omega, boxes, &others, &mut progress);
         match_branches(&mut b.attractors, &orbits);
         b
     }
 
     /// Basin stability at every ω of `omegas`, `n` samples of `boxes` drawn
-    /// with `seed` at each.
+    /// with `seed` at each; `on_omega` hears each ω's basins when done.
     pub fn stability(
         &self,
-        params: &Params,
         settings: &BasinSettings,
         omegas: &[f64],
         boxes: (Grid, Grid),
         (n, seed): (usize, u64),
         cancel: &(dyn Fn() -> bool + Sync),
+        on_omega: &mut dyn FnMut(&Basins),
     ) -> Vec<StabilityRow> {
         stability(
-            params,
+            &self.params,
             settings,
             omegas,
             boxes,
             (n, seed),
             (&self.branches, &self.cs),
             cancel,
-            &mut |_| ControlFlow::Continue(()),
+            &mut |b| {
+                on_omega(b);
+                ControlFlow::Continue(())
+            },
         )
     }
 }

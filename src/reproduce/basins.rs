@@ -52,8 +52,9 @@ pub fn double_share(attractors: &[Attractor], n: usize) -> (f64, f64) {
 }
 
 /// The case's sweeps and branches, as the panel holds them.
-pub fn known_of(panel: &Panel, s: &SweepSettings) -> Known {
+pub fn known_of(params: &Params, panel: &Panel, s: &SweepSettings) -> Known {
     Known {
+        params: params.clone(),
         up: panel.up.clone(),
         down: panel.down.clone(),
         branches: panel.branches.clone(),
@@ -63,7 +64,8 @@ pub fn known_of(panel: &Panel, s: &SweepSettings) -> Known {
 
 /// The samples at `omega` in the default box there (one thread: the
 /// result does not depend on it).
-pub fn sampled(params: &Params, s: &SweepSettings, k: &Known, omega: f64) -> Basins {
+pub fn sampled(s: &SweepSettings, k: &Known, omega: f64) -> Basins {
+    let params = &k.params;
     let others = unstable_orbits(&orbits_at_omega(&k.branches, params, omega, &k.cs));
     let settings = BasinSettings {
         sweep: s.clone(),
@@ -77,7 +79,7 @@ pub fn sampled(params: &Params, s: &SweepSettings, k: &Known, omega: f64) -> Bas
         params,
         &settings,
         omega,
-        k.box_at(params, omega),
+        k.box_at(omega),
         (SAMPLES, SEED),
         &others,
         &mut progress,
@@ -85,12 +87,12 @@ pub fn sampled(params: &Params, s: &SweepSettings, k: &Known, omega: f64) -> Bas
 }
 
 /// Every coexistence band's reading.
-pub fn readings(params: &Params, s: &SweepSettings, k: &Known) -> Vec<Reading> {
+pub fn readings(s: &SweepSettings, k: &Known) -> Vec<Reading> {
     bands(&k.up, &k.down)
         .into_iter()
         .map(|band| {
             let omega = middle(&band, s.grid);
-            let basins = sampled(params, s, k, omega);
+            let basins = sampled(s, k, omega);
             let double = double_share(&basins.attractors, basins.cells.len());
             Reading {
                 band,
@@ -107,7 +109,7 @@ pub fn readings(params: &Params, s: &SweepSettings, k: &Known) -> Vec<Reading> {
 pub fn map_image(
     name: &str,
     title: &str,
-    (params, s, k): (&Params, &SweepSettings, &Known),
+    (s, k): (&SweepSettings, &Known),
     dir: &std::path::Path,
 ) -> Result<String, crate::error::CliError> {
     let settings = BasinSettings {
@@ -115,8 +117,8 @@ pub fn map_image(
         threads: std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
         ..BasinSettings::default()
     };
-    let boxes = k.box_at(params, MAP_AT);
-    let b = k.basins_at(params, &settings, MAP_AT, boxes, &|| false);
+    let boxes = k.box_at(MAP_AT);
+    let b = k.basins_at(&settings, MAP_AT, boxes, &|| false);
     let fig = BasinMap {
         title: format!("{title}: basins at ω = {MAP_AT}"),
         basins: &b,

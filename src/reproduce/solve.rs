@@ -157,16 +157,11 @@ fn coexist(
     let mut readings = Vec::new();
     let mut map = None;
     for c in cases {
-        let k = basins::known_of(&c.panel, &c.settings);
-        readings.push(basins::readings(&c.preset.params, &c.settings, &k));
+        let k = basins::known_of(&c.preset.params, &c.panel, &c.settings);
+        readings.push(basins::readings(&c.settings, &k));
         if c.name == "fig03" {
             let title = figure::short_title(&c.preset.title);
-            map = Some(basins::map_image(
-                c.name,
-                title,
-                (&c.preset.params, &c.settings, &k),
-                dir,
-            )?);
+            map = Some(basins::map_image(c.name, title, (&c.settings, &k), dir)?);
         }
     }
     Ok((readings, map))

@@ -41,7 +41,7 @@ fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_er
     let (_, p) = Preset::load("fig03").unwrap();
     let s = settings(&p);
     let k = known(&p.params, &s, &|| false);
-    let rs = readings(&p.params, &s, &k);
+    let rs = readings(&s, &k);
     assert!(!rs.is_empty(), "fig03 has coexistence bands");
     let bs = BasinSettings {
         sweep: s.clone(),
@@ -52,13 +52,7 @@ fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_er
     for r in &rs {
         assert_eq!(r.basins.cells.len(), SAMPLES);
         // the second method: every node of the box's grid
-        let grid = k.basins_at(
-            &p.params,
-            &bs,
-            r.omega,
-            k.box_at(&p.params, r.omega),
-            &|| false,
-        );
+        let grid = k.basins_at(&bs, r.omega, k.box_at(r.omega), &|| false);
         let (fg, seg) = double_share(&grid.attractors, grid.cells.len());
         let (fs, ses) = r.double;
         double_somewhere |= fs > 0.0;
@@ -88,7 +82,7 @@ fn every_presets_coexistence_bands_and_double_sided_share() {
             println!("| {name} | none | | | |");
             continue;
         }
-        for r in readings(&p.params, &s, &k) {
+        for r in readings(&s, &k) {
             let attracting: Vec<_> = r
                 .basins
                 .attractors

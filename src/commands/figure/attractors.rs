@@ -74,10 +74,9 @@ pub(super) fn basin_map(
             short(omega)
         )));
     }
-    let params = &preset.params;
     crate::out::stderr("solving the sweeps and branches");
-    let k = known(params, s, &|| false);
-    let (p, v) = k.box_at(params, omega);
+    let k = known(&preset.params, s, &|| false);
+    let (p, v) = k.box_at(omega);
     let boxes = (cmd.region.p.unwrap_or(p), cmd.region.v.unwrap_or(v));
     crate::out::stderr(&format!(
         "basins at ω = {}: {} × {} initial states",
@@ -85,7 +84,7 @@ pub(super) fn basin_map(
         boxes.0.len(),
         boxes.1.len()
     ));
-    let b = k.basins_at(params, &basin_settings(cmd, s), omega, boxes, &|| false);
+    let b = k.basins_at(&basin_settings(cmd, s), omega, boxes, &|| false);
     let fig = BasinMap {
         title: format!(
             "{}: basins at ω = {}",
@@ -105,9 +104,8 @@ pub(super) fn stability(
     preset: &Preset,
     s: &SweepSettings,
 ) -> Result<(), CliError> {
-    let params = &preset.params;
     crate::out::stderr("solving the sweeps and branches");
-    let k = known(params, s, &|| false);
+    let k = known(&preset.params, s, &|| false);
     let g = s.grid;
     let omegas: Vec<f64> = (0..g.len()).map(|i| g.omega(i)).collect();
     let (p, v) = k.box_over(g.to);
@@ -119,12 +117,15 @@ pub(super) fn stability(
         omegas.len()
     ));
     let rows = k.stability(
-        params,
         &basin_settings(cmd, s),
         &omegas,
         boxes,
         (n, seed),
         &|| false,
+        &mut |b| {
+            let found = b.attractors.iter().filter(|a| a.kind.attracts()).count();
+            crate::out::stderr(&format!("ω = {}: {found} attractor(s)", short(b.omega)));
+        },
     );
     let fig = Stability {
         title: format!(
