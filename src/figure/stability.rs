@@ -142,7 +142,16 @@ fn label(c: &Curve, rows: &[StabilityRow], branches: &[Branch]) -> String {
         _ => "orbit".into(),
     };
     let on = match c.follows {
-        Follows::Piece { branch, piece } => format!("branch {branch}.{piece}: "),
+        Follows::Piece { branch, piece } => {
+            // the stable parts counted from 1 along the branch
+            let first_unstable = branches[branch].points.first().is_some_and(|p| !p.stable());
+            let part = if first_unstable {
+                piece.div_ceil(2)
+            } else {
+                piece / 2 + 1
+            };
+            format!("branch {branch}, stable part {part}: ")
+        }
         Follows::Free { .. } => String::new(),
     };
     format!("{on}{what}, {}", classes.join("/"))
@@ -293,5 +302,51 @@ impl Painter for Stability {
                 series,
             }],
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hypoid_core::{BranchPoint, ContParam, End, Floquet, Metrics};
+
+    fn point(mu: f64, p: f64, stable: bool) -> BranchPoint {
+        let m = if stable { 0.5 } else { 1.5 };
+        BranchPoint {
+            mu,
+            x: [p, 0.0],
+            period: 1,
+            metrics: Metrics::NAN,
+            impact: Impact::None,
+            floquet: Floquet {
+                multipliers: [(m, 0.0), (0.1, 0.0)],
+            },
+            event: None,
+        }
+    }
+
+    #[test]
+    fn the_three_orbits_of_an_s_shaped_branch_lie_on_its_parts_counted_along_it() {
+        // up stable (p 0 → 1) over μ 0 … 1, a fold, back unstable (p 1.1 →
+        // 2) over μ 0.95 … 0.2, a fold, up stable again (p 2.1 → 3) over
+        // μ 0.25 … 1.2: at μ = 0.5 the orbits p = 0.5, 1.64 and 2.34
+        let b = Branch {
+            param: ContParam::Omega,
+            points: vec![
+                point(0.0, 0.0, true),
+                point(1.0, 1.0, true),
+                point(0.95, 1.1, false),
+                point(0.2, 2.0, false),
+                point(0.25, 2.1, true),
+                point(1.2, 3.0, true),
+            ],
+            events: Vec::new(),
+            end: End::Range,
+        };
+        assert_eq!(piece(&b, 0.5, &[[0.5, 0.0]]), 0);
+        assert_eq!(piece(&b, 0.5, &[[1.64, 0.0]]), 1);
+        assert_eq!(piece(&b, 0.5, &[[2.34, 0.0]]), 2);
+        // a cycle is matched by its nearest point
+        assert_eq!(piece(&b, 0.5, &[[9.0, 9.0], [2.34, 0.0]]), 2);
     }
 }
