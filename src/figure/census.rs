@@ -22,6 +22,8 @@ pub struct Known {
     pub down: Vec<SweepPoint>,
     pub branches: Vec<Branch>,
     pub cs: ContinuationSettings,
+    /// The sweeps' grid step.
+    pub step: f64,
 }
 
 /// Both sweeps over `s`'s grid and every branch they seed.
@@ -36,26 +38,25 @@ pub fn known(params: &Params, s: &SweepSettings, cancel: &dyn Fn() -> bool) -> K
         down,
         branches: found,
         cs,
+        step: s.grid.step,
     }
-}
-
-/// The solved sweep points' metrics nearest `omega` (one a sweep).
-fn nearest(points: &[SweepPoint], omega: f64) -> Option<Metrics> {
-    points
-        .iter()
-        .filter(|p| p.metrics.f_rms.is_finite())
-        .min_by(|a, b| (a.omega - omega).abs().total_cmp(&(b.omega - omega).abs()))
-        .map(|p| p.metrics)
 }
 
 impl Known {
     /// The default box at `omega`: around the branches' orbits there and
-    /// the sweeps' points nearest it.
+    /// the sweeps' points within a grid step of it (as `attractors` and
+    /// `basins` draw it).
     pub fn box_at(&self, omega: f64) -> (Grid, Grid) {
         let orbits = orbits_at_omega(&self.branches, &self.params, omega, &self.cs);
-        let mut m: Vec<Metrics> = orbits.iter().map(|o| o.point.metrics).collect();
-        m.extend(nearest(&self.up, omega));
-        m.extend(nearest(&self.down, omega));
+        let step = self.step * 1.001;
+        let m: Vec<Metrics> = self
+            .up
+            .iter()
+            .chain(&self.down)
+            .filter(|p| (p.omega - omega).abs() <= step)
+            .map(|p| p.metrics)
+            .chain(orbits.iter().map(|o| o.point.metrics))
+            .collect();
         default_box(&m, omega)
     }
 

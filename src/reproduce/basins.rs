@@ -59,6 +59,7 @@ pub fn known_of(params: &Params, panel: &Panel, s: &SweepSettings) -> Known {
         down: panel.down.clone(),
         branches: panel.branches.clone(),
         cs: crate::figure::continuation_settings(s),
+        step: s.grid.step,
     }
 }
 
