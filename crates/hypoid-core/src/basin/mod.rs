@@ -9,14 +9,16 @@
 //! as the sweeps identify a point (Newton shooting, Lyapunov exponents) and
 //! becomes a new attractor.
 //!
-//! Work is done in levels (the grid coarse to fine, or random samples in
-//! batches): the trajectories of one level see only the labels of the
-//! levels before, so the result is the same for any number of threads.
+//! Work is done in batches of 1, 1, 2, 4, … 2048 trajectories (a grid's
+//! nodes coarse to fine): the trajectories of one batch see only the
+//! labels of the batches before, so the result is the same for any number
+//! of threads.
 
 mod bounds;
 mod follow;
 mod identify;
 mod orbits;
+mod par;
 mod rng;
 mod run;
 mod stability;
@@ -91,7 +93,10 @@ pub struct Attractor {
     /// error √(f(1−f)/N).
     pub fraction: f64,
     pub fraction_se: f64,
-    /// The continuation branch it lies on, where branches were traced.
+    /// The piece of continuation branch it lies on (between changes of
+    /// stability, [`BranchOrbit::piece`]), where branches were traced: two
+    /// attractors on one S-shaped branch are told apart, and one attractor
+    /// keeps its piece along ω.
     pub branch: Option<usize>,
 }
 

@@ -1,18 +1,19 @@
-//! Levels of trajectories: each followed on the worker threads against
-//! the labels of the levels before, then merged in a fixed order, so the
-//! result does not depend on the thread count.
+//! Batches of trajectories (1, 1, 2, 4, … 2048; a grid's nodes coarse to
+//! fine): each followed on the worker threads against the labels of the
+//! batches before, then merged in a fixed order, so the result does not
+//! depend on the thread count.
 
-use super::follow::{Ending, Known, Neighbourhood, follow};
+use super::follow::{Ending, Followed, Known, Neighbourhood, follow};
 use super::identify::{Identified, identify, same};
+use super::par::par_map;
 use super::rng::SplitMix64;
 use super::store::Store;
 use super::{Attractor, AttractorKind, BasinSettings, Basins, Cell, NO_ATTRACTOR, NOT_DONE};
-use crate::integrate::Work;
+use crate::integrate::{State, Tolerances, Work};
 use crate::model::{Gear, Params};
 use crate::sweep::Grid;
 use crate::sweep::settle::dist;
 use std::ops::ControlFlow;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A stable orbit's neighbourhood is this times (1 − |μ|max) wide
 /// (relative): contracting fast, wide; near a fold, thin.
@@ -24,6 +25,22 @@ const NEAR_SHARE: f64 = 0.25;
 const BATCH: usize = 2048;
 /// The coarsest level of a grid has at least this many nodes.
 const FIRST_LEVEL: usize = 16;
+
+/// Trajectories are followed to this tolerance at least (the sweep's
+/// when tighter): a label needs the trajectory only to a cell's size, and
+/// what reaches nothing known is identified at the sweep's tolerance.
+/// Measured against every node solved alone at 1e-8 on 0.25 grids: 2009
+/// of 2009 labels equal (fig03, 0.85) and 2006 of 2009 (table1-heavy,
+/// 0.91), as at 1e-6; 1e-6 took 0.46 times the evaluations of 1e-8 (1,000
+/// samples of fig03), 1e-5 0.73 times those of 1e-6.
+const FOLLOW_TOL: f64 = 1e-5;
+
+fn follow_tol(t: Tolerances) -> Tolerances {
+    Tolerances {
+        rtol: t.rtol.max(FOLLOW_TOL),
+        atol: t.atol.max(FOLLOW_TOL),
+    }
+}
 
 /// What a long run reports to and asks of its caller.
 pub struct Progress<'a> {
@@ -155,9 +172,10 @@ impl<'a> Run<'a> {
     fn all(&mut self, order: &[usize], progress: &mut Progress) {
         let mut first = 0;
         while first < order.len() {
-            // Batches double from the first level's size: the first ones
-            // find the attractors, the later ones mostly stop at once.
-            let size = first.clamp(FIRST_LEVEL, BATCH);
+            // Batches double from one trajectory: the first ones find the
+            // attractors (one is followed to its end before the next start
+            // sees its neighbourhood), the later ones mostly stop at once.
+            let size = first.clamp(1, BATCH);
             let batch = &order[first..(first + size).min(order.len())];
             if !self.batch(batch, progress.cancel) {
                 return;
@@ -171,65 +189,106 @@ impl<'a> Run<'a> {
         }
     }
 
-    /// Follows and labels one batch; false if cancelled.
+    /// Follows and labels one batch; false if cancelled (and then nothing
+    /// of the batch is labelled: a report holds whole batches only).
     fn batch(&mut self, batch: &[usize], cancel: &(dyn Fn() -> bool + Sync)) -> bool {
+        if cancel() {
+            return false;
+        }
+        let followed = self.follow_all(batch, cancel);
+        if followed
+            .iter()
+            .any(|f| matches!(f.ending, Ending::Cancelled))
+        {
+            return false;
+        }
+        let found = self.identify_unknown(&followed, cancel);
+        if found
+            .iter()
+            .any(|(id, _)| matches!(id, Identified::Cancelled))
+        {
+            return false;
+        }
+        self.merge(batch, followed, found);
+        true
+    }
+
+    /// The batch's trajectories, on the worker threads, against the labels
+    /// of the batches before (none without early termination: then every
+    /// trajectory is identified from its start).
+    fn follow_all(&self, batch: &[usize], cancel: &(dyn Fn() -> bool + Sync)) -> Vec<Followed> {
         let s = self.settings;
         let starts: Vec<[f64; 2]> = batch
             .iter()
             .map(|&k| [self.out.cells[k].p0, self.out.cells[k].v0])
             .collect();
-        let known = Known {
-            store: &self.store,
-            near: &self.near,
-        };
-        let max = if s.early { s.max_periods } else { 0 };
         let empty = Store::new(&self.out.p, &self.out.v);
         let known = if s.early {
-            known
+            Known {
+                store: &self.store,
+                near: &self.near,
+            }
         } else {
             Known {
                 store: &empty,
                 near: &[],
             }
         };
-        let gear = self.gear;
-        let followed = par_map(s.threads, &starts, |x| {
-            follow((&gear, s.sweep.tol), *x, &known, max, cancel)
-        });
-        let unknown: Vec<usize> = (0..followed.len())
-            .filter(|&i| matches!(followed[i].ending, Ending::Unknown(_)))
+        let max = if s.early { s.max_periods } else { 0 };
+        let (gear, tol) = (self.gear, follow_tol(s.sweep.tol));
+        par_map(s.threads, &starts, |x| {
+            follow((&gear, tol), *x, &known, max, cancel)
+        })
+    }
+
+    /// What the trajectories that reached nothing known settle on, in
+    /// their order.
+    fn identify_unknown(
+        &self,
+        followed: &[Followed],
+        cancel: &(dyn Fn() -> bool + Sync),
+    ) -> Vec<(Identified, Work)> {
+        let unknown: Vec<State> = followed
+            .iter()
+            .filter_map(|f| match f.ending {
+                Ending::Unknown(x) => Some(x),
+                _ => None,
+            })
             .collect();
-        let (params, omega) = (self.params, self.out.omega);
-        let found = par_map(s.threads, &unknown, |&i| match followed[i].ending {
-            Ending::Unknown(x) => identify(params, s, omega, x, cancel),
-            _ => unreachable!("only unknown endings are identified"),
-        });
+        let (params, s, omega) = (self.params, self.settings, self.out.omega);
+        par_map(s.threads, &unknown, |&x| {
+            identify(params, s, omega, x, cancel)
+        })
+    }
+
+    /// Labels the batch's cells (and the cells their trajectories passed
+    /// through), in the batch's order: new attractors take the next ids.
+    fn merge(&mut self, batch: &[usize], followed: Vec<Followed>, found: Vec<(Identified, Work)>) {
         let mut found = found.into_iter();
         for (f, &k) in followed.into_iter().zip(batch) {
             self.out.work += f.work;
             let label = match f.ending {
                 Ending::Label(l) => l,
-                Ending::Cancelled => return false,
                 Ending::Unknown(_) => {
                     let (id, w) = found.next().expect("one identification per unknown");
                     self.out.work += w;
                     match id {
                         Identified::Found(a) => self.add(*a),
                         Identified::Label(l) => l,
-                        Identified::Cancelled => return false,
+                        Identified::Cancelled => unreachable!("a cancelled batch is not merged"),
                     }
                 }
+                Ending::Cancelled => unreachable!("a cancelled batch is not merged"),
             };
             let c = &mut self.out.cells[k];
             c.attractor = label;
             c.periods = f.periods;
-            if s.early && label != NO_ATTRACTOR {
+            if self.settings.early && label != NO_ATTRACTOR {
                 for key in f.path {
                     self.store.label(key, label);
                 }
             }
         }
-        true
     }
 
     /// The attractor's id, a new one's if it is new.
@@ -289,40 +348,6 @@ impl<'a> Run<'a> {
             }));
         self.out
     }
-}
-
-/// `f` over `items` on `threads` threads, the results in the items' order.
-fn par_map<T: Sync, R: Send>(threads: usize, items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    if threads <= 1 || items.len() < 2 {
-        return items.iter().map(f).collect();
-    }
-    let next = AtomicUsize::new(0);
-    let mut out: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
-    std::thread::scope(|s| {
-        let workers: Vec<_> = (0..threads.min(items.len()))
-            .map(|_| {
-                s.spawn(|| {
-                    let mut mine = Vec::new();
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(x) = items.get(i) else {
-                            return mine;
-                        };
-                        mine.push((i, f(x)));
-                    }
-                })
-            })
-            .collect();
-        for w in workers {
-            let done = w.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
-            for (i, r) in done {
-                out[i] = Some(r);
-            }
-        }
-    });
-    out.into_iter()
-        .map(|r| r.expect("every item is mapped"))
-        .collect()
 }
 
 #[cfg(test)]
