@@ -1,7 +1,7 @@
 //! Basin stability's figure: each attractor's fraction against ω with its
-//! ±SE bars, one curve per stable piece of a continuation branch (a
-//! branch with folds holds two coexisting attractors, one on either side
-//! of its unstable middle, so the branch alone does not tell them apart),
+//! ±SE bars, one curve per piece of a continuation branch the core
+//! matched it to (a branch with folds holds two coexisting attractors, one
+//! on either side of its unstable middle: the piece tells them apart),
 //! the double-sided curves drawn thick, the bands where the up and down
 //! sweeps differ shaded.
 
@@ -37,34 +37,25 @@ pub struct Curve {
     pub points: Vec<(f64, f64, f64)>,
 }
 
-/// The stable run of `b` that the orbit through `strobe` at `omega` lies
-/// on: the segment spanning ω nearest to it, and how many changes of
-/// stability lie before that segment.
-pub fn piece(b: &Branch, omega: f64, strobe: &[[f64; 2]]) -> usize {
-    let near = b
-        .points
-        .windows(2)
-        .enumerate()
-        .filter(|(_, w)| w[0].mu.min(w[1].mu) <= omega && omega <= w[0].mu.max(w[1].mu))
-        .map(|(k, w)| {
-            let f = if w[1].mu == w[0].mu {
-                0.0
-            } else {
-                (omega - w[0].mu) / (w[1].mu - w[0].mu)
-            };
-            let x = [0, 1].map(|i| w[0].x[i] + f * (w[1].x[i] - w[0].x[i]));
-            let d = strobe
-                .iter()
-                .map(|s| (s[0] - x[0]).hypot(s[1] - x[1]))
-                .fold(f64::INFINITY, f64::min);
-            (k, d)
-        })
-        .min_by(|a, b| a.1.total_cmp(&b.1));
-    let Some((k, _)) = near else { return 0 };
-    b.points[..=k]
-        .windows(2)
-        .filter(|w| w[0].stable() != w[1].stable())
-        .count()
+/// The branch and the piece along it of the core's piece number `g`
+/// ([`hypoid_core::basin::BranchOrbit::piece`]: every branch's pieces
+/// between changes of stability, numbered along the first branch, then
+/// the second, …).
+pub fn locate(branches: &[Branch], g: usize) -> Option<(usize, usize)> {
+    let mut first = 0;
+    for (i, b) in branches.iter().enumerate() {
+        let changes = b
+            .points
+            .windows(2)
+            .filter(|w| w[0].stable() != w[1].stable())
+            .count();
+        let pieces = if b.points.is_empty() { 0 } else { changes + 1 };
+        if g < first + pieces {
+            return Some((i, g - first));
+        }
+        first += pieces;
+    }
+    None
 }
 
 /// The rows grouped into curves, attractors matched across ω by the
@@ -76,11 +67,8 @@ pub fn curves(rows: &[StabilityRow], branches: &[Branch], samples: usize) -> Vec
     let n = samples.max(1) as f64;
     for r in rows {
         let a = &r.attractor;
-        let follows = match a.branch.and_then(|i| branches.get(i).map(|b| (i, b))) {
-            Some((branch, b)) => Follows::Piece {
-                branch,
-                piece: piece(b, r.omega, &a.strobe),
-            },
+        let follows = match a.branch.and_then(|g| locate(branches, g)) {
+            Some((branch, piece)) => Follows::Piece { branch, piece },
             None => Follows::Free {
                 kind: a.kind as u8,
                 period: a.period.unwrap_or(0),
@@ -121,12 +109,11 @@ fn label(c: &Curve, rows: &[StabilityRow], branches: &[Branch]) -> String {
         .iter()
         .filter(|r| {
             let a = &r.attractor;
+            let on = a.branch.and_then(|g| locate(branches, g));
             match c.follows {
-                Follows::Piece { branch, piece: k } => {
-                    a.branch == Some(branch) && piece(&branches[branch], r.omega, &a.strobe) == k
-                }
+                Follows::Piece { branch, piece } => on == Some((branch, piece)),
                 Follows::Free { kind, period } => {
-                    a.branch.is_none() && a.kind as u8 == kind && a.period.unwrap_or(0) == period
+                    on.is_none() && a.kind as u8 == kind && a.period.unwrap_or(0) == period
                 }
             }
         })
@@ -325,28 +312,33 @@ mod tests {
         }
     }
 
-    #[test]
-    fn the_three_orbits_of_an_s_shaped_branch_lie_on_its_parts_counted_along_it() {
-        // up stable (p 0 → 1) over μ 0 … 1, a fold, back unstable (p 1.1 →
-        // 2) over μ 0.95 … 0.2, a fold, up stable again (p 2.1 → 3) over
-        // μ 0.25 … 1.2: at μ = 0.5 the orbits p = 0.5, 1.64 and 2.34
-        let b = Branch {
+    fn branch(points: Vec<BranchPoint>) -> Branch {
+        Branch {
             param: ContParam::Omega,
-            points: vec![
-                point(0.0, 0.0, true),
-                point(1.0, 1.0, true),
-                point(0.95, 1.1, false),
-                point(0.2, 2.0, false),
-                point(0.25, 2.1, true),
-                point(1.2, 3.0, true),
-            ],
+            points,
             events: Vec::new(),
             end: End::Range,
-        };
-        assert_eq!(piece(&b, 0.5, &[[0.5, 0.0]]), 0);
-        assert_eq!(piece(&b, 0.5, &[[1.64, 0.0]]), 1);
-        assert_eq!(piece(&b, 0.5, &[[2.34, 0.0]]), 2);
-        // a cycle is matched by its nearest point
-        assert_eq!(piece(&b, 0.5, &[[9.0, 9.0], [2.34, 0.0]]), 2);
+        }
+    }
+
+    #[test]
+    fn pieces_are_numbered_along_the_first_branch_then_the_next() {
+        // an S: stable, a fold, unstable, a fold, stable (pieces 0, 1, 2);
+        // then a branch stable throughout (piece 3) and an empty one
+        let s = branch(vec![
+            point(0.0, 0.0, true),
+            point(1.0, 1.0, true),
+            point(0.95, 1.1, false),
+            point(0.2, 2.0, false),
+            point(0.25, 2.1, true),
+            point(1.2, 3.0, true),
+        ]);
+        let flat = branch(vec![point(0.0, 5.0, true), point(1.0, 5.0, true)]);
+        let all = [s, flat, branch(Vec::new())];
+        let found: Vec<Option<(usize, usize)>> = (0..5).map(|g| locate(&all, g)).collect();
+        assert_eq!(
+            found,
+            [Some((0, 0)), Some((0, 1)), Some((0, 2)), Some((1, 0)), None]
+        );
     }
 }
