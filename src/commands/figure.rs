@@ -22,14 +22,6 @@ use hypoid_core::{Metric, Violation, collect_both, short};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
-// (the shared basin flags take a negative number as their value, to refuse
-// it by name, as every numeric option here does)
-#[command(
-    mut_arg("follow_periods", |a| a.allow_hyphen_values(true)),
-    mut_arg("threads", |a| a.allow_hyphen_values(true)),
-    mut_arg("samples", |a| a.allow_hyphen_values(true)),
-    mut_arg("seed", |a| a.allow_hyphen_values(true))
-)]
 pub struct FigureCmd {
     /// A figure of the paper, drawn with all its panels in one grid
     /// (`fig05`: fig05a–fig05d); without it, the one case of --preset.

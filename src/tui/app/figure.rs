@@ -1,5 +1,6 @@
 //! `f`: the chart as an SVG figure, as `hypoid figure` draws it: the
-//! response with the branches shown, the orbit diagram, or the map.
+//! response with the branches shown, the orbit diagram, the map, or the
+//! basins.
 
 use super::App;
 use crate::figure::{Kind, Panel, Response, render};
@@ -8,16 +9,23 @@ use hypoid_core::Direction;
 
 impl App {
     pub(super) fn figure(&mut self) {
-        if let Some(v) = &self.results.basins {
+        let (what, drawn) = if let Some(v) = &self.results.basins {
             // (never the response under it: the basins or nothing)
-            if v.basins.is_none() || !v.done {
+            let Some(b) = v.basins.as_ref().filter(|_| v.done) else {
                 return self.error("the basins are not done yet: f draws them once they are");
-            }
-            return self.error(
-                "f: this build has no basin figure yet (e exports the cells; `hypoid figure --basins` draws them)",
+            };
+            let w = hypoid_core::short(b.omega);
+            let title = format!(
+                "{}: basins at ω {w}",
+                crate::figure::short_title(&self.case.preset.title)
             );
-        }
-        let (what, drawn) = if let Some(v) = &self.results.map_view {
+            let size = (640 + crate::figure::basins::KEY, 560);
+            let style = crate::figure::Style::default();
+            (
+                format!("basins-{w}"),
+                crate::figure::basin_figure(Kind::Svg, size, &style, b, &title),
+            )
+        } else if let Some(v) = &self.results.map_view {
             let rows: Option<Vec<_>> = v
                 .rows
                 .iter()

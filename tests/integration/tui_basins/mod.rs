@@ -299,6 +299,33 @@ fn e_exports_the_cells_as_csv_with_what_made_them_and_never_clobbers() {
 }
 
 #[test]
+fn f_draws_the_basin_map_as_the_figure_command_draws_it() {
+    let dir = std::env::temp_dir().join(format!("hypoid-basin-fig-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut app = synthetic();
+    app.out_dir = dir.clone();
+    app.update(Action::Figure);
+    assert_eq!(app.prompt().unwrap().text, "fig03-basins-0.85.svg");
+    app.update(Action::Confirm);
+    let svg = std::fs::read_to_string(dir.join("fig03-basins-0.85.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let text: Vec<&str> = doc.descendants().filter_map(|n| n.text()).collect();
+    // the legend names each attractor by its F RMS and impact class, as
+    // `figure --basins` does: the basins, not the response under them
+    for want in ["single-sided, F RMS 0.900", "double-sided, F RMS 2.500"] {
+        assert!(
+            text.iter().any(|t| t.contains(want)),
+            "{want} not in {text:?}"
+        );
+    }
+    assert!(
+        text.iter().any(|t| t.contains("basins at ω 0.85")),
+        "{text:?}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn cells_not_done_show_their_nearest_done_coarser_node() {
     let mut b = synthetic_basins();
     let np = b.p.len();
