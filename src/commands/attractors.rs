@@ -67,12 +67,12 @@ fn run_attractors(cmd: &AttractorsCmd) -> Result<(), CliError> {
     check_omega("--omega", cmd.omega)?;
     let case = basin_case::load(&cmd.case)?;
     let omega = cmd.omega;
-    let (branches, cs) = case.branches(case.range(omega, omega));
-    let orbits = case.orbits((&branches, &cs), omega);
+    let census = case.census((omega, omega));
+    let orbits = census.orbits_at(omega);
     let others = unstable_orbits(&orbits);
     let (p, v) = match (cmd.region.p, cmd.region.v) {
         (Some(p), Some(v)) => (p, v),
-        _ => the_box(&cmd.region, &case.known((omega, omega), &orbits), omega),
+        _ => the_box(&cmd.region, &census.known((omega, omega), &orbits), omega),
     };
     let s = case.settings(&cmd.region);
     let cells = cmd.draw.samples.map_or(p.len() * v.len(), |n| n as usize);

@@ -5,12 +5,9 @@
 
 use super::{BoxArgs, CaseArgs, load_case};
 use crate::error::CliError;
-use hypoid_core::basin::{BasinSettings, BranchOrbit, default_box, orbits_at_omega};
+use hypoid_core::basin::{BasinSettings, Census, default_box};
 use hypoid_core::preset::Preset;
-use hypoid_core::{
-    Branch, ContinuationSettings, Family, Grid, Metrics, SweepSettings, branches_complete,
-    collect_both, short,
-};
+use hypoid_core::{Grid, Metrics, SweepSettings, short};
 
 /// A case loaded for the basin commands.
 pub struct BasinCase {
@@ -58,64 +55,27 @@ impl BasinCase {
         }
     }
 
-    /// The ω-branches over `from..to` (every periodic point of the up and
-    /// down sweeps a start), and the settings they were traced with.
-    pub fn branches(&self, (from, to): (f64, f64)) -> (Vec<Branch>, ContinuationSettings) {
-        let d = ContinuationSettings::default();
-        let cs = ContinuationSettings {
-            from,
-            to,
-            max_step: d
-                .max_step
-                .max(ContinuationSettings { from, to, ..d }.least_max_step()),
-            ..d
-        };
+    /// The case's sweeps and branches over the preset's grid, widened to
+    /// hold `lo..=hi`: what the orbits at ω, the attractors' branches and
+    /// the default box come from.
+    pub fn census(&self, (lo, hi): (f64, f64)) -> Census {
+        let g = self.sweep.grid;
         let sweep = SweepSettings {
             grid: Grid {
-                from,
-                to,
-                step: self.sweep.grid.step,
+                from: g.from.min(lo),
+                to: g.to.max(hi),
+                step: g.step,
             },
             ..self.sweep.clone()
         };
-        let bar = spinner("continuation");
+        let bar = spinner("sweeps and continuation");
         let tick = || {
             bar.tick();
             false
         };
-        let (found, _) =
-            branches_complete(&Family::in_omega(&self.preset.params, cs), &sweep, &tick);
+        let census = Census::new(&self.preset.params, &sweep, &tick);
         bar.finish_and_clear();
-        (found, cs)
-    }
-
-    /// The range continuation covers for a run at `omegas`: the preset's
-    /// grid, widened to hold them.
-    pub fn range(&self, lo: f64, hi: f64) -> (f64, f64) {
-        let g = self.sweep.grid;
-        (g.from.min(lo), g.to.max(hi))
-    }
-
-    /// The metrics of the sweep points in `lo..=hi` (a step either side)
-    /// and of `orbits`: what the default box is drawn around.
-    pub fn known(&self, (lo, hi): (f64, f64), orbits: &[BranchOrbit]) -> Vec<Metrics> {
-        let step = self.sweep.grid.step;
-        let (up, down) = collect_both(&self.preset.params, &self.sweep);
-        up.iter()
-            .chain(&down)
-            .filter(|p| p.omega >= lo - step * 1.001 && p.omega <= hi + step * 1.001)
-            .map(|p| p.metrics)
-            .chain(orbits.iter().map(|o| o.point.metrics))
-            .collect()
-    }
-
-    /// The orbits of `branches` at `omega`.
-    pub fn orbits(
-        &self,
-        (branches, cs): (&[Branch], &ContinuationSettings),
-        omega: f64,
-    ) -> Vec<BranchOrbit> {
-        orbits_at_omega(branches, &self.preset.params, omega, cs)
+        census
     }
 
     /// The `#` lines every basin file starts with (without line ends):

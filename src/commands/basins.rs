@@ -116,11 +116,11 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
     }
     let case = basin_case::load(&cmd.case)?;
     let omega = cmd.omega;
-    let (branches, cs) = case.branches(case.range(omega, omega));
-    let orbits = case.orbits((&branches, &cs), omega);
+    let census = case.census((omega, omega));
+    let orbits = census.orbits_at(omega);
     let (p, v) = match (cmd.region.p, cmd.region.v) {
         (Some(p), Some(v)) => (p, v),
-        _ => the_box(&cmd.region, &case.known((omega, omega), &orbits), omega),
+        _ => the_box(&cmd.region, &census.known((omega, omega), &orbits), omega),
     };
     check_size(&p, &v, shard)?;
     let rows = shard.rows(v.len());

@@ -116,9 +116,9 @@ fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
     }
     let all = grid.omegas(Direction::Up);
     let omegas: Vec<f64> = shard.rows(all.len()).into_iter().map(|i| all[i]).collect();
-    let (branches, cs) = case.branches(case.range(grid.from, grid.to));
+    let census = case.census((grid.from, grid.to));
     // one box for the whole range: the same initial states at every ω
-    let known = case.known((grid.from, grid.to), &[]);
+    let known = census.known((grid.from, grid.to), &[]);
     let (p, v) = the_box(&cmd.region, &known, grid.to);
     let s = case.settings(&cmd.region);
     let progress = bar("stability", omegas.len() as u64, "frequencies");
@@ -132,7 +132,7 @@ fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
         &omegas,
         (p, v),
         (cmd.samples as usize, cmd.seed),
-        (&branches, &cs),
+        (&census.branches, &census.cs),
         &|| false,
         &mut on_omega,
     );

@@ -9,7 +9,6 @@
 mod axes;
 pub mod basins;
 mod canvas;
-pub mod census;
 pub mod data;
 mod error;
 mod font;

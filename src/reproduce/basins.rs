@@ -7,11 +7,8 @@
 use super::measure::{Band, bands};
 use super::text::{self, w};
 use crate::figure::basins::{BasinMap, describe, percent};
-use crate::figure::census::Known;
 use crate::figure::{Kind, Panel, render};
-use hypoid_core::basin::{
-    Attractor, BasinSettings, Basins, Progress, orbits_at_omega, samples, unstable_orbits,
-};
+use hypoid_core::basin::{Attractor, BasinSettings, Basins, Census, Progress, continuation_over};
 use hypoid_core::{Grid, Impact, Params, SweepSettings};
 use std::ops::ControlFlow;
 
@@ -52,43 +49,39 @@ pub fn double_share(attractors: &[Attractor], n: usize) -> (f64, f64) {
 }
 
 /// The case's sweeps and branches, as the panel holds them.
-pub fn known_of(params: &Params, panel: &Panel, s: &SweepSettings) -> Known {
-    Known {
+pub fn known_of(params: &Params, panel: &Panel, s: &SweepSettings) -> Census {
+    Census {
         params: params.clone(),
         up: panel.up.clone(),
         down: panel.down.clone(),
         branches: panel.branches.clone(),
-        cs: crate::figure::continuation_settings(s),
+        cs: continuation_over(s),
         step: s.grid.step,
     }
 }
 
 /// The samples at `omega` in the default box there (one thread: the
 /// result does not depend on it).
-pub fn sampled(s: &SweepSettings, k: &Known, omega: f64) -> Basins {
-    let params = &k.params;
-    let others = unstable_orbits(&orbits_at_omega(&k.branches, params, omega, &k.cs));
+pub fn sampled(s: &SweepSettings, k: &Census, omega: f64) -> Basins {
     let settings = BasinSettings {
         sweep: s.clone(),
         ..BasinSettings::default()
     };
+    let mut unheard = |_: &Basins| ControlFlow::Continue(());
     let mut progress = Progress {
         cancel: &|| false,
-        on_batch: &mut |_| ControlFlow::Continue(()),
+        on_batch: &mut unheard,
     };
-    samples(
-        params,
+    k.basins_at(
         &settings,
-        omega,
-        k.box_at(omega),
-        (SAMPLES, SEED),
-        &others,
+        (omega, k.box_at(omega)),
+        Some((SAMPLES, SEED)),
         &mut progress,
     )
 }
 
 /// Every coexistence band's reading.
-pub fn readings(s: &SweepSettings, k: &Known) -> Vec<Reading> {
+pub fn readings(s: &SweepSettings, k: &Census) -> Vec<Reading> {
     bands(&k.up, &k.down)
         .into_iter()
         .map(|band| {
@@ -110,7 +103,7 @@ pub fn readings(s: &SweepSettings, k: &Known) -> Vec<Reading> {
 pub fn map_image(
     name: &str,
     title: &str,
-    (s, k): (&SweepSettings, &Known),
+    (s, k): (&SweepSettings, &Census),
     dir: &std::path::Path,
 ) -> Result<String, crate::error::CliError> {
     let settings = BasinSettings {
@@ -119,7 +112,12 @@ pub fn map_image(
         ..BasinSettings::default()
     };
     let boxes = k.box_at(MAP_AT);
-    let b = k.basins_at(&settings, MAP_AT, boxes, &|| false);
+    let mut unheard = |_: &Basins| ControlFlow::Continue(());
+    let mut progress = Progress {
+        cancel: &|| false,
+        on_batch: &mut unheard,
+    };
+    let b = k.basins_at(&settings, (MAP_AT, boxes), None, &mut progress);
     let fig = BasinMap {
         title: format!("{title}: basins at ω = {MAP_AT}"),
         basins: &b,

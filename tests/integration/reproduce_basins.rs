@@ -3,10 +3,10 @@
 //! table over every preset for the notes.
 
 use crate::util::run::{hypoid, scratch};
-use hypoid::figure::census::known;
 use hypoid::reproduce::basins::{SAMPLES, double_share, middle, readings};
 use hypoid::reproduce::measure::{Band, Lean, bands};
 use hypoid_core::basin::BasinSettings;
+use hypoid_core::basin::Census;
 use hypoid_core::map::differ;
 use hypoid_core::{Grid, Impact, Preset, SweepSettings, collect_both};
 
@@ -40,7 +40,7 @@ fn a_bands_middle_is_its_middle_grid_point() {
 fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_errors() {
     let (_, p) = Preset::load("fig03").unwrap();
     let s = settings(&p);
-    let k = known(&p.params, &s, &|| false);
+    let k = Census::new(&p.params, &s, &|| false);
     let rs = readings(&s, &k);
     assert!(!rs.is_empty(), "fig03 has coexistence bands");
     let bs = BasinSettings {
@@ -52,7 +52,12 @@ fn the_reports_double_sided_share_agrees_with_the_grids_within_three_standard_er
     for r in &rs {
         assert_eq!(r.basins.cells.len(), SAMPLES);
         // the second method: every node of the box's grid
-        let grid = k.basins_at(&bs, r.omega, k.box_at(r.omega), &|| false);
+        let mut unheard = |_: &hypoid_core::basin::Basins| std::ops::ControlFlow::Continue(());
+        let mut progress = hypoid_core::basin::Progress {
+            cancel: &|| false,
+            on_batch: &mut unheard,
+        };
+        let grid = k.basins_at(&bs, (r.omega, k.box_at(r.omega)), None, &mut progress);
         let (fg, seg) = double_share(&grid.attractors, grid.cells.len());
         let (fs, ses) = r.double;
         double_somewhere |= fs > 0.0;
@@ -77,7 +82,7 @@ fn every_presets_coexistence_bands_and_double_sided_share() {
     for (name, _) in hypoid_core::preset::embedded() {
         let (_, p) = Preset::load(name).unwrap();
         let s = settings(&p);
-        let k = known(&p.params, &s, &|| false);
+        let k = Census::new(&p.params, &s, &|| false);
         if bands(&k.up, &k.down).is_empty() {
             println!("| {name} | none | | | |");
             continue;

@@ -7,12 +7,12 @@
 use super::{FigureCmd, Mode, finish};
 use crate::error::CliError;
 use crate::figure::basins::{BasinMap, KEY};
-use crate::figure::census::known;
 use crate::figure::stability::{Stability, curves};
 use crate::figure::{Kind, short_title};
 use crate::reproduce::measure::bands;
-use hypoid_core::basin::BasinSettings;
+use hypoid_core::basin::{BasinSettings, Census, Progress};
 use hypoid_core::{Preset, SweepSettings, short};
+use std::ops::ControlFlow;
 
 /// Random initial states at each ω of basin stability, unless --samples.
 pub const SAMPLES: usize = 300;
@@ -75,7 +75,7 @@ pub(super) fn basin_map(
         )));
     }
     crate::out::stderr("solving the sweeps and branches");
-    let k = known(&preset.params, s, &|| false);
+    let k = Census::new(&preset.params, s, &|| false);
     let (p, v) = k.box_at(omega);
     let boxes = (cmd.region.p.unwrap_or(p), cmd.region.v.unwrap_or(v));
     crate::out::stderr(&format!(
@@ -84,7 +84,11 @@ pub(super) fn basin_map(
         boxes.0.len(),
         boxes.1.len()
     ));
-    let b = k.basins_at(&basin_settings(cmd, s), omega, boxes, &|| false);
+    let mut quiet = Progress {
+        cancel: &|| false,
+        on_batch: &mut |_| ControlFlow::Continue(()),
+    };
+    let b = k.basins_at(&basin_settings(cmd, s), (omega, boxes), None, &mut quiet);
     let fig = BasinMap {
         title: format!(
             "{}: basins at ω = {}",
@@ -105,7 +109,7 @@ pub(super) fn stability(
     s: &SweepSettings,
 ) -> Result<(), CliError> {
     crate::out::stderr("solving the sweeps and branches");
-    let k = known(&preset.params, s, &|| false);
+    let k = Census::new(&preset.params, s, &|| false);
     let g = s.grid;
     let omegas: Vec<f64> = (0..g.len()).map(|i| g.omega(i)).collect();
     let (p, v) = k.box_over(g.to);
@@ -118,13 +122,13 @@ pub(super) fn stability(
     ));
     let rows = k.stability(
         &basin_settings(cmd, s),
-        &omegas,
-        boxes,
+        (&omegas, boxes),
         (n, seed),
         &|| false,
         &mut |b| {
             let found = b.attractors.iter().filter(|a| a.kind.attracts()).count();
             crate::out::stderr(&format!("ω = {}: {found} attractor(s)", short(b.omega)));
+            ControlFlow::Continue(())
         },
     );
     let fig = Stability {
