@@ -219,25 +219,26 @@ fn crosshair(buf: &mut Buffer, geo: &Geometry, app: &App, theme: &Theme) {
     };
     let cx = geo.column(app.cursor_omega());
     let cy = geo.row(app.setup.params.get(v.map.y.param));
+    cross(buf, geo.plot, (cx, cy), theme);
+}
+
+/// Dotted lines through (`cx`, `cy`) of `plot` and `┼` where they meet:
+/// the map's crosshair, and the basin map's.
+pub(super) fn cross(buf: &mut Buffer, plot: Rect, (cx, cy): (u16, u16), theme: &Theme) {
     let style = if theme.mono {
         Style::new().add_modifier(Modifier::BOLD)
     } else {
         Style::new().fg(Color::White).add_modifier(Modifier::BOLD)
     };
-    let plot = geo.plot;
-    for x in 0..plot.width {
-        if x % 2 == 0 && x != cx {
-            buf[(plot.x + x, plot.y + cy)]
-                .set_char('─')
-                .set_style(style);
-        }
+    for x in (0..plot.width).filter(|x| x % 2 == 0 && *x != cx) {
+        buf[(plot.x + x, plot.y + cy)]
+            .set_char('─')
+            .set_style(style);
     }
-    for y in 0..plot.height {
-        if y % 2 == 0 && y != cy {
-            buf[(plot.x + cx, plot.y + y)]
-                .set_char('│')
-                .set_style(style);
-        }
+    for y in (0..plot.height).filter(|y| y % 2 == 0 && *y != cy) {
+        buf[(plot.x + cx, plot.y + y)]
+            .set_char('│')
+            .set_style(style);
     }
     buf[(plot.x + cx, plot.y + cy)]
         .set_char('┼')

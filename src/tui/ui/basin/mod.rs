@@ -17,7 +17,6 @@ use hypoid_core::Grid;
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph};
 
@@ -158,26 +157,7 @@ fn cells(buf: &mut Buffer, geo: &Geometry, v: &BasinView, theme: &Theme, glyphs:
 }
 
 fn crosshair(buf: &mut Buffer, geo: &Geometry, (i, j): (usize, usize), theme: &Theme) {
-    let (cx, cy) = (geo.column(i), geo.row(j));
-    let style = if theme.mono {
-        Style::new().add_modifier(Modifier::BOLD)
-    } else {
-        Style::new().fg(Color::White).add_modifier(Modifier::BOLD)
-    };
-    let plot = geo.plot;
-    for x in (0..plot.width).filter(|x| x % 2 == 0 && *x != cx) {
-        buf[(plot.x + x, plot.y + cy)]
-            .set_char('─')
-            .set_style(style);
-    }
-    for y in (0..plot.height).filter(|y| y % 2 == 0 && *y != cy) {
-        buf[(plot.x + cx, plot.y + y)]
-            .set_char('│')
-            .set_style(style);
-    }
-    buf[(plot.x + cx, plot.y + cy)]
-        .set_char('┼')
-        .set_style(style);
+    super::map::cross(buf, geo.plot, (geo.column(i), geo.row(j)), theme);
 }
 
 /// Round ticks of p0 under the plot and of p0' left of it.
