@@ -34,6 +34,7 @@ mod reproduce;
 mod stability;
 mod sweep;
 mod trace;
+mod waterfall;
 
 pub use args::{CaseArgs, Format, GridArgs, SolveArgs, Units, Which, at_least, named};
 pub use attractors::AttractorsCmd;
@@ -53,6 +54,7 @@ pub use reproduce::ReproduceCmd;
 pub use stability::StabilityCmd;
 pub use sweep::SweepCmd;
 pub use trace::TraceCmd;
+pub use waterfall::WaterfallCmd;
 
 pub use crate::error::CliError;
 pub use crate::out::{emit, emit_with};
@@ -116,6 +118,9 @@ pub enum Command {
     Figure(FigureCmd),
     /// Time history (t, p, v, F) of the steady state at one frequency.
     Trace(TraceCmd),
+    /// The order waterfall: the spectrum of F or p by order of the mesh
+    /// frequency at every point of the sweeps (the NVH view).
+    Waterfall(WaterfallCmd),
     /// List the embedded presets, or print one (`presets show NAME`).
     Presets(PresetsCmd),
     /// Time a full sweep of both directions (and optionally check its accuracy).
@@ -153,6 +158,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         Some(Command::Merge(c)) => c,
         Some(Command::Figure(c)) => c,
         Some(Command::Trace(c)) => c,
+        Some(Command::Waterfall(c)) => c,
         Some(Command::Presets(c)) => c,
         Some(Command::Bench(c)) => c,
         Some(Command::Reproduce(c)) => c,

@@ -63,6 +63,15 @@ const JSON_RUNS: &[&[&str]] = &[
         "5",
     ],
     &[
+        "waterfall",
+        "--preset",
+        "fig03",
+        "--from",
+        "0.8",
+        "--to",
+        "0.82",
+    ],
+    &[
         "map",
         "--preset",
         "fig03",

@@ -53,3 +53,4 @@ mod tui_units;
 mod tui_worker;
 mod units;
 mod unsettled;
+mod waterfall_cli;

@@ -17,6 +17,7 @@ const WITH_PRESET: &[&[&str]] = &[
     &["attractors", "--omega", "0.85"],
     &["basins", "--omega", "0.85"],
     &["stability"],
+    &["waterfall"],
     &["figure", "-o", "never-written.svg"],
     &["bench"],
 ];

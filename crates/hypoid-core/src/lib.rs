@@ -33,6 +33,7 @@ mod sweep;
 pub mod units;
 mod variant;
 mod violation;
+pub mod waterfall;
 
 pub mod export;
 pub mod input;

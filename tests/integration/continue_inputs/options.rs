@@ -23,6 +23,7 @@ fn commands() -> Vec<clap::Command> {
         named("merge", c::MergeCmd::augment_args),
         named("figure", c::FigureCmd::augment_args),
         named("trace", c::TraceCmd::augment_args),
+        named("waterfall", c::WaterfallCmd::augment_args),
         named("bench", c::BenchCmd::augment_args),
         named("reproduce", c::ReproduceCmd::augment_args),
     ]

@@ -6,6 +6,7 @@ mod basins;
 mod branch;
 mod codim2;
 mod events;
+mod waterfall;
 
 pub use basins::{
     ATTRACTOR_LINE, attractor_line, attractors_csv, attractors_json, attractors_table, basins_csv,
@@ -14,6 +15,7 @@ pub use basins::{
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
 pub use codim2::boundary_events_csv;
 pub use events::events_csv;
+pub use waterfall::{waterfall_csv, waterfall_json};
 
 use crate::metric::Metric;
 use crate::names::Named;

@@ -13,6 +13,7 @@
 #[path = "../checks/mod.rs"]
 mod checks;
 mod util;
+mod waterfall;
 
 mod basins;
 mod boundaries;

@@ -1,0 +1,93 @@
+//! `hypoid waterfall`: the order spectrum of the mesh force or the
+//! displacement at every point of the up and down sweeps, the NVH view.
+
+use super::{
+    CaseArgs, GridArgs, Run, SolveArgs, Which, csv_with, emit, load_case, settings, solve_sweeps,
+};
+use crate::error::CliError;
+use clap::{Args, ValueEnum};
+use hypoid_core::export;
+use hypoid_core::spectrum::Signal;
+use hypoid_core::waterfall::{TOP_ORDER, waterfall};
+use std::path::PathBuf;
+
+/// Which signal's spectrum.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SignalArg {
+    /// The dynamic mesh force F.
+    F,
+    /// The relative displacement p (the dynamic transmission error).
+    P,
+}
+
+/// Output format.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LineFormat {
+    Csv,
+    Json,
+}
+
+#[derive(Args, Debug)]
+#[command(
+    after_long_help = "Columns: omega, direction, order (multiples of the mesh frequency: 1/m, 2/m, … for a period-m orbit), amplitude (one-sided, of F in k·b or p in b), period, kind.\n\nEach point's spectrum spans its steady state's whole period (m mesh periods for period m), or the measured window where no period was found; failed points have no rows."
+)]
+pub struct WaterfallCmd {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    /// Sweep direction.
+    #[arg(long, value_enum, default_value = "both")]
+    pub direction: Which,
+    /// The signal: the mesh force F or the displacement p.
+    #[arg(long, value_enum, default_value = "f")]
+    pub signal: SignalArg,
+    /// Highest order of the mesh frequency, 1 to 40.
+    #[arg(long, default_value_t = TOP_ORDER, allow_hyphen_values = true)]
+    pub orders: f64,
+    #[arg(long, short = 'f', value_enum, default_value = "csv")]
+    pub format: LineFormat,
+    /// CSV: begin with `# key: value` lines saying what made it.
+    #[arg(long)]
+    pub meta: bool,
+    /// Write to this file instead of standard output (`-`: standard
+    /// output); a regular file is replaced atomically.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+/// Orders above this alias at the spectrum's 96 samples a period.
+const MAX_ORDER: f64 = 40.0;
+
+impl Run for WaterfallCmd {
+    fn run(&self) -> Result<(), CliError> {
+        if !(1.0..=MAX_ORDER).contains(&self.orders) {
+            return Err(CliError::Input(format!(
+                "--orders {}: the top order must be from 1 to {MAX_ORDER}",
+                hypoid_core::short(self.orders)
+            )));
+        }
+        let (_, preset) = load_case(&self.case)?;
+        let s = settings(&preset, &self.grid, &self.solve)?;
+        let points = solve_sweeps(&preset.params, &s, self.direction);
+        let signal = match self.signal {
+            SignalArg::F => Signal::Force,
+            SignalArg::P => Signal::Displacement,
+        };
+        let lines = waterfall(&preset.params, &s, &points, (signal, self.orders), &|| {
+            false
+        });
+        let mut meta = export::Meta::new(&self.case.preset, &preset.title, &preset.params, &s);
+        meta.extra = Some(serde_json::json!({
+            "signal": format!("{:?}", self.signal).to_lowercase(),
+            "orders": self.orders,
+        }));
+        let text = match self.format {
+            LineFormat::Csv => csv_with(&meta, self.meta, export::waterfall_csv(&lines)),
+            LineFormat::Json => export::waterfall_json(&lines, &meta),
+        };
+        emit(&self.output, &text)
+    }
+}
