@@ -2,7 +2,8 @@
 //! displacement at every point of the up and down sweeps, the NVH view.
 
 use super::{
-    CaseArgs, GridArgs, Run, SolveArgs, Which, csv_with, emit, load_case, settings, solve_sweeps,
+    CaseArgs, GridArgs, Run, SolveArgs, Units, Which, csv_with, emit, load_case, scales, settings,
+    solve_sweeps,
 };
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
@@ -29,7 +30,7 @@ pub enum LineFormat {
 
 #[derive(Args, Debug)]
 #[command(
-    after_long_help = "Columns: omega, direction, order (multiples of the mesh frequency: 1/m, 2/m, … for a period-m orbit), amplitude (one-sided, of F in k·b or p in b), period, kind.\n\nEach point's spectrum spans its steady state's whole period (m mesh periods for period m), or the measured window where no period was found; failed points have no rows."
+    after_long_help = "Columns: omega, direction, order (multiples of the mesh frequency: 1/m, 2/m, … for a period-m orbit), amplitude (one-sided, of F in k·b or p in b), period, kind; with --units si also frequency_hz, pinion_rpm, and amplitude_n (F) or amplitude_um (p).\n\nEach point's spectrum spans its steady state's whole period (m mesh periods for period m), or the measured window where no period was found; failed points have no rows."
 )]
 pub struct WaterfallCmd {
     #[command(flatten)]
@@ -49,6 +50,11 @@ pub struct WaterfallCmd {
     pub orders: f64,
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: LineFormat,
+    /// `si` adds `frequency_hz` (the order's frequency), `pinion_rpm` and
+    /// `amplitude_n` (F) or `amplitude_um` (p); the preset needs a gear
+    /// section.
+    #[arg(long, value_enum, default_value = "model")]
+    pub units: Units,
     /// CSV: begin with `# key: value` lines saying what made it.
     #[arg(long)]
     pub meta: bool,
@@ -71,6 +77,7 @@ impl Run for WaterfallCmd {
         }
         let (_, preset) = load_case(&self.case)?;
         let s = settings(&preset, &self.grid, &self.solve)?;
+        let units = scales(&preset, self.units)?;
         let points = solve_sweeps(&preset.params, &s, self.direction);
         let signal = match self.signal {
             SignalArg::F => Signal::Force,
@@ -85,8 +92,12 @@ impl Run for WaterfallCmd {
             "orders": self.orders,
         }));
         let text = match self.format {
-            LineFormat::Csv => csv_with(&meta, self.meta, export::waterfall_csv(&lines)),
-            LineFormat::Json => export::waterfall_json(&lines, &meta),
+            LineFormat::Csv => csv_with(
+                &meta,
+                self.meta,
+                export::waterfall_csv(&lines, signal, units.as_ref()),
+            ),
+            LineFormat::Json => export::waterfall_json(&lines, signal, units.as_ref(), &meta),
         };
         emit(&self.output, &text)
     }

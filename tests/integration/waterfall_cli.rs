@@ -77,3 +77,73 @@ fn bad_orders_exit_2_naming_the_flag() {
         assert!(err.contains("--orders"), "{err}");
     }
 }
+
+#[test]
+fn si_columns_are_the_hand_conversion_for_automotive_light() {
+    let (code, out, err) = hypoid(&[
+        "waterfall",
+        "--preset",
+        "automotive-light",
+        "--from",
+        "0.5",
+        "--to",
+        "0.51",
+        "--direction",
+        "up",
+        "--orders",
+        "2",
+        "--units",
+        "si",
+        "--signal",
+        "p",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (fcode, force, err) = hypoid(&[
+        "waterfall",
+        "--preset",
+        "automotive-light",
+        "--from",
+        "0.5",
+        "--to",
+        "0.51",
+        "--direction",
+        "up",
+        "--orders",
+        "2",
+        "--units",
+        "si",
+    ]);
+    assert_eq!(fcode, 0, "{err}");
+    // the preset's gear section, by hand: m = 1/(λp²/Ip + λg²/Ig), ωn =
+    // √(k1m/m), a mesh cycle per pinion tooth (11), b = 50 µm
+    let m = 1.0 / (0.025f64.powi(2) / 0.002 + 0.1f64.powi(2) / 0.08);
+    let wn = (3.0e8 / m).sqrt();
+    let (b_um, force_n) = (50.0, 3.0e8 * 50.0e-6);
+    for (text, unit, scale) in [
+        (&out, "amplitude_um", b_um),
+        (&force, "amplitude_n", force_n),
+    ] {
+        let mut lines = text.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(head[6..], ["frequency_hz", "pinion_rpm", unit], "{head:?}");
+        let mut n = 0;
+        for l in lines {
+            let f: Vec<f64> = l
+                .split(',')
+                .enumerate()
+                .filter(|(i, _)| ![1, 5].contains(i))
+                .map(|(_, x)| x.parse().unwrap())
+                .collect();
+            let (omega, order, amp, hz, rpm, si) = (f[0], f[1], f[2], f[4], f[5], f[6]);
+            let mesh_hz = omega * wn / (2.0 * std::f64::consts::PI);
+            assert!((hz - order * mesh_hz).abs() < 1e-9 * hz, "{l}");
+            assert!((rpm - 60.0 * mesh_hz / 11.0).abs() < 1e-9 * rpm, "{l}");
+            assert!((si - amp * scale).abs() < 1e-9 * si.abs(), "{l}");
+            n += 1;
+        }
+        assert_eq!(n, 4);
+    }
+    // a preset without a gear section has no SI
+    let (code, _, err) = hypoid(&["waterfall", "--preset", "fig03", "--units", "si"]);
+    assert_eq!(code, 2, "{err}");
+}
