@@ -335,12 +335,7 @@ fn agreement(points: &[SweepPoint], reference: &[SweepPoint]) -> (f64, f64, usiz
 /// them included, as `continue` runs them), best of `repeat`.
 fn continuation(params: &Params, s: &SweepSettings, repeat: u32) -> Result<()> {
     use hypoid_core::{ContinuationSettings, Family, branches_complete};
-    let cs = ContinuationSettings {
-        from: s.grid.from,
-        to: s.grid.to,
-        tol: s.tol,
-        ..ContinuationSettings::default()
-    };
+    let cs = ContinuationSettings::over(s);
     let mut best = f64::INFINITY;
     let mut found = (Vec::new(), hypoid_core::Work::default());
     for _ in 0..repeat {

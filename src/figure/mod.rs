@@ -53,22 +53,11 @@ pub fn panels_of(figure: &str) -> Vec<&'static str> {
         .collect()
 }
 
-/// How a figure's branches are continued: over the sweep's grid, at its
-/// tolerances.
-pub fn continuation_settings(s: &SweepSettings) -> ContinuationSettings {
-    ContinuationSettings {
-        from: s.grid.from,
-        to: s.grid.to,
-        tol: s.tol,
-        ..ContinuationSettings::default()
-    }
-}
-
 /// A case's panel: both sweeps and, if asked, every branch over its grid.
 pub fn panel(title: &str, preset: &Preset, s: &SweepSettings, with_branches: bool) -> Panel {
     let (up, down) = collect_both(&preset.params, s);
     let found = if with_branches {
-        let cs = continuation_settings(s);
+        let cs = ContinuationSettings::over(s);
         // every periodic point of the two sweeps seeds, as `continue` does
         let seeds = seeds_of(up.iter().chain(&down));
         branches(&Family::in_omega(&preset.params, cs), s, &seeds, &|| false).0

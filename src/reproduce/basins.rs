@@ -8,7 +8,8 @@ use super::measure::{Band, bands};
 use super::text::{self, w};
 use crate::figure::basins::{BasinMap, describe, percent};
 use crate::figure::{Kind, Panel, render};
-use hypoid_core::basin::{Attractor, BasinSettings, Basins, Census, Progress, continuation_over};
+use hypoid_core::ContinuationSettings;
+use hypoid_core::basin::{Attractor, BasinSettings, Basins, Census, Progress};
 use hypoid_core::{Grid, Impact, Params, SweepSettings};
 use std::ops::ControlFlow;
 
@@ -55,7 +56,7 @@ pub fn known_of(params: &Params, panel: &Panel, s: &SweepSettings) -> Census {
         up: panel.up.clone(),
         down: panel.down.clone(),
         branches: panel.branches.clone(),
-        cs: continuation_over(s),
+        cs: ContinuationSettings::over(s),
         step: s.grid.step,
     }
 }

@@ -41,10 +41,7 @@ impl Job for BasinJob {
         let started = Instant::now();
         let ms = || started.elapsed().as_millis() as u64;
         let run = catch_unwind(AssertUnwindSafe(|| {
-            let cs = ContinuationSettings {
-                tol: self.settings.sweep.tol,
-                ..ContinuationSettings::default()
-            };
+            let cs = ContinuationSettings::over(&self.settings.sweep);
             let others = if self.branches.is_empty() {
                 Vec::new()
             } else {

@@ -41,13 +41,7 @@ impl Job for ContinuationJob {
 
     fn run(self, _: usize, env: &Env<'_>) {
         let started = Instant::now();
-        let grid = self.settings.grid;
-        let s = ContinuationSettings {
-            from: grid.from,
-            to: grid.to,
-            tol: self.settings.tol,
-            ..ContinuationSettings::default()
-        };
+        let s = ContinuationSettings::over(&self.settings);
         let Some(result) = caught("continuation", env.stale, || match self.through {
             None => {
                 branches_complete(

@@ -31,13 +31,7 @@ impl Job for StabilityJob {
     }
 
     fn run(self, _: usize, env: &Env<'_>) {
-        let grid = self.settings.grid;
-        let cs = ContinuationSettings {
-            from: grid.from,
-            to: grid.to,
-            tol: self.settings.tol,
-            ..ContinuationSettings::default()
-        };
+        let cs = ContinuationSettings::over(&self.settings);
         let Some(result) = caught("stability", env.stale, || {
             let (branches, _) = branches_complete(
                 &Family::in_omega(&self.params, cs),

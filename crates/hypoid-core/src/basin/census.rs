@@ -25,28 +25,11 @@ pub struct Census {
     pub step: f64,
 }
 
-/// How branches over a sweep's grid are continued: its range, its
-/// tolerances, and a largest step the range allows.
-pub fn continuation_over(s: &SweepSettings) -> ContinuationSettings {
-    let d = ContinuationSettings::default();
-    let cs = ContinuationSettings {
-        from: s.grid.from,
-        to: s.grid.to,
-        tol: s.tol,
-        settle_tol: s.settle_tol,
-        ..d
-    };
-    ContinuationSettings {
-        max_step: d.max_step.max(cs.least_max_step()),
-        ..cs
-    }
-}
-
 impl Census {
     /// Both sweeps over `s`'s grid and every branch they seed.
     pub fn new(params: &Params, s: &SweepSettings, cancel: &dyn Fn() -> bool) -> Census {
         let (up, down) = collect_both(params, s);
-        let cs = continuation_over(s);
+        let cs = ContinuationSettings::over(s);
         let seeds = seeds_of(up.iter().chain(&down));
         let found = branches(&Family::in_omega(params, cs), s, &seeds, cancel).0;
         Census {

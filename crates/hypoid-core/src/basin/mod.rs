@@ -26,7 +26,7 @@ mod stability;
 mod store;
 
 pub use bounds::{MAX_NODES, default_box, parse_span};
-pub use census::{Census, continuation_over};
+pub use census::Census;
 pub use identify::same_attractor;
 pub use orbits::{BranchOrbit, match_branches, orbits_at_omega, unstable_orbits};
 pub use rng::SplitMix64;

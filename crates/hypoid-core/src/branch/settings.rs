@@ -34,6 +34,19 @@ pub const MIN_STEP_OF_RANGE: f64 = 1e-6;
 pub const MAX_EVALS: u64 = 20_000_000_000;
 
 impl ContinuationSettings {
+    /// Branches over a sweep's ω range at its integration tolerance, the
+    /// rest the defaults: what every run seeded by a sweep continues with
+    /// (`figure --branches`, `reproduce`, the basins, the explorer's `C`
+    /// and basin stability, `bench`).
+    pub fn over(s: &crate::sweep::SweepSettings) -> ContinuationSettings {
+        ContinuationSettings {
+            from: s.grid.from,
+            to: s.grid.to,
+            tol: s.tol,
+            ..ContinuationSettings::default()
+        }
+    }
+
     /// The smallest `max_step` these settings accept.
     pub fn least_max_step(&self) -> f64 {
         (MIN_STEP_OF_RANGE * (self.to - self.from).abs()).max(self.min_step)
