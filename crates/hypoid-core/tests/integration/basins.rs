@@ -9,8 +9,8 @@ use hypoid_core::basin::{
     unstable_orbits,
 };
 use hypoid_core::{
-    Branch, ContinuationSettings, Family, Grid, Params, Status, SweepSettings, Variant,
-    branches_complete, collect_both,
+    Branch, ContinuationSettings, Family, Grid, Params, Status, SweepSettings, branches_complete,
+    collect_both,
 };
 use std::ops::ControlFlow;
 
@@ -261,14 +261,7 @@ fn the_ltv_counterpart_has_one_attractor_the_sweeps() {
 /// harmonic response's closed form.
 #[test]
 fn a_linear_oscillator_has_one_attractor_its_closed_form() {
-    let p = Params {
-        model: Variant::Ltv,
-        k1a: 0.0,
-        k2a: 0.0,
-        lambda_pa: 0.0,
-        lambda_ga: 0.0,
-        ..Params::default()
-    };
+    let p = crate::util::common::linear_oscillator();
     let w = 0.7;
     let amp = w * w * p.ea / ((1.0 - w * w).powi(2) + (2.0 * p.zeta * w).powi(2)).sqrt();
     let f_rms = amp / 2f64.sqrt() * (1.0 + (2.0 * p.zeta * w).powi(2)).sqrt();

@@ -3,7 +3,7 @@
 use crate::util::common;
 use common::*;
 use hypoid_core::{
-    ContinuationSettings, Direction, Grid, Params, Status, SweepSettings, Variant, collect,
+    ContinuationSettings, Direction, Grid, Status, SweepSettings, Variant, collect,
     stable_orbits_at,
 };
 
@@ -97,14 +97,7 @@ fn no_folds_without_backlash() {
 /// e^{(−ζ ± i√(1−ζ²))T}, of modulus e^{−ζT}, T = 2π/ω.
 #[test]
 fn a_linear_oscillators_multipliers_are_exp_minus_zeta_t() {
-    let p = Params {
-        model: Variant::Ltv,
-        k1a: 0.0,
-        k2a: 0.0,
-        lambda_pa: 0.0,
-        lambda_ga: 0.0,
-        ..Params::default()
-    };
+    let p = crate::util::common::linear_oscillator();
     let bs = continued(&p, 0.3, 1.8);
     let (mut n, mut worst) = (0, 0.0f64);
     for q in bs.iter().flat_map(|b| &b.points) {

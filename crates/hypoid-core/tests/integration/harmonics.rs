@@ -3,7 +3,7 @@
 //! the closed-form responses to each harmonic.
 
 use hypoid_core::harmonics::Harmonics;
-use hypoid_core::{Direction, Grid, Params, SweepSettings, Variant, collect, collect_both};
+use hypoid_core::{Direction, Grid, Params, SweepSettings, collect, collect_both};
 
 fn settings(from: f64, to: f64, step: f64) -> SweepSettings {
     SweepSettings {
@@ -53,11 +53,6 @@ fn a_multi_harmonic_transmission_error_gives_the_sum_of_the_linear_responses() {
     let zeta = 0.05;
     let e = [(0.2, 0.74), (0.1, -0.3), (0.05, 0.5)];
     let p = Params {
-        model: Variant::Ltv,
-        k1a: 0.0,
-        k2a: 0.0,
-        lambda_pa: 0.0,
-        lambda_ga: 0.0,
         zeta,
         ea: e[0].0,
         phi_e: e[0].1,
@@ -65,7 +60,7 @@ fn a_multi_harmonic_transmission_error_gives_the_sum_of_the_linear_responses() {
             e: e[1..].to_vec(),
             ..Harmonics::default()
         },
-        ..Params::default()
+        ..crate::util::common::linear_oscillator()
     };
     let pts = collect(&p, &settings(0.3, 1.5, 0.15), Direction::Up);
     assert_eq!(pts.len(), 9);

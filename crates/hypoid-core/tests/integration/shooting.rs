@@ -1,10 +1,10 @@
 //! Newton shooting with Floquet stability: the same sweep as time-marching.
 
+use hypoid_core::Gear;
 use hypoid_core::Preset;
 use hypoid_core::Work;
 use hypoid_core::period_map;
 use hypoid_core::{Direction, Floquet, Grid, Method, Settle, SolvedBy, Status, SweepSettings};
-use hypoid_core::{Gear, Params, Variant};
 
 /// Central differences of the period map against its monodromy matrix, on an
 /// orbit with drive and coast impacts; and without the saltation matrix the
@@ -70,14 +70,7 @@ fn monodromy_matches_central_differences_only_with_saltation() {
 /// The linear oscillator's monodromy is exp(A·T): multipliers of modulus e^{−ζT}.
 #[test]
 fn linear_oscillator_multipliers_have_the_closed_form_modulus() {
-    let p = Params {
-        model: Variant::Ltv,
-        k1a: 0.0,
-        k2a: 0.0,
-        lambda_pa: 0.0,
-        lambda_ga: 0.0,
-        ..Params::default()
-    };
+    let p = crate::util::common::linear_oscillator();
     for omega in [0.3, 1.0, 1.7] {
         let gear = Gear::new(&p, omega);
         let tol = hypoid_core::Tolerances {

@@ -3,9 +3,7 @@
 
 use hypoid_core::spectrum::{Signal, spectrum};
 use hypoid_core::waterfall::{SAMPLES_PER_PERIOD, point_spectrum, waterfall};
-use hypoid_core::{
-    Direction, Grid, Params, Preset, SweepSettings, Tolerances, Variant, collect, trace,
-};
+use hypoid_core::{Direction, Grid, Preset, SweepSettings, Tolerances, collect, trace};
 
 fn settings(from: f64, to: f64) -> SweepSettings {
     SweepSettings {
@@ -21,14 +19,7 @@ fn settings(from: f64, to: f64) -> SweepSettings {
 #[test]
 fn a_linear_oscillator_has_one_line_at_order_one_its_closed_form() {
     // constant stiffness, no radius variation: p'' + 2ζp' + p = forcing at ω
-    let p = Params {
-        model: Variant::Ltv,
-        k1a: 0.0,
-        k2a: 0.0,
-        lambda_pa: 0.0,
-        lambda_ga: 0.0,
-        ..Params::default()
-    };
+    let p = crate::util::common::linear_oscillator();
     let w = 0.7;
     // (the default tolerance, 1e-8, keeps F within about 1e-7: the issue's
     // 1e-9 bound on the other orders needs a tighter one)
