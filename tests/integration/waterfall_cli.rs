@@ -80,49 +80,30 @@ fn bad_orders_exit_2_naming_the_flag() {
 
 #[test]
 fn si_columns_are_the_hand_conversion_for_automotive_light() {
-    let (code, out, err) = hypoid(&[
-        "waterfall",
-        "--preset",
-        "automotive-light",
-        "--from",
-        "0.5",
-        "--to",
-        "0.51",
-        "--direction",
-        "up",
-        "--orders",
-        "2",
-        "--units",
-        "si",
-        "--signal",
-        "p",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let (fcode, force, err) = hypoid(&[
-        "waterfall",
-        "--preset",
-        "automotive-light",
-        "--from",
-        "0.5",
-        "--to",
-        "0.51",
-        "--direction",
-        "up",
-        "--orders",
-        "2",
-        "--units",
-        "si",
-    ]);
-    assert_eq!(fcode, 0, "{err}");
     // the preset's gear section, by hand: m = 1/(λp²/Ip + λg²/Ig), ωn =
     // √(k1m/m), a mesh cycle per pinion tooth (11), b = 50 µm
     let m = 1.0 / (0.025f64.powi(2) / 0.002 + 0.1f64.powi(2) / 0.08);
     let wn = (3.0e8 / m).sqrt();
     let (b_um, force_n) = (50.0, 3.0e8 * 50.0e-6);
-    for (text, unit, scale) in [
-        (&out, "amplitude_um", b_um),
-        (&force, "amplitude_n", force_n),
-    ] {
+    for (signal, unit, scale) in [("p", "amplitude_um", b_um), ("f", "amplitude_n", force_n)] {
+        let (code, text, err) = hypoid(&[
+            "waterfall",
+            "--preset",
+            "automotive-light",
+            "--from",
+            "0.5",
+            "--to",
+            "0.51",
+            "--direction",
+            "up",
+            "--orders",
+            "2",
+            "--units",
+            "si",
+            "--signal",
+            signal,
+        ]);
+        assert_eq!(code, 0, "{err}");
         let mut lines = text.lines();
         let head: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(head[6..], ["frequency_hz", "pinion_rpm", unit], "{head:?}");
