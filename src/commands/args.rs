@@ -115,6 +115,18 @@ pub enum Which {
     Both,
 }
 
+impl Which {
+    /// The directions, up first.
+    pub fn directions(self) -> &'static [hypoid_core::Direction] {
+        use hypoid_core::Direction::{Down, Up};
+        match self {
+            Which::Up => &[Up],
+            Which::Down => &[Down],
+            Which::Both => &[Up, Down],
+        }
+    }
+}
+
 /// Which units the output is in.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Units {

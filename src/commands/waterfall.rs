@@ -3,7 +3,6 @@
 
 use super::{
     CaseArgs, GridArgs, Run, SolveArgs, Units, Which, csv_with, emit, load_case, scales, settings,
-    solve_sweeps,
 };
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
@@ -78,14 +77,12 @@ impl Run for WaterfallCmd {
         let (_, preset) = load_case(&self.case)?;
         let s = settings(&preset, &self.grid, &self.solve)?;
         let units = scales(&preset, self.units)?;
-        let points = solve_sweeps(&preset.params, &s, self.direction);
         let signal = match self.signal {
             SignalArg::F => Signal::Force,
             SignalArg::P => Signal::Displacement,
         };
-        let lines = waterfall(&preset.params, &s, &points, (signal, self.orders), &|| {
-            false
-        });
+        let dirs = self.direction.directions();
+        let lines = waterfall(&preset.params, &s, dirs, (signal, self.orders));
         let mut meta = export::Meta::new(&self.case.preset, &preset.title, &preset.params, &s);
         meta.extra = Some(serde_json::json!({
             "signal": format!("{:?}", self.signal).to_lowercase(),

@@ -58,13 +58,15 @@ pub use param::{Bound, ParamId, SetError, Spec};
 pub use preset::Preset;
 /// The m-period map with its monodromy matrix (Newton shooting's building block).
 pub use sweep::period::{PeriodMap, period_map};
+pub use sweep::steady::Steady;
 /// Time histories of a steady state.
 pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.
 pub use sweep::{
     Direction, DownStart, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION,
-    Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both,
-    collect_from, end_start, run, solve_point, static_state,
+    Sampled, Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both,
+    collect_both_sampled, collect_from, end_start, run, run_sampled, solve_point, solve_sampled,
+    static_state,
 };
 /// What validation reports.
 pub use violation::{Violation, short};

@@ -36,14 +36,31 @@ pub fn spectrum(tr: &Trace, signal: Signal, per_period: usize, max_order: f64) -
     let period = 2.0 * std::f64::consts::PI / tr.omega;
     // (a hair of slack: the last sample sits on the period's end)
     let periods = ((t1 - t0) / period + 1e-6).floor() as usize;
-    let n = periods * per_period;
-    if periods == 0 || per_period < 4 || tr.t.len() < 2 {
+    if tr.t.len() < 2 {
         return None;
     }
     let dt = period / per_period as f64;
-    let mut buf: Vec<Complex<f64>> = (0..n)
-        .map(|i| Complex::new(interpolate(&tr.t, ys, t0 + i as f64 * dt), 0.0))
+    let uniform: Vec<f64> = (0..periods * per_period)
+        .map(|i| interpolate(&tr.t, ys, t0 + i as f64 * dt))
         .collect();
+    uniform_spectrum(&uniform, per_period, max_order, signal)
+}
+
+/// The spectrum of `ys`, `per_period` uniform samples a mesh period over
+/// whole periods (a trailing part period is left out); `None` for less
+/// than a period or fewer than 4 samples a period.
+pub fn uniform_spectrum(
+    ys: &[f64],
+    per_period: usize,
+    max_order: f64,
+    signal: Signal,
+) -> Option<Spectrum> {
+    let periods = ys.len().checked_div(per_period)?;
+    let n = periods * per_period;
+    if periods == 0 || per_period < 4 {
+        return None;
+    }
+    let mut buf: Vec<Complex<f64>> = ys[..n].iter().map(|&y| Complex::new(y, 0.0)).collect();
     FftPlanner::new().plan_fft_forward(n).process(&mut buf);
     // bin k is k / periods mesh harmonics; one-sided amplitude 2|X|/n
     let top = ((max_order * periods as f64) as usize).min(n / 2);

@@ -3,15 +3,18 @@
 //! period (m mesh periods for a period-m orbit, so order 1/m is a line of
 //! its own), or over the measured window where no period was found.
 //!
-//! Each row is the trace of the point's steady state from its end state
-//! (as the explorer's trace panel draws it) transformed by
-//! [`crate::spectrum::spectrum`]: the explorer's spectrum at that ω is the
-//! same row.
+//! Each row is taken from the uniform samples of F and p the sweep's own
+//! measurement of the point took ([`Steady`]), not from a second run; the
+//! explorer's spectrum at that ω is the same row.
 
 use crate::model::Params;
 use crate::spectrum::{Signal, Spectrum, spectrum};
+use crate::sweep::steady::Steady;
 use crate::sweep::trace::trace;
-use crate::sweep::{Direction, Kind, Status, SweepPoint, SweepSettings};
+use crate::sweep::{
+    Direction, Kind, Sampled, Status, SweepPoint, SweepSettings, collect_both_sampled, run_sampled,
+};
+use std::ops::ControlFlow;
 
 /// Uniform samples per mesh period the spectrum is taken from: orders up
 /// to 48 before aliasing, far above the default top order.
@@ -65,37 +68,72 @@ pub fn point_spectrum(
     spectrum(&tr, signal, SAMPLES_PER_PERIOD, top).ok_or(Status::Cancelled)
 }
 
-/// The waterfall of `points` (a sweep, either direction, in any order):
-/// every order of every solved point, in the points' order; failed points
-/// have no lines.
+/// The lines of one point's spectrum.
+pub fn lines<'a>(point: &'a SweepPoint, s: &'a Spectrum) -> impl Iterator<Item = OrderLine> + 'a {
+    s.order
+        .iter()
+        .zip(&s.amplitude)
+        .map(|(&order, &amplitude)| OrderLine {
+            omega: point.omega,
+            direction: point.direction,
+            order,
+            amplitude,
+            period: point.period,
+            kind: point.kind,
+        })
+}
+
+/// The spectrum of a swept point from the samples its measurement took,
+/// or, where it has none though it was solved (a safeguard: the samples
+/// must be of the window its result was measured on), from a trace.
+pub fn sampled_spectrum(
+    params: &Params,
+    settings: &SweepSettings,
+    (point, steady): (&SweepPoint, Option<&Steady>),
+    (signal, top): (Signal, f64),
+) -> Option<Spectrum> {
+    match steady {
+        Some(s) => s.spectrum(signal, top),
+        None => point_spectrum(params, settings, point, (signal, top), &|| false).ok(),
+    }
+}
+
+/// The waterfall of the sweeps in `directions` (the up sweep's lines first
+/// when both): every order of every solved point, in sweep order, from the
+/// samples each point's measurement took; failed points have no lines.
 pub fn waterfall(
     params: &Params,
     settings: &SweepSettings,
-    points: &[SweepPoint],
+    directions: &[Direction],
     (signal, top): (Signal, f64),
-    cancel: &dyn Fn() -> bool,
 ) -> Vec<OrderLine> {
+    let (up, down) = match directions {
+        [Direction::Up] => (sampled_sweep(params, settings, Direction::Up), Vec::new()),
+        [Direction::Down] => (Vec::new(), sampled_sweep(params, settings, Direction::Down)),
+        _ => collect_both_sampled(params, settings, SAMPLES_PER_PERIOD),
+    };
     let mut out = Vec::new();
-    for p in points {
-        if cancel() {
-            break;
+    for (p, steady) in up.iter().chain(&down) {
+        if let Some(s) = sampled_spectrum(params, settings, (p, steady.as_ref()), (signal, top)) {
+            out.extend(lines(p, &s));
         }
-        let Ok(s) = point_spectrum(params, settings, p, (signal, top), cancel) else {
-            continue;
-        };
-        out.extend(
-            s.order
-                .iter()
-                .zip(&s.amplitude)
-                .map(|(&order, &amplitude)| OrderLine {
-                    omega: p.omega,
-                    direction: p.direction,
-                    order,
-                    amplitude,
-                    period: p.period,
-                    kind: p.kind,
-                }),
-        );
     }
     out
+}
+
+/// One direction's sweep with its samples.
+fn sampled_sweep(params: &Params, settings: &SweepSettings, dir: Direction) -> Sampled {
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    let each = (&|| false) as &dyn Fn() -> bool;
+    run_sampled(
+        params,
+        settings,
+        dir,
+        (each, Some(SAMPLES_PER_PERIOD)),
+        &mut |p, s| {
+            pts.push((p, s));
+            ControlFlow::Continue(())
+        },
+    );
+    pts
 }

@@ -12,7 +12,7 @@ use super::measure::Measure;
 use crate::integrate::Observer;
 use crate::integrate::dopri5::Dense;
 use crate::metric::Metrics;
-use crate::model::{Gear, Mode, Params};
+use crate::model::{Gear, Mode};
 
 /// The pieces of the map x0 → P(x0) with its variational equations.
 pub(super) struct Recorder {
@@ -52,9 +52,14 @@ fn keeps_to(gear: &Gear, mode: Mode, m: &Metrics) -> bool {
 }
 
 impl Recorder {
-    /// The metrics of the trajectory from x0 + δ, if the recorded map had no
+    /// `meas` of the trajectory from x0 + δ, if the recorded map had no
     /// switch and the shifted trajectory needs none either.
-    pub fn shifted(&self, gear: &Gear, params: &Params, delta: [f64; 2]) -> Option<Metrics> {
+    pub fn shifted<'g>(
+        &self,
+        gear: &Gear,
+        mut meas: Measure<'g>,
+        delta: [f64; 2],
+    ) -> Option<Measure<'g>> {
         let mode = self.pieces.first()?.2;
         if self.events > 0 {
             return None;
@@ -62,12 +67,10 @@ impl Recorder {
         let [dp, dv] = delta;
         // layout [p, v, Φ11, Φ21, Φ12, Φ22]: x(t; x0 + δ) = x(t; x0) + Φ(t)·δ
         let shift = |c: &[f64; 6]| [c[0] + c[2] * dp + c[4] * dv, c[1] + c[3] * dp + c[5] * dv];
-        let mut meas = Measure::new(gear, params);
         for (dense, th_end, _) in &self.pieces {
             meas.piece(&dense.map(shift), *th_end, mode);
         }
-        let metrics = meas.metrics();
-        keeps_to(gear, mode, &metrics).then_some(metrics)
+        keeps_to(gear, mode, &meas.metrics()).then_some(meas)
     }
 }
 
@@ -75,6 +78,7 @@ impl Recorder {
 mod tests {
     use super::*;
     use crate::integrate::{Tolerances, Work};
+    use crate::model::Params;
     use crate::sweep::period::period_map;
     use crate::sweep::shoot::newton_step;
 
@@ -92,7 +96,10 @@ mod tests {
         // one Newton step on P(x) = x
         let r = [pm.end[0] - x0[0], pm.end[1] - x0[1]];
         let d = newton_step(&pm.phi, r).unwrap();
-        let by_superposition = rec.shifted(&gear, &params, d).expect("no contact change");
+        let by_superposition = rec
+            .shifted(&gear, Measure::new(&gear, &params), d)
+            .expect("no contact change")
+            .metrics();
         let x = [x0[0] + d[0], x0[1] + d[1]];
         let mut meas = Measure::new(&gear, &params);
         let again = period_map(&gear, tol, (x, 1), true, &mut work, &mut meas).unwrap();
@@ -134,6 +141,9 @@ mod tests {
         )
         .unwrap();
         // a shift far down into the backlash: the drive-mode law no longer holds
-        assert!(rec.shifted(&gear, &params, [-2.0, 0.0]).is_none());
+        assert!(
+            rec.shifted(&gear, Measure::new(&gear, &params), [-2.0, 0.0])
+                .is_none()
+        );
     }
 }

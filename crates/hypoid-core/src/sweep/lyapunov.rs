@@ -9,7 +9,6 @@
 //! the largest is the standard error over blocks of the window.
 
 use super::Lyapunov;
-use super::measure::Measure;
 use super::period::initial_step;
 use super::point::{PointSolver, Stop};
 use crate::integrate::variational::{self, Variational};
@@ -136,7 +135,7 @@ pub(super) fn measure_window(
     tangent: &mut Tangent,
 ) -> Result<Window, Stop> {
     let gear = ps.gear;
-    let mut meas = Measure::new(&gear, ps.params);
+    let mut meas = ps.measurer(&gear);
     for _ in 0..periods {
         ps.go_on()?;
         let r = tangent_period(&gear, ps.settings.tol, ps.at.x, true, &mut meas);
@@ -157,7 +156,7 @@ pub(super) fn measure_window(
         ps.reached(x);
     }
     Ok(Window {
-        metrics: meas.metrics(),
+        metrics: ps.keep(meas),
         lyapunov: tangent.exponents(),
     })
 }

@@ -5,6 +5,7 @@
 //! output integrates F, F², p and p² without that bias. Extrema come from the
 //! dense output too, not from step end points.
 
+use super::steady::{Steady, Uniform};
 use crate::integrate::Observer;
 use crate::integrate::clock::Clock;
 use crate::integrate::dopri5::Dense;
@@ -70,6 +71,8 @@ pub struct Measure<'a> {
     f_min: f64,
     p_max: f64,
     p_min: f64,
+    /// Uniform samples of F and p, when asked for.
+    uniform: Option<Uniform>,
 }
 
 impl<'a> Measure<'a> {
@@ -89,7 +92,22 @@ impl<'a> Measure<'a> {
             f_min: f64::INFINITY,
             p_max: f64::NEG_INFINITY,
             p_min: f64::INFINITY,
+            uniform: None,
         }
+    }
+
+    /// The same, also keeping `per_period` uniform samples of F and p a
+    /// period (see [`Steady`]).
+    pub fn sampling(gear: &'a Gear, params: &Params, per_period: usize) -> Self {
+        Measure {
+            uniform: Some(Uniform::new(gear.period(), per_period)),
+            ..Measure::new(gear, params)
+        }
+    }
+
+    /// The metrics, and the samples if they were asked for.
+    pub fn finish(self) -> (Metrics, Option<Steady>) {
+        (self.metrics(), self.uniform.map(|u| u.steady))
     }
 
     pub fn metrics(&self) -> Metrics {
@@ -153,6 +171,14 @@ impl<const N: usize> Observer<N> for Measure<'_> {
         }
         self.clock.anchor(dense.t0);
         self.duration += h;
+        if let Some(u) = &mut self.uniform {
+            let (gear, clock) = (self.gear, &self.clock);
+            u.piece(dense, th_end, |th| {
+                let y = dense.state(th);
+                let ph = clock.phase(dense.time(th));
+                (gear.mesh_force_at(ph, y[0], y[1], mode), y[0])
+            });
+        }
         // integrals
         let mut fs = [0.0; 7];
         let mut ps = [0.0; 7];

@@ -22,23 +22,27 @@ pub mod lyapunov;
 pub mod measure;
 pub(crate) mod period;
 pub(crate) mod point;
+mod run;
 pub mod settle;
 pub mod shoot;
 mod solve;
+pub mod steady;
 pub mod trace;
 
 pub use grid::{Direction, Grid};
 pub use kind::{Kind, Lyapunov};
 pub use measure::{Impact, Metrics};
 
-pub use solve::{Start, solve_point};
+pub use run::{
+    Sampled, collect, collect_both, collect_both_sampled, collect_from, end_start, run, run_sampled,
+};
+pub use solve::{Start, solve_point, solve_sampled};
 
 use crate::integrate::{Failure, FailureKind, State, Tolerances, Work};
 use crate::linalg::{Mat2, Mat2Ops};
 use crate::model::{Gear, Params};
 use crate::violation::{self, Violation};
 use serde::{Deserialize, Serialize};
-use std::ops::ControlFlow;
 use strum::VariantArray;
 
 /// How long each point settles before it is measured.
@@ -312,135 +316,6 @@ pub fn static_state(params: &Params, gear: &Gear) -> State {
         v: 0.0,
         mode: gear.mode_of(p, 0.0),
     }
-}
-
-/// Runs one sweep, handing every point to `on_point` as soon as it is done.
-/// `on_point` may stop the sweep; `cancel` is asked every period.
-/// Returns the number of points completed. A down sweep chained to the up
-/// sweep ([`DownStart::UpEnd`]) solves the up sweep first, unreported.
-pub fn run(
-    params: &Params,
-    settings: &SweepSettings,
-    dir: Direction,
-    cancel: &dyn Fn() -> bool,
-    on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
-) -> usize {
-    let start = match (dir, settings.down_start) {
-        (Direction::Down, DownStart::UpEnd) => {
-            let mut last = None;
-            run_from(
-                params,
-                settings,
-                Direction::Up,
-                Start::Rest,
-                cancel,
-                &mut |p| {
-                    last = Some(p);
-                    ControlFlow::Continue(())
-                },
-            );
-            if cancel() {
-                return 0;
-            }
-            end_start(last.as_slice())
-        }
-        _ => Start::Rest,
-    };
-    run_from(params, settings, dir, start, cancel, on_point)
-}
-
-/// Where a sweep continuing `points` starts: from the state its last point
-/// ended in if that point was solved, else from rest.
-pub fn end_start(points: &[SweepPoint]) -> Start {
-    match points.last() {
-        Some(p) if p.status == Status::Ok => Start::Continue {
-            state: p.end,
-            period: p.period,
-        },
-        _ => Start::Rest,
-    }
-}
-
-/// [`run`] with the first point starting at `start`.
-fn run_from(
-    params: &Params,
-    settings: &SweepSettings,
-    dir: Direction,
-    mut start: Start,
-    cancel: &dyn Fn() -> bool,
-    on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
-) -> usize {
-    let mut done = 0;
-    for (index, omega) in settings.grid.omegas(dir).into_iter().enumerate() {
-        let point = solve_point(params, settings, (index, dir, omega), start, cancel);
-        if point.status == Status::Cancelled {
-            break;
-        }
-        // A failed point is flagged; the next one starts again from rest.
-        start = if point.status == Status::Ok {
-            Start::Continue {
-                state: point.end,
-                period: point.period,
-            }
-        } else {
-            Start::Rest
-        };
-        done += 1;
-        if on_point(point).is_break() {
-            break;
-        }
-    }
-    done
-}
-
-/// Runs a sweep to completion and collects its points.
-pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
-    let mut pts = Vec::with_capacity(settings.grid.len());
-    run(params, settings, dir, &|| false, &mut |p| {
-        pts.push(p);
-        ControlFlow::Continue(())
-    });
-    pts
-}
-
-/// A sweep from `start` to completion, its points.
-pub fn collect_from(
-    params: &Params,
-    settings: &SweepSettings,
-    dir: Direction,
-    start: Start,
-) -> Vec<SweepPoint> {
-    let mut pts = Vec::with_capacity(settings.grid.len());
-    run_from(params, settings, dir, start, &|| false, &mut |p| {
-        pts.push(p);
-        ControlFlow::Continue(())
-    });
-    pts
-}
-
-/// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
-/// the down sweep after the up one, from its end.
-pub fn collect_both(
-    params: &Params,
-    settings: &SweepSettings,
-) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
-    if settings.down_start == DownStart::UpEnd {
-        let up = collect(params, settings, Direction::Up);
-        let down = collect_from(params, settings, Direction::Down, end_start(&up));
-        return (up, down);
-    }
-    // Both on threads of their own while this one waits: a sweep on the
-    // calling thread made the scheduler start the spawned one on the same
-    // core, and the two shared it for milliseconds (whole `hypoid sweep`
-    // 30.0 ms ± 4.9 against 23.9 ms ± 1.7 with two spawned threads, hyperfine).
-    std::thread::scope(|s| {
-        let down = s.spawn(|| collect(params, settings, Direction::Down));
-        let up = s.spawn(|| collect(params, settings, Direction::Up));
-        let join = |h: std::thread::ScopedJoinHandle<'_, Vec<SweepPoint>>| {
-            h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
-        };
-        (join(up), join(down))
-    })
 }
 
 #[cfg(test)]

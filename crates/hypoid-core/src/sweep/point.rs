@@ -6,6 +6,7 @@ use super::classify::{Resume, finish_unsettled};
 use super::measure::Measure;
 use super::period::one_period;
 use super::settle::Strobe;
+use super::steady::Steady;
 use super::{Kind, Lyapunov, Metrics, Settle, SolvedBy, SweepSettings};
 use crate::integrate::{Failure, Observer, State, Work};
 use crate::model::{Gear, Params};
@@ -46,6 +47,11 @@ pub(super) struct PointSolver<'a> {
     /// p at every period boundary the march reached (the 0–1 test's
     /// input), kept out of `Position`, which is saved and restored.
     pub samples: Vec<f64>,
+    /// Uniform samples a period of every measured window, when asked for.
+    pub capture: Option<usize>,
+    /// The last measured window's samples, with the metrics measured on it
+    /// (how the point's result is matched to its samples).
+    pub steady: Option<(Metrics, Steady)>,
 }
 
 impl<'a> PointSolver<'a> {
@@ -69,6 +75,8 @@ impl<'a> PointSolver<'a> {
                 phase: 0,
             },
             samples: Vec::new(),
+            capture: None,
+            steady: None,
             work: Work::default(),
             periods: 0,
             period_hint: None,
@@ -151,11 +159,29 @@ impl<'a> PointSolver<'a> {
     /// Measures `window` periods from the current state.
     pub fn measure(&mut self, window: u32) -> Result<Metrics, Stop> {
         let gear = self.gear;
-        let mut meas = Measure::new(&gear, self.params);
+        let mut meas = self.measurer(&gear);
         for _ in 0..window {
             self.period(&mut meas)?;
         }
-        Ok(meas.metrics())
+        Ok(self.keep(meas))
+    }
+
+    /// A measurement of a window on `gear` (this point's), sampling if the
+    /// point captures.
+    pub fn measurer<'g>(&self, gear: &'g Gear) -> Measure<'g> {
+        match self.capture {
+            Some(n) => Measure::sampling(gear, self.params, n),
+            None => Measure::new(gear, self.params),
+        }
+    }
+
+    /// A finished measurement's metrics; its samples are kept with them.
+    pub fn keep(&mut self, meas: Measure) -> Metrics {
+        let (metrics, steady) = meas.finish();
+        if let Some(s) = steady {
+            self.steady = Some((metrics, s));
+        }
+        metrics
     }
 }
 

@@ -12,7 +12,6 @@ use super::Metrics;
 use super::affine::Recorder;
 use super::classify::{Resume, finish_unsettled};
 use super::least::least_period;
-use super::measure::Measure;
 use super::period::period_map;
 use super::point::{Outcome, PointSolver, Stop};
 use super::settle::dist;
@@ -88,7 +87,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         // ~1e-10 after a first of ~1e-2), so this iteration is likely the
         // last: its trajectory is the orbit, measured on the way.
         let likely_last = it > 0 && last_residual < LIKELY_LAST * (1.0 + x[0].abs());
-        let mut meas = (one_cycle && likely_last).then(|| Measure::new(&gear, ps.params));
+        let mut meas = (one_cycle && likely_last).then(|| ps.measurer(&gear));
         // The first map is kept, to measure the orbit by superposition.
         let mut record = (one_cycle && it == 0).then(Recorder::default);
         let tol = ps.settings.tol;
@@ -111,7 +110,7 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
                 phi: pm.phi,
                 iterations: it,
                 first_image: first,
-                metrics: meas.map(|m| m.metrics()),
+                metrics: meas.map(|m| ps.keep(m)),
             }));
         }
         let r = [pm.end[0] - x[0], pm.end[1] - x[1]];
@@ -127,7 +126,8 @@ fn newton(ps: &mut PointSolver, x0: [f64; 2], m: usize) -> Result<Option<Orbit>,
         };
         x = [x[0] + d[0], x[1] + d[1]];
         // Without a contact switch the map is affine: x is the orbit.
-        if let Some(metrics) = record.and_then(|r| r.shifted(&gear, ps.params, d)) {
+        let shifted = record.and_then(|r| r.shifted(&gear, ps.measurer(&gear), d));
+        if let Some(metrics) = shifted.map(|m| ps.keep(m)) {
             let (period, phi) = least_period(&pm, x0, d, tol);
             return Ok(Some(Orbit {
                 x,

@@ -2,6 +2,7 @@
 //! measure the steady state.
 
 use super::point::{PointSolver, Stop, march_point};
+use super::steady::Steady;
 use super::{
     Direction, Impact, Kind, Lyapunov, Method, Metrics, Settle, SolvedBy, Status, SweepPoint,
     SweepSettings, shoot,
@@ -24,10 +25,25 @@ pub enum Start {
 pub fn solve_point(
     params: &Params,
     settings: &SweepSettings,
-    (index, direction, omega): (usize, Direction, f64),
+    at: (usize, Direction, f64),
     start: Start,
     cancel: &dyn Fn() -> bool,
 ) -> SweepPoint {
+    solve_sampled(params, settings, at, start, cancel, None).0
+}
+
+/// [`solve_point`], with `per_period` uniform samples a period of the
+/// point's steady state if asked for ([`Steady`]): `None` for a failed
+/// point (and, as a safeguard, wherever the samples are not of the window
+/// the result was measured on).
+pub fn solve_sampled(
+    params: &Params,
+    settings: &SweepSettings,
+    (index, direction, omega): (usize, Direction, f64),
+    start: Start,
+    cancel: &dyn Fn() -> bool,
+    per_period: Option<usize>,
+) -> (SweepPoint, Option<Steady>) {
     let (state, first, hint) = match start {
         Start::Rest => (
             super::static_state(params, &Gear::new(params, omega)),
@@ -37,6 +53,7 @@ pub fn solve_point(
         Start::Continue { state, period } => (state, false, period),
     };
     let mut ps = PointSolver::new(params, settings, omega, state, cancel);
+    ps.capture = per_period;
     ps.period_hint = hint.map(|m| m as usize);
     // The first point of a sweep comes from rest: marching settles it.
     // A fixed number of settling periods is a marching request.
@@ -65,7 +82,16 @@ pub fn solve_point(
         Err(Stop::OverBudget) => (Metrics::NAN, Status::OverBudget, None),
         Err(Stop::Failed(f)) => (Metrics::NAN, f.into(), None),
     };
-    SweepPoint {
+    let steady = match (&o, ps.steady.take()) {
+        (Some(o), Some((m, mut s))) if m == metrics => {
+            if let Some(m) = o.period {
+                s.keep_last(m);
+            }
+            Some(s)
+        }
+        _ => None,
+    };
+    let point = SweepPoint {
         index,
         omega,
         direction,
@@ -96,5 +122,6 @@ pub fn solve_point(
         }),
         chaos01: o.as_ref().and_then(|o| o.verdict?.chaos01),
         floquet: o.and_then(|o| o.floquet),
-    }
+    };
+    (point, steady)
 }

@@ -1,5 +1,6 @@
 use super::*;
 use crate::model::Variant;
+use std::ops::ControlFlow;
 
 /// d = 0, rk = 1, no stiffness or radius variation: a linear oscillator.
 fn linear() -> Params {

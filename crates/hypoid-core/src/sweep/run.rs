@@ -1,0 +1,197 @@
+//! Running sweeps: points solved in grid order, each from the state the one
+//! before ended in, handed out as they are done.
+
+use super::steady::Steady;
+use super::{Direction, DownStart, Start, Status, SweepPoint, SweepSettings, solve_sampled};
+use crate::model::Params;
+use std::ops::ControlFlow;
+
+/// A point and, when they were asked for, its steady state's samples.
+pub type OnSampled<'a> = dyn FnMut(SweepPoint, Option<Steady>) -> ControlFlow<()> + 'a;
+
+/// Runs one sweep, handing every point to `on_point` as soon as it is done.
+/// `on_point` may stop the sweep; `cancel` is asked every period.
+/// Returns the number of points completed. A down sweep chained to the up
+/// sweep ([`DownStart::UpEnd`]) solves the up sweep first, unreported.
+pub fn run(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    cancel: &dyn Fn() -> bool,
+    on_point: &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
+) -> usize {
+    run_sampled(params, settings, dir, (cancel, None), &mut |p, _| {
+        on_point(p)
+    })
+}
+
+/// [`run`], each point handed out with `per_period` uniform samples a
+/// period of its steady state when that is `Some` (the order waterfall's
+/// input, taken by the measurement itself).
+pub fn run_sampled(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    (cancel, per_period): (&dyn Fn() -> bool, Option<usize>),
+    on_point: &mut OnSampled,
+) -> usize {
+    let start = match (dir, settings.down_start) {
+        (Direction::Down, DownStart::UpEnd) => {
+            let mut last = None;
+            let up = (Direction::Up, Start::Rest);
+            run_from(params, settings, up, (cancel, None), &mut |p, _| {
+                last = Some(p);
+                ControlFlow::Continue(())
+            });
+            if cancel() {
+                return 0;
+            }
+            end_start(last.as_slice())
+        }
+        _ => Start::Rest,
+    };
+    run_from(
+        params,
+        settings,
+        (dir, start),
+        (cancel, per_period),
+        on_point,
+    )
+}
+
+/// Where a sweep continuing `points` starts: from the state its last point
+/// ended in if that point was solved, else from rest.
+pub fn end_start(points: &[SweepPoint]) -> Start {
+    match points.last() {
+        Some(p) if p.status == Status::Ok => Start::Continue {
+            state: p.end,
+            period: p.period,
+        },
+        _ => Start::Rest,
+    }
+}
+
+/// [`run`] with the first point starting at `start`.
+fn run_from(
+    params: &Params,
+    settings: &SweepSettings,
+    (dir, mut start): (Direction, Start),
+    (cancel, per_period): (&dyn Fn() -> bool, Option<usize>),
+    on_point: &mut OnSampled,
+) -> usize {
+    let mut done = 0;
+    for (index, omega) in settings.grid.omegas(dir).into_iter().enumerate() {
+        let at = (index, dir, omega);
+        let (point, steady) = solve_sampled(params, settings, at, start, cancel, per_period);
+        if point.status == Status::Cancelled {
+            break;
+        }
+        // A failed point is flagged; the next one starts again from rest.
+        start = if point.status == Status::Ok {
+            Start::Continue {
+                state: point.end,
+                period: point.period,
+            }
+        } else {
+            Start::Rest
+        };
+        done += 1;
+        if on_point(point, steady).is_break() {
+            break;
+        }
+    }
+    done
+}
+
+/// Runs a sweep to completion and collects its points.
+pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
+    collect_from(params, settings, dir, Start::Rest)
+}
+
+/// A sweep from `start` to completion, its points.
+pub fn collect_from(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    start: Start,
+) -> Vec<SweepPoint> {
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    run_from(
+        params,
+        settings,
+        (dir, start),
+        (&|| false, None),
+        &mut |p, _| {
+            pts.push(p);
+            ControlFlow::Continue(())
+        },
+    );
+    pts
+}
+
+/// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
+/// the down sweep after the up one, from its end.
+pub fn collect_both(
+    params: &Params,
+    settings: &SweepSettings,
+) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
+    let sweep = |dir, start| collect_from(params, settings, dir, start);
+    both(settings, &sweep, end_start)
+}
+
+/// [`collect_both`], every point with its samples (see [`run_sampled`]).
+pub fn collect_both_sampled(
+    params: &Params,
+    settings: &SweepSettings,
+    per_period: usize,
+) -> (Sampled, Sampled) {
+    let sweep = |dir, start| {
+        let mut pts = Vec::with_capacity(settings.grid.len());
+        run_from(
+            params,
+            settings,
+            (dir, start),
+            (&|| false, Some(per_period)),
+            &mut |p, s| {
+                pts.push((p, s));
+                ControlFlow::Continue(())
+            },
+        );
+        pts
+    };
+    both(
+        settings,
+        &sweep,
+        |pts: &[(SweepPoint, Option<Steady>)]| end_start(pts.last().map(|p| p.0).as_slice()),
+    )
+}
+
+/// A sweep's points with their samples.
+pub type Sampled = Vec<(SweepPoint, Option<Steady>)>;
+
+/// Up and down by `sweep` (one direction from a start): chained when the
+/// settings say so, `start_of` the up sweep's points giving the down
+/// sweep's start, or from rest on two threads.
+fn both<T: Send>(
+    settings: &SweepSettings,
+    sweep: &(dyn Fn(Direction, Start) -> Vec<T> + Sync),
+    start_of: impl Fn(&[T]) -> Start,
+) -> (Vec<T>, Vec<T>) {
+    if settings.down_start == DownStart::UpEnd {
+        let up = sweep(Direction::Up, Start::Rest);
+        let down = sweep(Direction::Down, start_of(&up));
+        return (up, down);
+    }
+    // Both on threads of their own while this one waits: a sweep on the
+    // calling thread made the scheduler start the spawned one on the same
+    // core, and the two shared it for milliseconds (whole `hypoid sweep`
+    // 30.0 ms ± 4.9 against 23.9 ms ± 1.7 with two spawned threads, hyperfine).
+    std::thread::scope(|s| {
+        let down = s.spawn(|| sweep(Direction::Down, Start::Rest));
+        let up = s.spawn(|| sweep(Direction::Up, Start::Rest));
+        let join = |h: std::thread::ScopedJoinHandle<'_, Vec<T>>| {
+            h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
+        };
+        (join(up), join(down))
+    })
+}
