@@ -125,6 +125,21 @@ impl<'a> Measure<'a> {
         }
     }
 
+    /// The uniform samples within a piece: out of line, so that a sweep
+    /// that takes none pays one test a piece (callgrind: inlined, the
+    /// sampling code cost the unsampled table1-heavy sweep 1.7 %).
+    #[inline(never)]
+    fn sample<const N: usize>(&mut self, dense: &Dense<N>, th_end: f64, mode: Mode) {
+        let (gear, clock) = (self.gear, &self.clock);
+        if let Some(u) = &mut self.uniform {
+            u.piece(dense, th_end, |th| {
+                let y = dense.state(th);
+                let ph = clock.phase(dense.time(th));
+                (gear.mesh_force_at(ph, y[0], y[1], mode), y[0])
+            });
+        }
+    }
+
     fn force<const N: usize>(&self, dense: &Dense<N>, th: f64, mode: Mode) -> f64 {
         self.force_of(dense, th, dense.state(th), mode)
     }
@@ -171,14 +186,6 @@ impl<const N: usize> Observer<N> for Measure<'_> {
         }
         self.clock.anchor(dense.t0);
         self.duration += h;
-        if let Some(u) = &mut self.uniform {
-            let (gear, clock) = (self.gear, &self.clock);
-            u.piece(dense, th_end, |th| {
-                let y = dense.state(th);
-                let ph = clock.phase(dense.time(th));
-                (gear.mesh_force_at(ph, y[0], y[1], mode), y[0])
-            });
-        }
         // integrals
         let mut fs = [0.0; 7];
         let mut ps = [0.0; 7];
@@ -236,5 +243,8 @@ impl<const N: usize> Observer<N> for Measure<'_> {
             }
         }
         (self.f_max, self.f_min) = (f_max, f_min);
+        if self.uniform.is_some() {
+            self.sample(dense, th_end, mode);
+        }
     }
 }
