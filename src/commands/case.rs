@@ -41,7 +41,7 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
         let at = |e: &dyn std::fmt::Display| CliError::input_at(format!("--set {kv}"), e);
         let id = preset.params.assign(kv).map_err(|e| at(&e))?;
         if let Some(id) = id {
-            derived_here(&preset, id).map_err(|e| at(&e))?;
+            preset.settable(id).map_err(|e| at(&e))?;
         }
         given.extend(id);
     }
@@ -61,21 +61,6 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
     Ok((name, preset))
 }
 
-/// Refuses a parameter the preset's gear section derives (ζ, η, rk, Tp,
-/// ea), naming the gear quantities that decide it, as the explorer and the
-/// preset loader do: set on its own it would silently disagree with them.
-pub fn derived_here(preset: &Preset, id: core::ParamId) -> std::result::Result<(), Violation> {
-    match hypoid_core::units::derived_by(id.name()).filter(|_| preset.gear.is_some()) {
-        Some(by) => Err(Violation::new(
-            id.name(),
-            format!(
-                "{} is derived from the preset's gear section: change {by} there instead",
-                id.name()
-            ),
-        )),
-        None => Ok(()),
-    }
-}
 
 /// Violations as one bad-input error, each after the flag and value that
 /// gave it (`--rtol 0: integration tolerance …`) where `flag` knows one.

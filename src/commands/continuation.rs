@@ -4,7 +4,7 @@
 //! checks of the continuation settings named by their flags, the warnings,
 //! the progress line and the run's budget.
 
-use super::{derived_here, refused};
+use super::refused;
 use crate::error::{BadValue, CliError};
 use hypoid_core::names::Named;
 use hypoid_core::{ContParam, ContinuationSettings, ParamId, Params, Preset, Work, short};
@@ -72,7 +72,7 @@ pub fn check(s: &ContinuationSettings, given: &Given) -> Result<(), CliError> {
 /// worth a warning when the model does not read it (nothing then changes
 /// along the branch).
 pub fn check_param(preset: &Preset, id: ParamId) -> Result<(), CliError> {
-    derived_here(preset, id)
+    preset.settable(id)
         .map_err(|e| CliError::input_at(format!("--param {}", id.name()), e))?;
     let model = preset.params.model;
     if !id.used_by(model) {

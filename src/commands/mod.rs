@@ -42,7 +42,7 @@ pub use basin_args::{BoxArgs, SampleArgs};
 pub use basins::BasinsCmd;
 pub use bench::BenchCmd;
 pub use boundaries::BoundariesCmd;
-pub use case::{csv_with, derived_here, load_case, refused, scales, settings, solve_sweeps};
+pub use case::{csv_with, load_case, refused, scales, settings, solve_sweeps};
 pub use completions::CompletionsCmd;
 pub use r#continue::ContinueCmd;
 pub use figure::FigureCmd;

@@ -5,7 +5,7 @@ mod sink;
 
 pub use sink::interrupted_note;
 
-use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, derived_here, load_case, scales, settings};
+use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settings};
 use crate::error::{BadValue, CliError};
 use crate::map::pool;
 use clap::{Args, ValueEnum};
@@ -102,7 +102,7 @@ impl Run for MapCmd {
 
 fn build(cmd: &MapCmd) -> Result<Map, CliError> {
     let (name, preset) = load_case(&cmd.case)?;
-    derived_here(&preset, cmd.y.param)
+    preset.settable(cmd.y.param)
         .map_err(|e| CliError::input_at(format!("--y {}=…", cmd.y.param.name()), e))?;
     let grid = cmd.x.clone().unwrap_or(GridArgs {
         from: None,

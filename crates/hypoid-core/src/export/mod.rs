@@ -5,6 +5,7 @@
 mod basins;
 mod branch;
 mod codim2;
+pub mod columns;
 mod events;
 mod waterfall;
 
@@ -102,6 +103,14 @@ pub fn csv(points: &[SweepPoint]) -> String {
 /// The same, with the SI columns after the others when `units` are given.
 pub fn csv_units(points: &[SweepPoint], units: Option<&Scales>) -> String {
     csv_of(points.iter().map(|p| Row(p, units)))
+}
+
+/// The same rows as typed columns, named and ordered as the CSV's.
+pub fn sweep_columns(
+    points: &[SweepPoint],
+    units: Option<&Scales>,
+) -> Result<columns::Columns, columns::ColumnError> {
+    columns::columns(points.iter().map(|p| Row(p, units)))
 }
 
 /// The same rows in a JSON document: `{"meta": …, "points": [rows]}`.

@@ -114,6 +114,21 @@ fn skip_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
 }
 
 impl Preset {
+    /// Whether `id` may be set on this case: a parameter the gear section
+    /// derives is changed there, not directly.
+    pub fn settable(&self, id: crate::ParamId) -> Result<(), Violation> {
+        match crate::units::derived_by(id.name()).filter(|_| self.gear.is_some()) {
+            Some(by) => Err(Violation::new(
+                id.name(),
+                format!(
+                    "{} is derived from the preset's gear section: change {by} there instead",
+                    id.name()
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// Parses and validates a preset; `origin` names the source in errors.
     /// A mesh table is read relative to the working folder.
     pub fn parse(text: &str, origin: &str) -> Result<Preset, PresetError> {

@@ -1,0 +1,39 @@
+from typing import Any, Optional, Union
+
+import numpy.typing as npt
+
+__version__: str
+
+def presets() -> list[str]:
+    """The presets shipped in the program, by name."""
+
+def load(name_or_path: str) -> Case:
+    """A preset by name or a RON file's path; ValueError as the CLI words it."""
+
+class Case:
+    @property
+    def name(self) -> str: ...
+    @property
+    def title(self) -> str: ...
+    @property
+    def params(self) -> dict[str, Union[float, str]]:
+        """`model` and every numeric parameter by name."""
+    def with_(self, **changes: Union[float, str]) -> Case:
+        """A copy with parameters changed; ValueError for a bad one."""
+    def sweep(
+        self,
+        omega: Optional[tuple[float, float, float]] = None,
+        direction: str = "both",
+        method: str = "shoot",
+    ) -> Table:
+        """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns."""
+
+class Table:
+    @property
+    def columns(self) -> list[str]: ...
+    def to_numpy(self) -> dict[str, npt.NDArray[Any]]:
+        """The columns as read-only numpy arrays."""
+    def to_pandas(self) -> Any:
+        """The columns as a pandas DataFrame (pandas imported here)."""
+    def __len__(self) -> int: ...
+    def __getitem__(self, name: str) -> npt.NDArray[Any]: ...

@@ -1,0 +1,94 @@
+//! A result's columns as numpy arrays: floats and integers moved into
+//! arrays without a copy, names and flags as object arrays (None where a
+//! value is missing, as the CSV's empty cell).
+
+use hypoid_core::export::columns::{Column, Columns};
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+/// A table of named columns, in the CSV's order, with the CSV's names.
+#[pyclass(frozen, module = "hypoid")]
+pub struct Table {
+    /// name → read-only numpy array
+    arrays: Py<PyDict>,
+    rows: usize,
+}
+
+impl Table {
+    pub fn new(py: Python<'_>, cols: Columns) -> PyResult<Table> {
+        let numpy = py.import("numpy")?;
+        let arrays = PyDict::new(py);
+        let rows = cols.first().map_or(0, |c| c.1.len());
+        for (name, col) in cols {
+            let array = match col {
+                Column::Float(v) => v.into_pyarray(py).into_any(),
+                Column::Int(v) => v.into_pyarray(py).into_any(),
+                Column::Bool(v) => objects(&numpy, PyList::new(py, v)?)?,
+                Column::Text(v) => objects(&numpy, PyList::new(py, v)?)?,
+            };
+            // results are read, not edited in place: a copy is one call away
+            array.call_method1("setflags", (false,))?;
+            arrays.set_item(name, array)?;
+        }
+        Ok(Table {
+            arrays: arrays.unbind(),
+            rows,
+        })
+    }
+}
+
+fn objects<'py>(
+    numpy: &Bound<'py, PyModule>,
+    list: Bound<'py, PyList>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let kw = PyDict::new(numpy.py());
+    kw.set_item("dtype", "object")?;
+    numpy.call_method("array", (list,), Some(&kw))
+}
+
+#[pymethods]
+impl Table {
+    /// The columns: a new dict of read-only numpy arrays.
+    fn to_numpy<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.arrays.bind(py).copy()
+    }
+
+    /// The columns as a pandas DataFrame (pandas is not a dependency:
+    /// it is imported here).
+    fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("pandas")?
+            .getattr("DataFrame")?
+            .call1((self.to_numpy(py)?,))
+    }
+
+    /// The column names, in order.
+    #[getter]
+    fn columns(&self, py: Python<'_>) -> Vec<String> {
+        self.arrays
+            .bind(py)
+            .keys()
+            .iter()
+            .map(|k| k.to_string())
+            .collect()
+    }
+
+    fn __len__(&self) -> usize {
+        self.rows
+    }
+
+    fn __getitem__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.arrays
+            .bind(py)
+            .get_item(name)?
+            .ok_or_else(|| pyo3::exceptions::PyKeyError::new_err(name.to_string()))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        format!(
+            "<hypoid.Table: {} rows × {} columns>",
+            self.rows,
+            self.arrays.bind(py).len()
+        )
+    }
+}
