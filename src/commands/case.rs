@@ -61,7 +61,6 @@ pub fn load_case(case: &CaseArgs) -> Result<(String, Preset)> {
     Ok((name, preset))
 }
 
-
 /// Violations as one bad-input error, each after the flag and value that
 /// gave it (`--rtol 0: integration tolerance …`) where `flag` knows one.
 pub fn refused(errs: &[Violation], flag: impl Fn(&str) -> Option<String>) -> CliError {

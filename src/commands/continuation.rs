@@ -72,7 +72,8 @@ pub fn check(s: &ContinuationSettings, given: &Given) -> Result<(), CliError> {
 /// worth a warning when the model does not read it (nothing then changes
 /// along the branch).
 pub fn check_param(preset: &Preset, id: ParamId) -> Result<(), CliError> {
-    preset.settable(id)
+    preset
+        .settable(id)
         .map_err(|e| CliError::input_at(format!("--param {}", id.name()), e))?;
     let model = preset.params.model;
     if !id.used_by(model) {

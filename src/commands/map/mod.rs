@@ -102,7 +102,8 @@ impl Run for MapCmd {
 
 fn build(cmd: &MapCmd) -> Result<Map, CliError> {
     let (name, preset) = load_case(&cmd.case)?;
-    preset.settable(cmd.y.param)
+    preset
+        .settable(cmd.y.param)
         .map_err(|e| CliError::input_at(format!("--y {}=…", cmd.y.param.name()), e))?;
     let grid = cmd.x.clone().unwrap_or(GridArgs {
         from: None,

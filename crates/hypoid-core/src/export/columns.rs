@@ -329,9 +329,7 @@ impl Serializer for ValueSer {
         Ok(Value::Int(v))
     }
     fn serialize_u64(self, v: u64) -> Result<Value, ColumnError> {
-        i64::try_from(v)
-            .map(Value::Int)
-            .or_else(|_| Ok(Value::Float(v as f64)))
+        Ok(i64::try_from(v).map_or(Value::Float(v as f64), Value::Int))
     }
     fn serialize_f64(self, v: f64) -> Result<Value, ColumnError> {
         Ok(Value::Float(v))
