@@ -1,6 +1,7 @@
-//! `hypoid waterfall`: its rows are the core's spectrum of each sweep
-//! point (a second path: the spectrum of the point's own trace), and bad
-//! input exits 2 naming the flag.
+//! `hypoid waterfall`: its rows are the spectrum of each sweep point (a
+//! second path: the spectrum of a trace from the point's end state, the
+//! same orbit, so equal to the solver's tolerance), and bad input exits 2
+//! naming the flag.
 
 use crate::util::run;
 use hypoid_core::spectrum::{Signal, spectrum};
@@ -61,9 +62,15 @@ fn each_row_is_the_spectrum_of_that_points_trace() {
             .filter(|r| r[0].parse::<f64>().unwrap() == pt.omega)
             .collect();
         assert_eq!(mine.len(), sp.order.len(), "ω {}", pt.omega);
+        let largest = sp.amplitude.iter().fold(0.0f64, |m, &a| m.max(a));
         for (r, (o, a)) in mine.iter().zip(sp.order.iter().zip(&sp.amplitude)) {
             assert_eq!(r[2].parse::<f64>().unwrap(), *o);
-            assert_eq!(r[3].parse::<f64>().unwrap(), *a, "ω {} order {o}", pt.omega);
+            let got = r[3].parse::<f64>().unwrap();
+            assert!(
+                (got - a).abs() <= 1e-6 * largest,
+                "ω {} order {o}: {got} against {a}",
+                pt.omega
+            );
             assert_eq!(r[4], m.to_string());
         }
     }

@@ -104,8 +104,15 @@ fn run_from(
 }
 
 /// Runs a sweep to completion and collects its points.
+/// A down sweep chained to the up sweep ([`DownStart::UpEnd`]) runs the up
+/// sweep first, as [`run`] does.
 pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
-    collect_from(params, settings, dir, Start::Rest)
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    run(params, settings, dir, &|| false, &mut |p| {
+        pts.push(p);
+        ControlFlow::Continue(())
+    });
+    pts
 }
 
 /// A sweep from `start` to completion, its points.
