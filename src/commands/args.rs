@@ -5,6 +5,7 @@ use crate::error::BadValue;
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::preset;
+use hypoid_core::spectrum::Signal;
 use hypoid_core::{DownStart, Method, Settle, SweepSettings};
 
 /// Which case to solve.
@@ -134,6 +135,46 @@ pub enum Units {
     Model,
     /// Also SI: rpm, Hz, N, µm, s.
     Si,
+}
+
+/// Which signal's spectrum (`waterfall`, `figure --waterfall`).
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SignalArg {
+    /// The dynamic mesh force F.
+    F,
+    /// The relative displacement p (the dynamic transmission error).
+    P,
+}
+
+impl SignalArg {
+    pub fn signal(self) -> Signal {
+        match self {
+            SignalArg::F => Signal::Force,
+            SignalArg::P => Signal::Displacement,
+        }
+    }
+}
+
+/// A flag's value as it is written (`up`, `f`).
+pub fn flag_value<T: ValueEnum>(v: &T) -> String {
+    v.to_possible_value()
+        .map_or_else(String::new, |p| p.get_name().to_string())
+}
+
+/// Orders above this alias at the spectrum's 96 samples a period.
+pub const MAX_ORDER: f64 = 40.0;
+
+/// `--orders`'s value: the top order of the mesh frequency, 1 to [`MAX_ORDER`].
+pub fn top_order(s: &str) -> Result<f64, BadValue> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| (1.0..=MAX_ORDER).contains(v))
+        .ok_or_else(|| {
+            BadValue(format!(
+                "`{s}`: the top order must be from 1 to {MAX_ORDER}"
+            ))
+        })
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]

@@ -2,9 +2,11 @@
 //! are [`crate::figure`]'s). The request is checked whole before anything
 //! is solved (one mode at a time, no option the mode would ignore, the
 //! format known), then the figure drawn, written atomically, and its data
-//! beside it if asked. The basin map and basin stability are `attractors`'.
+//! beside it if asked. The basin map and basin stability are `attractors`',
+//! the order waterfall `waterfall`'s.
 
 mod attractors;
+mod waterfall;
 
 use super::{
     BoxArgs, CaseArgs, GridArgs, Run, SampleArgs, SolveArgs, Units, load_case, scales, settings,
@@ -61,6 +63,8 @@ pub struct FigureCmd {
     /// random initial states (default 300) at every ω of the grid.
     #[arg(long)]
     pub stability: bool,
+    #[command(flatten)]
+    pub waterfall: Box<waterfall::WaterfallArgs>,
     #[command(flatten)]
     pub region: BoxArgs,
     #[command(flatten)]
@@ -124,6 +128,7 @@ enum Mode {
     Map(hypoid_core::map::Axis),
     Basins(f64),
     Stability,
+    Waterfall,
 }
 
 /// The mode asked for; two modes, or an option the mode ignores, refused.
@@ -135,13 +140,14 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
         cmd.map.map(|_| "--map"),
         cmd.basins.map(|_| "--basins"),
         cmd.stability.then_some("--stability"),
+        cmd.waterfall.on.then_some("--waterfall"),
     ]
     .into_iter()
     .flatten()
     .collect();
     if given.len() > 1 {
         return Err(CliError::Input(format!(
-            "{}: one figure at a time (a response, a paper figure, --trace, --orbits, --map, --basins or --stability)",
+            "{}: one figure at a time (a response, a paper figure, --trace, --orbits, --map, --basins, --stability or --waterfall)",
             given.join(" with ")
         )));
     }
@@ -151,11 +157,13 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
         (_, _, Some(y), _) => Mode::Map(y),
         (_, _, _, Some(w)) => Mode::Basins(w),
         _ if cmd.stability => Mode::Stability,
+        _ if cmd.waterfall.on => Mode::Waterfall,
         _ => Mode::Response,
     };
     let what = given.first().copied().unwrap_or("a response");
     let refuse = |flag: &str, why: &str| Err(CliError::Input(format!("{flag} with {what}: {why}")));
     attractors::refused(cmd, &mode, what)?;
+    waterfall::refused(cmd, &mode, what)?;
     if !matches!(mode, Mode::Response) {
         if cmd.branches {
             return refuse(
@@ -169,10 +177,10 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
                 "only a frequency response draws a metric",
             );
         }
-        if cmd.units == Some(Units::Si) {
+        if cmd.units == Some(Units::Si) && !matches!(mode, Mode::Waterfall) {
             return refuse(
                 "--units si",
-                "only a frequency response is drawn in SI units",
+                "only a frequency response and the waterfall are drawn in SI units",
             );
         }
     }
@@ -189,8 +197,8 @@ fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
             );
         }
     }
-    if matches!(mode, Mode::Map(_)) && cmd.legend.is_some() {
-        return refuse("--legend", "the map's key is always beside it");
+    if matches!(mode, Mode::Map(_) | Mode::Waterfall) && cmd.legend.is_some() {
+        return refuse("--legend", "the key is always beside the axes");
     }
     if let Some(d) = cmd.dpi
         && kind != Kind::Png
@@ -353,6 +361,7 @@ fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
         }
         Mode::Basins(omega) => attractors::basin_map(cmd, kind, &preset, &s, omega),
         Mode::Stability => attractors::stability(cmd, kind, &preset, &s),
+        Mode::Waterfall => waterfall::draw(cmd, kind, &preset, &s, scales(&preset, units)?),
         Mode::Response => {
             let units = scales(&preset, units)?;
             let mut p = panel(&preset.title, &preset, &s, cmd.branches);

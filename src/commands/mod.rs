@@ -36,7 +36,10 @@ mod sweep;
 mod trace;
 mod waterfall;
 
-pub use args::{CaseArgs, Format, GridArgs, SolveArgs, Units, Which, at_least, named};
+pub use args::{
+    CaseArgs, Format, GridArgs, SignalArg, SolveArgs, Units, Which, at_least, flag_value, named,
+    top_order,
+};
 pub use attractors::AttractorsCmd;
 pub use basin_args::{BoxArgs, SampleArgs};
 pub use basins::BasinsCmd;

@@ -2,23 +2,14 @@
 //! displacement at every point of the up and down sweeps, the NVH view.
 
 use super::{
-    CaseArgs, GridArgs, Run, SolveArgs, Units, Which, csv_with, emit, load_case, scales, settings,
+    CaseArgs, GridArgs, Run, SignalArg, SolveArgs, Units, Which, csv_with, emit, flag_value,
+    load_case, scales, settings, top_order,
 };
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
 use hypoid_core::export;
-use hypoid_core::spectrum::Signal;
 use hypoid_core::waterfall::{TOP_ORDER, waterfall};
 use std::path::PathBuf;
-
-/// Which signal's spectrum.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SignalArg {
-    /// The dynamic mesh force F.
-    F,
-    /// The relative displacement p (the dynamic transmission error).
-    P,
-}
 
 /// Output format.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,7 +36,7 @@ pub struct WaterfallCmd {
     #[arg(long, value_enum, default_value = "f")]
     pub signal: SignalArg,
     /// Highest order of the mesh frequency, 1 to 40.
-    #[arg(long, default_value_t = TOP_ORDER, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = TOP_ORDER, allow_hyphen_values = true, value_parser = top_order)]
     pub orders: f64,
     #[arg(long, short = 'f', value_enum, default_value = "csv")]
     pub format: LineFormat,
@@ -63,29 +54,17 @@ pub struct WaterfallCmd {
     pub output: Option<PathBuf>,
 }
 
-/// Orders above this alias at the spectrum's 96 samples a period.
-const MAX_ORDER: f64 = 40.0;
-
 impl Run for WaterfallCmd {
     fn run(&self) -> Result<(), CliError> {
-        if !(1.0..=MAX_ORDER).contains(&self.orders) {
-            return Err(CliError::Input(format!(
-                "--orders {}: the top order must be from 1 to {MAX_ORDER}",
-                hypoid_core::short(self.orders)
-            )));
-        }
         let (_, preset) = load_case(&self.case)?;
         let s = settings(&preset, &self.grid, &self.solve)?;
         let units = scales(&preset, self.units)?;
-        let signal = match self.signal {
-            SignalArg::F => Signal::Force,
-            SignalArg::P => Signal::Displacement,
-        };
+        let signal = self.signal.signal();
         let dirs = self.direction.directions();
         let lines = waterfall(&preset.params, &s, dirs, (signal, self.orders));
         let mut meta = export::Meta::new(&self.case.preset, &preset.title, &preset.params, &s);
         meta.extra = Some(serde_json::json!({
-            "signal": format!("{:?}", self.signal).to_lowercase(),
+            "signal": flag_value(&self.signal),
             "orders": self.orders,
         }));
         let text = match self.format {

@@ -19,6 +19,11 @@ pub enum Look {
     Letters,
     /// Map cells: columns x, y, colour.
     Cells,
+    /// Boxes: columns named x0, x1, y0, y1 and colour (others are data).
+    Boxes,
+    /// A colour bar of this name beside the axes: columns value, colour,
+    /// the scale sampled from its bottom to its top.
+    ColourBar(String),
 }
 
 #[derive(Clone, Debug)]
@@ -146,6 +151,26 @@ def cells(ax, name):
     ax.scatter([float(r[0]) for r in rows], [float(r[1]) for r in rows],
                c=[r[2] for r in rows], marker="s", s=30, linewidths=0)
 
+
+def boxes(ax, name):
+    head, rows = load(name)
+    col = {h: i for i, h in enumerate(head)}
+    get = lambda r, h: float(r[col[h]])
+    ax.bar([get(r, "x0") for r in rows], [get(r, "y1") - get(r, "y0") for r in rows],
+           width=[get(r, "x1") - get(r, "x0") for r in rows],
+           bottom=[get(r, "y0") for r in rows], align="edge",
+           color=[r[col["colour"]] for r in rows], linewidth=0)
+    ax.margins(0)
+
+
+def colour_bar(ax, name, label):
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import ListedColormap, Normalize
+    _, rows = load(name)
+    v = [float(r[0]) for r in rows]
+    scale = ScalarMappable(Normalize(min(v), max(v)), ListedColormap([r[1] for r in rows]))
+    ax.figure.colorbar(scale, ax=ax, label=label)
+
 "#;
 
 impl Sketch {
@@ -197,6 +222,8 @@ impl Sketch {
                     }
                     Look::Letters => writeln!(s, "letters(ax, {n})"),
                     Look::Cells => writeln!(s, "cells(ax, {n})"),
+                    Look::Boxes => writeln!(s, "boxes(ax, {n})"),
+                    Look::ColourBar(name) => writeln!(s, "colour_bar(ax, {n}, {})", py(name)),
                 };
             }
             if a.series.iter().any(|x| x.label.is_some()) {

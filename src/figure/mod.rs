@@ -2,13 +2,14 @@
 //! response of a case, or of every panel of a paper figure in one grid,
 //! optionally with its continued branches; a steady state's time history
 //! and phase portrait; the orbit diagram; a map's heat map; the basin map
-//! at one ω and basin stability along ω. `hypoid figure`
-//! (in `commands`), `hypoid reproduce` and the explorer draw with them; no
-//! argument parsing here.
+//! at one ω and basin stability along ω; the order waterfall of a sweep.
+//! `hypoid figure` (in `commands`), `hypoid reproduce` and the explorer
+//! draw with them; no argument parsing here.
 
 mod axes;
 pub mod basins;
 mod canvas;
+pub mod colour_scale;
 pub mod data;
 mod error;
 mod font;
@@ -25,6 +26,7 @@ pub mod response;
 mod response_data;
 pub mod stability;
 pub mod style;
+pub mod waterfall;
 
 pub use basins::{BasinMap, basin_figure};
 pub use canvas::{FONT, Kind, Painter, render, render_with};
@@ -35,6 +37,7 @@ pub use orbits::Orbits;
 pub use response::{Panel, Response};
 pub use stability::Stability;
 pub use style::{Place, Style};
+pub use waterfall::Waterfall;
 
 use hypoid_core::{
     ContinuationSettings, Family, Metric, Preset, SweepSettings, branches, collect_both, preset,

@@ -22,6 +22,7 @@ mod figure_basins;
 mod figure_legend;
 mod figure_options;
 mod figure_text;
+mod figure_waterfall;
 mod files;
 mod json_shape;
 mod man;
