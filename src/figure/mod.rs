@@ -27,6 +27,7 @@ mod response_data;
 pub mod stability;
 pub mod style;
 pub mod waterfall;
+mod waterfall_data;
 
 pub use basins::{BasinMap, basin_figure};
 pub use canvas::{FONT, Kind, Painter, render, render_with};

@@ -14,7 +14,7 @@
 use super::axes;
 use super::canvas::Painter;
 use super::colour_scale::{ColourBar, ColourScale};
-use super::data::{Axes, Look, Series, Sketch, num};
+use super::data::Sketch;
 use super::error::Painted;
 use super::style::Style;
 use hypoid_core::spectrum::Signal;
@@ -31,7 +31,7 @@ const TICKS: [f64; 5] = [-80.0, -60.0, -40.0, -20.0, 0.0];
 /// The width of the colour bar beside the axes, in figure pixels.
 pub const KEY: u32 = 120;
 /// The y axis's name.
-const Y_DESC: &str = "order of the mesh frequency";
+pub(super) const Y_DESC: &str = "order of the mesh frequency";
 
 pub struct Waterfall {
     pub title: String,
@@ -86,7 +86,7 @@ impl Waterfall {
     }
 
     /// ω on the x axis: itself, or pinion rpm.
-    fn x_of(&self, omega: f64) -> f64 {
+    pub(super) fn x_of(&self, omega: f64) -> f64 {
         self.units.as_ref().map_or(omega, |u| u.pinion_rpm(omega))
     }
 
@@ -139,7 +139,7 @@ impl Waterfall {
         out
     }
 
-    fn x_desc(&self) -> &'static str {
+    pub(super) fn x_desc(&self) -> &'static str {
         if self.units.is_some() {
             "pinion speed [rpm]"
         } else {
@@ -160,7 +160,7 @@ impl Waterfall {
     }
 
     /// The colour bar's name: dB, and what 0 dB is.
-    fn bar_name(&self) -> String {
+    pub(super) fn bar_name(&self) -> String {
         match self.reference() {
             Some(r) => format!("dB re max ({r})"),
             None => "dB re max".into(),
@@ -217,89 +217,7 @@ impl Painter for Waterfall {
     }
 
     fn sketch(&self) -> Sketch {
-        let hex = |c: RGBColor| format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2);
-        let x = if self.units.is_some() {
-            "pinion_rpm"
-        } else {
-            "omega"
-        };
-        let amplitude = match (&self.units, self.signal) {
-            (None, _) => "amplitude",
-            (Some(_), Signal::Force) => "amplitude_n",
-            (Some(_), Signal::Displacement) => "amplitude_um",
-        };
-        let si = |a: f64| match (&self.units, self.signal) {
-            (None, _) => a,
-            (Some(u), Signal::Force) => u.newtons(a),
-            (Some(u), Signal::Displacement) => u.micrometres(a),
-        };
-        let boxes = |name: &str, head: Vec<&str>, rows: Vec<Vec<String>>| Series {
-            name: name.into(),
-            label: None,
-            look: Look::Boxes,
-            header: head.into_iter().map(String::from).collect(),
-            rows,
-        };
-        let floor = hex(Self::scale().floor());
-        let columns = self
-            .columns()
-            .iter()
-            .map(|&(a, b)| {
-                let y = ["0".into(), num(self.top)];
-                vec![num(a), num(b), y[0].clone(), y[1].clone(), floor.clone()]
-            })
-            .collect();
-        let cells = self
-            .cells()
-            .iter()
-            .map(|c| {
-                vec![
-                    num(self.x_of(c.omega)),
-                    num(c.order),
-                    num(si(c.amplitude)),
-                    num(c.db),
-                    num(c.x.0),
-                    num(c.x.1),
-                    num(c.y.0),
-                    num(c.y.1),
-                    hex(c.colour),
-                ]
-            })
-            .collect();
-        let s = Self::scale();
-        let bar = (0..=80)
-            .map(|k| {
-                let v = s.lo + f64::from(k) / 80.0 * (s.hi - s.lo);
-                vec![num(v), hex(s.colour(v))]
-            })
-            .collect();
-        let series = vec![
-            boxes("columns", vec!["x0", "x1", "y0", "y1", "colour"], columns),
-            boxes(
-                "cells",
-                vec![
-                    x, "order", amplitude, "db", "x0", "x1", "y0", "y1", "colour",
-                ],
-                cells,
-            ),
-            Series {
-                name: "colour-scale".into(),
-                label: None,
-                look: Look::ColourBar(self.bar_name()),
-                header: vec!["db".into(), "colour".into()],
-                rows: bar,
-            },
-        ];
-        Sketch {
-            title: None,
-            cols: 1,
-            axes: vec![Axes {
-                title: self.title.clone(),
-                x: self.x_desc().into(),
-                y: Y_DESC.into(),
-                series,
-            }],
-        }
+        super::waterfall_data::sketch(self)
     }
 }
 

@@ -177,6 +177,17 @@ fn the_svg_paints_every_plotted_cell_and_its_title_names_signal_and_sweep() {
     }
     assert!(svg.contains("transmission error p") && svg.contains("down sweep"));
     assert!(svg.contains("Fig. 5(d)"));
+    // the script beside the data draws the boxes and the colour bar
+    let script = d.join("data").join("figure.py");
+    let text = std::fs::read_to_string(&script).unwrap();
+    assert!(text.contains("boxes(ax, \"cells\")") && text.contains("colour_bar(ax,"));
+    match std::process::Command::new("python3")
+        .args(["-m", "py_compile", script.to_str().unwrap()])
+        .status()
+    {
+        Ok(st) => assert!(st.success(), "figure.py does not compile"),
+        Err(e) => eprintln!("python3 not found ({e}): figure.py not compiled"),
+    }
 }
 
 #[test]
