@@ -27,6 +27,16 @@ class Case:
         method: str = "shoot",
     ) -> Table:
         """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns."""
+    def trace(self, omega: float, periods: int = 3, samples: int = 200) -> Table:
+        """The steady state's time history at omega: `hypoid trace`'s columns t, p, v, f."""
+    def waterfall(
+        self,
+        omega: Optional[tuple[float, float, float]] = None,
+        direction: str = "both",
+        signal: str = "f",
+        orders: float = 6.0,
+    ) -> Table:
+        """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
 
 class Table:
     @property

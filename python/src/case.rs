@@ -2,8 +2,13 @@
 //! `--set` make it, checked the same way and refused with the same words.
 
 use crate::columns::Table;
+use crate::run::interruptible;
 use hypoid_core::names::Named;
+use hypoid_core::short;
+use hypoid_core::spectrum::Signal;
+use hypoid_core::waterfall::waterfall_until;
 use hypoid_core::{Direction, Grid, Method, ParamId, Preset, SweepSettings, Violation};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -42,6 +47,18 @@ impl Case {
         s.validate()
             .map_err(|e| invalid(format!("invalid settings: {}", Violation::joined(&e))))?;
         Ok(s)
+    }
+}
+
+/// The sweep directions a `direction` names.
+fn directions(direction: &str) -> PyResult<&'static [Direction]> {
+    match direction {
+        "up" => Ok(&[Direction::Up]),
+        "down" => Ok(&[Direction::Down]),
+        "both" => Ok(&[Direction::Up, Direction::Down]),
+        _ => Err(invalid(format!(
+            "direction `{direction}`: expected up, down or both"
+        ))),
     }
 }
 
@@ -120,28 +137,78 @@ impl Case {
         method: &str,
     ) -> PyResult<Table> {
         let s = self.settings(omega, method)?;
+        let dirs = directions(direction)?;
         let params = &self.preset.params;
-        let points = match direction {
-            "up" | "down" => {
-                let dir = if direction == "up" {
-                    Direction::Up
-                } else {
-                    Direction::Down
-                };
-                py.detach(|| hypoid_core::collect(params, &s, dir))
-            }
-            "both" => py.detach(|| {
-                let (mut up, down) = hypoid_core::collect_both(params, &s);
+        let points = interruptible(py, |cancel| match dirs {
+            [dir] => hypoid_core::collect_until(params, &s, *dir, cancel),
+            _ => {
+                let (mut up, down) = hypoid_core::collect_both_until(params, &s, cancel);
                 up.extend(down);
                 up
-            }),
-            _ => {
-                return Err(invalid(format!(
-                    "direction `{direction}`: expected up, down or both"
-                )));
             }
-        };
+        })?;
         let cols = hypoid_core::export::sweep_columns(&points, None).map_err(invalid)?;
+        Table::new(py, cols)
+    }
+
+    /// The time history at `omega` from rest: `periods` excitation periods
+    /// of its steady state, `samples` a period (and every contact switch),
+    /// as `hypoid trace` gives them: columns t, p, v, f.
+    #[pyo3(signature = (omega, periods=3, samples=200))]
+    fn trace(&self, py: Python<'_>, omega: f64, periods: u32, samples: u32) -> PyResult<Table> {
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(invalid(format!("omega {}: must be > 0", short(omega))));
+        }
+        if periods == 0 || samples == 0 {
+            return Err(invalid("periods and samples: each at least 1"));
+        }
+        let s = self.settings(None, "shoot")?;
+        let params = &self.preset.params;
+        let per = samples as usize;
+        let traced = interruptible(py, |cancel| {
+            hypoid_core::trace(params, &s, omega, None, periods, per, cancel)
+        })?;
+        let (_, tr) = traced.map_err(|st| {
+            PyRuntimeError::new_err(format!(
+                "ω = {}: the solution failed ({})",
+                short(omega),
+                st.name()
+            ))
+        })?;
+        let cols = hypoid_core::export::trace_columns(&tr, None).map_err(invalid)?;
+        Table::new(py, cols)
+    }
+
+    /// The order waterfall: every order of the mesh frequency up to
+    /// `orders` at every point of the sweeps, of the mesh force (`"f"`) or
+    /// the displacement (`"p"`), as `hypoid waterfall` gives it.
+    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0))]
+    fn waterfall(
+        &self,
+        py: Python<'_>,
+        omega: Option<(f64, f64, f64)>,
+        direction: &str,
+        signal: &str,
+        orders: f64,
+    ) -> PyResult<Table> {
+        let s = self.settings(omega, "shoot")?;
+        let dirs = directions(direction)?;
+        let signal = match signal {
+            "f" => Signal::Force,
+            "p" => Signal::Displacement,
+            _ => return Err(invalid(format!("signal `{signal}`: expected f or p"))),
+        };
+        if !(1.0..=40.0).contains(&orders) {
+            return Err(invalid(format!(
+                "orders {}: the top order must be from 1 to 40",
+                short(orders)
+            )));
+        }
+        let params = &self.preset.params;
+        let lines = interruptible(py, |cancel| {
+            waterfall_until(params, &s, dirs, (signal, orders), cancel)
+        })?;
+        let cols = hypoid_core::export::waterfall_columns(&lines, signal, None).map_err(invalid)?;
         Table::new(py, cols)
     }
 

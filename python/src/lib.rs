@@ -4,6 +4,7 @@
 
 mod case;
 mod columns;
+mod run;
 
 use pyo3::prelude::*;
 

@@ -107,33 +107,39 @@ pub fn waterfall(
     directions: &[Direction],
     (signal, top): (Signal, f64),
 ) -> Vec<OrderLine> {
-    let (up, down) = match directions {
-        [Direction::Up] => (sampled_sweep(params, settings, Direction::Up), Vec::new()),
-        [Direction::Down] => (Vec::new(), sampled_sweep(params, settings, Direction::Down)),
-        _ => collect_both_sampled(params, settings, SAMPLES_PER_PERIOD),
+    waterfall_until(params, settings, directions, (signal, top), &|| false)
+}
+
+/// [`waterfall`], until `cancel` says stop (then the lines so far).
+pub fn waterfall_until(
+    params: &Params,
+    settings: &SweepSettings,
+    directions: &[Direction],
+    (signal, top): (Signal, f64),
+    cancel: &(dyn Fn() -> bool + Sync),
+) -> Vec<OrderLine> {
+    let per = SAMPLES_PER_PERIOD;
+    let one = |dir| {
+        let mut pts = Vec::with_capacity(settings.grid.len());
+        run_sampled(params, settings, dir, (cancel, Some(per)), &mut |p, s| {
+            pts.push((p, s));
+            ControlFlow::Continue(())
+        });
+        pts
+    };
+    let (up, down): (Sampled, Sampled) = match directions {
+        [Direction::Up] => (one(Direction::Up), Vec::new()),
+        [Direction::Down] => (Vec::new(), one(Direction::Down)),
+        _ => collect_both_sampled(params, settings, per, cancel),
     };
     let mut out = Vec::new();
     for (p, steady) in up.iter().chain(&down) {
+        if cancel() {
+            break;
+        }
         if let Some(s) = sampled_spectrum(params, settings, (p, steady.as_ref()), (signal, top)) {
             out.extend(lines(p, &s));
         }
     }
     out
-}
-
-/// One direction's sweep with its samples.
-fn sampled_sweep(params: &Params, settings: &SweepSettings, dir: Direction) -> Sampled {
-    let mut pts = Vec::with_capacity(settings.grid.len());
-    let each = (&|| false) as &dyn Fn() -> bool;
-    run_sampled(
-        params,
-        settings,
-        dir,
-        (each, Some(SAMPLES_PER_PERIOD)),
-        &mut |p, s| {
-            pts.push((p, s));
-            ControlFlow::Continue(())
-        },
-    );
-    pts
 }

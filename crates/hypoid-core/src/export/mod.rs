@@ -16,7 +16,7 @@ pub use basins::{
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
 pub use codim2::boundary_events_csv;
 pub use events::events_csv;
-pub use waterfall::{waterfall_csv, waterfall_json};
+pub use waterfall::{waterfall_columns, waterfall_csv, waterfall_json};
 
 use crate::metric::Metric;
 use crate::names::Named;
@@ -82,6 +82,14 @@ pub(crate) fn point_fields<S: SerializeStruct>(s: &mut S, p: &SweepPoint) -> Res
     s.serialize_field("lyapunov", &p.lyapunov.map(|l| l.largest))?;
     s.serialize_field("chaos01", &p.chaos01)?;
     Ok(())
+}
+
+/// A trace's rows as typed columns, as [`trace_csv`] writes them.
+pub fn trace_columns(
+    tr: &Trace,
+    units: Option<&Scales>,
+) -> Result<columns::Columns, columns::ColumnError> {
+    columns::columns(trace_rows(tr, units))
 }
 
 /// Rows as CSV text, the header first.

@@ -57,6 +57,15 @@ pub fn waterfall_csv(lines: &[OrderLine], signal: Signal, units: Option<&Scales>
     csv_of(rows(lines, signal, units))
 }
 
+/// The same rows as typed columns.
+pub fn waterfall_columns(
+    lines: &[OrderLine],
+    signal: Signal,
+    units: Option<&Scales>,
+) -> Result<super::columns::Columns, super::columns::ColumnError> {
+    super::columns::columns(rows(lines, signal, units))
+}
+
 /// `{"meta": …, "points": [rows]}`.
 pub fn waterfall_json(
     lines: &[OrderLine],

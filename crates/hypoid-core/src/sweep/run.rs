@@ -107,8 +107,18 @@ fn run_from(
 /// A down sweep chained to the up sweep ([`DownStart::UpEnd`]) runs the up
 /// sweep first, as [`run`] does.
 pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
+    collect_until(params, settings, dir, &|| false)
+}
+
+/// [`collect`], until `cancel` says stop (then the points solved so far).
+pub fn collect_until(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    cancel: &dyn Fn() -> bool,
+) -> Vec<SweepPoint> {
     let mut pts = Vec::with_capacity(settings.grid.len());
-    run(params, settings, dir, &|| false, &mut |p| {
+    run(params, settings, dir, cancel, &mut |p| {
         pts.push(p);
         ControlFlow::Continue(())
     });
@@ -122,18 +132,10 @@ pub fn collect_from(
     dir: Direction,
     start: Start,
 ) -> Vec<SweepPoint> {
-    let mut pts = Vec::with_capacity(settings.grid.len());
-    run_from(
-        params,
-        settings,
-        (dir, start),
-        (&|| false, None),
-        &mut |p, _| {
-            pts.push(p);
-            ControlFlow::Continue(())
-        },
-    );
-    pts
+    gather(params, settings, (dir, start), (&|| false, None))
+        .into_iter()
+        .map(|p| p.0)
+        .collect()
 }
 
 /// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
@@ -142,35 +144,61 @@ pub fn collect_both(
     params: &Params,
     settings: &SweepSettings,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
-    let sweep = |dir, start| collect_from(params, settings, dir, start);
-    both(settings, &sweep, end_start)
+    collect_both_until(params, settings, &|| false)
 }
 
-/// [`collect_both`], every point with its samples (see [`run_sampled`]).
-pub fn collect_both_sampled(
+/// [`collect_both`], until `cancel` says stop.
+pub fn collect_both_until(
     params: &Params,
     settings: &SweepSettings,
-    per_period: usize,
-) -> (Sampled, Sampled) {
+    cancel: &(dyn Fn() -> bool + Sync),
+) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
     let sweep = |dir, start| {
         let mut pts = Vec::with_capacity(settings.grid.len());
         run_from(
             params,
             settings,
             (dir, start),
-            (&|| false, Some(per_period)),
-            &mut |p, s| {
-                pts.push((p, s));
+            (cancel, None),
+            &mut |p, _| {
+                pts.push(p);
                 ControlFlow::Continue(())
             },
         );
         pts
     };
+    both(settings, &sweep, end_start)
+}
+
+/// [`collect_both_until`], every point with `per_period` samples a period
+/// of its steady state (see [`run_sampled`]).
+pub fn collect_both_sampled(
+    params: &Params,
+    settings: &SweepSettings,
+    per_period: usize,
+    cancel: &(dyn Fn() -> bool + Sync),
+) -> (Sampled, Sampled) {
+    let sweep = |dir, start| gather(params, settings, (dir, start), (cancel, Some(per_period)));
     both(
         settings,
         &sweep,
         |pts: &[(SweepPoint, Option<Steady>)]| end_start(pts.last().map(|p| p.0).as_slice()),
     )
+}
+
+/// One direction from `start`, every point with its samples if asked.
+fn gather(
+    params: &Params,
+    settings: &SweepSettings,
+    from: (Direction, Start),
+    how: (&dyn Fn() -> bool, Option<usize>),
+) -> Sampled {
+    let mut pts = Vec::with_capacity(settings.grid.len());
+    run_from(params, settings, from, how, &mut |p, s| {
+        pts.push((p, s));
+        ControlFlow::Continue(())
+    });
+    pts
 }
 
 /// A sweep's points with their samples.

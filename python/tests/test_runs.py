@@ -1,0 +1,81 @@
+"""Traces and the order waterfall against the CLI's CSV, and Ctrl-C
+ending a long call."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import hypoid
+from test_case import read_csv, same
+
+
+def equal_tables(table, text, what):
+    header, rows = read_csv(text)
+    assert table.columns == header, what
+    assert len(table) == len(rows), what
+    arrays = table.to_numpy()
+    for j, col in enumerate(header):
+        a = arrays[col]
+        for i, row in enumerate(rows):
+            v = a[i].item() if hasattr(a[i], "item") else a[i]
+            assert same(v, row[j]), f"{what} {col} row {i}: {v!r} against {row[j]!r}"
+
+
+@pytest.mark.parametrize("name,omega", [("fig03", 0.8), ("fig05d", 1.46), ("table1-heavy", 1.0)])
+def test_a_trace_is_the_clis(cli, name, omega):
+    text = cli("trace", "--preset", name, "--omega", str(omega), "--periods", "2").stdout
+    equal_tables(hypoid.load(name).trace(omega, periods=2), text, f"{name} at {omega}")
+
+
+@pytest.mark.parametrize("signal", ["f", "p"])
+def test_the_waterfall_is_the_clis(cli, signal):
+    args = ["--preset", "fig05d", "--from", "1.2", "--to", "1.9", "--step", "0.05"]
+    text = cli("waterfall", *args, "--signal", signal, "--orders", "3").stdout
+    table = hypoid.load("fig05d").waterfall(omega=(1.2, 1.9, 0.05), signal=signal, orders=3)
+    equal_tables(table, text, f"waterfall of {signal}")
+    # a period-2 point's half order, which a period-1 point lacks (the paper)
+    a = table.to_numpy()
+    at = (abs(a["omega"] - 1.45) < 1e-9) & (a["direction"] == "up")
+    assert 0.5 in set(a["order"][at])
+
+
+def test_bad_trace_and_waterfall_requests_are_refused():
+    case = hypoid.load("fig03")
+    with pytest.raises(ValueError, match="omega -1: must be > 0"):
+        case.trace(-1.0)
+    with pytest.raises(ValueError, match="signal `q`"):
+        case.waterfall(signal="q")
+    with pytest.raises(ValueError, match="orders 41"):
+        case.waterfall(orders=41)
+
+
+def test_ctrl_c_ends_a_long_sweep_within_half_a_second():
+    # a sweep of many seconds, interrupted as a user would
+    code = (
+        "import sys, hypoid\n"
+        "case = hypoid.load('fig05d')\n"
+        "print('ready', flush=True)\n"
+        "case.sweep(omega=(0.2, 2.0, 0.0002))\n"
+        "print('finished', flush=True)\n"
+    )
+    p = subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    try:
+        p.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        pytest.fail("the sweep went on after Ctrl-C")
+    took = time.monotonic() - sent
+    out, err = p.communicate()
+    assert "KeyboardInterrupt" in err, err
+    assert "finished" not in out
+    assert took < 0.5, f"{took:.3f} s after the signal"
