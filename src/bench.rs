@@ -8,11 +8,31 @@ use crate::tui::keys::Action;
 use crate::tui::term::Caps;
 use crate::tui::theme::Theme;
 use crate::tui::ui;
-use crate::worker::{Curve, Lane, Output, Report};
+use crate::worker::{Curve, Lane, Output, Report, Spectra};
+use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
 use hypoid_core::{Direction, Status};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::time::Instant;
+
+/// Both sweeps of `curve` (of `p`) solved as the worker solves them, each
+/// point reported to `app` with its spectra.
+fn deliver(app: &mut App, curve: Curve, p: &hypoid_core::Params) {
+    let s = app.setup.settings.clone();
+    let (up, down) = hypoid_core::collect_both_sampled(p, &s, SAMPLES_PER_PERIOD);
+    for (point, steady) in up.into_iter().chain(down) {
+        let ticket = app.ticket(Lane::Solve);
+        let spectra = Spectra::of(p, &s, &point, steady.as_ref());
+        app.on_report(Report {
+            ticket,
+            output: Output::Point {
+                curve,
+                point,
+                spectra,
+            },
+        });
+    }
+}
 
 /// The preset's explorer with both sweeps and the cursor's trace solved.
 fn solved(preset: &str) -> Result<App, CliError> {
@@ -20,17 +40,7 @@ fn solved(preset: &str) -> Result<App, CliError> {
     let mut app = App::load(preset)?;
     app.restart();
     let (s, p) = (app.setup.settings.clone(), app.setup.params.clone());
-    let (up, down) = hypoid_core::collect_both(&p, &s);
-    for point in up.into_iter().chain(down) {
-        let ticket = app.ticket(Lane::Solve);
-        app.on_report(Report {
-            ticket,
-            output: Output::Point {
-                curve: Curve::Main,
-                point,
-            },
-        });
-    }
+    deliver(&mut app, Curve::Main, &p);
     let at = app.cursor_omega();
     if let Ok((_, trace)) = hypoid_core::trace(&p, &s, at, None, 4, 96, &|| false) {
         app.results.trace = TraceState::Ready {
@@ -103,18 +113,8 @@ pub fn run(
         "LTV beside",
         &|a| {
             a.chart.show_ltv = true;
-            let (p, s) = (a.setup.params.ltv_counterpart(), a.setup.settings.clone());
-            let (up, down) = hypoid_core::collect_both(&p, &s);
-            for point in up.into_iter().chain(down) {
-                let ticket = a.ticket(Lane::Solve);
-                a.on_report(Report {
-                    ticket,
-                    output: Output::Point {
-                        curve: Curve::Ltv,
-                        point,
-                    },
-                });
-            }
+            let p = a.setup.params.ltv_counterpart();
+            deliver(a, Curve::Ltv, &p);
         },
         &colour,
     );

@@ -80,6 +80,13 @@ pub fn export_basins(dir: &Path, preset_name: &str, omega: f64, text: String) ->
     (path, text.into_bytes())
 }
 
+/// The waterfall of one signal and sweep (`what`: `f-up`) as
+/// `<stem>-waterfall-<what>.csv` in `dir`.
+pub fn export_waterfall(dir: &Path, preset_name: &str, what: &str, text: String) -> File {
+    let path = dir.join(format!("{}-waterfall-{what}.csv", stem(preset_name)));
+    (path, text.into_bytes())
+}
+
 /// A figure as `<stem>-<what>.svg` in `dir`.
 pub fn export_figure(dir: &Path, preset_name: &str, what: &str, bytes: Vec<u8>) -> File {
     (dir.join(format!("{}-{what}.svg", stem(preset_name))), bytes)

@@ -40,6 +40,8 @@ pub enum Action {
     Basins,
     /// Basin stability against ω, under the chart.
     Stability,
+    /// The order waterfall of the current sweeps in place of the chart.
+    Waterfall,
     /// The chart as an SVG figure.
     Figure,
     /// SI units on the chart, or the model's.
@@ -109,6 +111,7 @@ impl Action {
             Action::Map => "map",
             Action::Basins => "basins",
             Action::Stability => "stability",
+            Action::Waterfall => "waterfall",
             Action::Figure => "figure",
             Action::Units => "units",
             Action::Messages => "messages",
@@ -241,7 +244,7 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('b')], "b", Action::Branch, "trace the up / down branch", None),
     b(Mode::Normal, &[Char('p')], "p", Action::Picker, "pick a preset", Some("presets")),
     b(Mode::Normal, &[Char('s')], "s", Action::Save, "save as a RON preset", Some("save")),
-    b(Mode::Normal, &[Char('e')], "e", Action::Export, "export sweep, map, basins", Some("csv")),
+    b(Mode::Normal, &[Char('e')], "e", Action::Export, "export the view as CSV", Some("csv")),
     b(Mode::Normal, &[Char('c')], "c", Action::Pin, "pin the curve (up to 4)", Some("pin")),
     b(Mode::Normal, &[Char('P')], "P", Action::PinList, "list the pins, remove them", None),
     b(Mode::Normal, &[Char('L')], "L", Action::Ltv, "show / hide the LTV curve", Some("LTV")),
@@ -251,7 +254,8 @@ pub const BINDINGS: &[Binding] = &[
     b(Mode::Normal, &[Char('M')], "M", Action::Map, "map of the parameter vs ω", Some("map")),
     b(Mode::Normal, &[Char('B')], "B", Action::Basins, "basin map at the cursor ω", Some("basins")),
     b(Mode::Normal, &[Char('K')], "K", Action::Stability, "basin stability vs ω", None),
-    b(Mode::Normal, &[Code(KeyCode::Esc)], "Esc", Action::Close, "leave the basin map", None),
+    b(Mode::Normal, &[Char('W')], "W", Action::Waterfall, "order waterfall / chart", Some("waterfall")),
+    b(Mode::Normal, &[Code(KeyCode::Esc)], "Esc", Action::Close, "leave basins / waterfall", None),
     b(Mode::Normal, &[Char('f')], "f", Action::Figure, "the chart as an SVG figure", None),
     b(Mode::Normal, &[Char('u')], "u", Action::Units, "SI units / the model's", None),
     b(Mode::Normal, &[Char('m')], "m", Action::Messages, "the recent messages", Some("messages")),

@@ -1,8 +1,9 @@
 //! The explorer's sweep storage: both sweeps of each curve as their points
 //! arrive, and each sweep's progress for the status line.
 
-use crate::worker::Curve;
+use crate::worker::{Curve, Spectra};
 use hypoid_core::{Direction, SweepPoint};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Both directions, in the order the status line and the chart list them.
@@ -44,25 +45,42 @@ impl Progress {
     }
 }
 
-/// Both sweeps of one curve, each in the order it was solved.
+/// Both sweeps of one curve, each in the order it was solved, and beside
+/// each point its spectra (`up_spectra[k]` is `up[k]`'s).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Sweeps {
     pub up: Vec<SweepPoint>,
     pub down: Vec<SweepPoint>,
+    up_spectra: Vec<Option<Arc<Spectra>>>,
+    down_spectra: Vec<Option<Arc<Spectra>>>,
 }
 
 impl Sweeps {
+    /// A point as it arrives, with its spectra, at the end of its sweep.
+    pub fn push(&mut self, point: SweepPoint, spectra: Option<Arc<Spectra>>) {
+        let (points, all) = match point.direction {
+            Direction::Up => (&mut self.up, &mut self.up_spectra),
+            Direction::Down => (&mut self.down, &mut self.down_spectra),
+        };
+        // (a point put in place by hand has none: kept aligned)
+        all.resize(points.len(), None);
+        points.push(point);
+        all.push(spectra);
+    }
+
+    /// The spectra of the point at grid index `i` of `n`, as [`Sweeps::at`].
+    pub fn spectra_at(&self, dir: Direction, i: usize, n: usize) -> Option<&Spectra> {
+        let all = match dir {
+            Direction::Up => &self.up_spectra,
+            Direction::Down => &self.down_spectra,
+        };
+        all.get(dir.grid_index(i, n)?)?.as_deref()
+    }
+
     pub fn get(&self, dir: Direction) -> &[SweepPoint] {
         match dir {
             Direction::Up => &self.up,
             Direction::Down => &self.down,
-        }
-    }
-
-    pub fn get_mut(&mut self, dir: Direction) -> &mut Vec<SweepPoint> {
-        match dir {
-            Direction::Up => &mut self.up,
-            Direction::Down => &mut self.down,
         }
     }
 

@@ -15,6 +15,7 @@ mod basin;
 mod continuation;
 mod job;
 mod map;
+mod spectra;
 mod stability;
 mod strobe;
 mod sweep;
@@ -25,6 +26,7 @@ pub use continuation::{ContinuationJob, Through};
 pub use job::{Env, Failure, Job, Lane, Sink, Ticket};
 pub(crate) use job::{caught, panic_message};
 pub use map::MapJob;
+pub use spectra::Spectra;
 pub use stability::StabilityJob;
 pub use strobe::{STROBE_POINTS, Strobe, StrobeJob};
 pub use sweep::SweepJob;
@@ -34,7 +36,9 @@ use crate::lane::Lane as Slot;
 use crossbeam_channel::{Receiver, Sender, unbounded};
 use hypoid_core::Trace;
 use hypoid_core::basin::{Attractor, Basins};
-use hypoid_core::{self as core, Boundary, Branch, Direction, Params, SweepPoint, SweepSettings};
+use hypoid_core::{
+    self as core, Boundary, Branch, Direction, Params, Steady, SweepPoint, SweepSettings,
+};
 use std::ops::ControlFlow;
 use std::sync::Arc;
 use std::thread;
@@ -52,13 +56,15 @@ pub enum Curve {
     Ltv,
 }
 
-/// The signature of [`hypoid_core::run`]; tests substitute a synthetic solver.
+/// The signature of [`hypoid_core::run_sampled`]: the sweep, each point
+/// with the samples its measurement took when asked (`Some(per period)`);
+/// tests substitute a synthetic solver.
 pub type SolverFn = dyn Fn(
         &Params,
         &SweepSettings,
         Direction,
-        &dyn Fn() -> bool,
-        &mut dyn FnMut(SweepPoint) -> ControlFlow<()>,
+        (&dyn Fn() -> bool, Option<usize>),
+        &mut dyn FnMut(SweepPoint, Option<Steady>) -> ControlFlow<()>,
     ) -> usize
     + Send
     + Sync;
@@ -76,6 +82,8 @@ pub enum Output {
     Point {
         curve: Curve,
         point: SweepPoint,
+        /// Its spectra (`None` for a failed point), from its own samples.
+        spectra: Option<Arc<Spectra>>,
     },
     Finished {
         curve: Curve,
@@ -192,7 +200,7 @@ impl Default for Worker {
 impl Worker {
     /// Threads driving the real sweep core.
     pub fn spawn() -> Worker {
-        Worker::with_solver(Arc::new(core::run))
+        Worker::with_solver(Arc::new(core::run_sampled))
     }
 
     pub fn with_solver(solver: Arc<SolverFn>) -> Worker {

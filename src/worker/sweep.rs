@@ -1,7 +1,8 @@
 //! The sweeps of the chart: every curve of a job, in order, once per
-//! direction, each point sent as it is solved.
+//! direction, each point sent as it is solved, with its spectra.
 
-use super::{Curve, Env, Job, Lane, Output, panic_message};
+use super::{Curve, Env, Job, Lane, Output, Spectra, panic_message};
+use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
 use hypoid_core::names::Named;
 use hypoid_core::{Direction, Params, SweepSettings};
 use std::ops::ControlFlow;
@@ -35,13 +36,18 @@ impl Job for SweepJob {
             }
             let started = Instant::now();
             let run = catch_unwind(AssertUnwindSafe(|| {
-                (env.solver)(params, &self.settings, dir, env.stale, &mut |point| {
+                let sampled = (env.stale as &dyn Fn() -> bool, Some(SAMPLES_PER_PERIOD));
+                (env.solver)(params, &self.settings, dir, sampled, &mut |point, steady| {
                     if env.stale() {
                         return ControlFlow::Break(());
                     }
+                    // (two FFTs of at most 32 periods: tens of µs beside
+                    // the point's own solve)
+                    let spectra = Spectra::of(params, &self.settings, &point, steady.as_ref());
                     env.out.send(Output::Point {
                         curve: *curve,
                         point,
+                        spectra,
                     });
                     // Two solver threads fill a 2-core machine: without a
                     // yield the UI thread, woken by this point, waited a time

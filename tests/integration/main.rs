@@ -50,6 +50,7 @@ mod tui_snapshots;
 mod tui_status;
 mod tui_ticks;
 mod tui_units;
+mod tui_waterfall;
 mod tui_worker;
 mod units;
 mod unsettled;

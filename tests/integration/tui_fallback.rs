@@ -109,6 +109,7 @@ fn one_sweep(dir: Direction) -> App {
             output: Output::Point {
                 curve: Curve::Main,
                 point: point(dir, k, w, f, Impact::None),
+                spectra: None,
             },
         });
     }

@@ -33,6 +33,7 @@ fn solve(app: &mut App, scale: f64) {
                 output: Output::Point {
                     curve: Curve::Main,
                     point: point(dir, k, omega, scale * omega, Impact::None),
+                    spectra: None,
                 },
             });
         }

@@ -41,6 +41,7 @@ fn fill(app: &mut App, curve: Curve, f: impl Fn(f64) -> f64) {
                 output: Output::Point {
                     curve,
                     point: point(dir, k, w, f(w), Impact::None),
+                    spectra: None,
                 },
             });
         }

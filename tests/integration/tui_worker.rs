@@ -106,8 +106,8 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
     let (sw, lt) = (switched.clone(), late.clone());
     let worker = Worker::with_solver(Arc::new(move |params, settings, dir, cancel, on_point| {
         let long_job = settings.grid.step < 0.001;
-        hypoid_core::run(params, settings, dir, cancel, &mut |pt| {
-            let flow = on_point(pt);
+        hypoid_core::run_sampled(params, settings, dir, cancel, &mut |pt, steady| {
+            let flow = on_point(pt, steady);
             if long_job && sw.load(Ordering::SeqCst) && flow.is_continue() {
                 lt.fetch_add(1, Ordering::SeqCst);
             }
@@ -171,7 +171,7 @@ fn a_new_generation_stops_the_old_job_within_a_point() {
 fn a_panicking_solver_is_reported_and_the_worker_keeps_working() {
     let worker = Worker::with_solver(Arc::new(|params, settings, dir, cancel, on_point| {
         assert!(params.tp >= 0.0, "synthetic failure");
-        hypoid_core::run(params, settings, dir, cancel, on_point)
+        hypoid_core::run_sampled(params, settings, dir, cancel, on_point)
     }));
     let bad = Params {
         tp: -1.0,

@@ -120,9 +120,13 @@ impl App {
             Output::StabilityAt { omega, attractors } => self.on_stability_at(omega, attractors),
             Output::StabilityDone { result } => self.on_stability_done(result),
             Output::Continuation { result, elapsed_ms } => self.on_continuation(result, elapsed_ms),
-            Output::Point { curve, point } => {
+            Output::Point {
+                curve,
+                point,
+                spectra,
+            } => {
                 let dir = point.direction;
-                self.sweeps_mut(curve).get_mut(dir).push(point);
+                self.sweeps_mut(curve).push(point, spectra);
                 self.jobs.progress.get_mut(curve, dir).done += 1;
                 let basins = self.waiting_basin_job();
                 return (

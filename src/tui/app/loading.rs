@@ -56,6 +56,7 @@ impl App {
                 zoom: None,
                 log_y: false,
                 spectrum: None,
+                waterfall: None,
                 show_ltv: false,
                 marker: MarkerKind::Braille,
             },

@@ -23,6 +23,7 @@ mod stability;
 mod state;
 mod through;
 mod undo;
+mod waterfall;
 mod zoom;
 
 use loading::nearest_index;
@@ -53,6 +54,7 @@ pub use stability::{STABILITY_SAMPLES, STABILITY_SEED, StabilityView};
 pub use state::{Case, ChartView, Editing, Messages, Results};
 use std::path::{Path, PathBuf};
 pub use undo::Changes;
+pub use waterfall::{amplitude_text, kind_text, signal_name};
 pub use zoom::Window;
 
 /// Periods and samples per period of the trace panel.
@@ -289,15 +291,25 @@ impl App {
             Action::Save => self.save(),
             Action::Export if self.basins_shown() => self.export_basins(),
             Action::Export if self.map_shown() => self.export_map(),
+            Action::Export if self.waterfall_shown() => self.export_waterfall(),
             Action::Export => self.export(),
             Action::Pin => self.pin(),
             Action::PinList => self.open(Overlay::Pins { selected: 0 }),
             Action::Continuation => return self.toggle_continuation(),
             Action::ContinueHere => return self.continue_here(),
             Action::Orbits => return self.toggle_orbits(),
+            Action::Map if self.waterfall_shown() => {
+                self.error("map: leave the waterfall first (W)");
+            }
             Action::Map => return self.toggle_map(),
             Action::Basins => return self.toggle_basins(),
             Action::Close if self.basins_shown() => return self.toggle_basins(),
+            Action::Waterfall => self.toggle_waterfall(),
+            Action::Close if self.waterfall_shown() => self.toggle_waterfall(),
+            Action::Spectrum if self.waterfall_shown() => self.switch_waterfall_signal(),
+            Action::Figure if self.waterfall_shown() && !self.basins_shown() => {
+                self.info("the waterfall as a figure: use `hypoid figure --waterfall`");
+            }
             Action::Stability => return self.toggle_stability(),
             Action::Figure => self.figure(),
             Action::Messages => self.open(Overlay::Messages),

@@ -44,6 +44,8 @@ pub struct ChartView {
     pub log_y: bool,
     /// The trace panel's spectrum (`F`) in place of the phase portrait.
     pub spectrum: Option<hypoid_core::spectrum::Signal>,
+    /// The order waterfall of this signal in place of the chart (`W`).
+    pub waterfall: Option<hypoid_core::spectrum::Signal>,
     pub show_ltv: bool,
     pub marker: MarkerKind,
 }

@@ -247,7 +247,7 @@ pub(super) fn cross(buf: &mut Buffer, plot: Rect, (cx, cy): (u16, u16), theme: &
 
 /// Round ticks, each label on the row or centred on the column its value
 /// falls in.
-fn labels(buf: &mut Buffer, geo: &Geometry, inner: Rect, theme: &Theme) {
+pub(super) fn labels(buf: &mut Buffer, geo: &Geometry, inner: Rect, theme: &Theme) {
     let plot = geo.plot;
     let within = |(a, b): (f64, f64), t: f64| t >= a.min(b) - 1e-9 && t <= a.max(b) + 1e-9;
     let y_ticks = super::axis::ticks(geo.y.0, geo.y.1, (plot.height / 3).max(2) as usize);

@@ -27,6 +27,7 @@ mod stability;
 mod status;
 mod trace;
 mod view;
+pub mod waterfall;
 
 use super::app::{App, Overlay};
 use super::theme::Theme;
@@ -66,6 +67,8 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         params::render(frame, params_area, app, theme);
         if app.basins_shown() {
             basin::render(frame, chart_area, app, theme);
+        } else if app.waterfall_shown() {
+            waterfall::render(frame, chart_area, app, theme);
         } else if app.map_shown() {
             map::render(frame, chart_area, app, theme);
         } else if app.orbits_shown() {

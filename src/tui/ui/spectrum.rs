@@ -1,40 +1,48 @@
 //! The spectrum panel (`F`, in place of the phase portrait): the amplitude
-//! of F or p at each order of the mesh frequency over the traced periods,
-//! as bars; subharmonics stand between the integer orders.
+//! of F or p at each order of the mesh frequency, as bars; subharmonics
+//! stand between the integer orders. It is the spectrum the cursor's point
+//! was captured with in its sweep (its whole period, or its measured
+//! window), the very one the waterfall's row at that ω holds.
 
-use super::super::app::TRACE_SAMPLES;
+use super::super::app::{App, kind_text, signal_name};
 use super::super::theme::Theme;
 use super::axis;
 use super::trace::Units;
-use hypoid_core::Trace;
-use hypoid_core::spectrum::{Signal, spectrum};
+use hypoid_core::spectrum::Signal;
+use hypoid_core::waterfall::TOP_ORDER as MAX_ORDER;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 
-/// The highest mesh order shown.
-const MAX_ORDER: f64 = 6.0;
-
 pub fn render(
     frame: &mut Frame,
     area: Rect,
-    tr: &Trace,
+    app: &App,
     (signal, units): (Signal, Units),
     theme: &Theme,
 ) {
-    let (name, axis_name) = match signal {
-        Signal::Force => ("F", units.f),
-        Signal::Displacement => ("p", units.p),
-    };
+    let (name, axis_name) = (
+        signal_name(signal),
+        match signal {
+            Signal::Force => units.f,
+            Signal::Displacement => units.p,
+        },
+    );
     let block = Block::bordered().border_style(theme.dim);
-    let Some(s) = spectrum(tr, signal, TRACE_SAMPLES, MAX_ORDER) else {
-        let text = Line::styled("too few samples for a spectrum", theme.dim);
+    let Some((point, s)) = app.cursor_spectrum(signal) else {
+        let text = Line::styled("no spectrum: the cursor's point is not solved", theme.dim);
         frame.render_widget(Paragraph::new(text).block(block), area);
         return;
     };
+    // in the units the trace panel is in (SI where the chart is)
+    let (k, _) = app.amplitude_scale(signal);
     let block = block.title(Line::styled(
-        format!(" |{name}| by order, mean {:.3} ", s.mean),
+        format!(
+            " |{name}| by order {}, mean {:.3} ",
+            kind_text(point),
+            s.mean * k
+        ),
         theme.title,
     ));
     // a bar is a vertical line from 0 to the amplitude
@@ -42,9 +50,9 @@ pub fn render(
         .order
         .iter()
         .zip(&s.amplitude)
-        .map(|(&o, &a)| [(o, 0.0), (o, a)])
+        .map(|(&o, &a)| [(o, 0.0), (o, a * k)])
         .collect();
-    let top = s.amplitude.iter().copied().fold(0.0, f64::max);
+    let top = k * s.amplitude.iter().copied().fold(0.0, f64::max);
     let sets: Vec<Dataset> = bars
         .iter()
         .map(|b| {

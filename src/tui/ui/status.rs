@@ -98,7 +98,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut hints = Vec::new();
     let mut width = 0;
     let chart = app.edit.focus == super::super::app::Focus::Chart;
-    // the basin map's own keys first while it is shown, as they are bound
+    // the basin map's or the waterfall's own keys first while it is shown,
+    // as they are bound
     let label = |action: Action| {
         app.keys
             .bindings()
@@ -113,6 +114,16 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 "back",
             ),
             (format!("{} ←↑↓→", label(Action::Focus)), "cells"),
+            (label(Action::Export), "csv"),
+        ]
+    } else if app.waterfall_shown() && app.mode() == Mode::Normal {
+        vec![
+            (
+                format!("{} {}", label(Action::Waterfall), label(Action::Close)),
+                "back",
+            ),
+            (label(Action::Spectrum), "F/p"),
+            (label(Action::Branch), "up/down"),
             (label(Action::Export), "csv"),
         ]
     } else {

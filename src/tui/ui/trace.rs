@@ -73,7 +73,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         theme,
     );
     match app.chart.spectrum {
-        Some(signal) => super::spectrum::render(frame, phase_area, tr, (signal, units), theme),
+        Some(signal) => super::spectrum::render(frame, phase_area, app, (signal, units), theme),
         None => render_phase(frame, phase_area, tr, (marker, units), theme),
     }
 }

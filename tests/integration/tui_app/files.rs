@@ -21,6 +21,7 @@ fn save_and_export_write_files_and_show_their_paths() {
         output: Output::Point {
             curve: Curve::Main,
             point: point(Direction::Up, 0, 0.2),
+            spectra: None,
         },
     });
     press(&mut app, KeyCode::Char('e'));
@@ -60,6 +61,7 @@ fn save_and_export_write_files_and_show_their_paths() {
         output: Output::Point {
             curve: Curve::Main,
             point: point(Direction::Up, 1, 0.21),
+            spectra: None,
         },
     });
     press(&mut app, KeyCode::Char('e'));

@@ -224,6 +224,7 @@ fn stale_points_are_dropped_and_current_ones_kept() {
         output: Output::Point {
             curve: Curve::Main,
             point: point(Direction::Up, 0, 0.2),
+            spectra: None,
         },
     });
     assert!(!changed);
@@ -233,6 +234,7 @@ fn stale_points_are_dropped_and_current_ones_kept() {
         output: Output::Point {
             curve: Curve::Main,
             point: point(Direction::Up, 0, 0.2),
+            spectra: None,
         },
     });
     assert!(changed);
@@ -255,6 +257,7 @@ fn the_cursor_moves_in_chart_focus_and_asks_for_a_trace_on_its_branch() {
             output: Output::Point {
                 curve: Curve::Main,
                 point: point(Direction::Up, i, w),
+                spectra: None,
             },
         });
         // the trace is asked for once, when the cursor's point arrives
@@ -386,6 +389,7 @@ fn o_shows_the_orbit_diagram_once_both_sweeps_are_done() {
                 output: Output::Point {
                     curve: Curve::Main,
                     point: point(dir, k, w),
+                    spectra: None,
                 },
             });
         }

@@ -433,6 +433,7 @@ fn point_report(app: &App, point: hypoid_core::SweepPoint) -> Report {
         output: Output::Point {
             curve: hypoid::worker::Curve::Main,
             point,
+            spectra: None,
         },
     }
 }

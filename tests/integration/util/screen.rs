@@ -94,6 +94,7 @@ pub fn deliver(app: &mut App, points: impl IntoIterator<Item = SweepPoint>) {
             output: Output::Point {
                 curve: Curve::Main,
                 point,
+                spectra: None,
             },
         });
     }
