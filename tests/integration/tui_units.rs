@@ -96,6 +96,8 @@ fn the_trace_panel_follows_the_charts_units() {
     use hypoid::tui::app::TraceState;
     let mut app = App::load("automotive-light").unwrap();
     app.restart();
+    // (the spectrum panel draws the cursor point's own spectrum)
+    crate::util::screen::deliver_sampled(&mut app);
     let s = app.setup.settings.clone();
     let (_, trace) =
         hypoid_core::trace(&app.setup.params, &s, 0.8, None, 4, 96, &|| false).unwrap();

@@ -39,9 +39,9 @@ pub fn render(
     let (k, _) = app.amplitude_scale(signal);
     let block = block.title(Line::styled(
         format!(
-            " |{name}| by order {}, mean {:.3} ",
-            kind_text(point),
-            s.mean * k
+            " |{name}| by order, mean {:.3}, {} ",
+            s.mean * k,
+            kind_text(point)
         ),
         theme.title,
     ));

@@ -6,7 +6,10 @@ use super::common::template;
 use hypoid::tui::app::{App, TraceState};
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
-use hypoid::worker::{Curve, Lane, Output, Report};
+use hypoid::worker::{Curve, Lane, Output, Report, Spectra};
+use hypoid_core::spectrum::{Signal, uniform_spectrum};
+use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
+use std::sync::Arc;
 use hypoid_core::Trace;
 use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use ratatui::Terminal;
@@ -50,12 +53,13 @@ pub fn point(dir: Direction, index: usize, omega: f64, f_rms: f64, impact: Impac
 }
 
 /// The preset with both sweeps solved synthetically: a resonance peak, the
-/// impact class changing along it.
+/// impact class changing along it, every point with [`synthetic_spectra`].
 pub fn solved_app() -> App {
     let mut app = App::load("table1-heavy").unwrap();
     app.restart();
     let grid = app.setup.settings.grid;
     let n = grid.len();
+    let spectra = synthetic_spectra();
     for dir in [Direction::Up, Direction::Down] {
         for k in 0..n {
             let i = if dir == Direction::Up { k } else { n - 1 - k };
@@ -67,7 +71,8 @@ pub fn solved_app() -> App {
                 _ => Impact::None,
             };
             let bump = if dir == Direction::Down { 0.3 } else { 0.0 };
-            deliver(&mut app, [point(dir, k, w, peak + bump, impact)]);
+            let p = point(dir, k, w, peak + bump, impact);
+            deliver_with(&mut app, [p], Some(&spectra));
         }
         finish(&mut app, dir, n, 123);
     }
@@ -86,15 +91,56 @@ pub fn solved_app() -> App {
     app
 }
 
-/// The points reported to the explorer as its worker's main sweeps would.
+/// The points reported to the explorer as its worker's main sweeps would
+/// (without spectra).
 pub fn deliver(app: &mut App, points: impl IntoIterator<Item = SweepPoint>) {
+    deliver_with(app, points, None);
+}
+
+/// The points reported, each solved one with `spectra`.
+pub fn deliver_with(
+    app: &mut App,
+    points: impl IntoIterator<Item = SweepPoint>,
+    spectra: Option<&Arc<Spectra>>,
+) {
     for point in points {
         app.on_report(Report {
             ticket: app.ticket(Lane::Solve),
             output: Output::Point {
                 curve: Curve::Main,
                 point,
-                spectra: None,
+                spectra: spectra.filter(|_| point.status == Status::Ok).cloned(),
+            },
+        });
+    }
+}
+
+/// The spectra of `p = 1.5 + 2 sin(ωt)`, `F = 0` over a period (the trace
+/// [`solved_app`] puts in place: mean 1.5, order 1 of amplitude 2).
+pub fn synthetic_spectra() -> Arc<Spectra> {
+    let tau = 2.0 * std::f64::consts::PI;
+    let p: Vec<f64> = (0..96)
+        .map(|i| 1.5 + 2.0 * (tau * f64::from(i) / 96.0).sin())
+        .collect();
+    let of = |ys: &[f64], signal| uniform_spectrum(ys, 96, 6.0, signal).unwrap();
+    Arc::new(Spectra {
+        force: of(&[0.0; 96], Signal::Force),
+        displacement: of(&p, Signal::Displacement),
+    })
+}
+
+/// Both sweeps of the app's setup solved by the core as the worker solves
+/// them, each point reported with its spectra from its own samples.
+pub fn deliver_sampled(app: &mut App) {
+    let (p, s) = (app.setup.params.clone(), app.setup.settings.clone());
+    let (up, down) = hypoid_core::collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD);
+    for (point, steady) in up.into_iter().chain(down) {
+        app.on_report(Report {
+            ticket: app.ticket(Lane::Solve),
+            output: Output::Point {
+                curve: Curve::Main,
+                point,
+                spectra: Spectra::of(&p, &s, &point, steady.as_ref()),
             },
         });
     }
