@@ -2,8 +2,8 @@
 //! direction, each point sent as it is solved, with its spectra.
 
 use super::{Curve, Env, Job, Lane, Output, Spectra, panic_message};
-use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
 use hypoid_core::names::Named;
+use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
 use hypoid_core::{Direction, Params, SweepSettings};
 use std::ops::ControlFlow;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -37,25 +37,31 @@ impl Job for SweepJob {
             let started = Instant::now();
             let run = catch_unwind(AssertUnwindSafe(|| {
                 let sampled = (env.stale as &dyn Fn() -> bool, Some(SAMPLES_PER_PERIOD));
-                (env.solver)(params, &self.settings, dir, sampled, &mut |point, steady| {
-                    if env.stale() {
-                        return ControlFlow::Break(());
-                    }
-                    // (two FFTs of at most 32 periods: tens of µs beside
-                    // the point's own solve)
-                    let spectra = Spectra::of(params, &self.settings, &point, steady.as_ref());
-                    env.out.send(Output::Point {
-                        curve: *curve,
-                        point,
-                        spectra,
-                    });
-                    // Two solver threads fill a 2-core machine: without a
-                    // yield the UI thread, woken by this point, waited a time
-                    // slice to draw it (first point 2.5 ms median, 5 ms max,
-                    // against 0.25 ms / 0.6 ms with it: `hypoid bench --latency`).
-                    thread::yield_now();
-                    ControlFlow::Continue(())
-                })
+                (env.solver)(
+                    params,
+                    &self.settings,
+                    dir,
+                    sampled,
+                    &mut |point, steady| {
+                        if env.stale() {
+                            return ControlFlow::Break(());
+                        }
+                        // (two FFTs of at most 32 periods: tens of µs beside
+                        // the point's own solve)
+                        let spectra = Spectra::of(params, &self.settings, &point, steady.as_ref());
+                        env.out.send(Output::Point {
+                            curve: *curve,
+                            point,
+                            spectra,
+                        });
+                        // Two solver threads fill a 2-core machine: without a
+                        // yield the UI thread, woken by this point, waited a time
+                        // slice to draw it (first point 2.5 ms median, 5 ms max,
+                        // against 0.25 ms / 0.6 ms with it: `hypoid bench --latency`).
+                        thread::yield_now();
+                        ControlFlow::Continue(())
+                    },
+                )
             }));
             let output = match run {
                 Ok(_) if env.stale() => return,

@@ -3,6 +3,14 @@
 
 use crate::sweep::trace::Trace;
 use rustfft::{FftPlanner, num_complex::Complex};
+use std::cell::RefCell;
+
+thread_local! {
+    /// Plans by length, kept: a sweep takes two spectra a point, of few
+    /// lengths (96 m samples), and planning one anew cost more than the
+    /// transform (the explorer's sweep, `hypoid bench --latency`).
+    static PLANNER: RefCell<FftPlanner<f64>> = RefCell::new(FftPlanner::new());
+}
 
 /// Which signal of a trace.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -61,7 +69,9 @@ pub fn uniform_spectrum(
         return None;
     }
     let mut buf: Vec<Complex<f64>> = ys[..n].iter().map(|&y| Complex::new(y, 0.0)).collect();
-    FftPlanner::new().plan_fft_forward(n).process(&mut buf);
+    PLANNER
+        .with_borrow_mut(|p| p.plan_fft_forward(n))
+        .process(&mut buf);
     // bin k is k / periods mesh harmonics; one-sided amplitude 2|X|/n
     let top = ((max_order * periods as f64) as usize).min(n / 2);
     let amplitude = (1..=top).map(|k| 2.0 * buf[k].norm() / n as f64).collect();

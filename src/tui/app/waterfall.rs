@@ -87,8 +87,12 @@ impl App {
             return Some(format!("{head}: not solved yet, or failed"));
         };
         let scale = self.amplitude_scale(signal);
-        let mut strongest: Vec<(f64, f64)> =
-            s.order.iter().copied().zip(s.amplitude.iter().copied()).collect();
+        let mut strongest: Vec<(f64, f64)> = s
+            .order
+            .iter()
+            .copied()
+            .zip(s.amplitude.iter().copied())
+            .collect();
         strongest.sort_by(|a, b| b.1.total_cmp(&a.1));
         let orders: Vec<String> = strongest
             .iter()
@@ -141,7 +145,8 @@ impl App {
             return;
         };
         if self.is_solving() {
-            return self.error("the sweeps are not done yet: e exports the waterfall once they are");
+            return self
+                .error("the sweeps are not done yet: e exports the waterfall once they are");
         }
         let lines = self.waterfall_lines(signal);
         if lines.is_empty() {
@@ -169,7 +174,10 @@ impl App {
             meta.csv_lines() + &hypoid_core::export::waterfall_csv(&lines, signal, units.as_ref());
         let what = format!("{}-{}", signal_name(signal).to_lowercase(), dir.name());
         let file = crate::tui::files::export_waterfall(&self.out_dir, &self.case.name, &what, text);
-        self.ask(file, format!("exported the {} waterfall lines to", lines.len()));
+        self.ask(
+            file,
+            format!("exported the {} waterfall lines to", lines.len()),
+        );
     }
 }
 

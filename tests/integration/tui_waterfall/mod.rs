@@ -61,15 +61,24 @@ pub(crate) fn at(app: &mut App, omega: f64) {
 /// `hypoid waterfall`'s lines (a second run of the sweep, by the core) at
 /// ω on one sweep, as (order, amplitude).
 fn core_row(app: &App, dir: Direction, signal: Signal, omega: f64) -> Vec<(f64, f64)> {
-    waterfall(&app.setup.params, &app.setup.settings, &[dir], (signal, 6.0))
-        .into_iter()
-        .filter(|l| (l.omega - omega).abs() < 1e-12)
-        .map(|l| (l.order, l.amplitude))
-        .collect()
+    waterfall(
+        &app.setup.params,
+        &app.setup.settings,
+        &[dir],
+        (signal, 6.0),
+    )
+    .into_iter()
+    .filter(|l| (l.omega - omega).abs() < 1e-12)
+    .map(|l| (l.order, l.amplitude))
+    .collect()
 }
 
 fn pairs(s: &Spectrum) -> Vec<(f64, f64)> {
-    s.order.iter().copied().zip(s.amplitude.iter().copied()).collect()
+    s.order
+        .iter()
+        .copied()
+        .zip(s.amplitude.iter().copied())
+        .collect()
 }
 
 fn amplitude_at(row: &[(f64, f64)], order: f64) -> f64 {
@@ -139,7 +148,10 @@ fn period_doubling_at_146_shows_order_one_half_and_not_at_12() {
 fn w_toggles_the_view_esc_leaves_and_f_switches_the_signal_inside_it() {
     let mut app = fig05d_swept();
     assert!(!app.waterfall_shown());
-    assert!(app.update(Action::Waterfall).is_empty(), "no job: the data are there");
+    assert!(
+        app.update(Action::Waterfall).is_empty(),
+        "no job: the data are there"
+    );
     assert_eq!(app.chart.waterfall, Some(Signal::Force));
     // F inside switches the waterfall's signal, not the trace panel's
     app.update(Action::Spectrum);
@@ -188,7 +200,10 @@ fn the_config_file_rebinds_the_waterfall_by_name_and_help_lists_it() {
         120,
         40,
     ));
-    assert!(screen.contains("X         order waterfall / chart"), "{screen}");
+    assert!(
+        screen.contains("X         order waterfall / chart"),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -218,7 +233,10 @@ fn a_new_sweep_clears_the_waterfall_and_the_export_writes_its_lines_once() {
     // again: the file is there, so Enter asks before replacing it
     app.update(Action::Export);
     app.update(Action::Confirm);
-    assert!(app.prompt().is_some_and(|p| p.replacing), "asked to replace");
+    assert!(
+        app.prompt().is_some_and(|p| p.replacing),
+        "asked to replace"
+    );
     app.update(Action::Close);
     assert_eq!(std::fs::read_to_string(dir.join(&name)).unwrap(), written);
     // a parameter change: a new sweep, the old spectra gone with its points

@@ -49,26 +49,42 @@ fn in_colour_it_draws_half_blocks_of_two_levels_and_marks_the_cursors_column() {
     let screen = text(&buf);
     // half blocks whose two halves differ: two order bands a character
     let plot = (1..20).flat_map(|y| (PLOT_LEFT..=PLOT_RIGHT).map(move |x| (x, y)));
-    let halves: Vec<_> = plot.map(|p| &buf[p]).filter(|c| c.symbol() == "▀").collect();
+    let halves: Vec<_> = plot
+        .map(|p| &buf[p])
+        .filter(|c| c.symbol() == "▀")
+        .collect();
     assert!(halves.len() > 1000, "{screen}");
     assert!(halves.iter().any(|c| c.fg != c.bg), "{screen}");
     // the cursor at the window's first ω: its marker on the first column
-    assert_eq!(markers(&buf), (Some(PLOT_LEFT), Some(PLOT_LEFT)), "{screen}");
+    assert_eq!(
+        markers(&buf),
+        (Some(PLOT_LEFT), Some(PLOT_LEFT)),
+        "{screen}"
+    );
     at(&mut app, 1.5);
     let buf = render(&app, &Theme::color(), 120, 40);
     assert_eq!(markers(&buf), (Some(PLOT_RIGHT), Some(PLOT_RIGHT)));
     // and halfway, halfway
     at(&mut app, 1.35);
     let (top, _) = markers(&render(&app, &Theme::color(), 120, 40));
-    let mid = (PLOT_LEFT + PLOT_RIGHT) / 2;
-    assert!(top.is_some_and(|x| x.abs_diff(mid) <= 1), "{top:?} vs {mid}");
+    let mid = u16::midpoint(PLOT_LEFT, PLOT_RIGHT);
+    assert!(
+        top.is_some_and(|x| x.abs_diff(mid) <= 1),
+        "{top:?} vs {mid}"
+    );
     // the key, the readout and the title
     at(&mut app, 1.46);
     let screen = text(&render(&app, &Theme::color(), 120, 40));
     assert!(screen.contains("|F| dB re max "), "{screen}");
-    assert!(screen.contains("≥-10 ") && screen.contains("≥-60 "), "{screen}");
+    assert!(
+        screen.contains("≥-10 ") && screen.contains("≥-60 "),
+        "{screen}"
+    );
     assert!(screen.contains("ω 1.460 ↑ P2 F: 1 "), "{screen}");
-    assert!(screen.contains(" waterfall |F| by order vs ω ↑ 31/31 "), "{screen}");
+    assert!(
+        screen.contains(" waterfall |F| by order vs ω ↑ 31/31 "),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -84,11 +100,19 @@ fn without_colour_levels_are_shade_glyphs_and_no_cell_has_a_colour() {
         assert!(plot.contains(g), "no {g}:\n{screen}");
     }
     assert!(
-        buf.content.iter().all(|c| c.fg == Color::Reset && c.bg == Color::Reset),
+        buf.content
+            .iter()
+            .all(|c| c.fg == Color::Reset && c.bg == Color::Reset),
         "a colour under NO_COLOR"
     );
-    assert!(screen.contains("█≥-10 ▓≥-20 ▒≥-30 ░≥-40 :≥-50 ·≥-60 blank below"), "{screen}");
-    assert!(markers(&buf).0.is_some() && markers(&buf).1.is_some(), "{screen}");
+    assert!(
+        screen.contains("█≥-10 ▓≥-20 ▒≥-30 ░≥-40 :≥-50 ·≥-60 blank below"),
+        "{screen}"
+    );
+    assert!(
+        markers(&buf).0.is_some() && markers(&buf).1.is_some(),
+        "{screen}"
+    );
     // order 0.5 of the period-2 band stands on a row of its own: at ω 1.46
     // its row has a glyph, at 1.2 (period 1) the same row is blank
     let col = markers(&buf).0.unwrap();

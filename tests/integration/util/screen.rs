@@ -7,14 +7,14 @@ use hypoid::tui::app::{App, TraceState};
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
 use hypoid::worker::{Curve, Lane, Output, Report, Spectra};
+use hypoid_core::Trace;
 use hypoid_core::spectrum::{Signal, uniform_spectrum};
 use hypoid_core::waterfall::SAMPLES_PER_PERIOD;
-use std::sync::Arc;
-use hypoid_core::Trace;
 use hypoid_core::{Direction, Impact, Metrics, Status, SweepPoint};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
+use std::sync::Arc;
 
 pub fn text(buf: &Buffer) -> String {
     let w = buf.area.width as usize;
