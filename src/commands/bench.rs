@@ -149,6 +149,7 @@ fn latency(params: &Params, s: &SweepSettings, repeat: u32, branches: bool) -> R
             generation: g,
             settings: s.clone(),
             curves: vec![(Curve::Main, p.clone())],
+            sampled: false,
         });
         if branches {
             worker.submit(ContinuationJob {

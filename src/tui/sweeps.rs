@@ -2,7 +2,7 @@
 //! arrive, and each sweep's progress for the status line.
 
 use crate::worker::{Curve, Spectra};
-use hypoid_core::{Direction, SweepPoint};
+use hypoid_core::{Direction, Status, SweepPoint};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -64,8 +64,25 @@ impl Sweeps {
         };
         // (a point put in place by hand has none: kept aligned)
         all.resize(points.len(), None);
+        // a sweep run again for its spectra refills the points it has
+        if let Some(at) = points.get_mut(point.index) {
+            *at = point;
+            all[point.index] = spectra;
+            return;
+        }
         points.push(point);
         all.push(spectra);
+    }
+
+    /// Whether a solved point has no spectra (its sweep took no samples).
+    pub fn lacks_spectra(&self) -> bool {
+        let lacks = |points: &[SweepPoint], all: &[Option<Arc<Spectra>>]| {
+            points
+                .iter()
+                .enumerate()
+                .any(|(i, p)| p.status == Status::Ok && all.get(i).is_none_or(Option::is_none))
+        };
+        lacks(&self.up, &self.up_spectra) || lacks(&self.down, &self.down_spectra)
     }
 
     /// The spectra of the point at grid index `i` of `n`, as [`Sweeps::at`].

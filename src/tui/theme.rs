@@ -212,6 +212,11 @@ pub enum Stroke {
 }
 
 impl Theme {
+    /// A panel's border: bright where the keys go, dim elsewhere.
+    pub fn border(&self, focused: bool) -> Style {
+        if focused { self.focus_border } else { self.dim }
+    }
+
     pub fn series(&self, s: Series) -> Style {
         match s {
             Series::Up => self.up,

@@ -17,6 +17,9 @@ pub struct SweepJob {
     pub settings: SweepSettings,
     /// An empty list only cancels what is running.
     pub curves: Vec<(Curve, Params)>,
+    /// Each point with its spectra (for the order waterfall and `F`):
+    /// sampling adds about 1 % to a point's solve, so only when shown.
+    pub sampled: bool,
 }
 
 impl Job for SweepJob {
@@ -36,7 +39,8 @@ impl Job for SweepJob {
             }
             let started = Instant::now();
             let run = catch_unwind(AssertUnwindSafe(|| {
-                let sampled = (env.stale as &dyn Fn() -> bool, Some(SAMPLES_PER_PERIOD));
+                let per_period = self.sampled.then_some(SAMPLES_PER_PERIOD);
+                let sampled = (env.stale as &dyn Fn() -> bool, per_period);
                 (env.solver)(
                     params,
                     &self.settings,
@@ -48,7 +52,11 @@ impl Job for SweepJob {
                         }
                         // (two FFTs of at most 32 periods: tens of µs beside
                         // the point's own solve)
-                        let spectra = Spectra::of(params, &self.settings, &point, steady.as_ref());
+                        let spectra = if self.sampled {
+                            Spectra::of(params, &self.settings, &point, steady.as_ref())
+                        } else {
+                            None
+                        };
                         env.out.send(Output::Point {
                             curve: *curve,
                             point,

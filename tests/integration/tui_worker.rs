@@ -21,6 +21,7 @@ fn job(generation: u64, settings: SweepSettings, params: Params) -> SweepJob {
         generation,
         settings,
         curves: vec![(Curve::Main, params)],
+        sampled: false,
     }
 }
 

@@ -18,32 +18,7 @@ impl App {
     }
 
     pub(super) fn submit(&mut self, rerun_main: bool) -> Vec<Effect> {
-        let generation = self.jobs.tickets.issue(Lane::Solve);
-        let total = self.grid_len();
-        let mut curves = Vec::new();
-        let start = |app: &mut App, curve: Curve| {
-            *app.sweeps_mut(curve) = Sweeps::default();
-            app.jobs.progress.start(curve, total);
-        };
-        if rerun_main {
-            start(self, Curve::Main);
-            curves.push((Curve::Main, self.setup.params.clone()));
-            self.jobs.trace_key = None;
-        }
-        if self.chart.show_ltv {
-            if rerun_main || !self.jobs.progress.complete(Curve::Ltv) {
-                start(self, Curve::Ltv);
-                curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
-            }
-        } else {
-            self.results.ltv = Sweeps::default();
-            self.jobs.progress.clear(Curve::Ltv);
-        }
-        let sweep = Effect::Sweep(SweepJob {
-            generation,
-            settings: self.setup.settings.clone(),
-            curves,
-        });
+        let sweep = self.sweep_job(rerun_main, false);
         // (the branches and the orbit diagram follow the main curve only)
         let branches = if rerun_main {
             if self.orbits_shown() {
@@ -64,6 +39,60 @@ impl App {
             .chain(basins)
             .chain(stability)
             .collect()
+    }
+
+    /// The sweeps of a new generation (the main curve's if `rerun_main`,
+    /// the LTV curve's where shown and not complete), sampled while the
+    /// waterfall or the spectrum is shown. With `keep` the points stay
+    /// and are refilled in place, the same values with their spectra.
+    fn sweep_job(&mut self, rerun_main: bool, keep: bool) -> Effect {
+        let generation = self.jobs.tickets.issue(Lane::Solve);
+        let total = self.grid_len();
+        let mut curves = Vec::new();
+        let start = |app: &mut App, curve: Curve| {
+            if !keep {
+                *app.sweeps_mut(curve) = Sweeps::default();
+            }
+            app.jobs.progress.start(curve, total);
+        };
+        if rerun_main {
+            start(self, Curve::Main);
+            curves.push((Curve::Main, self.setup.params.clone()));
+            self.jobs.trace_key = None;
+        }
+        if self.chart.show_ltv {
+            if rerun_main || !self.jobs.progress.complete(Curve::Ltv) {
+                start(self, Curve::Ltv);
+                curves.push((Curve::Ltv, self.setup.params.ltv_counterpart()));
+            }
+        } else {
+            self.results.ltv = Sweeps::default();
+            self.jobs.progress.clear(Curve::Ltv);
+        }
+        let sampled = self.wants_spectra();
+        self.jobs.sampling = sampled;
+        Effect::Sweep(SweepJob {
+            generation,
+            settings: self.setup.settings.clone(),
+            curves,
+            sampled,
+        })
+    }
+
+    /// Whether the shown views need each point's spectra.
+    fn wants_spectra(&self) -> bool {
+        self.waterfall_shown() || self.chart.spectrum.is_some()
+    }
+
+    /// The sweeps again, with their spectra, unless they are being taken:
+    /// what `W` and `F` ask for when turned on.
+    pub(super) fn spectra_needed(&mut self) -> Vec<Effect> {
+        let have = self.jobs.progress.complete(Curve::Main) && !self.results.main.lacks_spectra();
+        if self.jobs.sampling || have {
+            Vec::new()
+        } else {
+            vec![self.sweep_job(true, true)]
+        }
     }
 
     /// A trace at the cursor on the chosen branch, once its point is solved.
@@ -178,6 +207,8 @@ pub(super) struct Jobs {
     pub began: Began,
     /// (sweep ticket, branch, cursor) of the last trace asked for.
     pub trace_key: Option<(Ticket, Direction, usize)>,
+    /// Whether the newest sweeps carry their spectra.
+    pub sampling: bool,
 }
 
 /// The newest generation of each lane: a report is taken only while its

@@ -304,8 +304,8 @@ impl App {
             Action::Map => return self.toggle_map(),
             Action::Basins => return self.toggle_basins(),
             Action::Close if self.basins_shown() => return self.toggle_basins(),
-            Action::Waterfall => self.toggle_waterfall(),
-            Action::Close if self.waterfall_shown() => self.toggle_waterfall(),
+            Action::Waterfall => return self.toggle_waterfall(),
+            Action::Close if self.waterfall_shown() => return self.toggle_waterfall(),
             Action::Spectrum if self.waterfall_shown() => self.switch_waterfall_signal(),
             Action::Figure if self.waterfall_shown() && !self.basins_shown() => {
                 self.info("the waterfall as a figure: use `hypoid figure --waterfall`");
@@ -338,7 +338,7 @@ impl App {
             Action::PanLeft => self.pan(-1),
             Action::PanRight => self.pan(1),
             Action::LogY => self.toggle_log_y(),
-            Action::Spectrum => self.cycle_spectrum(),
+            Action::Spectrum => return self.cycle_spectrum(),
             Action::Undo => return self.undo(),
             Action::Redo => return self.redo(),
             Action::Remove | Action::Filter => {}

@@ -6,6 +6,7 @@
 //! (`F` outside it) draws the same captured spectrum of the cursor's point.
 
 use super::App;
+use super::Effect;
 use crate::tui::theme::arrow;
 use hypoid_core::names::Named;
 use hypoid_core::spectrum::{Signal, Spectrum};
@@ -28,12 +29,14 @@ impl App {
         self.chart.waterfall.is_some()
     }
 
-    pub(super) fn toggle_waterfall(&mut self) {
+    pub(super) fn toggle_waterfall(&mut self) -> Vec<Effect> {
         if self.chart.waterfall.take().is_some() {
-            return self.info("frequency response");
+            self.info("frequency response");
+            return Vec::new();
         }
         if self.map_shown() {
-            return self.error("waterfall: leave the map view first (M)");
+            self.error("waterfall: leave the map view first (M)");
+            return Vec::new();
         }
         self.chart.waterfall = Some(Signal::Force);
         let keys = [
@@ -49,6 +52,7 @@ impl App {
             keys[1],
             keys[2]
         ));
+        self.spectra_needed()
     }
 
     /// `F` in the waterfall: the other signal.

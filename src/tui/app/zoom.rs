@@ -115,7 +115,7 @@ impl App {
     }
 
     /// The spectrum of F, then of p, then the phase portrait again.
-    pub(super) fn cycle_spectrum(&mut self) {
+    pub(super) fn cycle_spectrum(&mut self) -> Vec<super::Effect> {
         use hypoid_core::spectrum::Signal;
         self.chart.spectrum = match self.chart.spectrum {
             None => Some(Signal::Force),
@@ -128,5 +128,10 @@ impl App {
             None => "the phase portrait",
         };
         self.info(format!("trace panel: {what} (F changes it)"));
+        if self.chart.spectrum.is_some() {
+            self.spectra_needed()
+        } else {
+            Vec::new()
+        }
     }
 }

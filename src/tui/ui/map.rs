@@ -124,11 +124,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     };
     let dir = app.chart.branch;
     let block = Block::bordered()
-        .border_style(if focused {
-            theme.focus_border
-        } else {
-            theme.dim
-        })
+        .border_style(theme.border(focused))
         .title(Line::styled(
             format!(" {label}×ω map {} {progress} ", arrow(dir)),
             theme.title,

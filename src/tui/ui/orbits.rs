@@ -14,11 +14,7 @@ use ratatui::widgets::{Block, Chart, Dataset, GraphType, Paragraph};
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let focused = app.edit.focus == Focus::Chart;
     let block = Block::bordered()
-        .border_style(if focused {
-            theme.focus_border
-        } else {
-            theme.dim
-        })
+        .border_style(theme.border(focused))
         .title(Line::styled(" p(kT) vs ω: orbit diagram ", theme.title));
     let dots = match &app.results.orbits {
         Orbits::Ready(d) => d,

@@ -25,11 +25,7 @@ fn tail(text: &str, width: usize) -> String {
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let focused = app.edit.focus == Focus::Params;
-    let border = if focused {
-        theme.focus_border
-    } else {
-        theme.dim
-    };
+    let border = theme.border(focused);
     let row = app.row();
     let step = if row.decided(&app.setup) {
         "from the gear rows".to_string()

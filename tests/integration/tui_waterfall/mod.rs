@@ -26,12 +26,15 @@ pub(crate) fn fig05d_swept() -> App {
         step: 0.01,
     };
     app.chart.cursor = 0;
+    // (the sweeps carry spectra while the waterfall or the spectrum is shown)
+    app.chart.spectrum = Some(Signal::Force);
     let worker = Worker::spawn();
     for e in app.restart() {
         if matches!(e, Effect::Sweep(_)) {
             worker.dispatch(e);
         }
     }
+    app.chart.spectrum = None;
     let n = app.grid_len();
     let mut finished = 0;
     while finished < 2 {
@@ -142,6 +145,42 @@ fn period_doubling_at_146_shows_order_one_half_and_not_at_12() {
     let (half, one) = (amplitude_at(&row, 0.5), amplitude_at(&row, 1.0));
     assert!(half <= 0.01 * one, "order 0.5 {half} against order 1 {one}");
     assert!(app.waterfall_readout().unwrap().contains(" P1 "));
+}
+
+/// Whether `effects` hold a sweep job, and if so whether it samples.
+fn sweep_sampled(effects: &[Effect]) -> Option<bool> {
+    effects.iter().find_map(|e| match e {
+        Effect::Sweep(j) => Some(j.sampled),
+        _ => None,
+    })
+}
+
+/// The explorer's sweeps take no samples until `W` or `F` needs them (the
+/// first point costs what it did before either existed); turning one on
+/// sweeps again with them, once, and a parameter change keeps sampling
+/// while a view needs it.
+#[test]
+fn the_sweeps_sample_only_while_the_waterfall_or_the_spectrum_is_shown() {
+    let mut app = App::load("fig05d").unwrap();
+    assert_eq!(sweep_sampled(&app.restart()), Some(false));
+    assert_eq!(sweep_sampled(&app.update(Action::Waterfall)), Some(true));
+    assert_eq!(
+        sweep_sampled(&app.update(Action::Waterfall)),
+        None,
+        "leaving"
+    );
+    assert_eq!(
+        sweep_sampled(&app.update(Action::Spectrum)),
+        None,
+        "the sweeps sample already"
+    );
+    assert_eq!(sweep_sampled(&app.restart()), Some(true), "F is shown");
+    for _ in 0..2 {
+        app.update(Action::Spectrum);
+    }
+    assert_eq!(app.chart.spectrum, None);
+    assert_eq!(sweep_sampled(&app.restart()), Some(false));
+    assert_eq!(sweep_sampled(&app.update(Action::Spectrum)), Some(true));
 }
 
 #[test]

@@ -85,11 +85,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let readout = readout(app, theme);
     let fits = title.width() + readout.width() + 4 <= usize::from(area.width);
     let block = Block::bordered()
-        .border_style(if focused {
-            theme.focus_border
-        } else {
-            theme.dim
-        })
+        .border_style(theme.border(focused))
         .title(title);
     let block = if fits { block.title(readout) } else { block };
     let inner = block.inner(area);

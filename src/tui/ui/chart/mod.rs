@@ -158,11 +158,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let log = if app.chart.log_y { "log10 " } else { "" };
     let title = format!(" {log}{label} vs {}{zoomed} ", view.x_name);
     let block = Block::bordered()
-        .border_style(if focused {
-            theme.focus_border
-        } else {
-            theme.dim
-        })
+        .border_style(theme.border(focused))
         .title(Line::styled(title.clone(), theme.title))
         .title(fitted_legend(
             legend(theme, app.chart.show_ltv, !app.branches().is_empty()),

@@ -45,11 +45,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     );
     let focused = app.edit.focus == Focus::Chart;
     let block = Block::bordered()
-        .border_style(if focused {
-            theme.focus_border
-        } else {
-            theme.dim
-        })
+        .border_style(theme.border(focused))
         .title(title);
     let inner = block.inner(area);
     frame.render_widget(block, area);
