@@ -6,7 +6,7 @@ use crate::run::interruptible;
 use hypoid_core::names::Named;
 use hypoid_core::short;
 use hypoid_core::spectrum::Signal;
-use hypoid_core::waterfall::waterfall_until;
+use hypoid_core::waterfall::{MAX_ORDER, waterfall_until};
 use hypoid_core::{Direction, Grid, Method, ParamId, Preset, SweepSettings, Violation};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyValueError;
@@ -198,9 +198,9 @@ impl Case {
             "p" => Signal::Displacement,
             _ => return Err(invalid(format!("signal `{signal}`: expected f or p"))),
         };
-        if !(1.0..=40.0).contains(&orders) {
+        if !(1.0..=MAX_ORDER).contains(&orders) {
             return Err(invalid(format!(
-                "orders {}: the top order must be from 1 to 40",
+                "orders {}: the top order must be from 1 to {MAX_ORDER}",
                 short(orders)
             )));
         }

@@ -6,6 +6,7 @@ use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
 use hypoid_core::preset;
 use hypoid_core::spectrum::Signal;
+use hypoid_core::waterfall::MAX_ORDER;
 use hypoid_core::{DownStart, Method, Settle, SweepSettings};
 
 /// Which case to solve.
@@ -160,9 +161,6 @@ pub fn flag_value<T: ValueEnum>(v: &T) -> String {
     v.to_possible_value()
         .map_or_else(String::new, |p| p.get_name().to_string())
 }
-
-/// Orders above this alias at the spectrum's 96 samples a period.
-pub const MAX_ORDER: f64 = 40.0;
 
 /// `--orders`'s value: the top order of the mesh frequency, 1 to [`MAX_ORDER`].
 pub fn top_order(s: &str) -> Result<f64, BadValue> {

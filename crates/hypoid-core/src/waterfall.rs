@@ -12,15 +12,18 @@ use crate::spectrum::{Signal, Spectrum, spectrum};
 use crate::sweep::steady::Steady;
 use crate::sweep::trace::trace;
 use crate::sweep::{
-    Direction, Kind, Sampled, Status, SweepPoint, SweepSettings, collect_both_sampled, run_sampled,
+    Direction, Kind, Sampled, Status, SweepPoint, SweepSettings, collect_both_sampled,
+    collect_sampled,
 };
-use std::ops::ControlFlow;
 
 /// Uniform samples per mesh period the spectrum is taken from: orders up
 /// to 48 before aliasing, far above the default top order.
 pub const SAMPLES_PER_PERIOD: usize = 96;
 /// Top order by default.
 pub const TOP_ORDER: f64 = 6.0;
+/// The highest top order: above it the orders alias at
+/// [`SAMPLES_PER_PERIOD`] samples a period (whose Nyquist order is 48).
+pub const MAX_ORDER: f64 = 40.0;
 
 /// One line of the waterfall: a point's amplitude at one order.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,9 +41,7 @@ pub struct OrderLine {
 /// Mesh periods a point's spectrum spans: its period, or the window a
 /// point without one is measured over.
 pub fn window(point: &SweepPoint, settings: &SweepSettings) -> u32 {
-    point
-        .period
-        .unwrap_or(settings.measure.max(settings.measure_unsettled))
+    point.period.unwrap_or_else(|| settings.unsettled_window())
 }
 
 /// The spectrum of one solved point's steady state; `Err` where the point
@@ -119,14 +120,7 @@ pub fn waterfall_until(
     cancel: &(dyn Fn() -> bool + Sync),
 ) -> Vec<OrderLine> {
     let per = SAMPLES_PER_PERIOD;
-    let one = |dir| {
-        let mut pts = Vec::with_capacity(settings.grid.len());
-        run_sampled(params, settings, dir, (cancel, Some(per)), &mut |p, s| {
-            pts.push((p, s));
-            ControlFlow::Continue(())
-        });
-        pts
-    };
+    let one = |dir| collect_sampled(params, settings, dir, per, cancel);
     let (up, down): (Sampled, Sampled) = match directions {
         [Direction::Up] => (one(Direction::Up), Vec::new()),
         [Direction::Down] => (Vec::new(), one(Direction::Down)),

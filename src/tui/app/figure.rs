@@ -65,12 +65,7 @@ impl App {
                 branches: self.branches().to_vec(),
                 metric: self.setup.metric,
                 ltv: self.results.ltv.get(Direction::Up).to_vec(),
-                units: self
-                    .setup
-                    .gear
-                    .as_ref()
-                    .filter(|_| self.chart.si)
-                    .map(hypoid_core::units::GearData::scales),
+                units: self.si_scales(),
                 down_start: self.setup.settings.down_start,
             };
             let fig = Response {

@@ -152,6 +152,13 @@ impl App {
         self.setup.settings.grid.len()
     }
 
+    /// The SI scales the chart is drawn with (`u` on, a gear section), if
+    /// it is.
+    pub fn si_scales(&self) -> Option<hypoid_core::units::Scales> {
+        let gear = self.setup.gear.as_ref().filter(|_| self.chart.si);
+        gear.map(hypoid_core::units::GearData::scales)
+    }
+
     pub fn cursor_omega(&self) -> f64 {
         self.setup.settings.grid.omega(self.chart.cursor)
     }

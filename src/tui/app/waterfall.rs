@@ -115,15 +115,10 @@ impl App {
     /// The factor from the model's amplitude to the one shown, and its
     /// unit (" N", " µm", or none): SI where the chart is in SI.
     pub fn amplitude_scale(&self, signal: Signal) -> (f64, &'static str) {
-        match self.setup.gear.as_ref().filter(|_| self.chart.si) {
-            Some(g) => {
-                let s = g.scales();
-                match signal {
-                    Signal::Force => (s.newtons(1.0), " N"),
-                    Signal::Displacement => (s.micrometres(1.0), " µm"),
-                }
-            }
-            None => (1.0, ""),
+        match (self.si_scales(), signal) {
+            (Some(s), Signal::Force) => (s.newtons(1.0), " N"),
+            (Some(s), Signal::Displacement) => (s.micrometres(1.0), " µm"),
+            (None, _) => (1.0, ""),
         }
     }
 
@@ -168,12 +163,7 @@ impl App {
             "orders": TOP_ORDER,
             "direction": dir.name(),
         }));
-        let units = self
-            .setup
-            .gear
-            .as_ref()
-            .filter(|_| self.chart.si)
-            .map(hypoid_core::units::GearData::scales);
+        let units = self.si_scales();
         let text =
             meta.csv_lines() + &hypoid_core::export::waterfall_csv(&lines, signal, units.as_ref());
         let what = format!("{}-{}", signal_name(signal).to_lowercase(), dir.name());

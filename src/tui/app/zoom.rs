@@ -56,11 +56,8 @@ impl App {
     fn say_window(&mut self, what: &str) {
         let (a, b) = self.omega_window();
         let reset = self.key_label(crate::tui::keys::Action::ZoomReset);
-        let span = match self.setup.gear.as_ref().filter(|_| self.chart.si) {
-            Some(g) => {
-                let s = g.scales();
-                format!("{:.0} to {:.0} rpm", s.pinion_rpm(a), s.pinion_rpm(b))
-            }
+        let span = match self.si_scales() {
+            Some(s) => format!("{:.0} to {:.0} rpm", s.pinion_rpm(a), s.pinion_rpm(b)),
             None => format!("ω {a:.3} to {b:.3}"),
         };
         self.info(format!("{what}: {span} ({reset} resets)"));

@@ -9,7 +9,7 @@ use super::super::theme::Theme;
 use super::axis;
 use super::trace::Units;
 use hypoid_core::spectrum::Signal;
-use hypoid_core::waterfall::TOP_ORDER as MAX_ORDER;
+use hypoid_core::waterfall::TOP_ORDER;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
@@ -67,8 +67,8 @@ pub fn render(
     let x = axis::Scale {
         title: "order",
         lo: 0.0,
-        hi: MAX_ORDER,
-        ticks: axis::fit_x(0.0, MAX_ORDER, inner.width.saturating_sub(6), 7),
+        hi: TOP_ORDER,
+        ticks: axis::fit_x(0.0, TOP_ORDER, inner.width.saturating_sub(6), 7),
     };
     let y = axis::Scale {
         title: axis_name,

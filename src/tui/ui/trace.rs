@@ -53,12 +53,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .find(|p| (p.omega - tr.omega).abs() < 1e-12);
     let stability = point.map(|p| stability_line(p, theme)).unwrap_or_default();
     // in SI where the chart is (`u`): p and ±d in µm, p' in m/s, F in N
-    let scales = app
-        .setup
-        .gear
-        .as_ref()
-        .filter(|_| app.chart.si)
-        .map(hypoid_core::units::GearData::scales);
+    let scales = app.si_scales();
     let scaled = scales.map(|s| in_si(tr, &s));
     let (tr, units) = match &scaled {
         Some(t) => (t, Units::SI),

@@ -16,8 +16,7 @@ pub struct View {
 
 impl View {
     pub fn of(app: &App, metric: Metric) -> View {
-        let si = app.setup.gear.as_ref().filter(|_| app.chart.si);
-        View::new(si.map(hypoid_core::units::GearData::scales), metric)
+        View::new(app.si_scales(), metric)
     }
 
     /// The view of pin `pin` beside the chart's `main` one: in SI by the

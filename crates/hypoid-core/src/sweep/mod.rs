@@ -35,7 +35,7 @@ pub use measure::{Impact, Metrics};
 
 pub use run::{
     Sampled, collect, collect_both, collect_both_sampled, collect_both_until, collect_from,
-    collect_until, end_start, run, run_sampled,
+    collect_sampled, collect_until, end_start, run, run_sampled,
 };
 pub use solve::{Start, solve_point, solve_sampled};
 
@@ -211,6 +211,11 @@ impl Default for SweepSettings {
 }
 
 impl SweepSettings {
+    /// Periods measured where no period was found.
+    pub fn unsettled_window(&self) -> u32 {
+        self.measure.max(self.measure_unsettled)
+    }
+
     pub fn validate(&self) -> Result<(), Vec<Violation>> {
         let mut errs = self.grid.validate().err().unwrap_or_default();
         if self.measure == 0 {

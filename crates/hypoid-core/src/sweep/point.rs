@@ -152,7 +152,7 @@ impl<'a> PointSolver<'a> {
         let s = self.settings;
         match period {
             Some(m) => s.measure.div_ceil(m as u32) * m as u32,
-            None => s.measure.max(s.measure_unsettled),
+            None => s.unsettled_window(),
         }
     }
 

@@ -35,20 +35,8 @@ pub fn run_sampled(
     (cancel, per_period): (&dyn Fn() -> bool, Option<usize>),
     on_point: &mut OnSampled,
 ) -> usize {
-    let start = match (dir, settings.down_start) {
-        (Direction::Down, DownStart::UpEnd) => {
-            let mut last = None;
-            let up = (Direction::Up, Start::Rest);
-            run_from(params, settings, up, (cancel, None), &mut |p, _| {
-                last = Some(p);
-                ControlFlow::Continue(())
-            });
-            if cancel() {
-                return 0;
-            }
-            end_start(last.as_slice())
-        }
-        _ => Start::Rest,
+    let Some(start) = first_start(params, settings, dir, cancel) else {
+        return 0;
     };
     run_from(
         params,
@@ -57,6 +45,25 @@ pub fn run_sampled(
         (cancel, per_period),
         on_point,
     )
+}
+
+/// Where a sweep in `dir` starts: from rest, or for a down sweep chained to
+/// the up sweep ([`DownStart::UpEnd`]) from the end of the up sweep, solved
+/// here; `None` if that was cancelled.
+fn first_start(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    cancel: &dyn Fn() -> bool,
+) -> Option<Start> {
+    match (dir, settings.down_start) {
+        (Direction::Down, DownStart::UpEnd) => {
+            let up = (Direction::Up, Start::Rest);
+            let up = gather(params, settings, up, (cancel, None), |p, _| p);
+            (!cancel()).then(|| end_start(&up))
+        }
+        _ => Some(Start::Rest),
+    }
 }
 
 /// Where a sweep continuing `points` starts: from the state its last point
@@ -117,12 +124,24 @@ pub fn collect_until(
     dir: Direction,
     cancel: &dyn Fn() -> bool,
 ) -> Vec<SweepPoint> {
-    let mut pts = Vec::with_capacity(settings.grid.len());
-    run(params, settings, dir, cancel, &mut |p| {
-        pts.push(p);
-        ControlFlow::Continue(())
-    });
-    pts
+    first_start(params, settings, dir, cancel).map_or_else(Vec::new, |start| {
+        gather(params, settings, (dir, start), (cancel, None), |p, _| p)
+    })
+}
+
+/// [`collect_until`], every point with `per_period` samples a period of
+/// its steady state (see [`run_sampled`]).
+pub fn collect_sampled(
+    params: &Params,
+    settings: &SweepSettings,
+    dir: Direction,
+    per_period: usize,
+    cancel: &dyn Fn() -> bool,
+) -> Sampled {
+    first_start(params, settings, dir, cancel).map_or_else(Vec::new, |start| {
+        let how = (cancel, Some(per_period));
+        gather(params, settings, (dir, start), how, |p, s| (p, s))
+    })
 }
 
 /// A sweep from `start` to completion, its points.
@@ -132,10 +151,7 @@ pub fn collect_from(
     dir: Direction,
     start: Start,
 ) -> Vec<SweepPoint> {
-    gather(params, settings, (dir, start), (&|| false, None))
-        .into_iter()
-        .map(|p| p.0)
-        .collect()
+    gather(params, settings, (dir, start), (&|| false, None), |p, _| p)
 }
 
 /// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
@@ -153,20 +169,7 @@ pub fn collect_both_until(
     settings: &SweepSettings,
     cancel: &(dyn Fn() -> bool + Sync),
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
-    let sweep = |dir, start| {
-        let mut pts = Vec::with_capacity(settings.grid.len());
-        run_from(
-            params,
-            settings,
-            (dir, start),
-            (cancel, None),
-            &mut |p, _| {
-                pts.push(p);
-                ControlFlow::Continue(())
-            },
-        );
-        pts
-    };
+    let sweep = |dir, start| gather(params, settings, (dir, start), (cancel, None), |p, _| p);
     both(settings, &sweep, end_start)
 }
 
@@ -178,7 +181,10 @@ pub fn collect_both_sampled(
     per_period: usize,
     cancel: &(dyn Fn() -> bool + Sync),
 ) -> (Sampled, Sampled) {
-    let sweep = |dir, start| gather(params, settings, (dir, start), (cancel, Some(per_period)));
+    let sweep = |dir, start| {
+        let how = (cancel as &dyn Fn() -> bool, Some(per_period));
+        gather(params, settings, (dir, start), how, |p, s| (p, s))
+    };
     both(
         settings,
         &sweep,
@@ -186,16 +192,18 @@ pub fn collect_both_sampled(
     )
 }
 
-/// One direction from `start`, every point with its samples if asked.
-fn gather(
+/// One direction from `start`, each point (with its samples if asked) as
+/// `keep` makes it.
+fn gather<T>(
     params: &Params,
     settings: &SweepSettings,
     from: (Direction, Start),
     how: (&dyn Fn() -> bool, Option<usize>),
-) -> Sampled {
+    keep: impl Fn(SweepPoint, Option<Steady>) -> T,
+) -> Vec<T> {
     let mut pts = Vec::with_capacity(settings.grid.len());
     run_from(params, settings, from, how, &mut |p, s| {
-        pts.push((p, s));
+        pts.push(keep(p, s));
         ControlFlow::Continue(())
     });
     pts
