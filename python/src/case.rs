@@ -3,6 +3,7 @@
 
 use crate::columns::Table;
 use crate::run::interruptible;
+use hypoid_core::export::Meta;
 use hypoid_core::names::Named;
 use hypoid_core::short;
 use hypoid_core::spectrum::Signal;
@@ -16,15 +17,25 @@ use pyo3::types::PyDict;
 #[pyclass(frozen, module = "hypoid")]
 #[derive(Clone)]
 pub struct Case {
-    name: String,
-    preset: Preset,
+    pub(crate) name: String,
+    pub(crate) preset: Preset,
 }
 
-fn invalid(e: impl std::fmt::Display) -> PyErr {
+pub(crate) fn invalid(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
 impl Case {
+    /// The CLI's `meta` of an output made with `settings`.
+    pub(crate) fn meta(&self, settings: &SweepSettings) -> Meta {
+        Meta::new(
+            &self.name,
+            &self.preset.title,
+            &self.preset.params,
+            settings,
+        )
+    }
+
     pub fn load(name_or_path: &str) -> PyResult<Case> {
         let (name, preset) = Preset::load(name_or_path).map_err(invalid)?;
         Ok(Case { name, preset })
@@ -32,7 +43,11 @@ impl Case {
 
     /// The sweep settings the CLI's defaults give, on `omega`'s grid or the
     /// preset's.
-    fn settings(&self, omega: Option<(f64, f64, f64)>, method: &str) -> PyResult<SweepSettings> {
+    pub(crate) fn settings(
+        &self,
+        omega: Option<(f64, f64, f64)>,
+        method: &str,
+    ) -> PyResult<SweepSettings> {
         let method = Method::parse(method)
             .ok_or_else(|| invalid(format!("method `{method}`: expected {}", Method::choices())))?;
         let grid = match omega {
@@ -51,7 +66,7 @@ impl Case {
 }
 
 /// The sweep directions a `direction` names.
-fn directions(direction: &str) -> PyResult<&'static [Direction]> {
+pub(crate) fn directions(direction: &str) -> PyResult<&'static [Direction]> {
     match direction {
         "up" => Ok(&[Direction::Up]),
         "down" => Ok(&[Direction::Down]),
@@ -128,34 +143,42 @@ impl Case {
     /// (from, to, step), the preset's grid by default. The result's columns
     /// are `hypoid sweep`'s CSV columns, up sweep first. The GIL is released
     /// while it runs.
-    #[pyo3(signature = (omega=None, direction="both", method="shoot"))]
+    #[pyo3(signature = (omega=None, direction="both", method="shoot", progress=false))]
     fn sweep(
         &self,
         py: Python<'_>,
         omega: Option<(f64, f64, f64)>,
         direction: &str,
         method: &str,
+        progress: bool,
     ) -> PyResult<Table> {
         let s = self.settings(omega, method)?;
         let dirs = directions(direction)?;
         let params = &self.preset.params;
-        let points = interruptible(py, |cancel| match dirs {
-            [dir] => hypoid_core::collect_until(params, &s, *dir, cancel),
+        let points = interruptible(py, progress.then_some("sweep"), |w| match dirs {
+            [dir] => hypoid_core::collect_until(params, &s, *dir, &|| w.stopped()),
             _ => {
-                let (mut up, down) = hypoid_core::collect_both_until(params, &s, cancel);
+                let (mut up, down) = hypoid_core::collect_both_until(params, &s, &|| w.stopped());
                 up.extend(down);
                 up
             }
         })?;
         let cols = hypoid_core::export::sweep_columns(&points, None).map_err(invalid)?;
-        Table::new(py, cols)
+        Ok(Table::new(py, cols)?.with_meta(&self.meta(&s)))
     }
 
     /// The time history at `omega` from rest: `periods` excitation periods
     /// of its steady state, `samples` a period (and every contact switch),
     /// as `hypoid trace` gives them: columns t, p, v, f.
-    #[pyo3(signature = (omega, periods=3, samples=200))]
-    fn trace(&self, py: Python<'_>, omega: f64, periods: u32, samples: u32) -> PyResult<Table> {
+    #[pyo3(signature = (omega, periods=3, samples=200, progress=false))]
+    fn trace(
+        &self,
+        py: Python<'_>,
+        omega: f64,
+        periods: u32,
+        samples: u32,
+        progress: bool,
+    ) -> PyResult<Table> {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(invalid(format!("omega {}: must be > 0", short(omega))));
         }
@@ -165,8 +188,8 @@ impl Case {
         let s = self.settings(None, "shoot")?;
         let params = &self.preset.params;
         let per = samples as usize;
-        let traced = interruptible(py, |cancel| {
-            hypoid_core::trace(params, &s, omega, None, periods, per, cancel)
+        let traced = interruptible(py, progress.then_some("trace"), |w| {
+            hypoid_core::trace(params, &s, omega, None, periods, per, &|| w.stopped())
         })?;
         let (_, tr) = traced.map_err(|st| {
             PyRuntimeError::new_err(format!(
@@ -176,13 +199,17 @@ impl Case {
             ))
         })?;
         let cols = hypoid_core::export::trace_columns(&tr, None).map_err(invalid)?;
-        Table::new(py, cols)
+        let mut meta = self.meta(&s);
+        meta.extra = Some(serde_json::json!({
+            "omega": omega, "periods": periods, "samples": samples, "branch": None::<&str>,
+        }));
+        Ok(Table::new(py, cols)?.with_meta(&meta))
     }
 
     /// The order waterfall: every order of the mesh frequency up to
     /// `orders` at every point of the sweeps, of the mesh force (`"f"`) or
     /// the displacement (`"p"`), as `hypoid waterfall` gives it.
-    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0))]
+    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0, progress=false))]
     fn waterfall(
         &self,
         py: Python<'_>,
@@ -190,9 +217,11 @@ impl Case {
         direction: &str,
         signal: &str,
         orders: f64,
+        progress: bool,
     ) -> PyResult<Table> {
         let s = self.settings(omega, "shoot")?;
         let dirs = directions(direction)?;
+        let name = signal;
         let signal = match signal {
             "f" => Signal::Force,
             "p" => Signal::Displacement,
@@ -205,11 +234,13 @@ impl Case {
             )));
         }
         let params = &self.preset.params;
-        let lines = interruptible(py, |cancel| {
-            waterfall_until(params, &s, dirs, (signal, orders), cancel)
+        let lines = interruptible(py, progress.then_some("waterfall"), |w| {
+            waterfall_until(params, &s, dirs, (signal, orders), &|| w.stopped())
         })?;
         let cols = hypoid_core::export::waterfall_columns(&lines, signal, None).map_err(invalid)?;
-        Table::new(py, cols)
+        let mut meta = self.meta(&s);
+        meta.extra = Some(serde_json::json!({ "signal": name, "orders": orders }));
+        Ok(Table::new(py, cols)?.with_meta(&meta))
     }
 
     fn __repr__(&self) -> String {

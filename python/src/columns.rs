@@ -1,7 +1,10 @@
 //! A result's columns as numpy arrays: floats and integers moved into
 //! arrays without a copy, names and flags as object arrays (None where a
-//! value is missing, as the CSV's empty cell).
+//! value is missing, as the CSV's empty cell). A table carries what made
+//! it (`meta`, as the CLI's JSON `meta`) and the tables that come with it
+//! (`parts`: a continuation's events, say).
 
+use hypoid_core::export::Meta;
 use hypoid_core::export::columns::{Column, Columns};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -13,6 +16,10 @@ pub struct Table {
     /// name → read-only numpy array
     arrays: Py<PyDict>,
     rows: usize,
+    /// `meta` as JSON, parsed when asked for
+    meta: Option<String>,
+    /// name → Table
+    parts: Py<PyDict>,
 }
 
 impl Table {
@@ -34,7 +41,21 @@ impl Table {
         Ok(Table {
             arrays: arrays.unbind(),
             rows,
+            meta: None,
+            parts: PyDict::new(py).unbind(),
         })
+    }
+
+    /// The table with what made it.
+    pub fn with_meta(mut self, meta: &Meta) -> Table {
+        self.meta = Some(serde_json::to_string(meta).expect("meta serializes"));
+        self
+    }
+
+    /// The table with another that comes with it, as `table.<name>`.
+    pub fn with_part(self, py: Python<'_>, name: &str, part: Table) -> PyResult<Table> {
+        self.parts.bind(py).set_item(name, Py::new(py, part)?)?;
+        Ok(self)
     }
 }
 
@@ -71,6 +92,31 @@ impl Table {
             .iter()
             .map(|k| k.to_string())
             .collect()
+    }
+
+    /// What made it, as the CLI's JSON `meta`: program, preset, title,
+    /// params, settings and what else was asked (`extra`); None where
+    /// nothing is recorded.
+    #[getter]
+    fn meta<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        match &self.meta {
+            Some(json) => py.import("json")?.call_method1("loads", (json,)),
+            None => Ok(py.None().into_bound(py)),
+        }
+    }
+
+    /// The tables that come with this one, by name (also `table.<name>`).
+    #[getter]
+    fn parts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.parts.bind(py).copy()
+    }
+
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.parts.bind(py).get_item(name)?.ok_or_else(|| {
+            pyo3::exceptions::PyAttributeError::new_err(format!(
+                "'Table' object has no attribute '{name}'"
+            ))
+        })
     }
 
     fn __len__(&self) -> usize {

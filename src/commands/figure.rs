@@ -352,10 +352,17 @@ fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
             let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
             let mut solved = Vec::with_capacity(rows.len());
             let name = format!("{}-map", crate::worker::THREAD_PREFIX);
-            crate::map::pool::solve_rows(&map, &rows, threads, &name, &|| false, &mut |_, row| {
-                solved.push(row);
-                std::ops::ControlFlow::Continue(())
-            });
+            hypoid_core::map::pool::solve_rows(
+                &map,
+                &rows,
+                threads,
+                &name,
+                &|| false,
+                &mut |_, row| {
+                    solved.push(row);
+                    std::ops::ControlFlow::Continue(())
+                },
+            );
             let fig = heat::Heat { map, rows: solved };
             finish(cmd, kind, (w + heat::KEY, h), &fig)
         }

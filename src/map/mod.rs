@@ -1,6 +1,5 @@
-//! The map's machinery below the commands: its rows solved over threads
-//! (the pool `hypoid map`, `hypoid figure --map` and the explorer's map job
-//! share) and its files read back (shards, partial maps, finished ones).
+//! The map's files read back (shards, partial maps, finished ones); its
+//! rows are solved by the core's `map::pool`, which `hypoid map`, `hypoid
+//! figure --map`, the explorer's map job and Python share.
 
-pub mod pool;
 pub mod read;

@@ -36,7 +36,7 @@ fn run(job: MapJob, stale: &(dyn Fn() -> bool + Sync), out: &Sink<'_>) {
     let threads = std::thread::available_parallelism().map_or(2, std::num::NonZero::get);
     let (mut solved, mut coarse_ms) = (0, 0);
     let run = catch_unwind(AssertUnwindSafe(|| {
-        crate::map::pool::solve_rows(
+        hypoid_core::map::pool::solve_rows(
             &job.map,
             &job.order,
             threads,

@@ -7,8 +7,8 @@ pub use sink::interrupted_note;
 
 use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settings};
 use crate::error::{BadValue, CliError};
-use crate::map::pool;
 use clap::{Args, ValueEnum};
+use hypoid_core::map::pool;
 use hypoid_core::map::{self, Axis, Map, Shard};
 use hypoid_core::{Status, SweepSettings, Violation};
 use sink::{Flow, Sink, Start, Target};

@@ -12,6 +12,7 @@ mod check;
 mod error;
 mod file;
 mod merge;
+pub mod pool;
 
 pub use error::{BadValue, ReadError};
 pub use file::{Layout, Span, read_layout};

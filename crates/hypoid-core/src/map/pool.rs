@@ -7,8 +7,8 @@
 //! (Hand-written over rayon: its ordered collection holds every result
 //! until the last, and the window is the point here.)
 
-use hypoid_core::map::Map;
-use hypoid_core::{Direction, SweepPoint};
+use super::Map;
+use crate::sweep::{Direction, SweepPoint};
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
