@@ -19,7 +19,8 @@ use std::time::Instant;
 /// point reported to `app` with its spectra.
 fn deliver(app: &mut App, curve: Curve, p: &hypoid_core::Params) {
     let s = app.setup.settings.clone();
-    let (up, down) = hypoid_core::collect_both_sampled(p, &s, SAMPLES_PER_PERIOD, &|| false);
+    let (up, down) =
+        hypoid_core::collect_both_sampled(p, &s, SAMPLES_PER_PERIOD, hypoid_core::Until::NEVER);
     for (point, steady) in up.into_iter().chain(down) {
         let ticket = app.ticket(Lane::Solve);
         let spectra = Spectra::of(p, &s, &point, steady.as_ref());

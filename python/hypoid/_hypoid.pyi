@@ -1,8 +1,9 @@
-from typing import Any, Optional, Union
+from typing import Any, Optional, Union, final
 
 import numpy.typing as npt
 
 __version__: str
+__all__ = ["ArrowTable", "Case", "Table", "__version__", "load", "presets"]
 
 def presets() -> list[str]:
     """The presets shipped in the program, by name."""
@@ -10,6 +11,7 @@ def presets() -> list[str]:
 def load(name_or_path: str) -> Case:
     """A preset by name or a RON file's path; ValueError as the CLI words it."""
 
+@final
 class Case:
     @property
     def name(self) -> str: ...
@@ -25,9 +27,12 @@ class Case:
         omega: Optional[tuple[float, float, float]] = None,
         direction: str = "both",
         method: str = "shoot",
+        progress: bool = False,
     ) -> Table:
         """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns."""
-    def trace(self, omega: float, periods: int = 3, samples: int = 200) -> Table:
+    def trace(
+        self, omega: float, periods: int = 3, samples: int = 200, progress: bool = False
+    ) -> Table:
         """The steady state's time history at omega: `hypoid trace`'s columns t, p, v, f."""
     def waterfall(
         self,
@@ -35,15 +40,40 @@ class Case:
         direction: str = "both",
         signal: str = "f",
         orders: float = 6.0,
+        progress: bool = False,
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
 
+@final
 class Table:
     @property
     def columns(self) -> list[str]: ...
+    @property
+    def meta(self) -> Optional[dict[str, Any]]:
+        """What made it, as the CLI's JSON `meta`."""
+    @property
+    def parts(self) -> dict[str, Table]:
+        """The tables that come with it (a continuation's events, say)."""
     def to_numpy(self) -> dict[str, npt.NDArray[Any]]:
         """The columns as read-only numpy arrays."""
     def to_pandas(self) -> Any:
         """The columns as a pandas DataFrame (pandas imported here)."""
+    def to_polars(self) -> Any:
+        """The columns as a polars DataFrame (polars imported here)."""
+    def to_arrow(self) -> ArrowTable:
+        """The columns in Arrow's layout, with the Arrow PyCapsule protocol."""
+    def __arrow_c_stream__(self, requested_schema: Optional[object] = None) -> object: ...
+    def __getattr__(self, name: str) -> Table:
+        """A part by name: `table.events`."""
     def __len__(self) -> int: ...
-    def __getitem__(self, name: str) -> npt.NDArray[Any]: ...
+    def __getitem__(self, name: str, /) -> npt.NDArray[Any]: ...
+
+@final
+class ArrowTable:
+    """A table's columns for any Arrow reader: pyarrow.table(x), polars.DataFrame(x)."""
+    def __arrow_c_schema__(self) -> object: ...
+    def __arrow_c_array__(
+        self, requested_schema: Optional[object] = None
+    ) -> tuple[object, object]: ...
+    def __arrow_c_stream__(self, requested_schema: Optional[object] = None) -> object: ...
+    def __len__(self) -> int: ...

@@ -17,7 +17,7 @@ class Bar:
         self._start = time.monotonic()
         self._width = 0
         try:
-            from tqdm.auto import tqdm
+            from tqdm.auto import tqdm  # type: ignore[import-untyped, unused-ignore]
         except ImportError:
             return
         self._bar = tqdm(desc=what, total=None, leave=False)

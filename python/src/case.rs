@@ -3,12 +3,15 @@
 
 use crate::columns::Table;
 use crate::run::interruptible;
+use hypoid_core::MAX_TRACE_SAMPLES;
 use hypoid_core::export::Meta;
 use hypoid_core::names::Named;
 use hypoid_core::short;
 use hypoid_core::spectrum::Signal;
 use hypoid_core::waterfall::{MAX_ORDER, waterfall_until};
-use hypoid_core::{Direction, Grid, Method, ParamId, Preset, SweepSettings, Violation};
+use hypoid_core::{
+    Direction, Grid, Method, ParamId, Params, Preset, SweepPoint, SweepSettings, Until, Violation,
+};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -74,6 +77,18 @@ pub(crate) fn directions(direction: &str) -> PyResult<&'static [Direction]> {
         _ => Err(invalid(format!(
             "direction `{direction}`: expected up, down or both"
         ))),
+    }
+}
+
+/// The sweeps in `dirs`, the up sweep's points first.
+fn sweeps(p: &Params, s: &SweepSettings, dirs: &[Direction], until: Until) -> Vec<SweepPoint> {
+    match dirs {
+        [dir] => hypoid_core::collect_until(p, s, *dir, until),
+        _ => {
+            let (mut up, down) = hypoid_core::collect_both_until(p, s, until);
+            up.extend(down);
+            up
+        }
     }
 }
 
@@ -155,13 +170,13 @@ impl Case {
         let s = self.settings(omega, method)?;
         let dirs = directions(direction)?;
         let params = &self.preset.params;
-        let points = interruptible(py, progress.then_some("sweep"), |w| match dirs {
-            [dir] => hypoid_core::collect_until(params, &s, *dir, &|| w.stopped()),
-            _ => {
-                let (mut up, down) = hypoid_core::collect_both_until(params, &s, &|| w.stopped());
-                up.extend(down);
-                up
-            }
+        let points = interruptible(py, progress.then_some("sweep"), |w| {
+            w.total((s.grid.len() * dirs.len()) as u64);
+            let until = Until {
+                cancel: &|| w.stopped(),
+                seen: &|| w.tick(),
+            };
+            sweeps(params, &s, dirs, until)
         })?;
         let cols = hypoid_core::export::sweep_columns(&points, None).map_err(invalid)?;
         Ok(Table::new(py, cols)?.with_meta(&self.meta(&s)))
@@ -184,6 +199,12 @@ impl Case {
         }
         if periods == 0 || samples == 0 {
             return Err(invalid("periods and samples: each at least 1"));
+        }
+        let total = u64::from(periods) * u64::from(samples);
+        if total > MAX_TRACE_SAMPLES {
+            return Err(invalid(format!(
+                "periods={periods} × samples={samples} = {total} samples, more than the limit of {MAX_TRACE_SAMPLES}"
+            )));
         }
         let s = self.settings(None, "shoot")?;
         let params = &self.preset.params;
@@ -235,7 +256,12 @@ impl Case {
         }
         let params = &self.preset.params;
         let lines = interruptible(py, progress.then_some("waterfall"), |w| {
-            waterfall_until(params, &s, dirs, (signal, orders), &|| w.stopped())
+            w.total((s.grid.len() * dirs.len()) as u64);
+            let until = Until {
+                cancel: &|| w.stopped(),
+                seen: &|| w.tick(),
+            };
+            waterfall_until(params, &s, dirs, (signal, orders), until)
         })?;
         let cols = hypoid_core::export::waterfall_columns(&lines, signal, None).map_err(invalid)?;
         let mut meta = self.meta(&s);

@@ -14,12 +14,23 @@ use pyo3::types::{PyDict, PyList};
 #[pyclass(frozen, module = "hypoid")]
 pub struct Table {
     /// name → read-only numpy array
-    arrays: Py<PyDict>,
-    rows: usize,
+    pub(crate) arrays: Py<PyDict>,
+    /// each column's type, in order (numpy's object arrays do not say)
+    pub(crate) kinds: Vec<(String, Kind)>,
+    pub(crate) rows: usize,
     /// `meta` as JSON, parsed when asked for
     meta: Option<String>,
     /// name → Table
     parts: Py<PyDict>,
+}
+
+/// A column's type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Float,
+    Int,
+    Bool,
+    Text,
 }
 
 impl Table {
@@ -27,7 +38,17 @@ impl Table {
         let numpy = py.import("numpy")?;
         let arrays = PyDict::new(py);
         let rows = cols.first().map_or(0, |c| c.1.len());
+        let mut kinds = Vec::with_capacity(cols.len());
         for (name, col) in cols {
+            kinds.push((
+                name.clone(),
+                match col {
+                    Column::Float(_) => Kind::Float,
+                    Column::Int(_) => Kind::Int,
+                    Column::Bool(_) => Kind::Bool,
+                    Column::Text(_) => Kind::Text,
+                },
+            ));
             let array = match col {
                 Column::Float(v) => v.into_pyarray(py).into_any(),
                 Column::Int(v) => v.into_pyarray(py).into_any(),
@@ -40,6 +61,7 @@ impl Table {
         }
         Ok(Table {
             arrays: arrays.unbind(),
+            kinds,
             rows,
             meta: None,
             parts: PyDict::new(py).unbind(),

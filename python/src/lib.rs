@@ -2,9 +2,11 @@
 //! preset with its parameters; a sweep's columns are the CSV's columns
 //! (`hypoid_core::export::sweep_columns`), moved into numpy arrays.
 
+mod arrow;
 mod case;
 mod columns;
 mod run;
+mod to_arrow;
 
 use pyo3::prelude::*;
 
@@ -30,5 +32,6 @@ fn _hypoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_class::<case::Case>()?;
     m.add_class::<columns::Table>()?;
+    m.add_class::<to_arrow::ArrowTable>()?;
     Ok(())
 }

@@ -22,8 +22,6 @@ pub struct Watch {
     total: AtomicU64,
 }
 
-// (total, done and tick are for the calls that count their units)
-#[allow(dead_code)]
 impl Watch {
     /// Whether the work should stop (a signal arrived): the core's
     /// `cancel`.
@@ -37,6 +35,7 @@ impl Watch {
     }
 
     /// How many units are done.
+    #[allow(dead_code, reason = "for calls that count their own units (basins)")]
     pub fn done(&self, n: u64) {
         self.done.store(n, Ordering::Relaxed);
     }

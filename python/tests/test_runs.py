@@ -51,6 +51,9 @@ def test_bad_trace_and_waterfall_requests_are_refused():
         case.waterfall(signal="q")
     with pytest.raises(ValueError, match="orders 41"):
         case.waterfall(orders=41)
+    # the CLI's limit: refused before anything is solved or held
+    with pytest.raises(ValueError, match=r"periods=100000 × samples=101 = 10100000 samples, more than the limit of 10000000"):
+        case.trace(1.0, periods=100_000, samples=101)
 
 
 def test_ctrl_c_ends_a_long_sweep_within_half_a_second():

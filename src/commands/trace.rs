@@ -5,6 +5,7 @@ use super::{
 };
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
+use hypoid_core::MAX_TRACE_SAMPLES;
 use hypoid_core::names::Named;
 use hypoid_core::{self as core, Direction, Status, export, short};
 use std::cell::Cell;
@@ -59,9 +60,6 @@ pub enum TraceFormat {
     Csv,
     Json,
 }
-
-/// Most samples one trace may hold (about 320 MB of t, p, v, F).
-const MAX_TRACE_SAMPLES: u64 = 10_000_000;
 
 impl Run for TraceCmd {
     fn run(&self) -> Result<()> {

@@ -60,13 +60,13 @@ pub use preset::Preset;
 pub use sweep::period::{PeriodMap, period_map};
 pub use sweep::steady::Steady;
 /// Time histories of a steady state.
-pub use sweep::trace::{Sample, Trace, strobe, trace, trace_each};
+pub use sweep::trace::{MAX_TRACE_SAMPLES, Sample, Trace, strobe, trace, trace_each};
 /// Sweeps and their points.
 pub use sweep::{
     Direction, DownStart, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION,
-    Sampled, Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, collect, collect_both,
-    collect_both_sampled, collect_both_until, collect_from, collect_until, end_start, run,
-    run_sampled, solve_point, solve_sampled, static_state,
+    Sampled, Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, Until, collect,
+    collect_both, collect_both_sampled, collect_both_until, collect_from, collect_until, end_start,
+    run, run_sampled, solve_point, solve_sampled, static_state,
 };
 /// What validation reports.
 pub use violation::{Violation, short};

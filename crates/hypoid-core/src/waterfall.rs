@@ -12,7 +12,7 @@ use crate::spectrum::{Signal, Spectrum, spectrum};
 use crate::sweep::steady::Steady;
 use crate::sweep::trace::trace;
 use crate::sweep::{
-    Direction, Kind, Sampled, Status, SweepPoint, SweepSettings, collect_both_sampled,
+    Direction, Kind, Sampled, Status, SweepPoint, SweepSettings, Until, collect_both_sampled,
     collect_sampled,
 };
 
@@ -108,27 +108,28 @@ pub fn waterfall(
     directions: &[Direction],
     (signal, top): (Signal, f64),
 ) -> Vec<OrderLine> {
-    waterfall_until(params, settings, directions, (signal, top), &|| false)
+    waterfall_until(params, settings, directions, (signal, top), Until::NEVER)
 }
 
-/// [`waterfall`], until `cancel` says stop (then the lines so far).
+/// [`waterfall`], until `until.cancel` says stop (then the lines so far),
+/// each point told to `until.seen` as it is solved.
 pub fn waterfall_until(
     params: &Params,
     settings: &SweepSettings,
     directions: &[Direction],
     (signal, top): (Signal, f64),
-    cancel: &(dyn Fn() -> bool + Sync),
+    until: Until,
 ) -> Vec<OrderLine> {
     let per = SAMPLES_PER_PERIOD;
-    let one = |dir| collect_sampled(params, settings, dir, per, cancel);
+    let one = |dir| collect_sampled(params, settings, dir, per, until);
     let (up, down): (Sampled, Sampled) = match directions {
         [Direction::Up] => (one(Direction::Up), Vec::new()),
         [Direction::Down] => (Vec::new(), one(Direction::Down)),
-        _ => collect_both_sampled(params, settings, per, cancel),
+        _ => collect_both_sampled(params, settings, per, until),
     };
     let mut out = Vec::new();
     for (p, steady) in up.iter().chain(&down) {
-        if cancel() {
+        if (until.cancel)() {
             break;
         }
         if let Some(s) = sampled_spectrum(params, settings, (p, steady.as_ref()), (signal, top)) {

@@ -133,7 +133,8 @@ pub fn synthetic_spectra() -> Arc<Spectra> {
 /// them, each point reported with its spectra from its own samples.
 pub fn deliver_sampled(app: &mut App) {
     let (p, s) = (app.setup.params.clone(), app.setup.settings.clone());
-    let (up, down) = hypoid_core::collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, &|| false);
+    let (up, down) =
+        hypoid_core::collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, hypoid_core::Until::NEVER);
     for (point, steady) in up.into_iter().chain(down) {
         app.on_report(Report {
             ticket: app.ticket(Lane::Solve),

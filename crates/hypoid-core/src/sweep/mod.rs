@@ -34,7 +34,7 @@ pub use kind::{Kind, Lyapunov};
 pub use measure::{Impact, Metrics};
 
 pub use run::{
-    Sampled, collect, collect_both, collect_both_sampled, collect_both_until, collect_from,
+    Sampled, Until, collect, collect_both, collect_both_sampled, collect_both_until, collect_from,
     collect_sampled, collect_until, end_start, run, run_sampled,
 };
 pub use solve::{Start, solve_point, solve_sampled};

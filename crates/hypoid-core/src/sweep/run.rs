@@ -6,6 +6,23 @@ use super::{Direction, DownStart, Start, Status, SweepPoint, SweepSettings, solv
 use crate::model::Params;
 use std::ops::ControlFlow;
 
+/// What the caller of a long run asks and hears: `cancel`, asked every
+/// period, stops it; `seen` hears each point as it is done (a progress
+/// count).
+#[derive(Clone, Copy)]
+pub struct Until<'a> {
+    pub cancel: &'a (dyn Fn() -> bool + Sync),
+    pub seen: &'a (dyn Fn() + Sync),
+}
+
+impl Until<'_> {
+    /// To the end, unheard.
+    pub const NEVER: Until<'static> = Until {
+        cancel: &|| false,
+        seen: &|| (),
+    };
+}
+
 /// A point and, when they were asked for, its steady state's samples.
 pub type OnSampled<'a> = dyn FnMut(SweepPoint, Option<Steady>) -> ControlFlow<()> + 'a;
 
@@ -114,18 +131,23 @@ fn run_from(
 /// A down sweep chained to the up sweep ([`DownStart::UpEnd`]) runs the up
 /// sweep first, as [`run`] does.
 pub fn collect(params: &Params, settings: &SweepSettings, dir: Direction) -> Vec<SweepPoint> {
-    collect_until(params, settings, dir, &|| false)
+    collect_until(params, settings, dir, Until::NEVER)
 }
 
-/// [`collect`], until `cancel` says stop (then the points solved so far).
+/// [`collect`], until `until.cancel` says stop (then the points solved so
+/// far), each point told to `until.seen`.
 pub fn collect_until(
     params: &Params,
     settings: &SweepSettings,
     dir: Direction,
-    cancel: &dyn Fn() -> bool,
+    until: Until,
 ) -> Vec<SweepPoint> {
-    first_start(params, settings, dir, cancel).map_or_else(Vec::new, |start| {
-        gather(params, settings, (dir, start), (cancel, None), |p, _| p)
+    first_start(params, settings, dir, until.cancel).map_or_else(Vec::new, |start| {
+        let keep = |p, _| {
+            (until.seen)();
+            p
+        };
+        gather(params, settings, (dir, start), (until.cancel, None), keep)
     })
 }
 
@@ -136,11 +158,14 @@ pub fn collect_sampled(
     settings: &SweepSettings,
     dir: Direction,
     per_period: usize,
-    cancel: &dyn Fn() -> bool,
+    until: Until,
 ) -> Sampled {
-    first_start(params, settings, dir, cancel).map_or_else(Vec::new, |start| {
-        let how = (cancel, Some(per_period));
-        gather(params, settings, (dir, start), how, |p, s| (p, s))
+    first_start(params, settings, dir, until.cancel).map_or_else(Vec::new, |start| {
+        let how = (until.cancel as &dyn Fn() -> bool, Some(per_period));
+        gather(params, settings, (dir, start), how, |p, s| {
+            (until.seen)();
+            (p, s)
+        })
     })
 }
 
@@ -160,16 +185,23 @@ pub fn collect_both(
     params: &Params,
     settings: &SweepSettings,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
-    collect_both_until(params, settings, &|| false)
+    collect_both_until(params, settings, Until::NEVER)
 }
 
-/// [`collect_both`], until `cancel` says stop.
+/// [`collect_both`], until `until.cancel` says stop, each point told to
+/// `until.seen`.
 pub fn collect_both_until(
     params: &Params,
     settings: &SweepSettings,
-    cancel: &(dyn Fn() -> bool + Sync),
+    until: Until,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
-    let sweep = |dir, start| gather(params, settings, (dir, start), (cancel, None), |p, _| p);
+    let sweep = |dir, start| {
+        let how = (until.cancel as &dyn Fn() -> bool, None);
+        gather(params, settings, (dir, start), how, |p, _| {
+            (until.seen)();
+            p
+        })
+    };
     both(settings, &sweep, end_start)
 }
 
@@ -179,11 +211,14 @@ pub fn collect_both_sampled(
     params: &Params,
     settings: &SweepSettings,
     per_period: usize,
-    cancel: &(dyn Fn() -> bool + Sync),
+    until: Until,
 ) -> (Sampled, Sampled) {
     let sweep = |dir, start| {
-        let how = (cancel as &dyn Fn() -> bool, Some(per_period));
-        gather(params, settings, (dir, start), how, |p, s| (p, s))
+        let how = (until.cancel as &dyn Fn() -> bool, Some(per_period));
+        gather(params, settings, (dir, start), how, |p, s| {
+            (until.seen)();
+            (p, s)
+        })
     };
     both(
         settings,

@@ -80,6 +80,10 @@ impl Observer for Sampler<'_> {
     }
 }
 
+/// Most samples one trace may be asked for (about 320 MB of t, p, v, F):
+/// the CLI's and Python's limit.
+pub const MAX_TRACE_SAMPLES: u64 = 10_000_000;
+
 /// Settles at `omega` from `start` (from rest if `None`, as a sweep's first
 /// point), then samples `periods` periods, `per_period` samples each.
 /// `cancel` is asked every period; a cancelled trace is `Status::Cancelled`.

@@ -32,7 +32,7 @@ fn a_linear_oscillator_has_one_line_at_order_one_its_closed_form() {
         },
         ..settings(0.65, 0.7)
     };
-    let up = collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, &|| false).0;
+    let up = collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, hypoid_core::Until::NEVER).0;
     let (at, steady) = up.last().unwrap();
     assert!((at.omega - w).abs() < 1e-12);
     let steady = steady.as_ref().expect("the sweep's samples");
@@ -114,7 +114,8 @@ fn the_sweeps_own_samples_give_the_spectrum_a_trace_from_its_end_gives() {
             },
             ..SweepSettings::default()
         };
-        let (up, down) = collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, &|| false);
+        let (up, down) =
+            collect_both_sampled(&p, &s, SAMPLES_PER_PERIOD, hypoid_core::Until::NEVER);
         let mut periodic = 0;
         for (pt, steady) in up.iter().chain(&down) {
             if pt.status != hypoid_core::Status::Ok {
