@@ -28,10 +28,20 @@ class Case:
         direction: str = "both",
         method: str = "shoot",
         progress: bool = False,
+        **settings: Union[float, str],
     ) -> Table:
-        """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns."""
+        """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns.
+
+        `settings`: the CLI's solver flags by name (rtol, settle, settle_first,
+        settle_tol, max_periods, shoot_max_periods, transient_max_periods,
+        measure, max_evals, down_start)."""
     def trace(
-        self, omega: float, periods: int = 3, samples: int = 200, progress: bool = False
+        self,
+        omega: float,
+        periods: int = 3,
+        samples: int = 200,
+        progress: bool = False,
+        **settings: Union[float, str],
     ) -> Table:
         """The steady state's time history at omega: `hypoid trace`'s columns t, p, v, f."""
     def waterfall(
@@ -41,6 +51,7 @@ class Case:
         signal: str = "f",
         orders: float = 6.0,
         progress: bool = False,
+        **settings: Union[float, str],
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
 

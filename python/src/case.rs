@@ -15,7 +15,7 @@ use hypoid_core::{
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyInt};
 
 #[pyclass(frozen, module = "hypoid")]
 #[derive(Clone)]
@@ -45,23 +45,27 @@ impl Case {
     }
 
     /// The sweep settings the CLI's defaults give, on `omega`'s grid or the
-    /// preset's.
+    /// preset's, with `settings` (`rtol=1e-10`, `settle="auto"`, …: the
+    /// CLI's solver flags by their names) applied.
     pub(crate) fn settings(
         &self,
         omega: Option<(f64, f64, f64)>,
-        method: &str,
+        settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<SweepSettings> {
-        let method = Method::parse(method)
-            .ok_or_else(|| invalid(format!("method `{method}`: expected {}", Method::choices())))?;
         let grid = match omega {
             Some((from, to, step)) => Grid { from, to, step },
             None => self.preset.grid,
         };
-        let s = SweepSettings {
+        let mut s = SweepSettings {
             grid,
-            method,
             ..SweepSettings::default()
         };
+        for (k, v) in settings.into_iter().flat_map(|d| d.iter()) {
+            let key: String = k.extract()?;
+            let value = as_text(&v)?;
+            s.assign(&key, &value)
+                .map_err(|e| invalid(format!("{key}={value}: {e}")))?;
+        }
         s.validate()
             .map_err(|e| invalid(format!("invalid settings: {}", Violation::joined(&e))))?;
         Ok(s)
@@ -95,12 +99,13 @@ fn sweeps(p: &Params, s: &SweepSettings, dirs: &[Direction], until: Until) -> Ve
 /// A value as `--set` would take it: numbers in their shortest round-trip
 /// form, so the parameter is the very f64 given.
 fn as_text(v: &Bound<'_, PyAny>) -> PyResult<String> {
+    if v.is_instance_of::<PyBool>() {
+        return Err(invalid("a value is a number or a name, not a bool"));
+    }
+    if v.is_instance_of::<PyInt>() {
+        return Ok(v.extract::<i128>()?.to_string());
+    }
     if let Ok(x) = v.extract::<f64>() {
-        if v.extract::<bool>().is_ok() {
-            return Err(invalid(
-                "a parameter is a number or a model name, not a bool",
-            ));
-        }
         return Ok(format!("{x:?}"));
     }
     v.extract::<String>()
@@ -156,9 +161,12 @@ impl Case {
 
     /// Both sweeps (or one: `direction="up"` / `"down"`) over `omega` =
     /// (from, to, step), the preset's grid by default. The result's columns
-    /// are `hypoid sweep`'s CSV columns, up sweep first. The GIL is released
-    /// while it runs.
-    #[pyo3(signature = (omega=None, direction="both", method="shoot", progress=false))]
+    /// are `hypoid sweep`'s CSV columns, up sweep first. `settings` are the
+    /// CLI's solver flags by their names (`rtol=1e-10`, `settle=40`,
+    /// `down_start="up-end"`, `max_evals=…`). The GIL is released while it
+    /// runs; `progress=True` draws a bar on standard error (tqdm's where
+    /// installed).
+    #[pyo3(signature = (omega=None, direction="both", method="shoot", progress=false, **settings))]
     fn sweep(
         &self,
         py: Python<'_>,
@@ -166,8 +174,11 @@ impl Case {
         direction: &str,
         method: &str,
         progress: bool,
+        settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
-        let s = self.settings(omega, method)?;
+        let mut s = self.settings(omega, settings)?;
+        s.method = Method::parse(method)
+            .ok_or_else(|| invalid(format!("method `{method}`: expected {}", Method::choices())))?;
         let dirs = directions(direction)?;
         let params = &self.preset.params;
         let points = interruptible(py, progress.then_some("sweep"), |w| {
@@ -185,7 +196,7 @@ impl Case {
     /// The time history at `omega` from rest: `periods` excitation periods
     /// of its steady state, `samples` a period (and every contact switch),
     /// as `hypoid trace` gives them: columns t, p, v, f.
-    #[pyo3(signature = (omega, periods=3, samples=200, progress=false))]
+    #[pyo3(signature = (omega, periods=3, samples=200, progress=false, **settings))]
     fn trace(
         &self,
         py: Python<'_>,
@@ -193,6 +204,7 @@ impl Case {
         periods: u32,
         samples: u32,
         progress: bool,
+        settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(invalid(format!("omega {}: must be > 0", short(omega))));
@@ -206,7 +218,7 @@ impl Case {
                 "periods={periods} × samples={samples} = {total} samples, more than the limit of {MAX_TRACE_SAMPLES}"
             )));
         }
-        let s = self.settings(None, "shoot")?;
+        let s = self.settings(None, settings)?;
         let params = &self.preset.params;
         let per = samples as usize;
         let traced = interruptible(py, progress.then_some("trace"), |w| {
@@ -230,7 +242,7 @@ impl Case {
     /// The order waterfall: every order of the mesh frequency up to
     /// `orders` at every point of the sweeps, of the mesh force (`"f"`) or
     /// the displacement (`"p"`), as `hypoid waterfall` gives it.
-    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0, progress=false))]
+    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0, progress=false, **settings))]
     fn waterfall(
         &self,
         py: Python<'_>,
@@ -239,8 +251,9 @@ impl Case {
         signal: &str,
         orders: f64,
         progress: bool,
+        settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
-        let s = self.settings(omega, "shoot")?;
+        let s = self.settings(omega, settings)?;
         let dirs = directions(direction)?;
         let name = signal;
         let signal = match signal {

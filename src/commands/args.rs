@@ -89,12 +89,8 @@ pub fn down_start(s: &str) -> Result<DownStart, BadValue> {
 }
 
 fn parse_settle(s: &str) -> Result<Settle, BadValue> {
-    if s == "auto" {
-        return Ok(Settle::Auto);
-    }
-    s.parse::<u32>()
-        .map(Settle::Fixed)
-        .map_err(|_| BadValue(format!("`{s}` is neither `auto` nor a number of periods")))
+    Settle::parse(s)
+        .ok_or_else(|| BadValue(format!("`{s}` is neither `auto` nor a number of periods")))
 }
 
 #[derive(Args, Debug, Clone)]

@@ -13,6 +13,7 @@
 //! runs every period, so the CLI and the TUI drive the very same code.
 
 mod affine;
+mod assign;
 pub mod chaos01;
 mod classify;
 pub mod grid;
