@@ -83,7 +83,7 @@ fn run_bench(cmd: &BenchCmd) -> Result<()> {
         points.len()
     ))?;
     say(format!(
-        "wall (best of {}) {:.3} s on 2 threads",
+        "wall (best of {}) {:.4} s on 2 threads",
         cmd.repeat.max(1),
         best
     ))?;
