@@ -2,11 +2,11 @@
 //! stroboscopic map in a box of initial states with its basin's share, and
 //! the unstable orbits continuation finds there.
 
-use super::basin_case::{self, bar, check_omega, span, the_box};
+use super::basin_case::{self, bar, check_omega};
 use super::{BoxArgs, CaseArgs, Format, Run, SampleArgs, csv_with, emit};
 use crate::error::CliError;
 use clap::Args;
-use hypoid_core::basin::{Progress, basins, match_branches, samples, unstable_orbits};
+use hypoid_core::basin::{Progress, attractors_extra};
 use hypoid_core::export;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -69,13 +69,10 @@ fn run_attractors(cmd: &AttractorsCmd) -> Result<(), CliError> {
     let omega = cmd.omega;
     let census = case.census((omega, omega));
     let orbits = census.orbits_at(omega);
-    let others = unstable_orbits(&orbits);
-    let (p, v) = match (cmd.region.p, cmd.region.v) {
-        (Some(p), Some(v)) => (p, v),
-        _ => the_box(&cmd.region, &census.known((omega, omega), &orbits), omega),
-    };
+    let (p, v) = census.box_for(omega, (cmd.region.p, cmd.region.v), &orbits);
     let s = case.settings(&cmd.region);
-    let cells = cmd.draw.samples.map_or(p.len() * v.len(), |n| n as usize);
+    let draw = cmd.draw.samples.map(|n| (n, cmd.draw.seed));
+    let cells = draw.map_or(p.len() * v.len(), |d| d.0 as usize);
     let progress = bar("attractors", cells as u64, "initial states");
     let mut on_batch = |b: &hypoid_core::basin::Basins| {
         progress.set_position(b.done as u64);
@@ -85,31 +82,16 @@ fn run_attractors(cmd: &AttractorsCmd) -> Result<(), CliError> {
         cancel: &|| false,
         on_batch: &mut on_batch,
     };
-    let mut found = match cmd.draw.samples {
-        Some(n) => samples(
-            &case.preset.params,
-            &s,
-            omega,
-            (p, v),
-            (n as usize, cmd.draw.seed),
-            &others,
-            &mut watch,
-        ),
-        None => basins(&case.preset.params, &s, omega, (p, v), &others, &mut watch),
-    };
+    let drawn = draw.map(|(n, seed)| (n as usize, seed));
+    let found = census.basins_among(&s, (omega, (p, v)), &orbits, drawn, &mut watch);
     progress.finish_and_clear();
-    match_branches(&mut found.attractors, &orbits);
     let mut meta = export::Meta::new(
         &case.name,
         &case.preset.title,
         &case.preset.params,
         &s.sweep,
     );
-    meta.extra = Some(serde_json::json!({
-        "omega": omega, "p": span(&p), "v": span(&v),
-        "samples": cmd.draw.samples, "seed": cmd.draw.samples.map(|_| cmd.draw.seed),
-        "follow_periods": s.max_periods,
-    }));
+    meta.extra = Some(attractors_extra(omega, (p, v), draw, s.max_periods));
     let text = match cmd.format {
         Format::Csv => csv_with(&meta, cmd.meta, export::attractors_csv(&found.attractors)),
         Format::Json => export::attractors_json(&found.attractors, &meta),

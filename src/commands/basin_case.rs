@@ -5,9 +5,9 @@
 
 use super::{BoxArgs, CaseArgs, load_case};
 use crate::error::CliError;
-use hypoid_core::basin::{BasinSettings, Census, default_box};
+use hypoid_core::basin::{self, BasinSettings, Census};
 use hypoid_core::preset::Preset;
-use hypoid_core::{Grid, Metrics, SweepSettings, short};
+use hypoid_core::{SweepSettings, short};
 
 /// A case loaded for the basin commands.
 pub struct BasinCase {
@@ -21,10 +21,7 @@ pub struct BasinCase {
 
 pub fn load(case: &CaseArgs) -> Result<BasinCase, CliError> {
     let (_, preset) = load_case(case)?;
-    let sweep = SweepSettings {
-        grid: preset.grid,
-        ..SweepSettings::default()
-    };
+    let sweep = basin::sweep_of(&preset);
     Ok(BasinCase {
         name: case.preset.clone(),
         preset,
@@ -34,46 +31,26 @@ pub fn load(case: &CaseArgs) -> Result<BasinCase, CliError> {
 
 /// Refuses an ω that is not a frequency, naming `flag`.
 pub fn check_omega(flag: &str, omega: f64) -> Result<(), CliError> {
-    if omega.is_finite() && omega > 0.0 {
-        Ok(())
-    } else {
-        Err(CliError::Input(format!(
-            "{flag} {}: ω must be a finite number > 0",
-            short(omega)
-        )))
-    }
+    basin::check_omega(omega)
+        .map_err(|why| CliError::Input(format!("{flag} {}: {why}", short(omega))))
 }
 
 impl BasinCase {
     /// How the basins are computed, from the shared flags.
     pub fn settings(&self, b: &BoxArgs) -> BasinSettings {
-        BasinSettings {
-            sweep: self.sweep.clone(),
-            max_periods: b.follow_periods,
-            threads: b.threads(),
-            early: true,
-        }
+        BasinSettings::of(&self.sweep, b.follow_periods, b.threads())
     }
 
     /// The case's sweeps and branches over the preset's grid, widened to
     /// hold `lo..=hi`: what the orbits at ω, the attractors' branches and
     /// the default box come from.
-    pub fn census(&self, (lo, hi): (f64, f64)) -> Census {
-        let g = self.sweep.grid;
-        let sweep = SweepSettings {
-            grid: Grid {
-                from: g.from.min(lo),
-                to: g.to.max(hi),
-                step: g.step,
-            },
-            ..self.sweep.clone()
-        };
+    pub fn census(&self, range: (f64, f64)) -> Census {
         let bar = spinner("sweeps and continuation");
         let tick = || {
             bar.tick();
             false
         };
-        let census = Census::new(&self.preset.params, &sweep, &tick);
+        let census = Census::around(&self.preset.params, &self.sweep, range, &tick);
         bar.finish_and_clear();
         census
     }
@@ -99,16 +76,7 @@ fn json(v: &impl serde::Serialize) -> String {
     serde_json::to_string(v).expect("parameters and settings serialize")
 }
 
-/// `FROM:TO:STEP (N nodes)`, as the flags take it.
-pub fn span(g: &Grid) -> String {
-    format!("{}:{}:{} ({} nodes)", g.from, g.to, g.step, g.len())
-}
-
-/// The box given, each axis not given drawn around the motions `known`.
-pub fn the_box(b: &BoxArgs, known: &[Metrics], omega: f64) -> (Grid, Grid) {
-    let (p, v) = default_box(known, omega);
-    (b.p.unwrap_or(p), b.v.unwrap_or(v))
-}
+pub use basin::span_text as span;
 
 /// A progress bar on standard error, where it is a terminal (indicatif
 /// hides itself elsewhere).

@@ -1,19 +1,17 @@
 //! `hypoid basins`: every node of a grid of initial states labelled by the
 //! attractor it settles on, whole or in shards of v rows for `hypoid merge`.
 
-use super::basin_case::{self, bar, check_omega, span, the_box};
+use super::basin_case::{self, bar, check_omega, span};
 use super::{BoxArgs, CaseArgs, Run, emit};
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
-use hypoid_core::basin::{Basins, Progress, basins, match_branches, unstable_orbits};
+use hypoid_core::basin::{Basins, Progress, basins_extra, too_many_cells};
 use hypoid_core::map::{SHARD_LINE, Shard};
 use hypoid_core::{Grid, export};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
-/// Most cells of one run (a 2000 × 2000 grid: minutes on a few cores; a
-/// typo in a step should not ask for days).
-pub const MAX_CELLS: usize = 4_000_000;
+use hypoid_core::basin::MAX_CELLS;
 
 pub const LONG: &str =
     "Each node (p0, p0') of a grid of initial states at phase 0, labelled by the \
@@ -87,8 +85,7 @@ fn shard_rows(v: &Grid, rows: &[usize], n: usize) -> Option<Grid> {
 
 /// Refuses a run of more than [`MAX_CELLS`] nodes (before any work).
 fn check_size(p: &Grid, v: &Grid, shard: Shard) -> Result<(), CliError> {
-    let cells = p.len() * shard.rows(v.len()).len();
-    if cells > MAX_CELLS {
+    if let Some(cells) = too_many_cells(p, shard.rows(v.len()).len()) {
         let part = if shard.n > 1 {
             format!(" in shard {}/{}", shard.k, shard.n)
         } else {
@@ -118,10 +115,7 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
     let omega = cmd.omega;
     let census = case.census((omega, omega));
     let orbits = census.orbits_at(omega);
-    let (p, v) = match (cmd.region.p, cmd.region.v) {
-        (Some(p), Some(v)) => (p, v),
-        _ => the_box(&cmd.region, &census.known((omega, omega), &orbits), omega),
-    };
+    let (p, v) = census.box_for(omega, (cmd.region.p, cmd.region.v), &orbits);
     check_size(&p, &v, shard)?;
     let rows = shard.rows(v.len());
     let s = case.settings(&cmd.region);
@@ -144,22 +138,13 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
             cancel: &|| false,
             on_batch: &mut on_batch,
         };
-        let others = unstable_orbits(&orbits);
-        found = basins(
-            &case.preset.params,
-            &s,
-            omega,
-            (p, part),
-            &others,
-            &mut watch,
-        );
+        found = census.basins_among(&s, (omega, (p, part)), &orbits, None, &mut watch);
         progress.finish_and_clear();
         // the whole grid's v, to the last digit, whatever the shard's step
         for (k, c) in found.cells.iter_mut().enumerate() {
             c.v0 = v.omega(rows[k / p.len()]);
         }
         found.v = v;
-        match_branches(&mut found.attractors, &orbits);
     }
     let lines = [
         ("omega", omega.to_string()),
@@ -183,9 +168,7 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
                 &case.preset.params,
                 &s.sweep,
             );
-            meta.extra = Some(serde_json::json!({
-                "omega": omega, "p": span(&p), "v": span(&v), "follow_periods": s.max_periods,
-            }));
+            meta.extra = Some(basins_extra(omega, (p, v), s.max_periods));
             export::basins_json(&found, &meta)
         }
     };

@@ -2,13 +2,13 @@
 //! the same random initial states at every frequency of a grid, attractors
 //! followed by the continuation branch they lie on.
 
-use super::basin_case::{self, bar, span, the_box};
+use super::basin_case::{self, bar, span};
 use super::{BoxArgs, CaseArgs, Format, GridArgs, Run, emit};
 use crate::error::CliError;
 use clap::Args;
-use hypoid_core::basin::{Basins, stability};
+use hypoid_core::basin::{self, Basins, stability_extra};
 use hypoid_core::map::{SHARD_LINE, Shard};
-use hypoid_core::{Direction, Grid, export, short};
+use hypoid_core::{Direction, Grid, export};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
@@ -74,35 +74,9 @@ impl Run for StabilityCmd {
 
 /// The ω grid: the preset's, or --from/--to/--step, checked.
 fn omega_grid(case: &basin_case::BasinCase, g: &GridArgs) -> Result<Grid, CliError> {
-    let d = case.sweep.grid;
-    let grid = Grid {
-        from: g.from.unwrap_or(d.from),
-        to: g.to.unwrap_or(d.to),
-        step: g.step.unwrap_or(d.step),
-    };
-    let bad =
-        |flag: &str, v: f64, why: &str| Err(CliError::Input(format!("{flag} {}: {why}", short(v))));
-    if !(grid.from.is_finite() && grid.from > 0.0) {
-        return bad("--from", grid.from, "ω must be a finite number > 0");
-    }
-    if !(grid.to.is_finite() && grid.to >= grid.from) {
-        return bad("--to", grid.to, "must be finite and at least --from");
-    }
-    if !(grid.step.is_finite() && grid.step > 0.0) {
-        return bad("--step", grid.step, "must be a finite number > 0");
-    }
-    if grid.len() > hypoid_core::map::MAX_ROWS {
-        return bad(
-            "--step",
-            grid.step,
-            &format!(
-                "{} frequencies: more than {}",
-                grid.len(),
-                hypoid_core::map::MAX_ROWS
-            ),
-        );
-    }
-    Ok(grid)
+    let flag = |f: &str| format!("--{f}");
+    basin::omega_grid(case.sweep.grid, (g.from, g.to, g.step), flag)
+        .map_err(|e| CliError::Input(e.message(flag)))
 }
 
 fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
@@ -118,24 +92,15 @@ fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
     let omegas: Vec<f64> = shard.rows(all.len()).into_iter().map(|i| all[i]).collect();
     let census = case.census((grid.from, grid.to));
     // one box for the whole range: the same initial states at every ω
-    let known = census.known((grid.from, grid.to), &[]);
-    let (p, v) = the_box(&cmd.region, &known, grid.to);
+    let (p, v) = census.box_along(&grid, (cmd.region.p, cmd.region.v));
     let s = case.settings(&cmd.region);
     let progress = bar("stability", omegas.len() as u64, "frequencies");
     let mut on_omega = |_: &Basins| {
         progress.inc(1);
         ControlFlow::Continue(())
     };
-    let rows = stability(
-        &case.preset.params,
-        &s,
-        &omegas,
-        (p, v),
-        (cmd.samples as usize, cmd.seed),
-        (&census.branches, &census.cs),
-        &|| false,
-        &mut on_omega,
-    );
+    let draw = (cmd.samples as usize, cmd.seed);
+    let rows = census.stability(&s, (&omegas, (p, v)), draw, &|| false, &mut on_omega);
     progress.finish_and_clear();
     let lines = [
         (
@@ -170,11 +135,8 @@ fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
                 &case.preset.params,
                 &s.sweep,
             );
-            meta.extra = Some(serde_json::json!({
-                "omega": format!("{}:{}:{}", grid.from, grid.to, grid.step),
-                "p": span(&p), "v": span(&v), "samples": cmd.samples, "seed": cmd.seed,
-                "follow_periods": s.max_periods,
-            }));
+            let draw = (cmd.samples, cmd.seed);
+            meta.extra = Some(stability_extra(&grid, (p, v), draw, s.max_periods));
             export::stability_json(&rows, &meta)
         }
         Format::Table => export::stability_table(&rows),

@@ -9,8 +9,8 @@ use super::{CaseArgs, GridArgs, Run, SolveArgs, Units, load_case, scales, settin
 use crate::error::{BadValue, CliError};
 use clap::{Args, ValueEnum};
 use hypoid_core::map::pool;
-use hypoid_core::map::{self, Axis, Map, Shard};
-use hypoid_core::{Status, SweepSettings, Violation};
+use hypoid_core::map::{self, Axis, Map, MapError, Shard};
+use hypoid_core::{Status, Violation};
 use sink::{Flow, Sink, Start, Target};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -102,33 +102,24 @@ impl Run for MapCmd {
 
 fn build(cmd: &MapCmd) -> Result<Map, CliError> {
     let (name, preset) = load_case(&cmd.case)?;
-    preset
-        .settable(cmd.y.param)
-        .map_err(|e| CliError::input_at(format!("--y {}=…", cmd.y.param.name()), e))?;
     let grid = cmd.x.clone().unwrap_or(GridArgs {
         from: None,
         to: None,
         step: None,
     });
-    let settings: SweepSettings = settings(&preset, &grid, &cmd.solve)?;
-    let title = if preset.title.is_empty() {
-        name
-    } else {
-        preset.title.clone()
-    };
-    let units = scales(&preset, cmd.units)?;
-    let map = Map {
-        title,
-        params: preset.params,
-        settings,
-        y: cmd.y,
-        units,
-    };
-    map.y
-        .validate(&map.params)
-        .map_err(|e| CliError::Input(format!("--y {}", Violation::joined(&e))))?;
-    map.validate()?;
-    Ok(map)
+    let y = cmd.y;
+    Map::resolve(&name, preset, y, |preset| {
+        Ok((
+            settings(preset, &grid, &cmd.solve)?,
+            scales(preset, cmd.units)?,
+        ))
+    })
+    .map_err(|e| match e {
+        MapError::Unsettable(e) => CliError::input_at(format!("--y {}=…", y.param.name()), e),
+        MapError::Settings(e) => e,
+        MapError::Axis(e) => CliError::Input(format!("--y {}", Violation::joined(&e))),
+        MapError::Map(e) => e.into(),
+    })
 }
 
 fn run_map(cmd: &MapCmd) -> Result<(), CliError> {

@@ -90,19 +90,28 @@ pub fn parse_span(what: &str, s: &str) -> Result<Grid, crate::map::BadValue> {
             .filter(|x| x.is_finite())
             .ok_or_else(|| bad(&format!("`{t}` is not a finite number")))
     };
-    let g = Grid {
+    check_span(Grid {
         from: num(a)?,
         to: num(b)?,
         step: num(st)?,
-    };
+    })
+    .map_err(|why| bad(&why))
+}
+
+/// A span of initial states as given, or why it is not one: finite, its
+/// step > 0, TO above FROM, at most [`MAX_NODES`] nodes.
+pub fn check_span(g: Grid) -> Result<Grid, String> {
+    if let Some(x) = [g.from, g.to, g.step].into_iter().find(|x| !x.is_finite()) {
+        return Err(format!("`{x}` is not a finite number"));
+    }
     if g.step <= 0.0 {
-        return Err(bad("the step must be > 0"));
+        return Err("the step must be > 0".into());
     }
     if g.to <= g.from {
-        return Err(bad("TO must be above FROM"));
+        return Err("TO must be above FROM".into());
     }
     if (g.to - g.from) / g.step + 1.0 > MAX_NODES as f64 {
-        return Err(bad(&format!("more than {MAX_NODES} nodes along the axis")));
+        return Err(format!("more than {MAX_NODES} nodes along the axis"));
     }
     Ok(g)
 }

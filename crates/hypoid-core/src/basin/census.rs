@@ -83,13 +83,25 @@ impl Census {
         progress: &mut Progress,
     ) -> Basins {
         let orbits = self.orbits_at(omega);
-        let others = unstable_orbits(&orbits);
+        self.basins_among(settings, (omega, boxes), &orbits, draw, progress)
+    }
+
+    /// [`Census::basins_at`] with the orbits at ω already found.
+    pub fn basins_among(
+        &self,
+        settings: &BasinSettings,
+        (omega, boxes): (f64, (Grid, Grid)),
+        orbits: &[BranchOrbit],
+        draw: Option<(usize, u64)>,
+        progress: &mut Progress,
+    ) -> Basins {
+        let others = unstable_orbits(orbits);
         let p = &self.params;
         let mut b = match draw {
             Some(d) => samples(p, settings, omega, boxes, d, &others, progress),
             None => basins(p, settings, omega, boxes, &others, progress),
         };
-        match_branches(&mut b.attractors, &orbits);
+        match_branches(&mut b.attractors, orbits);
         b
     }
 

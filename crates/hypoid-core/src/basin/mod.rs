@@ -20,15 +20,20 @@ mod follow;
 mod identify;
 mod orbits;
 mod par;
+mod request;
 mod rng;
 mod run;
 mod stability;
 mod store;
 
-pub use bounds::{MAX_NODES, default_box, parse_span};
+pub use bounds::{MAX_NODES, check_span, default_box, parse_span};
 pub use census::Census;
 pub use identify::same_attractor;
 pub use orbits::{BranchOrbit, match_branches, orbits_at_omega, unstable_orbits};
+pub use request::{
+    MAX_CELLS, Refused, attractors_extra, basins_extra, check_omega, omega_grid, span_text,
+    stability_extra, sweep_of, the_box, too_many_cells,
+};
 pub use rng::SplitMix64;
 pub use run::{Progress, basins, samples};
 pub use stability::{StabilityRow, stability};

@@ -7,6 +7,7 @@
 //! carries each attractor as a `# attractor: {json}` line, its strobe points
 //! too, so that the shards of one run can be matched attractor by attractor.
 
+use super::columns::{ColumnError, Columns, columns};
 use super::{Meta, csv_of, finite};
 use crate::basin::{Attractor, Basins, Cell, StabilityRow};
 use crate::metric::Metric;
@@ -81,6 +82,11 @@ pub fn attractors_csv(attractors: &[Attractor]) -> String {
     csv_of(attractor_rows(attractors))
 }
 
+/// The columns of [`attractors_csv`], from the same rows.
+pub fn attractors_columns(attractors: &[Attractor]) -> Result<Columns, ColumnError> {
+    columns(attractor_rows(attractors))
+}
+
 /// `{"meta": …, "points": [attractor rows]}`.
 pub fn attractors_json(attractors: &[Attractor], meta: &Meta) -> String {
     meta.document(attractor_rows(attractors).collect::<Vec<_>>())
@@ -133,6 +139,16 @@ pub fn basins_csv(b: &Basins) -> String {
         }]));
     }
     text
+}
+
+/// The columns of [`basins_csv`], from the same rows (the cells done).
+pub fn basins_columns(b: &Basins) -> Result<Columns, ColumnError> {
+    columns(
+        b.cells
+            .iter()
+            .filter(|c| c.is_done())
+            .map(|c| cell_row(b, c)),
+    )
 }
 
 /// The column names of a CSV text, with the line end.
@@ -196,6 +212,11 @@ pub fn stability_csv(rows: &[StabilityRow]) -> String {
         }])));
     }
     csv_of(stability_rows(rows))
+}
+
+/// The columns of [`stability_csv`], from the same rows.
+pub fn stability_columns(rows: &[StabilityRow]) -> Result<Columns, ColumnError> {
+    columns(stability_rows(rows))
 }
 
 /// `{"meta": …, "points": [stability rows]}`.

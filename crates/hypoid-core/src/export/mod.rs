@@ -10,8 +10,9 @@ mod events;
 mod waterfall;
 
 pub use basins::{
-    ATTRACTOR_LINE, attractor_line, attractors_csv, attractors_json, attractors_table, basins_csv,
-    basins_json, stability_csv, stability_json, stability_table,
+    ATTRACTOR_LINE, attractor_line, attractors_columns, attractors_csv, attractors_json,
+    attractors_table, basins_columns, basins_csv, basins_json, stability_columns, stability_csv,
+    stability_json, stability_table,
 };
 pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
 pub use codim2::boundary_events_csv;

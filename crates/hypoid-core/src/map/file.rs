@@ -116,6 +116,18 @@ pub fn row_csv(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> S
     csv_lines(row_lines(map, r, up, down), false)
 }
 
+/// Rows `(r, up, down)` as columns: the lines [`row_csv`] writes, from the
+/// same rows, so the columns are the CSV's by construction.
+pub fn rows_columns(
+    map: &Map,
+    rows: &[(usize, Vec<SweepPoint>, Vec<SweepPoint>)],
+) -> Result<crate::export::columns::Columns, crate::export::columns::ColumnError> {
+    crate::export::columns::columns(
+        rows.iter()
+            .flat_map(|(r, up, down)| row_lines(map, *r, up, down)),
+    )
+}
+
 /// Row `r` as JSON objects, each on a line of its own, separated by commas
 /// (the caller puts the comma between rows): the `points` of the document.
 pub fn row_json(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> String {
@@ -131,6 +143,12 @@ pub fn row_json(map: &Map, r: usize, up: &[SweepPoint], down: &[SweepPoint]) -> 
 /// every value, the parameters and the settings. The rows and `]}` follow,
 /// so the document streams row by row.
 pub fn json_head(map: &Map) -> String {
+    let meta = serde_json::to_string(&json_meta(map)).expect("the meta serializes");
+    format!("{{\"meta\":{meta},\"points\":[\n")
+}
+
+/// The `meta` of a map's JSON document.
+pub fn json_meta(map: &Map) -> serde_json::Value {
     let g = map.settings.grid;
     let mut meta = serde_json::json!({
         "program": format!("hypoid {}", env!("CARGO_PKG_VERSION")),
@@ -153,8 +171,7 @@ pub fn json_head(map: &Map) -> String {
             "length_m": u.length, "pinion_teeth": u.teeth,
         });
     }
-    let meta = serde_json::to_string(&meta).expect("the meta serializes");
-    format!("{{\"meta\":{meta},\"points\":[\n")
+    meta
 }
 
 /// Lines `start..end` (bytes) of a file that are one row.

@@ -13,10 +13,12 @@ mod error;
 mod file;
 mod merge;
 pub mod pool;
+mod request;
 
 pub use error::{BadValue, ReadError};
 pub use file::{Layout, Span, read_layout};
 pub use merge::{Piece, plan_merge, resume_point};
+pub use request::MapError;
 
 use crate::model::Params;
 use crate::param::ParamId;
@@ -313,7 +315,7 @@ pub const MAX_CELLS: usize = 10_000_000;
 /// (defined with the columns it fills, in `export`: the table's `<>` too)
 pub use crate::export::differ;
 
-pub use file::{header, json_head, row_csv, row_json};
+pub use file::{header, json_head, json_meta, row_csv, row_json, rows_columns};
 
 #[cfg(test)]
 mod tests;
