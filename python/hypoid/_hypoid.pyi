@@ -37,6 +37,50 @@ class Case:
         orders: float = 6.0,
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
+    # --- hb ---
+    def attractors(
+        self,
+        omega: float,
+        p: Optional[tuple[float, float, float]] = None,
+        v: Optional[tuple[float, float, float]] = None,
+        samples: Optional[int] = None,
+        seed: int = 1,
+        follow_periods: int = 120,
+        threads: Optional[int] = None,
+        progress: bool = False,
+    ) -> Table:
+        """Every attractor at omega in a box (p, v: (from, to, step); None: around the known motions): `hypoid attractors`'s rows."""
+    def basins(
+        self,
+        omega: float,
+        p: Optional[tuple[float, float, float]] = None,
+        v: Optional[tuple[float, float, float]] = None,
+        follow_periods: int = 120,
+        threads: Optional[int] = None,
+        progress: bool = False,
+    ) -> Table:
+        """Each node of the grid of initial states and its attractor: `hypoid basins`'s cells; `.attractors` the attractors."""
+    def stability(
+        self,
+        omega: Optional[tuple[float, float, float]] = None,
+        p: Optional[tuple[float, float, float]] = None,
+        v: Optional[tuple[float, float, float]] = None,
+        samples: int = 1000,
+        seed: int = 1,
+        follow_periods: int = 120,
+        threads: Optional[int] = None,
+        progress: bool = False,
+    ) -> Table:
+        """Each attractor's share of the same random states at every omega: `hypoid stability`'s rows."""
+    def map(
+        self,
+        y: Union[str, tuple[str, float, float, float]],
+        x: Optional[tuple[float, float, float]] = None,
+        threads: Optional[int] = None,
+        progress: bool = False,
+    ) -> Table:
+        """Both sweeps at each value of y ("rk=0.25:2:0.05") over x = omega's (from, to, step): `hypoid map`'s rows."""
+    # --- end hb ---
 
 class Table:
     @property

@@ -52,6 +52,12 @@ impl Table {
         self
     }
 
+    /// The table with what made it, as a JSON meta of its own (a map's).
+    pub fn with_json_meta(mut self, meta: &serde_json::Value) -> Table {
+        self.meta = Some(meta.to_string());
+        self
+    }
+
     /// The table with another that comes with it, as `table.<name>`.
     pub fn with_part(self, py: Python<'_>, name: &str, part: Table) -> PyResult<Table> {
         self.parts.bind(py).set_item(name, Py::new(py, part)?)?;

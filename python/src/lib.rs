@@ -2,8 +2,10 @@
 //! preset with its parameters; a sweep's columns are the CSV's columns
 //! (`hypoid_core::export::sweep_columns`), moved into numpy arrays.
 
+mod basins;
 mod case;
 mod columns;
+mod map;
 mod run;
 
 use pyo3::prelude::*;
