@@ -3,8 +3,10 @@
 //! (`hypoid_core::export::sweep_columns`), moved into numpy arrays.
 
 mod arrow;
+mod basins;
 mod case;
 mod columns;
+mod map;
 mod run;
 mod to_arrow;
 

@@ -35,7 +35,6 @@ impl Watch {
     }
 
     /// How many units are done.
-    #[allow(dead_code, reason = "for calls that count their own units (basins)")]
     pub fn done(&self, n: u64) {
         self.done.store(n, Ordering::Relaxed);
     }
