@@ -10,7 +10,7 @@ use super::stability::{StabilityRow, stability};
 use super::{BasinSettings, Basins, default_box};
 use crate::branch::{Branch, ContinuationSettings, Family, branches, seeds_of};
 use crate::model::Params;
-use crate::sweep::{Grid, Metrics, SweepPoint, SweepSettings, collect_both};
+use crate::sweep::{Grid, Metrics, SweepPoint, SweepSettings, Until, collect_both_until};
 use std::ops::ControlFlow;
 
 /// A case's sweeps and branches over a grid.
@@ -26,9 +26,14 @@ pub struct Census {
 }
 
 impl Census {
-    /// Both sweeps over `s`'s grid and every branch they seed.
-    pub fn new(params: &Params, s: &SweepSettings, cancel: &dyn Fn() -> bool) -> Census {
-        let (up, down) = collect_both(params, s);
+    /// Both sweeps over `s`'s grid and every branch they seed; `cancel` is
+    /// asked every period of the sweeps and at every continued point.
+    pub fn new(params: &Params, s: &SweepSettings, cancel: &(dyn Fn() -> bool + Sync)) -> Census {
+        let until = Until {
+            cancel,
+            seen: &|| (),
+        };
+        let (up, down) = collect_both_until(params, s, until);
         let cs = ContinuationSettings::over(s);
         let seeds = seeds_of(up.iter().chain(&down));
         let found = branches(&Family::in_omega(params, cs), s, &seeds, cancel).0;

@@ -120,7 +120,7 @@ impl Census {
         params: &Params,
         s: &SweepSettings,
         (lo, hi): (f64, f64),
-        cancel: &dyn Fn() -> bool,
+        cancel: &(dyn Fn() -> bool + Sync),
     ) -> Census {
         let g = s.grid;
         let sweep = SweepSettings {
