@@ -1,17 +1,14 @@
 //! `hypoid boundaries`: the folds, period doublings and grazings of the
 //! ω-branches continued in a second parameter.
 
-use super::continuation::{
-    BUDGET_HELP, Given, check, check_param, check_range, either, max_step, over_budget, param,
-    progress,
-};
+use super::continuation::{BUDGET_HELP, flag, param, progress, warn};
 use super::{CaseArgs, Run, at_least, csv_with, emit, load_case, named};
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
 use hypoid_core::names::Named;
+use hypoid_core::request::BoundariesRequest;
 use hypoid_core::{
-    Boundary, Codim2Point, ContParam, ContinuationSettings, End, Event, MAX_EVALS, ParamId,
-    SweepSettings, export, short,
+    Boundary, Codim2Point, ContParam, End, Event, MAX_EVALS, ParamId, SweepSettings, export, short,
 };
 use std::path::PathBuf;
 
@@ -78,68 +75,31 @@ impl Run for BoundariesCmd {
 
 fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
     let (_, preset) = load_case(&cmd.case)?;
-    let bad = |m: String| Err(CliError::Input(m));
-    let Some(id) = cmd.param.param_id() else {
-        return bad("--param: a model parameter (rk, tp, …); ω is the curves' other axis".into());
-    };
-    if !(cmd.from.is_finite() && cmd.to.is_finite() && cmd.from != cmd.to) {
-        return bad(format!(
-            "--from {} --to {}: need two values",
-            short(cmd.from),
-            short(cmd.to)
-        ));
-    }
-    if cmd
-        .kinds
-        .iter()
-        .any(|k| matches!(k, Event::End | Event::NeimarkSacker | Event::BranchPoint))
-    {
-        return bad("--kinds: fold, period_doubling or grazing".into());
-    }
-    check_param(&preset, id)?;
-    let params = preset.params.clone();
-    check_range(&params, id, (cmd.from, cmd.to))?;
-    let step = max_step(cmd.max_step, (cmd.from, cmd.to));
-    let s = ContinuationSettings {
+    let request = BoundariesRequest {
+        param: cmd.param,
         from: cmd.from,
         to: cmd.to,
-        max_step: step,
-        max_evals: cmd.max_evals,
-        ..ContinuationSettings::default()
-    };
-    let given = Given {
-        max_step: step,
-        max_points: None,
-        rtol: None,
+        kinds: cmd.kinds.clone(),
+        max_step: cmd.max_step,
         max_evals: cmd.max_evals,
     };
-    check(&s, &given)?;
-    let grid = preset.grid;
+    let run = request
+        .resolve(&preset, &mut warn)
+        .map_err(|e| CliError::Input(e.words(&flag)))?;
+    let id = run.param;
     let mut meta = export::Meta::new(
         &cmd.case.preset,
         &preset.title,
-        &params,
+        &preset.params,
         &SweepSettings::default(),
     );
-    let kinds: Vec<&str> = cmd.kinds.iter().map(|k| k.name()).collect();
-    meta.extra = Some(serde_json::json!({
-        "param": id.name(), "from": cmd.from, "to": cmd.to, "kinds": kinds,
-        "max_step": step, "omega": [grid.from, grid.to], "max_evals": cmd.max_evals,
-    }));
+    meta.extra = Some(run.extra());
     let bar = progress("boundaries");
     let tick = || {
         bar.inc(1);
         false
     };
-    let (curves, work) = hypoid_core::boundaries_within(
-        &params,
-        id,
-        &cmd.kinds,
-        (cmd.from, cmd.to),
-        (grid.from, grid.to),
-        &s,
-        &tick,
-    );
+    let (curves, work) = run.run(&preset.params, &tick);
     bar.finish_and_clear();
     for (i, c) in curves.iter().enumerate() {
         crate::out::stderr(&summary(i, c, id));
@@ -154,25 +114,11 @@ fn run_boundaries(cmd: &BoundariesCmd) -> Result<(), CliError> {
         BoundariesFormat::Events => events(),
     };
     emit(&cmd.output, &text)?;
-    if let Some(e) = over_budget(&work, &s) {
-        return Err(e);
+    if let Some(e) = run.over_budget(&work, "--max-evals") {
+        return Err(CliError::Other(e));
     }
-    if curves.iter().all(|c| c.points.is_empty()) {
-        return Err(CliError::Other(format!(
-            "no event to continue: {} at {} = {} (ω from {} to {}); nothing to continue",
-            if curves.is_empty() {
-                format!("the ω-branches have no {}", either(&kinds))
-            } else {
-                format!(
-                    "none of the {} event(s) found could be corrected",
-                    curves.len()
-                )
-            },
-            id.name(),
-            short(cmd.from),
-            short(grid.from),
-            short(grid.to)
-        )));
+    if let Some(e) = run.nothing(&curves) {
+        return Err(CliError::Other(e));
     }
     Ok(())
 }

@@ -1,16 +1,14 @@
 //! `hypoid continue`: every branch of periodic orbits through a parameter
 //! range, stable or not, with its events.
 
-use super::continuation::{
-    BUDGET_HELP, Given, check, check_param, check_range, max_step, over_budget, param, progress,
-};
+use super::continuation::{BUDGET_HELP, flag, param, progress, warn};
 use super::{CaseArgs, Format, Run, Units, at_least, csv_with, emit, load_case, scales};
 use crate::error::CliError;
 use clap::Args;
 use hypoid_core::names::Named;
+use hypoid_core::request::ContinueRequest;
 use hypoid_core::{
-    Branch, ContParam, ContinuationSettings, Family, Grid, MAX_BRANCH_POINTS, MAX_EVALS,
-    SweepSettings, Tolerances, branches, branches_complete, export, short,
+    Branch, ContParam, ContinuationSettings, MAX_BRANCH_POINTS, MAX_EVALS, Tolerances, export,
 };
 use std::path::PathBuf;
 
@@ -89,99 +87,30 @@ impl Run for ContinueCmd {
 
 fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     let (_, preset) = load_case(&cmd.case)?;
-    let bad = |m: String| Err(CliError::Input(m));
-    // options this mode would drop
-    if cmd.param == ContParam::Omega && cmd.omega.is_some() {
-        return bad(
-            "--omega: with --param omega, ω is the parameter (its range is --from/--to); --omega fixes ω for --param NAME".into(),
-        );
-    }
-    if cmd.param != ContParam::Omega && cmd.ends_only {
-        return bad(format!(
-            "--ends-only: with --param {} the branches start only from the range's ends already; it applies to --param omega",
-            cmd.param.name()
-        ));
-    }
-    let (from, to) = match (cmd.param, cmd.from, cmd.to) {
-        (ContParam::Omega, f, t) => (f.unwrap_or(preset.grid.from), t.unwrap_or(preset.grid.to)),
-        (_, Some(f), Some(t)) => (f, t),
-        (p, _, _) => return bad(format!("--param {}: give --from and --to", p.name())),
-    };
-    if !(from.is_finite() && to.is_finite() && from < to) {
-        return bad(format!(
-            "--from {} --to {}: need from < to",
-            short(from),
-            short(to)
-        ));
-    }
-    if cmd.param == ContParam::Omega && from <= 0.0 {
-        return bad(format!("--from {}: ω must be > 0", short(from)));
-    }
-    // the whole range must be valid for the parameter
-    if let ContParam::Param(id) = cmd.param {
-        check_param(&preset, id)?;
-        check_range(&preset.params, id, (from, to))?;
-    }
-    let omega = cmd.omega.unwrap_or(1.0);
-    if !(omega.is_finite() && omega > 0.0) {
-        return bad(format!("--omega {}: must be > 0", short(omega)));
-    }
-    let tol = Tolerances {
-        rtol: cmd.rtol,
-        atol: cmd.rtol,
-    };
-    let step = max_step(cmd.max_step, (from, to));
-    let s = ContinuationSettings {
-        from,
-        to,
-        max_step: step,
-        initial_step: step.min(ContinuationSettings::default().initial_step),
+    let request = ContinueRequest {
+        param: cmd.param,
+        from: cmd.from,
+        to: cmd.to,
+        omega: cmd.omega,
+        max_step: cmd.max_step,
+        ends_only: cmd.ends_only,
         max_points: cmd.max_points as usize,
-        tol,
-        max_evals: cmd.max_evals,
-        ..ContinuationSettings::default()
-    };
-    let given = Given {
-        max_step: step,
-        max_points: Some(cmd.max_points),
-        rtol: Some(cmd.rtol),
+        rtol: cmd.rtol,
         max_evals: cmd.max_evals,
     };
-    check(&s, &given)?;
-    let sweep = SweepSettings {
-        tol,
-        grid: Grid {
-            from,
-            to,
-            step: preset.grid.step,
-        },
-        ..SweepSettings::default()
-    };
+    let run = request
+        .resolve(&preset, &mut warn)
+        .map_err(|e| CliError::Input(e.words(&flag)))?;
     let units = scales(&preset, cmd.units)?;
-    let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &sweep);
-    meta.extra = Some(serde_json::json!({
-        "param": cmd.param.name(), "from": from, "to": to, "omega": omega,
-        "max_step": step, "max_points": cmd.max_points, "ends_only": cmd.ends_only,
-        "max_evals": cmd.max_evals,
-    }));
+    let mut meta = export::Meta::new(&cmd.case.preset, &preset.title, &preset.params, &run.sweep);
+    meta.extra = Some(run.extra());
     let bar = progress("continue: the sweeps");
-    let from_sweeps = cmd.param == ContParam::Omega && !cmd.ends_only;
     let tick = || {
         bar.set_prefix("continue");
         bar.inc(1);
         false
     };
-    let family = Family {
-        params: &preset.params,
-        param: cmd.param,
-        omega,
-        settings: s,
-    };
-    let (found, work) = if from_sweeps {
-        branches_complete(&family, &sweep, &tick)
-    } else {
-        branches(&family, &sweep, &[], &tick)
-    };
+    let (found, work) = run.run(&preset.params, &tick);
     bar.finish_and_clear();
     for (i, b) in found.iter().enumerate() {
         crate::out::stderr(&summary(i, b, cmd.param));
@@ -197,28 +126,16 @@ fn run_continue(cmd: &ContinueCmd) -> Result<(), CliError> {
     };
     emit(&cmd.output, &text)?;
     if cmd.events.is_some() {
-        emit(&cmd.events, &export::events_csv(cmd.param, omega, &found))?;
+        emit(
+            &cmd.events,
+            &export::events_csv(cmd.param, run.omega, &found),
+        )?;
     }
-    if let Some(e) = over_budget(&work, &s) {
-        return Err(e);
+    if let Some(e) = run.over_budget(&work, "--max-evals") {
+        return Err(CliError::Other(e));
     }
-    if found.iter().all(|b| b.points.is_empty()) {
-        let ends = format!("{} = {} and {}", cmd.param.name(), short(from), short(to));
-        return Err(CliError::Other(if found.is_empty() {
-            format!(
-                "no periodic start found: the steady states at {ends} (each from rest) are not periodic orbits{}; nothing to continue",
-                if from_sweeps {
-                    ", nor is any point of the up and down sweeps"
-                } else {
-                    ""
-                }
-            )
-        } else {
-            format!(
-                "no periodic start found: none of the {} orbit(s) found at {ends} could be corrected onto a branch; nothing to continue",
-                found.len()
-            )
-        }));
+    if let Some(e) = run.nothing(&found) {
+        return Err(CliError::Other(e));
     }
     Ok(())
 }

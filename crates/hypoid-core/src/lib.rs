@@ -45,7 +45,7 @@ pub use branch::{
     Boundary, BoundaryPoint, BoundaryStart, Branch, BranchPoint, Codim2, Codim2Point, ContParam,
     ContinuationSettings, Continuer, End, Event, EventAt, Family, MAX_BRANCH_POINTS, MAX_EVALS,
     Seed, boundaries, boundaries_within, boundary, branch_through, branches, branches_complete,
-    continue_from, seeds_of, stable_orbits_at,
+    continue_from, request, seeds_of, stable_orbits_at,
 };
 /// Integrator state, tolerances, failures and work counts.
 pub use integrate::{Failure, FailureKind, State, Tolerances, Work};

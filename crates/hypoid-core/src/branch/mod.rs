@@ -19,6 +19,7 @@ mod codim2;
 mod corrector;
 mod events;
 mod locate;
+pub mod request;
 mod seeds;
 mod settings;
 mod starts;
