@@ -1,6 +1,7 @@
 //! Writers for continued branches: one row per branch point. A CSV of no
 //! rows still has its header, so that a reader sees the columns.
 
+use super::columns::{self, ColumnError, Columns};
 use super::{csv_of, finite};
 use crate::branch::{Boundary, BoundaryPoint, Branch, BranchPoint, ContParam, End, Event, EventAt};
 use crate::metric::{Metric, Metrics};
@@ -136,19 +137,36 @@ pub(super) const PLACEHOLDER: BranchPoint = BranchPoint {
     event: None,
 };
 
+/// The row that names the columns of no branch.
+fn no_branch(param: ContParam, units: Option<&Scales>) -> Row<'_> {
+    Row {
+        branch: 0,
+        index: Some(0),
+        param,
+        point: PLACEHOLDER,
+        units,
+    }
+}
+
 /// Branches continued in `param`; with `units`, the SI columns follow (rpm
 /// and Hz where the parameter is ω).
 pub fn branches_csv(param: ContParam, branches: &[Branch], units: Option<&Scales>) -> String {
     if branches.iter().all(|b| b.points.is_empty()) {
-        return header_of(Row {
-            branch: 0,
-            index: Some(0),
-            param,
-            point: PLACEHOLDER,
-            units,
-        });
+        return header_of(no_branch(param, units));
     }
     csv_of(rows(branches, units))
+}
+
+/// The same rows as typed columns, named and ordered as the CSV's.
+pub fn branches_columns(
+    param: ContParam,
+    branches: &[Branch],
+    units: Option<&Scales>,
+) -> Result<Columns, ColumnError> {
+    if branches.iter().all(|b| b.points.is_empty()) {
+        return columns::header(no_branch(param, units));
+    }
+    columns::columns(rows(branches, units))
 }
 
 pub fn branches_json(branches: &[Branch], meta: &super::Meta, units: Option<&Scales>) -> String {
@@ -235,34 +253,47 @@ fn boundary_rows(curves: &[Boundary]) -> impl Iterator<Item = BoundaryRow<'_>> {
         .flat_map(|(curve, b)| b.points.iter().map(move |p| BoundaryRow { curve, b, p }))
 }
 
+/// `f` of the row that names the columns of no curve.
+fn no_curve<R>(param: ParamId, f: impl FnOnce(BoundaryRow) -> R) -> R {
+    let p = BoundaryPoint {
+        omega: f64::NAN,
+        mu: f64::NAN,
+        x: [f64::NAN; 2],
+        p_min: f64::NAN,
+        other_multiplier: f64::NAN,
+    };
+    let b = Boundary {
+        kind: Event::Fold,
+        param,
+        period: 1,
+        located: f64::NAN,
+        seed: f64::NAN,
+        points: Vec::new(),
+        codim2: Vec::new(),
+        begin: End::Range,
+        end: End::Range,
+    };
+    f(BoundaryRow {
+        curve: 0,
+        b: &b,
+        p: &p,
+    })
+}
+
 /// Boundary curves in the (ω, `param`) plane.
 pub fn boundaries_csv(param: ParamId, curves: &[Boundary]) -> String {
     if curves.iter().all(|c| c.points.is_empty()) {
-        let p = BoundaryPoint {
-            omega: f64::NAN,
-            mu: f64::NAN,
-            x: [f64::NAN; 2],
-            p_min: f64::NAN,
-            other_multiplier: f64::NAN,
-        };
-        let b = Boundary {
-            kind: Event::Fold,
-            param,
-            period: 1,
-            located: f64::NAN,
-            seed: f64::NAN,
-            points: Vec::new(),
-            codim2: Vec::new(),
-            begin: End::Range,
-            end: End::Range,
-        };
-        return header_of(BoundaryRow {
-            curve: 0,
-            b: &b,
-            p: &p,
-        });
+        return no_curve(param, |r| header_of(r));
     }
     csv_of(boundary_rows(curves))
+}
+
+/// The same rows as typed columns, named and ordered as the CSV's.
+pub fn boundaries_columns(param: ParamId, curves: &[Boundary]) -> Result<Columns, ColumnError> {
+    if curves.iter().all(|c| c.points.is_empty()) {
+        return no_curve(param, |r| columns::header(r));
+    }
+    columns::columns(boundary_rows(curves))
 }
 
 pub fn boundaries_json(curves: &[Boundary], meta: &super::Meta) -> String {
@@ -299,7 +330,13 @@ mod tests {
         assert!(csv.starts_with("branch,index,rk,"), "{csv}");
         assert_eq!(csv.lines().count(), 1);
         assert!(csv.trim_end().ends_with(",event"), "{csv}");
+        let names = |cols: Columns| cols.into_iter().map(|c| c.0).collect::<Vec<_>>().join(",");
+        let cols = branches_columns(ContParam::Param(ParamId::Rk), &[], None).unwrap();
+        assert!(cols.iter().all(|c| c.1.is_empty()));
+        assert_eq!(names(cols), csv.trim_end());
         let csv = boundaries_csv(ParamId::Tp, &[]);
+        let cols = boundaries_columns(ParamId::Tp, &[]).unwrap();
+        assert_eq!(names(cols), csv.trim_end());
         assert_eq!(
             csv,
             "curve,kind,omega,tp,p_min,other_multiplier,joins_stable\n"

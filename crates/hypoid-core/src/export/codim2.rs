@@ -3,6 +3,7 @@
 //! header.
 
 use super::branch::header_of;
+use super::columns::{self, ColumnError, Columns};
 use super::csv_of;
 use crate::branch::{Boundary, BoundaryPoint, Codim2Point, End, Event};
 use crate::names::Named;
@@ -82,27 +83,44 @@ fn rows(param: ParamId, curves: &[Boundary]) -> Vec<EventRow> {
     out
 }
 
+/// The row that names the columns of no event.
+fn no_event(param: ParamId) -> EventRow {
+    let nan = Codim2Point {
+        kind: crate::branch::Codim2::Cusp,
+        omega: f64::NAN,
+        mu: f64::NAN,
+        multiplier: None,
+        p_min: f64::NAN,
+        stable_before: None,
+        stable_after: None,
+    };
+    EventRow {
+        branch: 0,
+        param,
+        point: nan,
+        end: None,
+    }
+}
+
 /// The events of `curves` in the (ω, `param`) plane.
 pub fn boundary_events_csv(param: ParamId, curves: &[Boundary]) -> String {
     let rows = rows(param, curves);
     if rows.is_empty() {
-        let nan = Codim2Point {
-            kind: crate::branch::Codim2::Cusp,
-            omega: f64::NAN,
-            mu: f64::NAN,
-            multiplier: None,
-            p_min: f64::NAN,
-            stable_before: None,
-            stable_after: None,
-        };
-        return header_of(EventRow {
-            branch: 0,
-            param,
-            point: nan,
-            end: None,
-        });
+        return header_of(no_event(param));
     }
     csv_of(rows)
+}
+
+/// The same rows as typed columns, named and ordered as the CSV's.
+pub fn boundary_events_columns(
+    param: ParamId,
+    curves: &[Boundary],
+) -> Result<Columns, ColumnError> {
+    let rows = rows(param, curves);
+    if rows.is_empty() {
+        return columns::header(no_event(param));
+    }
+    columns::columns(rows)
 }
 
 #[cfg(test)]

@@ -91,6 +91,21 @@ pub fn columns<T: Serialize>(rows: impl IntoIterator<Item = T>) -> Result<Column
         .collect())
 }
 
+/// The columns of no rows, named and typed as one placeholder row's: what a
+/// CSV of no rows says with its header alone.
+pub fn header<T: Serialize>(placeholder: T) -> Result<Columns, ColumnError> {
+    let mut cols = columns([placeholder])?;
+    for (_, c) in &mut cols {
+        match c {
+            Column::Float(v) => v.clear(),
+            Column::Int(v) => v.clear(),
+            Column::Bool(v) => v.clear(),
+            Column::Text(v) => v.clear(),
+        }
+    }
+    Ok(cols)
+}
+
 /// The narrowest column that holds every value.
 fn typed(vs: Vec<Value>) -> Column {
     let all = |f: fn(&Value) -> bool| vs.iter().all(f);

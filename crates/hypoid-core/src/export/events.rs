@@ -6,6 +6,7 @@
 //! last point is no event. A CSV of no events still has its header.
 
 use super::branch::{events_before, header_of};
+use super::columns::{self, ColumnError, Columns};
 use super::{csv_of, finite};
 use crate::branch::{Branch, BranchPoint, ContParam, Event, EventAt};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
@@ -75,33 +76,55 @@ fn rows_of<'a>(b: usize, br: &'a Branch, omega: f64) -> Vec<EventRow<'a>> {
     out
 }
 
-/// The events of branches continued in `param` (`omega`: the fixed
-/// frequency when `param` is not ω).
-pub fn events_csv(param: ContParam, omega: f64, branches: &[Branch]) -> String {
-    let rows: Vec<EventRow> = branches
+fn event_rows(omega: f64, branches: &[Branch]) -> Vec<EventRow<'_>> {
+    branches
         .iter()
         .enumerate()
         .flat_map(|(b, br)| rows_of(b, br, omega))
-        .collect();
+        .collect()
+}
+
+/// `f` of the row that names the columns of no event: the columns from the
+/// serializer, so they cannot drift from the rows.
+fn no_event<R>(param: ContParam, f: impl FnOnce(EventRow) -> R) -> R {
+    let none = EventAt {
+        event: Event::Fold,
+        mu: f64::NAN,
+        index: 0,
+        point: None,
+    };
+    f(EventRow {
+        branch: 0,
+        param,
+        omega: f64::NAN,
+        event: &none,
+        point: None,
+        before: None,
+        after: None,
+    })
+}
+
+/// The events of branches continued in `param` (`omega`: the fixed
+/// frequency when `param` is not ω).
+pub fn events_csv(param: ContParam, omega: f64, branches: &[Branch]) -> String {
+    let rows = event_rows(omega, branches);
     if rows.is_empty() {
-        // the columns from the serializer, so they cannot drift from the rows
-        let none = EventAt {
-            event: Event::Fold,
-            mu: f64::NAN,
-            index: 0,
-            point: None,
-        };
-        return header_of(EventRow {
-            branch: 0,
-            param,
-            omega: f64::NAN,
-            event: &none,
-            point: None,
-            before: None,
-            after: None,
-        });
+        return no_event(param, |r| header_of(r));
     }
     csv_of(rows)
+}
+
+/// The same rows as typed columns, named and ordered as the CSV's.
+pub fn events_columns(
+    param: ContParam,
+    omega: f64,
+    branches: &[Branch],
+) -> Result<Columns, ColumnError> {
+    let rows = event_rows(omega, branches);
+    if rows.is_empty() {
+        return no_event(param, |r| columns::header(r));
+    }
+    columns::columns(rows)
 }
 
 #[cfg(test)]

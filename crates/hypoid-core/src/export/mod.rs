@@ -13,9 +13,12 @@ pub use basins::{
     ATTRACTOR_LINE, attractor_line, attractors_csv, attractors_json, attractors_table, basins_csv,
     basins_json, stability_csv, stability_json, stability_table,
 };
-pub use branch::{boundaries_csv, boundaries_json, branches_csv, branches_json, branches_table};
-pub use codim2::boundary_events_csv;
-pub use events::events_csv;
+pub use branch::{
+    boundaries_columns, boundaries_csv, boundaries_json, branches_columns, branches_csv,
+    branches_json, branches_table,
+};
+pub use codim2::{boundary_events_columns, boundary_events_csv};
+pub use events::{events_columns, events_csv};
 pub use waterfall::{waterfall_columns, waterfall_csv, waterfall_json};
 
 use crate::metric::Metric;
