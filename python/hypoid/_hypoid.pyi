@@ -1,4 +1,4 @@
-from typing import Any, Optional, Union
+from typing import Any, Optional, Sequence, Union
 
 import numpy.typing as npt
 
@@ -37,6 +37,36 @@ class Case:
         orders: float = 6.0,
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
+    # --- HA ---
+    def branches(
+        self,
+        param: str = "omega",
+        lo: Optional[float] = None,
+        hi: Optional[float] = None,
+        omega: Optional[float] = None,
+        max_step: Optional[float] = None,
+        ends_only: bool = False,
+        max_points: int = 5000,
+        rtol: float = 1e-8,
+        max_evals: int = 20_000_000_000,
+        progress: bool = False,
+    ) -> Table:
+        """Every branch through param's range lo..hi: `hypoid continue`'s columns; `.events`
+        its --events columns. ValueError naming the keyword; nothing to continue or the
+        budget reached: the table (empty, or as traced) and a UserWarning."""
+    def boundaries(
+        self,
+        param: str,
+        lo: float,
+        hi: float,
+        kinds: Sequence[str] = ("fold", "period_doubling", "grazing"),
+        max_step: Optional[float] = None,
+        max_evals: int = 20_000_000_000,
+        progress: bool = False,
+    ) -> Table:
+        """The ω-branches' events continued in param from lo to hi: `hypoid boundaries`'
+        columns; `.events` its --events columns (codim-2 points and curve ends)."""
+    # --- end HA ---
 
 class Table:
     @property

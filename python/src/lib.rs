@@ -2,6 +2,7 @@
 //! preset with its parameters; a sweep's columns are the CSV's columns
 //! (`hypoid_core::export::sweep_columns`), moved into numpy arrays.
 
+mod branches;
 mod case;
 mod columns;
 mod run;
