@@ -17,7 +17,7 @@ fn python(f: Field, v: Option<&str>) -> String {
         Field::To => "hi",
         f => f.name(),
     };
-    v.map_or_else(|| name.words(&flag), |v| format!("{name}={v}"))
+    v.map_or_else(|| name.to_string(), |v| format!("{name}={v}"))
 }
 
 fn refused(r: &ContinueRequest) -> RequestError {
