@@ -48,7 +48,8 @@ fn param(name: &str) -> PyResult<ContParam> {
 }
 
 /// The warnings a run leaves: what the request found worth one, then why
-/// it stopped short (its budget) or found nothing.
+/// it stopped short (its budget) or else found nothing, one of the two as
+/// the CLI's exit says one.
 fn warn_all(
     py: Python<'_>,
     found: &[Refusal],
@@ -58,8 +59,8 @@ fn warn_all(
     for r in found {
         warn(py, &r.words(&keyword))?;
     }
-    for m in over.iter().chain(&nothing) {
-        warn(py, m)?;
+    if let Some(m) = over.or(nothing) {
+        warn(py, &m)?;
     }
     Ok(())
 }

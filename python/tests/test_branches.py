@@ -168,13 +168,15 @@ def test_a_run_at_its_budget_returns_what_was_traced_and_warns_as_the_cli(cli, t
     assert [str(w.message) for w in caught] == [said.replace("(--max-evals)", "(max_evals)")]
 
 
-def test_boundaries_at_their_budget_warn(cli):
+def test_boundaries_at_their_budget_warn_as_the_cli(cli):
     done = cli("boundaries", "--preset", "fig02c", "--param", "rk", "--from", "0.25",
                "--to", "1", "--max-evals", "100000", check=False)
     assert done.returncode == 1
-    with pytest.warns(UserWarning, match=r"stopped at the budget of 100000 .*\(max_evals\)"):
+    with pytest.warns(UserWarning) as caught:
         table = hypoid.load("fig02c").boundaries("rk", 0.25, 1.0, max_evals=100000)
     assert_table_is_csv(table, done.stdout, "budget")
+    said = done.stderr.strip().splitlines()[-1].removeprefix("hypoid: ")
+    assert [str(w.message) for w in caught] == [said.replace("(--max-evals)", "(max_evals)")]
 
 
 def test_a_parameter_the_model_ignores_is_warned_of_as_the_cli_does(cli):
@@ -195,3 +197,17 @@ def test_progress_is_drawn_on_request(capfd):
     assert "branches" not in capfd.readouterr().err
     hypoid.load("fig03").branches(hi=1.0, progress=True)
     assert "branches" in capfd.readouterr().err
+
+
+def test_nothing_to_continue_is_the_empty_table_of_the_clis_columns_and_a_warning(cli, tmp_path):
+    flags = ["--param", "rk", "--from", "0.9", "--to", "1.0", "--kinds", "period_doubling"]
+    done, events = cli_with_events(cli, tmp_path, "boundaries", "--preset", "fig03", *flags,
+                                   check=False)
+    assert done.returncode == 1
+    with pytest.warns(UserWarning) as caught:
+        table = hypoid.load("fig03").boundaries("rk", 0.9, 1.0, kinds=["period_doubling"])
+    assert len(table) == 0 and len(table.events) == 0
+    assert_table_is_csv(table, done.stdout, "no curve")
+    assert_table_is_csv(table.events, events, "no event")
+    said = done.stderr.strip().splitlines()[-1].removeprefix("hypoid: ")
+    assert [str(w.message) for w in caught] == [said]
