@@ -41,7 +41,7 @@ def main(out: str) -> None:
         ax.plot(sweep["omega"][on], sweep["f_rms"][on], marker, ms=3, label=f"{direction} sweep")
     folds = events["kind"] == "fold"
     for omega in events["omega"][folds]:
-        print(f"fold at omega = {omega!r}")
+        print(f"fold at omega = {float(omega)!r}")
     ax.set_xlabel("ω (mesh frequency / natural frequency)")
     ax.set_ylabel("F RMS (mesh force)")
     ax.set_title(case.title)

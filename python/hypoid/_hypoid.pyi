@@ -1,4 +1,4 @@
-from typing import Any, Optional, Union, final
+from typing import Any, Optional, Sequence, Union, final
 
 import numpy.typing as npt
 
@@ -98,6 +98,37 @@ class Case:
     ) -> Table:
         """Both sweeps at each value of y ("rk=0.25:2:0.05") over x = omega's (from, to, step): `hypoid map`'s rows."""
     # --- end hb ---
+    # --- HA ---
+    def branches(
+        self,
+        param: str = "omega",
+        lo: Optional[float] = None,
+        hi: Optional[float] = None,
+        omega: Optional[float] = None,
+        max_step: Optional[float] = None,
+        ends_only: bool = False,
+        max_points: int = ...,  # 5000, the CLI's
+        rtol: float = ...,  # 1e-8
+        max_evals: int = ...,  # 2e10
+
+        progress: bool = False,
+    ) -> Table:
+        """Every branch through param's range lo..hi: `hypoid continue`'s columns; `.events`
+        its --events columns. ValueError naming the keyword; nothing to continue or the
+        budget reached: the table (empty, or as traced) and a UserWarning."""
+    def boundaries(
+        self,
+        param: str,
+        lo: float,
+        hi: float,
+        kinds: Sequence[str] = ...,  # fold, period_doubling, grazing
+        max_step: Optional[float] = None,
+        max_evals: int = ...,  # 2e10
+        progress: bool = False,
+    ) -> Table:
+        """The ω-branches' events continued in param from lo to hi: `hypoid boundaries`'
+        columns; `.events` its --events columns (codim-2 points and curve ends)."""
+    # --- end HA ---
 
 @final
 class Table:

@@ -4,6 +4,7 @@
 
 mod arrow;
 mod basins;
+mod branches;
 mod case;
 mod columns;
 mod map;

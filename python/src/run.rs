@@ -73,6 +73,9 @@ pub fn interruptible<T: Send>(
         }
         Ok(())
     };
+    // (drawn at once, as tqdm draws: a bar asked for shows however short
+    // the call)
+    draw(py, "update")?;
     let out = py.detach(|| {
         std::thread::scope(|s| {
             let (done, finished) = mpsc::channel::<()>();

@@ -100,7 +100,10 @@ def test_progress_counts_the_points_on_stderr_and_leaves_no_line():
     # (read as bytes: text mode would turn each \r into a line end)
     err = out.stderr.decode()
     frames = [f for f in err.split("\r") if f.strip()]
-    assert frames, "no progress drawn"
+    assert len(frames) > 1, "no progress drawn"
+    # drawn at once (nothing done, the total not yet known), then counting
+    assert frames[0].startswith("sweep: 0, "), frames[0]
+    frames = frames[1:]
     assert all(f.startswith("sweep: ") and "/7202" in f for f in frames), frames[:3]
     counts = [int(f.split(": ")[1].split("/")[0]) for f in frames]
     assert counts == sorted(counts) and counts[-1] <= 7202
