@@ -7,8 +7,10 @@
 pub mod bench;
 pub mod commands;
 pub mod error;
-pub mod figure;
-pub mod files;
+/// The painters and the figure request, a crate of their own for Python.
+pub use hypoid_figure as figure;
+/// Atomic writes, `.partial` files and locks, shared with the figures.
+pub use hypoid_files as files;
 mod lane;
 pub mod map;
 pub mod out;

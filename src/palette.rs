@@ -1,43 +1,19 @@
-//! The colours and glyphs of a steady state's impact class, one source for
-//! the explorer's map view and the figures' heat map: the xterm-256 index,
-//! its nearest basic colour, the same as RGB, and the glyph without colour.
+//! An impact class's colour in the terminal: the core's xterm-256 index
+//! ([`hypoid_core::palette::Class`]), or the nearest of the basic 16 where
+//! the terminal has no 256 colours.
 
-use hypoid_core::names::Named;
-use hypoid_core::{Impact, Status, SweepPoint};
+use hypoid_core::Impact;
+pub use hypoid_core::palette::Class;
 use ratatui::style::Color;
 
-/// What a cell shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Class {
-    Pending,
-    Failed,
-    NoPeriod,
-    Impact(Impact),
+/// The terminal colour of a class.
+pub trait Tint {
+    fn color(self, colors256: bool) -> Color;
 }
 
-impl Class {
-    pub fn of(p: &SweepPoint) -> Class {
-        match (p.status, p.period) {
-            (Status::Ok, Some(_)) => Class::Impact(p.impact),
-            (Status::Ok, None) => Class::NoPeriod,
-            _ => Class::Failed,
-        }
-    }
-
-    /// The xterm-256 colour index; none for a cell not solved yet.
-    fn index(self) -> Option<u8> {
-        match self {
-            Class::Pending => None,
-            Class::Failed => Some(240),
-            Class::NoPeriod => Some(133),
-            Class::Impact(Impact::None) => Some(25),
-            Class::Impact(Impact::Single) => Some(178),
-            Class::Impact(Impact::Double) => Some(160),
-        }
-    }
-
-    /// Its colour: the xterm-256 one, or the nearest of the basic 16.
-    pub fn color(self, colors256: bool) -> Color {
+impl Tint for Class {
+    /// The xterm-256 colour, or the nearest of the basic 16.
+    fn color(self, colors256: bool) -> Color {
         if colors256 {
             return self.index().map_or(Color::Reset, Color::Indexed);
         }
@@ -48,54 +24,6 @@ impl Class {
             Class::Impact(Impact::None) => Color::Blue,
             Class::Impact(Impact::Single) => Color::Yellow,
             Class::Impact(Impact::Double) => Color::Red,
-        }
-    }
-
-    /// The same colour as RGB, for figures (xterm's 6×6×6 cube and greys).
-    pub fn rgb(self) -> (u8, u8, u8) {
-        let Some(i) = self.index() else {
-            return (255, 255, 255);
-        };
-        if i >= 232 {
-            let g = 8 + 10 * (i - 232);
-            return (g, g, g);
-        }
-        let level = |c: u8| if c == 0 { 0 } else { 55 + 40 * c };
-        let c = i - 16;
-        (level(c / 36), level(c / 6 % 6), level(c % 6))
-    }
-
-    /// The glyph code without colour; capitals where up ≠ down.
-    pub fn glyph(self, hysteresis: bool) -> char {
-        match (self, hysteresis) {
-            (Class::Pending, _) => ' ',
-            (Class::Failed, _) => '!',
-            (Class::NoPeriod, _) => '~',
-            (Class::Impact(Impact::None), false) => '.',
-            (Class::Impact(Impact::None), true) => ':',
-            (Class::Impact(Impact::Single), h) => {
-                if h {
-                    'S'
-                } else {
-                    's'
-                }
-            }
-            (Class::Impact(Impact::Double), h) => {
-                if h {
-                    'D'
-                } else {
-                    'd'
-                }
-            }
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Class::Pending => "…",
-            Class::Failed => "failed",
-            Class::NoPeriod => "no period",
-            Class::Impact(i) => i.name(),
         }
     }
 }

@@ -15,13 +15,9 @@ type Result<T> = std::result::Result<T, CliError>;
 
 /// The scales `--units si` asks for: from the preset's gear section.
 pub fn scales(preset: &Preset, units: Units) -> Result<Option<hypoid_core::units::Scales>> {
-    match (units, &preset.gear) {
-        (Units::Model, _) => Ok(None),
-        (Units::Si, Some(g)) => Ok(Some(g.scales())),
-        (Units::Si, None) => Err(CliError::Input(
-            "--units si: the preset has no gear section (the pair's inertias, radii, stiffnesses, backlash, torque; see `hypoid presets show automotive-light`)".into(),
-        )),
-    }
+    preset
+        .scales(units == Units::Si)
+        .map_err(|why| CliError::Input(format!("--units si: {why}")))
 }
 
 /// CSV text, after the `# key: value` lines of `meta` when asked.

@@ -1,26 +1,20 @@
-//! `hypoid figure`: paper-style figures as SVG, PNG or PDF (the painters
-//! are [`crate::figure`]'s). The request is checked whole before anything
-//! is solved (one mode at a time, no option the mode would ignore, the
-//! format known), then the figure drawn, written atomically, and its data
-//! beside it if asked. The basin map and basin stability are `attractors`',
-//! the order waterfall `waterfall`'s.
+//! `hypoid figure`: paper-style figures as SVG, PNG or PDF. The flags
+//! become a [`FigureRequest`] for the figure crate, which checks it whole
+//! before anything is solved, solves, draws and writes it; here are the
+//! cases it asks for (`--preset`, `--set` and the solve flags) and the
+//! flags its errors are worded by. The waterfall's flags are `waterfall`'s.
 
-mod attractors;
 mod waterfall;
 
-use super::{
-    BoxArgs, CaseArgs, GridArgs, Run, SampleArgs, SolveArgs, Units, load_case, scales, settings,
-};
+use super::{BoxArgs, CaseArgs, GridArgs, Run, SampleArgs, SolveArgs, Units, load_case, settings};
 use crate::error::{BadValue, CliError};
-use crate::figure::style::{BASE_DPI, FONT};
-use crate::figure::{
-    History, Kind, Orbits, Painter, Place, Response, Style, heat, panel, panels_of, render_with,
-    short_title,
+use crate::figure::request::{
+    DPI, FONT_SIZE, Field, FigureError, Given, Names, PANEL_PIXELS, Source,
 };
+use crate::figure::{FigureRequest, Kind, Place};
 use clap::Args;
-use hypoid_core::map::{Axis, Map};
-use hypoid_core::names::Named;
-use hypoid_core::{Metric, Violation, collect_both, short};
+use hypoid_core::map::Axis;
+use hypoid_core::{Metric, Preset, SweepSettings};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -81,7 +75,7 @@ pub struct FigureCmd {
     #[arg(long, value_enum)]
     pub units: Option<Units>,
     /// A PNG's resolution: the figure drawn DPI/100 times finer (default 100).
-    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(50..=1200))]
+    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(i64::from(*DPI.start())..=i64::from(*DPI.end())))]
     pub dpi: Option<u32>,
     /// The tick labels' size in pixels at 100 dpi (default 13); titles,
     /// axis names and the legend are set relative to it.
@@ -104,7 +98,7 @@ fn metric(s: &str) -> Result<Metric, BadValue> {
 fn font_size(s: &str) -> Result<f64, BadValue> {
     s.parse::<f64>()
         .ok()
-        .filter(|v| (6.0..=40.0).contains(v))
+        .filter(|v| FONT_SIZE.contains(v))
         .ok_or_else(|| BadValue(format!("`{s}`: expected a size from 6 to 40 pixels")))
 }
 
@@ -115,269 +109,107 @@ fn size(s: &str) -> Result<(u32, u32), BadValue> {
         ))
     };
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
-    let n = |t: &str| t.parse::<u32>().ok().filter(|v| (200..=4000).contains(v));
+    let n = |t: &str| t.parse::<u32>().ok().filter(|v| PANEL_PIXELS.contains(v));
     Ok((n(w).ok_or_else(bad)?, n(h).ok_or_else(bad)?))
 }
 
-/// What the figure is.
-enum Mode {
-    /// The frequency response of the case, or of a paper figure's panels.
-    Response,
-    Trace(f64),
-    Orbits,
-    Map(hypoid_core::map::Axis),
-    Basins(f64),
-    Stability,
-    Waterfall,
-}
-
-/// The mode asked for; two modes, or an option the mode ignores, refused.
-fn mode(cmd: &FigureCmd, kind: Kind) -> Result<Mode, CliError> {
-    let given: Vec<&str> = [
-        cmd.figure.as_ref().map(|_| "a paper figure"),
-        cmd.trace.map(|_| "--trace"),
-        cmd.orbits.then_some("--orbits"),
-        cmd.map.map(|_| "--map"),
-        cmd.basins.map(|_| "--basins"),
-        cmd.stability.then_some("--stability"),
-        cmd.waterfall.on.then_some("--waterfall"),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
-    if given.len() > 1 {
-        return Err(CliError::Input(format!(
-            "{}: one figure at a time (a response, a paper figure, --trace, --orbits, --map, --basins, --stability or --waterfall)",
-            given.join(" with ")
-        )));
-    }
-    let mode = match (cmd.trace, cmd.orbits, cmd.map, cmd.basins) {
-        (Some(w), _, _, _) => Mode::Trace(w),
-        (_, true, _, _) => Mode::Orbits,
-        (_, _, Some(y), _) => Mode::Map(y),
-        (_, _, _, Some(w)) => Mode::Basins(w),
-        _ if cmd.stability => Mode::Stability,
-        _ if cmd.waterfall.on => Mode::Waterfall,
-        _ => Mode::Response,
-    };
-    let what = given.first().copied().unwrap_or("a response");
-    let refuse = |flag: &str, why: &str| Err(CliError::Input(format!("{flag} with {what}: {why}")));
-    attractors::refused(cmd, &mode, what)?;
-    waterfall::refused(cmd, &mode, what)?;
-    if !matches!(mode, Mode::Response) {
-        if cmd.branches {
-            return refuse(
-                "--branches",
-                "the branches are drawn on a frequency response only",
-            );
-        }
-        if let Some(m) = cmd.metric {
-            return refuse(
-                &format!("--metric {}", m.name()),
-                "only a frequency response draws a metric",
-            );
-        }
-        if cmd.units == Some(Units::Si) && !matches!(mode, Mode::Waterfall) {
-            return refuse(
-                "--units si",
-                "only a frequency response and the waterfall are drawn in SI units",
-            );
-        }
-    }
-    if let Mode::Trace(_) = mode {
-        let grid = [
-            ("--from", cmd.grid.from),
-            ("--to", cmd.grid.to),
-            ("--step", cmd.grid.step),
-        ];
-        if let Some((flag, Some(v))) = grid.into_iter().find(|g| g.1.is_some()) {
-            return refuse(
-                &format!("{flag} {}", short(v)),
-                "the time history is of one ω, not a grid",
-            );
-        }
-    }
-    if matches!(mode, Mode::Map(_) | Mode::Waterfall) && cmd.legend.is_some() {
-        return refuse("--legend", "the key is always beside the axes");
-    }
-    if let Some(d) = cmd.dpi
-        && kind != Kind::Png
-    {
-        return Err(CliError::Input(format!(
-            "--dpi {d}: only a PNG has a resolution (a {} is drawn to scale)",
-            kind.name().to_uppercase()
-        )));
-    }
-    Ok(mode)
-}
-
-/// The format: the extension's, or --format's where it says none; the two
-/// must agree.
-fn kind(cmd: &FigureCmd) -> Result<Kind, CliError> {
-    match (Kind::by_extension(&cmd.output), cmd.format) {
-        (Some(e), Some(f)) if e != f => Err(CliError::Input(format!(
-            "--format {}: the file {} says {}",
-            f.name(),
-            cmd.output.display(),
-            e.name()
-        ))),
-        (Some(k), _) | (None, Some(k)) => Ok(k),
-        (None, None) => Ok(Kind::of(&cmd.output)?),
+/// The request the flags make.
+fn request(cmd: &FigureCmd) -> FigureRequest {
+    let (r, s, w) = (&cmd.region, &cmd.sample, &cmd.waterfall);
+    FigureRequest {
+        figure: cmd.figure.clone(),
+        branches: cmd.branches,
+        trace: cmd.trace,
+        orbits: cmd.orbits,
+        map: cmd.map.clone(),
+        basins: cmd.basins,
+        stability: cmd.stability,
+        waterfall: w.on,
+        direction: w.direction.map(super::Which::directions),
+        signal: w.signal.map(super::SignalArg::signal),
+        orders: w.orders,
+        from: cmd.grid.from,
+        to: cmd.grid.to,
+        step: cmd.grid.step,
+        size: cmd.size,
+        metric: cmd.metric,
+        si: cmd.units == Some(Units::Si),
+        dpi: cmd.dpi,
+        font_size: cmd.font_size,
+        legend: cmd.legend,
+        data: cmd.data.clone(),
+        output: cmd.output.clone(),
+        format: cmd.format,
+        p: r.p,
+        v: r.v,
+        threads: r.threads,
+        follow_periods: r.follow_periods,
+        samples: s.samples,
+        seed: s.seed,
     }
 }
 
-fn style(cmd: &FigureCmd) -> Style {
-    Style {
-        scale: f64::from(cmd.dpi.unwrap_or(BASE_DPI)) / f64::from(BASE_DPI),
-        font: cmd.font_size.unwrap_or(FONT),
-        legend: cmd.legend.unwrap_or(Place::Auto),
+/// The request's fields by flag: `--trace`, `--metric f_max`.
+struct Flags;
+
+impl Names for Flags {
+    fn flag(&self, field: Field) -> String {
+        match field {
+            Field::Figure => "a paper figure".into(),
+            f => format!("--{}", f.key().replace('_', "-")),
+        }
+    }
+
+    fn given(&self, g: &Given) -> String {
+        match (&g.field, &g.value) {
+            (Field::Figure, _) | (_, None) => self.flag(g.field),
+            (f, Some(v)) => format!("{} {v}", self.flag(*f)),
+        }
     }
 }
 
-/// Draws `p`, writes the file and, if asked, its data.
-fn finish<P: Painter>(
-    cmd: &FigureCmd,
-    kind: Kind,
-    size: (u32, u32),
-    p: &P,
-) -> Result<(), CliError> {
-    let bytes = render_with(kind, size, &style(cmd), p)?;
-    crate::files::atomic_write(&cmd.output, &bytes)?;
-    if let Some(dir) = &cmd.data {
-        p.sketch().write(dir, size)?;
+impl From<FigureError> for CliError {
+    fn from(e: FigureError) -> Self {
+        match e {
+            FigureError::Request(r) => CliError::Input(r.words(&Flags)),
+            FigureError::Invalid(v) => v.into(),
+            FigureError::Failed(why) => CliError::Other(why),
+            FigureError::Draw(e) => e.into(),
+            FigureError::Write(e) => e.into(),
+            FigureError::Data(e) => e.into(),
+            FigureError::Stopped => CliError::Other("stopped".into()),
+        }
     }
-    Ok(())
+}
+
+/// The cases: `--preset` with `--set`, or a paper figure's panel with the
+/// same `--set`, on the grid and solve flags.
+impl Source for FigureCmd {
+    type Error = CliError;
+
+    fn case(&self, panel: Option<&str>) -> Result<(Preset, SweepSettings), CliError> {
+        let (_, preset) = match panel {
+            Some(name) => load_case(&CaseArgs {
+                preset: name.to_string(),
+                set: self.case.set.clone(),
+            })?,
+            None => load_case(&self.case)?,
+        };
+        let s = settings(&preset, &self.grid, &self.solve)?;
+        Ok((preset, s))
+    }
+
+    fn note(&self, text: &str) {
+        crate::out::stderr(text);
+    }
+
+    fn map_threads(&self) -> String {
+        format!("{}-map", crate::worker::THREAD_PREFIX)
+    }
 }
 
 impl Run for FigureCmd {
     fn run(&self) -> Result<(), CliError> {
-        run_figure(self)
-    }
-}
-
-fn run_figure(cmd: &FigureCmd) -> Result<(), CliError> {
-    let kind = kind(cmd)?;
-    let mode = mode(cmd, kind)?;
-    if let Some(dir) = &cmd.data
-        && dir.exists()
-        && !dir.is_dir()
-    {
-        return Err(CliError::Input(format!(
-            "--data {}: not a directory",
-            dir.display()
-        )));
-    }
-    let (w, h) = cmd.size;
-    let metric = cmd.metric.unwrap_or(Metric::FRms);
-    let units = cmd.units.unwrap_or(Units::Model);
-    if let Some(fig) = &cmd.figure {
-        let names = panels_of(fig);
-        if names.is_empty() {
-            return Err(CliError::Input(format!(
-                "`{fig}`: no figure of that name (the paper's are fig02 … fig12: see `hypoid presets`)"
-            )));
-        }
-        let mut panels = Vec::new();
-        for name in &names {
-            let case = CaseArgs {
-                preset: name.to_string(),
-                set: cmd.case.set.clone(),
-            };
-            let (_, preset) = load_case(&case)?;
-            let s = settings(&preset, &cmd.grid, &cmd.solve)?;
-            let units = scales(&preset, units)?;
-            crate::out::stderr(&format!("solving {name}"));
-            let mut p = panel(&preset.title, &preset, &s, cmd.branches);
-            (p.metric, p.units) = (metric, units);
-            panels.push(p);
-        }
-        let cols = if panels.len() > 3 { 2 } else { panels.len() };
-        let rows = panels.len().div_ceil(cols) as u32;
-        let fig = Response { panels, cols };
-        return finish(cmd, kind, (w * cols as u32, h * rows), &fig);
-    }
-    let (_, preset) = load_case(&cmd.case)?;
-    let s = settings(&preset, &cmd.grid, &cmd.solve)?;
-    match mode {
-        Mode::Trace(omega) => {
-            if !(omega.is_finite() && omega > 0.0) {
-                return Err(CliError::Input(format!(
-                    "--trace {}: ω must be > 0",
-                    short(omega)
-                )));
-            }
-            let (_, tr) = hypoid_core::trace(&preset.params, &s, omega, None, 4, 400, &|| false)
-                .map_err(|st| {
-                    CliError::Other(format!(
-                        "ω = {}: the solution failed ({})",
-                        short(omega),
-                        st.name()
-                    ))
-                })?;
-            let fig = History {
-                title: format!("{}: steady state at ω = {omega}", preset.title),
-                trace: tr,
-            };
-            finish(cmd, kind, (w * 3 / 2, h), &fig)
-        }
-        Mode::Orbits => {
-            let (up, down) = collect_both(&preset.params, &s);
-            let dots = up
-                .iter()
-                .chain(&down)
-                .filter_map(|p| {
-                    let xs = hypoid_core::strobe(&preset.params, &s, p, 64).ok()?;
-                    Some((p.direction, p.omega, xs.iter().map(|x| x[0]).collect()))
-                })
-                .collect();
-            let fig = Orbits {
-                title: format!("{}: orbit diagram", short_title(&preset.title)),
-                dots,
-            };
-            finish(cmd, kind, (w, h), &fig)
-        }
-        Mode::Map(y) => {
-            let map = Map {
-                title: preset.title.clone(),
-                params: preset.params.clone(),
-                settings: s,
-                y,
-                units: None,
-            };
-            map.y
-                .validate(&map.params)
-                .map_err(|e| CliError::Input(format!("--map {}", Violation::joined(&e))))?;
-            map.validate()?;
-            let rows: Vec<usize> = (0..map.y.len()).collect();
-            let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
-            let mut solved = Vec::with_capacity(rows.len());
-            let name = format!("{}-map", crate::worker::THREAD_PREFIX);
-            hypoid_core::map::pool::solve_rows(
-                &map,
-                &rows,
-                threads,
-                &name,
-                &|| false,
-                &mut |_, row| {
-                    solved.push(row);
-                    std::ops::ControlFlow::Continue(())
-                },
-            );
-            let fig = heat::Heat { map, rows: solved };
-            finish(cmd, kind, (w + heat::KEY, h), &fig)
-        }
-        Mode::Basins(omega) => attractors::basin_map(cmd, kind, &preset, &s, omega),
-        Mode::Stability => attractors::stability(cmd, kind, &preset, &s),
-        Mode::Waterfall => waterfall::draw(cmd, kind, &preset, &s, scales(&preset, units)?),
-        Mode::Response => {
-            let units = scales(&preset, units)?;
-            let mut p = panel(&preset.title, &preset, &s, cmd.branches);
-            (p.metric, p.units) = (metric, units);
-            let fig = Response {
-                panels: vec![p],
-                cols: 1,
-            };
-            finish(cmd, kind, (w, h), &fig)
-        }
+        crate::figure::request::write(&request(self), self)
     }
 }

@@ -3,45 +3,9 @@
 //! ω ranges, and how two panels compare point by point. Pure functions of
 //! the sweep points; the continued branches are `events.rs`'s.
 
+pub use hypoid_core::bands::{Band, Lean, bands, pairs};
 use hypoid_core::map::differ;
 use hypoid_core::{Impact, Status, SweepPoint};
-
-/// Which way a band where the sweeps differ leans: the increasing sweep on
-/// the lower branch (it jumps up at the band's top, the decreasing one down
-/// at its foot) is a softening jump; on the upper branch a hardening one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Lean {
-    Softening,
-    Hardening,
-}
-
-impl Lean {
-    pub fn word(self) -> &'static str {
-        match self {
-            Lean::Softening => "softening",
-            Lean::Hardening => "hardening",
-        }
-    }
-}
-
-/// A maximal run of grid points where the up and down sweeps differ.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Band {
-    pub from: f64,
-    pub to: f64,
-    pub points: usize,
-    pub lean: Lean,
-    /// The two sweeps settled to different periods somewhere in the band.
-    pub periods_differ: bool,
-}
-
-impl Band {
-    /// The ω span at grid resolution: each differing point stands for one
-    /// step, so a one-point band is one step wide, not zero.
-    pub fn width(&self, step: f64) -> f64 {
-        self.points as f64 * step
-    }
-}
 
 fn ok(p: &SweepPoint) -> bool {
     p.status == Status::Ok && p.metrics.f_rms.is_finite()
@@ -51,60 +15,6 @@ fn ok(p: &SweepPoint) -> bool {
 /// point is a transient).
 fn steady(p: &SweepPoint) -> bool {
     ok(p) && p.kind.settled()
-}
-
-/// The up point and the down point at each ω of the grid, in increasing ω
-/// (both sweeps hold their points in sweep order, so down runs backwards).
-pub fn pairs<'a>(
-    up: &'a [SweepPoint],
-    down: &'a [SweepPoint],
-) -> impl Iterator<Item = (&'a SweepPoint, &'a SweepPoint)> {
-    let n = up.len().min(down.len());
-    (0..n)
-        .map(move |i| (&up[i], &down[down.len() - 1 - i]))
-        .filter(|(u, d)| u.omega == d.omega)
-}
-
-/// The bands where the sweeps differ, each of one lean; a point where that
-/// is unknown ends a band.
-pub fn bands(up: &[SweepPoint], down: &[SweepPoint]) -> Vec<Band> {
-    let mut out = Vec::new();
-    let mut run: Vec<(&SweepPoint, &SweepPoint)> = Vec::new();
-    let mut close = |run: &mut Vec<(&SweepPoint, &SweepPoint)>| {
-        if let (Some(first), Some(last)) = (run.first(), run.last()) {
-            let above: f64 = run
-                .iter()
-                .map(|(u, d)| u.metrics.f_rms - d.metrics.f_rms)
-                .sum();
-            out.push(Band {
-                from: first.0.omega,
-                to: last.0.omega,
-                points: run.len(),
-                lean: if above > 0.0 {
-                    Lean::Hardening
-                } else {
-                    Lean::Softening
-                },
-                periods_differ: run.iter().any(|(u, d)| u.period != d.period),
-            });
-        }
-        run.clear();
-    };
-    let above = |(u, d): (&SweepPoint, &SweepPoint)| u.metrics.f_rms >= d.metrics.f_rms;
-    for (u, d) in pairs(up, down) {
-        if differ(u, d) != Some(true) {
-            close(&mut run);
-            continue;
-        }
-        // a softening band may run straight into a hardening one: where the
-        // sweeps cross, one band ends and the next begins
-        if run.last().is_some_and(|&last| above(last) != above((u, d))) {
-            close(&mut run);
-        }
-        run.push((u, d));
-    }
-    close(&mut run);
-    out
 }
 
 /// Grid points where it is unknown whether the sweeps differ (a point

@@ -7,7 +7,7 @@ use hypoid::tui::app::{App, Overlay};
 use hypoid::tui::keys::Action;
 use hypoid::tui::term::Caps;
 use hypoid::tui::theme::Theme;
-use hypoid::tui::ui::map::Class;
+use hypoid::tui::ui::map::{Class, Tint};
 use hypoid::worker::{Curve, Lane, Output, Report};
 use hypoid_core::{Direction, Impact};
 use ratatui::style::Color;

@@ -9,7 +9,7 @@ use hypoid::tui::keys::Action;
 use hypoid::tui::rows::{MAP_ROWS, Row};
 use hypoid::tui::theme::Theme;
 use hypoid::tui::ui;
-use hypoid::tui::ui::map::{Class, geometry};
+use hypoid::tui::ui::map::{Class, Tint, geometry};
 use hypoid::worker::{Lane, MapJob, Output, Report, Ticket, Worker};
 use hypoid_core::map::{Axis, Map, read_layout};
 use hypoid_core::{Direction, Impact, ParamId, Status, SweepPoint};

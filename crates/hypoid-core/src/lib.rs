@@ -19,6 +19,7 @@
 //! assert!(Metric::FRms.of(&up[0].metrics) > 0.0);
 //! ```
 
+pub mod bands;
 pub mod basin;
 mod branch;
 pub mod harmonics;
@@ -27,6 +28,7 @@ mod linalg;
 mod metric;
 mod model;
 pub mod names;
+pub mod palette;
 mod param;
 pub mod spectrum;
 mod sweep;

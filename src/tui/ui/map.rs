@@ -18,7 +18,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Block;
 
-pub use crate::palette::Class;
+pub use crate::palette::{Class, Tint};
 
 /// The class and hysteresis of row `r` at grid index `i`, on sweep `dir`.
 fn cell(v: &MapView, r: usize, i: usize, dir: Direction) -> (Class, bool) {

@@ -113,7 +113,20 @@ fn skip_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
     }
 }
 
+/// Why a preset has no SI scales.
+pub const NO_GEAR: &str = "the preset has no gear section (the pair's inertias, radii, stiffnesses, backlash, torque; see `hypoid presets show automotive-light`)";
+
 impl Preset {
+    /// The SI scales of its gear section, where SI units are asked for
+    /// (`--units si`); refused, in [`NO_GEAR`]'s words, without one.
+    pub fn scales(&self, si: bool) -> Result<Option<crate::units::Scales>, &'static str> {
+        match (si, &self.gear) {
+            (false, _) => Ok(None),
+            (true, Some(g)) => Ok(Some(g.scales())),
+            (true, None) => Err(NO_GEAR),
+        }
+    }
+
     /// Whether `id` may be set on this case: a parameter the gear section
     /// derives is changed there, not directly.
     pub fn settable(&self, id: crate::ParamId) -> Result<(), Violation> {

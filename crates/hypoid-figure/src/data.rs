@@ -2,7 +2,7 @@
 //! matplotlib script (`figure.py`) that draws the figure again from them.
 //! The script needs only matplotlib and Python's own `csv` module.
 
-use crate::files::WriteError;
+use hypoid_files::WriteError;
 use plotters::style::RGBColor;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -246,7 +246,7 @@ impl Sketch {
         })?;
         let mut files = Vec::new();
         let put =
-            |name: &str, text: &str| crate::files::atomic_write(&dir.join(name), text.as_bytes());
+            |name: &str, text: &str| hypoid_files::atomic_write(&dir.join(name), text.as_bytes());
         for se in self.axes.iter().flat_map(|a| &a.series) {
             let mut text = se
                 .header

@@ -64,15 +64,6 @@ impl Kind {
         let e = path.extension()?.to_str()?.to_ascii_lowercase();
         Kind::parse(&e).ok()
     }
-
-    pub fn of(path: &Path) -> Result<Kind, BadValue> {
-        Kind::by_extension(path).ok_or_else(|| {
-            BadValue(format!(
-                "{}: a figure is .svg, .png or .pdf (the extension says which, or --format)",
-                path.display()
-            ))
-        })
-    }
 }
 
 /// A tick label: up to six decimals, no trailing zeros (14000, not 14000.0).

@@ -3,8 +3,9 @@
 //! optionally with its continued branches; a steady state's time history
 //! and phase portrait; the orbit diagram; a map's heat map; the basin map
 //! at one ω and basin stability along ω; the order waterfall of a sweep.
-//! `hypoid figure` (in `commands`), `hypoid reproduce` and the explorer
-//! draw with them; no argument parsing here.
+//! `hypoid figure` and Python's `hypoid.figure` ask for one through a
+//! typed [`request::FigureRequest`]; `hypoid reproduce` and the explorer
+//! draw with the painters directly. No argument parsing, no terminal here.
 
 mod axes;
 pub mod basins;
@@ -22,6 +23,7 @@ mod orbits;
 mod pdf;
 mod pdf_font;
 mod rect;
+pub mod request;
 pub mod response;
 mod response_data;
 pub mod stability;
@@ -35,6 +37,7 @@ pub use error::{DrawError, Painted};
 pub use heat::Heat;
 pub use history::History;
 pub use orbits::Orbits;
+pub use request::{FigureRequest, Mode};
 pub use response::{Panel, Response};
 pub use stability::Stability;
 pub use style::{Place, Style};
