@@ -7,6 +7,6 @@ subprocess and no CSV between.
 >>> arrays = sweep.to_numpy()   # the columns of `hypoid sweep`'s CSV
 """
 
-from ._hypoid import Case, Table, __version__, load, presets
+from ._hypoid import Case, Table, __version__, figure, load, presets
 
-__all__ = ["Case", "Table", "__version__", "load", "presets"]
+__all__ = ["Case", "Table", "__version__", "figure", "load", "presets"]

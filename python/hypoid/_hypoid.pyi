@@ -1,3 +1,4 @@
+import os
 from typing import Any, Optional, Union
 
 import numpy.typing as npt
@@ -9,6 +10,44 @@ def presets() -> list[str]:
 
 def load(name_or_path: str) -> Case:
     """A preset by name or a RON file's path; ValueError as the CLI words it."""
+
+# --- hc ---
+def figure(
+    output: Union[str, "os.PathLike[str]"],
+    figure: Optional[str] = None,
+    *,
+    case: Union[Case, str, None] = None,
+    branches: bool = False,
+    trace: Optional[float] = None,
+    orbits: bool = False,
+    map: Optional[str] = None,
+    basins: Optional[float] = None,
+    stability: bool = False,
+    waterfall: bool = False,
+    direction: str = "up",
+    signal: str = "f",
+    orders: float = 6.0,
+    omega: Optional[tuple[float, float, float]] = None,
+    size: tuple[int, int] = (800, 560),
+    metric: Optional[str] = None,
+    units: Optional[str] = None,
+    dpi: Optional[int] = None,
+    font_size: Optional[float] = None,
+    legend: Optional[str] = None,
+    data: Union[str, "os.PathLike[str]", None] = None,
+    format: Optional[str] = None,
+    p: Optional[tuple[float, float, float]] = None,
+    v: Optional[tuple[float, float, float]] = None,
+    samples: Optional[int] = None,
+    seed: int = 1,
+    follow_periods: int = 120,
+    threads: Optional[int] = None,
+    progress: bool = False,
+) -> None:
+    """`hypoid figure`'s figure written to `output` (svg, png, pdf) atomically,
+    byte for byte the CLI's; a paper figure (`"fig05"`) or `case` (a Case or
+    a preset's name); ValueError naming the keywords for a refused request."""
+# --- end hc ---
 
 class Case:
     @property

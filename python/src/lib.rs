@@ -4,6 +4,7 @@
 
 mod case;
 mod columns;
+mod figure;
 mod run;
 
 use pyo3::prelude::*;
@@ -28,6 +29,7 @@ fn _hypoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(figure::figure, m)?)?;
     m.add_class::<case::Case>()?;
     m.add_class::<columns::Table>()?;
     Ok(())
