@@ -121,7 +121,7 @@ fn request(cmd: &FigureCmd) -> FigureRequest {
         branches: cmd.branches,
         trace: cmd.trace,
         orbits: cmd.orbits,
-        map: cmd.map.clone(),
+        map: cmd.map,
         basins: cmd.basins,
         stability: cmd.stability,
         waterfall: w.on,

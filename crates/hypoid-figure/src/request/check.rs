@@ -55,7 +55,8 @@ impl FigureRequest {
             (self.waterfall, Field::Waterfall),
         ]
         .into_iter()
-        .filter_map(|(on, f)| on.then(|| Given::bare(f)))
+        .filter(|&(on, _)| on)
+        .map(|(_, f)| Given::bare(f))
         .collect()
     }
 
@@ -66,10 +67,10 @@ impl FigureRequest {
         if given.len() > 1 {
             return Err(RequestError::Modes(given));
         }
-        let mode = match (self.trace, self.orbits, &self.map, self.basins) {
+        let mode = match (self.trace, self.orbits, self.map, self.basins) {
             (Some(w), _, _, _) => Mode::Trace(w),
             (_, true, _, _) => Mode::Orbits,
-            (_, _, Some(y), _) => Mode::Map(y.clone()),
+            (_, _, Some(y), _) => Mode::Map(y),
             (_, _, _, Some(w)) => Mode::Basins(w),
             _ if self.stability => Mode::Stability,
             _ if self.waterfall => Mode::Waterfall {
