@@ -75,6 +75,10 @@ fn scales(preset: &Preset, si: bool) -> Result<Option<hypoid_core::units::Scales
         .map_err(|why| bad(Field::Units, "si".into(), why))
 }
 
+fn metric(r: &FigureRequest) -> hypoid_core::Metric {
+    r.metric.unwrap_or(hypoid_core::Metric::FRms)
+}
+
 /// Checks the request, solves what it needs and draws it.
 pub fn render<S: Source>(r: &FigureRequest, src: &S) -> Result<Drawn, S::Error> {
     let kind = r.kind().map_err(FigureError::from)?;
@@ -87,7 +91,6 @@ pub fn render<S: Source>(r: &FigureRequest, src: &S) -> Result<Drawn, S::Error> 
         return Err(e.into());
     }
     let (w, h) = r.size;
-    let metric = r.metric.unwrap_or(hypoid_core::Metric::FRms);
     if let Some(fig) = &r.figure {
         let names = panels_of(fig);
         if names.is_empty() {
@@ -99,7 +102,7 @@ pub fn render<S: Source>(r: &FigureRequest, src: &S) -> Result<Drawn, S::Error> 
             let units = scales(&preset, r.si)?;
             src.note(&format!("solving {name}"));
             let mut p = panel(&preset.title, &preset, &s, r.branches);
-            (p.metric, p.units) = (metric, units);
+            (p.metric, p.units) = (metric(r), units);
             panels.push(p);
         }
         let cols = if panels.len() > 3 { 2 } else { panels.len() };
@@ -218,7 +221,7 @@ fn one<S: Source>(
         Mode::Response => {
             let units = scales(preset, r.si)?;
             let mut p = panel(&preset.title, preset, s, r.branches);
-            (p.metric, p.units) = (r.metric.unwrap_or(hypoid_core::Metric::FRms), units);
+            (p.metric, p.units) = (metric(r), units);
             let fig = Response {
                 panels: vec![p],
                 cols: 1,

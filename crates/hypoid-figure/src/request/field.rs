@@ -130,6 +130,23 @@ pub trait Names {
     fn given(&self, given: &Given) -> String;
 }
 
+/// The fields by their keys (`trace`, `metric f_max`): the words of a
+/// shell that has none of its own.
+pub struct Keys;
+
+impl Names for Keys {
+    fn flag(&self, field: Field) -> String {
+        field.key().to_string()
+    }
+
+    fn given(&self, g: &Given) -> String {
+        match &g.value {
+            Some(v) => format!("{} {v}", g.field.key()),
+            None => g.field.key().to_string(),
+        }
+    }
+}
+
 /// A request refused before anything is solved.
 #[derive(Clone, Debug, PartialEq)]
 pub enum RequestError {
@@ -205,7 +222,7 @@ impl RequestError {
 #[derive(Debug, thiserror::Error)]
 pub enum FigureError {
     /// Bad input, to be worded by the shell ([`RequestError::words`]).
-    #[error("{0:?}")]
+    #[error("{}", .0.words(&Keys))]
     Request(RequestError),
     /// Settings the core refuses (the map's).
     #[error("{}", Violation::joined(.0))]

@@ -11,7 +11,7 @@ mod draw;
 mod field;
 
 pub use draw::{Drawn, Source, render, write};
-pub use field::{Field, FigureError, Given, Names, RequestError};
+pub use field::{Field, FigureError, Given, Keys, Names, RequestError};
 
 use crate::{Kind, Place};
 use hypoid_core::map::Axis;
@@ -72,44 +72,6 @@ pub struct FigureRequest {
     pub follow_periods: u32,
     pub samples: Option<u64>,
     pub seed: u64,
-}
-
-impl FigureRequest {
-    /// A frequency response of the one case into `output`, every other
-    /// option at its default.
-    pub fn new(output: PathBuf) -> FigureRequest {
-        FigureRequest {
-            figure: None,
-            branches: false,
-            trace: None,
-            orbits: false,
-            map: None,
-            basins: None,
-            stability: false,
-            waterfall: false,
-            direction: None,
-            signal: None,
-            orders: None,
-            from: None,
-            to: None,
-            step: None,
-            size: (800, 560),
-            metric: None,
-            si: false,
-            dpi: None,
-            font_size: None,
-            legend: None,
-            data: None,
-            output,
-            format: None,
-            p: None,
-            v: None,
-            threads: None,
-            follow_periods: hypoid_core::basin::BasinSettings::default().max_periods,
-            samples: None,
-            seed: 1,
-        }
-    }
 }
 
 /// What the figure is, once the request is checked.
