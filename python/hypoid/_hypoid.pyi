@@ -1,15 +1,53 @@
+import os
 from typing import Any, Optional, Sequence, Union, final
 
 import numpy.typing as npt
 
 __version__: str
-__all__ = ["ArrowTable", "Case", "Table", "__version__", "load", "presets"]
+__all__ = ["ArrowTable", "Case", "Table", "__version__", "figure", "load", "presets"]
 
 def presets() -> list[str]:
     """The presets shipped in the program, by name."""
 
 def load(name_or_path: str) -> Case:
     """A preset by name or a RON file's path; ValueError as the CLI words it."""
+
+def figure(
+    output: Union[str, "os.PathLike[str]"],
+    figure: Optional[str] = None,
+    *,
+    case: Union[Case, str, None] = None,
+    branches: bool = False,
+    trace: Optional[float] = None,
+    orbits: bool = False,
+    map: Optional[str] = None,
+    basins: Optional[float] = None,
+    stability: bool = False,
+    waterfall: bool = False,
+    direction: str = "up",
+    signal: str = "f",
+    orders: float = ...,  # 6
+    omega: Optional[tuple[float, float, float]] = None,
+    size: tuple[int, int] = ...,  # (800, 560)
+    metric: Optional[str] = None,
+    units: Optional[str] = None,
+    dpi: Optional[int] = None,
+    font_size: Optional[float] = None,
+    legend: Optional[str] = None,
+    data: Union[str, "os.PathLike[str]", None] = None,
+    format: Optional[str] = None,
+    p: Optional[tuple[float, float, float]] = None,
+    v: Optional[tuple[float, float, float]] = None,
+    samples: Optional[int] = None,
+    seed: int = 1,
+    follow_periods: int = 120,
+    threads: Optional[int] = None,
+    progress: bool = False,
+    **settings: Union[float, str],
+) -> None:
+    """`hypoid figure`'s figure written to `output` (svg, png, pdf) atomically,
+    byte for byte the CLI's; a paper figure (`"fig05"`) or `case` (a Case or
+    a preset's name); ValueError naming the keywords for a refused request."""
 
 @final
 class Case:
@@ -54,7 +92,7 @@ class Case:
         **settings: Union[float, str],
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
-    # --- hb ---
+    # the basin commands and the map
     def attractors(
         self,
         omega: float,
@@ -97,8 +135,7 @@ class Case:
         progress: bool = False,
     ) -> Table:
         """Both sweeps at each value of y ("rk=0.25:2:0.05") over x = omega's (from, to, step): `hypoid map`'s rows."""
-    # --- end hb ---
-    # --- HA ---
+    # continuation
     def branches(
         self,
         param: str = "omega",
@@ -128,7 +165,6 @@ class Case:
     ) -> Table:
         """The ω-branches' events continued in param from lo to hi: `hypoid boundaries`'
         columns; `.events` its --events columns (codim-2 points and curve ends)."""
-    # --- end HA ---
 
 @final
 class Table:

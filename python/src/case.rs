@@ -52,6 +52,16 @@ impl Case {
         omega: Option<(f64, f64, f64)>,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<SweepSettings> {
+        self.settings_of(omega, &setting_texts(settings)?)
+    }
+
+    /// [`Case::settings`] with the settings as text already (what a call
+    /// that solves off the GIL holds).
+    pub(crate) fn settings_of(
+        &self,
+        omega: Option<(f64, f64, f64)>,
+        settings: &[(String, String)],
+    ) -> PyResult<SweepSettings> {
         let grid = match omega {
             Some((from, to, step)) => Grid { from, to, step },
             None => self.preset.grid,
@@ -60,16 +70,23 @@ impl Case {
             grid,
             ..SweepSettings::default()
         };
-        for (k, v) in settings.into_iter().flat_map(|d| d.iter()) {
-            let key: String = k.extract()?;
-            let value = as_text(&v)?;
-            s.assign(&key, &value)
+        for (key, value) in settings {
+            s.assign(key, value)
                 .map_err(|e| invalid(format!("{key}={value}: {e}")))?;
         }
         s.validate()
             .map_err(|e| invalid(format!("invalid settings: {}", Violation::joined(&e))))?;
         Ok(s)
     }
+}
+
+/// Keyword settings as (name, text) pairs, the values as `--flag` takes
+/// them.
+pub(crate) fn setting_texts(d: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, String)>> {
+    d.into_iter()
+        .flat_map(|d| d.iter())
+        .map(|(k, v)| Ok((k.extract()?, as_text(&v)?)))
+        .collect()
 }
 
 /// The sweep directions a `direction` names.

@@ -7,6 +7,7 @@ mod basins;
 mod branches;
 mod case;
 mod columns;
+mod figure;
 mod map;
 mod run;
 mod to_arrow;
@@ -33,6 +34,7 @@ fn _hypoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(figure::figure, m)?)?;
     m.add_class::<case::Case>()?;
     m.add_class::<columns::Table>()?;
     m.add_class::<to_arrow::ArrowTable>()?;
