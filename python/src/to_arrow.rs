@@ -111,7 +111,6 @@ impl Table {
         py: Python<'py>,
         requested_schema: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyCapsule>> {
-        let _ = requested_schema;
-        PyCapsule::new_with_value(py, arrow::stream(self.batch(py)?), arrow::STREAM)
+        self.to_arrow(py)?.__arrow_c_stream__(py, requested_schema)
     }
 }

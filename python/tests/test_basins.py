@@ -4,15 +4,11 @@ same meta, refusals naming the keyword."""
 
 import json
 import pathlib
-import signal
-import subprocess
-import sys
-import time
 
 import pytest
 
 import hypoid
-from test_case import read_csv, same
+from compare import read_csv, same, seconds_to_stop
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -109,27 +105,9 @@ def test_ctrl_c_ends_the_census_sweeps_within_half_a_second(tmp_path):
     ron = (ROOT / "presets" / "fig05d.ron").read_text().replace("step: 0.01", "step: 0.0002")
     preset = tmp_path / "fine.ron"
     preset.write_text(ron)
-    code = (
-        "import hypoid\n"
-        f"case = hypoid.load({str(preset)!r})\n"
-        "print('ready', flush=True)\n"
-        "case.attractors(1.5, p=(-1, 3, 0.5), v=(-2, 2, 0.5))\n"
-        "print('finished', flush=True)\n"
+    took = seconds_to_stop(
+        f"case = hypoid.load({str(preset)!r})",
+        "case.attractors(1.5, p=(-1, 3, 0.5), v=(-2, 2, 0.5))",
+        wait=0.3,
     )
-    p = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(0.3)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    try:
-        p.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        p.kill()
-        pytest.fail("the census went on after Ctrl-C")
-    took = time.monotonic() - sent
-    out, err = p.communicate()
-    assert "KeyboardInterrupt" in err, err
-    assert "finished" not in out
     assert took < 0.5, f"{took:.3f} s after the signal"

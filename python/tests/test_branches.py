@@ -3,45 +3,12 @@ the same numbers: `case.branches()` is `hypoid continue` and its `--events`
 file, `case.boundaries()` is `hypoid boundaries` and its `--events` file,
 column for column and bit for bit; the refusals name the keyword."""
 
-import csv
-import io
-import math
 import warnings
 
-import numpy as np
 import pytest
 
 import hypoid
-
-
-def read_csv(text):
-    rows = list(csv.reader(io.StringIO(text)))
-    return rows[0], rows[1:]
-
-
-def same(value, cell):
-    """A column's value against the CSV's cell: bit for bit for floats."""
-    if cell == "":
-        return value is None or (isinstance(value, float) and math.isnan(value))
-    if isinstance(value, (bool, np.bool_)):
-        return cell == ("true" if value else "false")
-    if isinstance(value, (float, np.floating)):
-        return float(value).hex() == float(cell).hex()
-    if isinstance(value, (int, np.integer)):
-        return int(value) == int(cell)
-    return value == cell
-
-
-def assert_table_is_csv(table, text, what):
-    header, rows = read_csv(text)
-    assert table.columns == header, what
-    assert len(table) == len(rows), what
-    arrays = table.to_numpy()
-    for j, col in enumerate(header):
-        a = arrays[col]
-        for i, row in enumerate(rows):
-            v = a[i].item() if hasattr(a[i], "item") else a[i]
-            assert same(v, row[j]), f"{what} {col} row {i}: {a[i]!r} against {row[j]!r}"
+from compare import assert_table_is_csv
 
 
 def cli_with_events(cli, tmp_path, *args, check=True):

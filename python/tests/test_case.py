@@ -2,9 +2,6 @@
 numbers: the same presets, the same columns, the same f64 values (the
 CSV's shortest round-trip decimals read back), the same refusals."""
 
-import csv
-import io
-import math
 import threading
 import time
 
@@ -12,29 +9,12 @@ import numpy as np
 import pytest
 
 import hypoid
+from compare import read_csv, same
 
 
 def test_the_presets_are_the_clis(cli):
     listed = [line.split()[0] for line in cli("presets").stdout.splitlines() if line.strip()]
     assert hypoid.presets() == listed
-
-
-def read_csv(text):
-    rows = list(csv.reader(io.StringIO(text)))
-    return rows[0], rows[1:]
-
-
-def same(value, cell):
-    """A column's value against the CSV's cell: bit for bit for floats."""
-    if cell == "":
-        return value is None or (isinstance(value, float) and math.isnan(value))
-    if isinstance(value, (bool, np.bool_)):
-        return cell == ("true" if value else "false")
-    if isinstance(value, (float, np.floating)):
-        return float(value).hex() == float(cell).hex()
-    if isinstance(value, (int, np.integer)):
-        return int(value) == int(cell)
-    return value == cell
 
 
 @pytest.mark.parametrize("name", hypoid.presets())

@@ -3,14 +3,11 @@ order, bit for bit, the same JSON meta; refusals naming the keyword; and
 Ctrl-C ending a long map within half a second."""
 
 import json
-import signal
-import subprocess
-import sys
-import time
 
 import pytest
 
 import hypoid
+from compare import seconds_to_stop
 from test_basins import body, equal_tables
 
 ARGS = ["map", "--preset", "fig03", "--y", "rk=0.5:1.5:0.5", "--x", "omega=0.6:1.05:0.05"]
@@ -43,27 +40,8 @@ def test_bad_maps_name_the_keyword():
 
 
 def test_ctrl_c_ends_a_long_map_within_half_a_second():
-    code = (
-        "import hypoid\n"
-        "case = hypoid.load('fig05d')\n"
-        "print('ready', flush=True)\n"
-        "case.map('rk=0.25:2:0.01', x=(0.2, 2.0, 0.001))\n"
-        "print('finished', flush=True)\n"
+    took = seconds_to_stop(
+        "case = hypoid.load('fig05d')", "case.map('rk=0.25:2:0.01', x=(0.2, 2.0, 0.001))"
     )
-    p = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(0.5)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    try:
-        p.wait(timeout=5)
-    except subprocess.TimeoutExpired:
-        p.kill()
-        pytest.fail("the map went on after Ctrl-C")
-    took = time.monotonic() - sent
-    out, err = p.communicate()
-    assert "KeyboardInterrupt" in err, err
-    assert "finished" not in out
     assert took < 0.5, f"{took:.3f} s after the signal"
+

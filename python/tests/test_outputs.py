@@ -3,7 +3,6 @@ polars, which the CI installs), polars, and the progress bar. The columns
 themselves equal the CLI's CSV (test_case.py); here each reader must hold
 those very values, with a null where the CSV's cell is empty."""
 
-import math
 import os
 import resource
 import subprocess

@@ -1,16 +1,11 @@
 """Traces and the order waterfall against the CLI's CSV, and Ctrl-C
 ending a long call."""
 
-import os
-import signal
-import subprocess
-import sys
-import time
 
 import pytest
 
 import hypoid
-from test_case import read_csv, same
+from compare import read_csv, same, seconds_to_stop
 
 
 def equal_tables(table, text, what):
@@ -58,27 +53,5 @@ def test_bad_trace_and_waterfall_requests_are_refused():
 
 def test_ctrl_c_ends_a_long_sweep_within_half_a_second():
     # a sweep of many seconds, interrupted as a user would
-    code = (
-        "import sys, hypoid\n"
-        "case = hypoid.load('fig05d')\n"
-        "print('ready', flush=True)\n"
-        "case.sweep(omega=(0.2, 2.0, 0.0002))\n"
-        "print('finished', flush=True)\n"
-    )
-    p = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(0.5)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    try:
-        p.wait(timeout=5)
-    except subprocess.TimeoutExpired:
-        p.kill()
-        pytest.fail("the sweep went on after Ctrl-C")
-    took = time.monotonic() - sent
-    out, err = p.communicate()
-    assert "KeyboardInterrupt" in err, err
-    assert "finished" not in out
+    took = seconds_to_stop("case = hypoid.load('fig05d')", "case.sweep(omega=(0.2, 2.0, 0.0002))")
     assert took < 0.5, f"{took:.3f} s after the signal"

@@ -5,7 +5,7 @@ and a bad one is refused naming the keyword."""
 import pytest
 
 import hypoid
-from test_case import read_csv, same
+from compare import read_csv, same
 
 FLAGS = {
     "rtol": 1e-10,
