@@ -2,21 +2,27 @@
 //! PyCapsule protocol (`pyarrow.table(x)`, `polars.DataFrame(x)`,
 //! `duckdb.arrow(x)` read it), and the table itself has the protocol too.
 
-use crate::arrow::{self, Batch, Values};
+use crate::arrow::{self, Values};
 use crate::columns::{Kind, Table};
+use arrow_array::RecordBatch;
 use numpy::PyReadonlyArray1;
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyCapsule;
 
 /// A table's columns in Arrow's layout, exported again at every request.
 #[pyclass(frozen, module = "hypoid")]
 pub struct ArrowTable {
-    batch: Batch,
+    batch: RecordBatch,
+}
+
+fn arrow_error(e: arrow_schema::ArrowError) -> PyErr {
+    PyValueError::new_err(format!("arrow: {e}"))
 }
 
 impl Table {
     /// The columns read out of their numpy arrays.
-    fn batch(&self, py: Python<'_>) -> PyResult<Batch> {
+    fn batch(&self, py: Python<'_>) -> PyResult<RecordBatch> {
         let arrays = self.arrays.bind(py);
         let mut columns = Vec::with_capacity(self.kinds.len());
         for (name, kind) in &self.kinds {
@@ -35,15 +41,13 @@ impl Table {
             };
             columns.push((name.clone(), values));
         }
-        Ok(Batch {
-            columns,
-            rows: self.rows,
-        })
+        arrow::batch(columns).map_err(arrow_error)
     }
 }
 
-fn schema_capsule<'py>(py: Python<'py>, b: &Batch) -> PyResult<Bound<'py, PyCapsule>> {
-    PyCapsule::new_with_value(py, arrow::schema(&b.fields()), arrow::SCHEMA)
+fn schema_capsule<'py>(py: Python<'py>, b: &RecordBatch) -> PyResult<Bound<'py, PyCapsule>> {
+    let schema = arrow::schema(b).map_err(arrow_error)?;
+    PyCapsule::new_with_value(py, schema, arrow::SCHEMA)
 }
 
 #[pymethods]
@@ -60,8 +64,11 @@ impl ArrowTable {
     ) -> PyResult<(Bound<'py, PyCapsule>, Bound<'py, PyCapsule>)> {
         // (the protocol lets a producer keep its own schema)
         let _ = requested_schema;
-        let array = PyCapsule::new_with_value(py, arrow::array(self.batch.clone()), arrow::ARRAY)?;
-        Ok((schema_capsule(py, &self.batch)?, array))
+        let (array, schema) = arrow::struct_array(self.batch.clone()).map_err(arrow_error)?;
+        Ok((
+            PyCapsule::new_with_value(py, schema, arrow::SCHEMA)?,
+            PyCapsule::new_with_value(py, array, arrow::ARRAY)?,
+        ))
     }
 
     #[pyo3(signature = (requested_schema=None))]
@@ -75,14 +82,14 @@ impl ArrowTable {
     }
 
     fn __len__(&self) -> usize {
-        self.batch.rows
+        self.batch.num_rows()
     }
 
     fn __repr__(&self) -> String {
         format!(
             "<hypoid.ArrowTable: {} rows × {} columns>",
-            self.batch.rows,
-            self.batch.columns.len()
+            self.batch.num_rows(),
+            self.batch.num_columns()
         )
     }
 }
