@@ -9,7 +9,7 @@ use hypoid_core::basin::{self, BasinSettings, Basins, Census, Progress};
 use hypoid_core::export;
 use hypoid_core::{Direction, Grid, short};
 use pyo3::prelude::*;
-use std::ops::ControlFlow;
+use std::ops::{ControlFlow, RangeInclusive};
 
 /// `(from, to, step)`, as Python gives a span.
 type Span = (f64, f64, f64);
@@ -26,20 +26,26 @@ fn span(name: &str, given: Option<Span>) -> PyResult<Option<Grid>> {
         .transpose()
 }
 
-/// A count keyword within the CLI's range of its flag.
-fn count<T: Into<u64> + Copy>(name: &str, n: T, (lo, hi): (u64, u64)) -> PyResult<T> {
+/// A count keyword within its range (the core's, which the CLI's flag
+/// takes too).
+pub(crate) fn count<T: Into<u64> + Copy>(
+    name: &str,
+    n: T,
+    range: RangeInclusive<u64>,
+) -> PyResult<T> {
     let v = n.into();
-    if (lo..=hi).contains(&v) {
+    if range.contains(&v) {
         Ok(n)
     } else {
+        let (lo, hi) = (range.start(), range.end());
         Err(invalid(format!("{name}={v}: must be from {lo} to {hi}")))
     }
 }
 
-/// The threads asked for (as `--threads`, 1 to 1024), or every core.
+/// The threads asked for (as `--threads`), or every core.
 pub(crate) fn threads(given: Option<u32>) -> PyResult<usize> {
     match given {
-        Some(n) => Ok(count("threads", n, (1, 1024))? as usize),
+        Some(n) => Ok(count("threads", n, basin::THREADS)? as usize),
         None => Ok(std::thread::available_parallelism().map_or(1, std::num::NonZero::get)),
     }
 }
@@ -55,7 +61,7 @@ impl Case {
         follow_periods: u32,
         threads_: Option<u32>,
     ) -> PyResult<BasinSettings> {
-        let follow = count("follow_periods", follow_periods, (1, 100_000))?;
+        let follow = count("follow_periods", follow_periods, basin::FOLLOW_PERIODS)?;
         let sweep = basin::sweep_of(&self.preset);
         Ok(BasinSettings::of(&sweep, follow, threads(threads_)?))
     }
@@ -115,7 +121,7 @@ impl Case {
         check_omega(omega)?;
         let given = (span("p", p)?, span("v", v)?);
         if let Some(n) = samples {
-            count("samples", n, (1, 10_000_000))?;
+            count("samples", n, basin::SAMPLES)?;
         }
         let s = self.basin_settings(follow_periods, threads)?;
         let draw = samples.map(|n| (n, seed));
@@ -188,7 +194,7 @@ impl Case {
         let grid = basin::omega_grid(self.preset.grid, (from, to, step), name)
             .map_err(|e| invalid(e.message(name)))?;
         let given = (span("p", p)?, span("v", v)?);
-        count("samples", samples, (1, 10_000_000))?;
+        count("samples", samples, basin::SAMPLES)?;
         let s = self.basin_settings(follow_periods, threads)?;
         let omegas = grid.omegas(Direction::Up);
         let label = progress.then_some("stability");

@@ -3,9 +3,10 @@
 //! atomically there), with the keywords for flags: a refused request
 //! raises ValueError naming the keywords, in the CLI's words.
 
+use crate::basins::count;
 use crate::case::{Case, directions, invalid, setting_texts};
 use crate::run::{Watch, interruptible};
-use hypoid_core::basin::parse_span;
+use hypoid_core::basin::{self, parse_span};
 use hypoid_core::map::Axis;
 use hypoid_core::spectrum::Signal;
 use hypoid_core::waterfall::{MAX_ORDER, TOP_ORDER};
@@ -296,10 +297,13 @@ pub fn figure(
         format: parsed("format", format.as_deref(), Kind::parse)?,
         p: span("p", p)?,
         v: span("v", v)?,
-        threads: ranged("threads", threads, 1, 1024)?,
-        follow_periods: ranged("follow_periods", Some(follow_periods), 1, 100_000)?
-            .unwrap_or(follow_periods),
-        samples: ranged("samples", samples, 1, 10_000_000)?,
+        threads: threads
+            .map(|n| count("threads", n, basin::THREADS))
+            .transpose()?,
+        follow_periods: count("follow_periods", follow_periods, basin::FOLLOW_PERIODS)?,
+        samples: samples
+            .map(|n| count("samples", n, basin::SAMPLES))
+            .transpose()?,
         seed,
     };
     let done = interruptible(py, progress.then_some("figure"), |watch| {

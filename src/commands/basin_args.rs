@@ -5,7 +5,7 @@
 
 use clap::Args;
 use hypoid_core::Grid;
-use hypoid_core::basin::{BasinSettings, parse_span};
+use hypoid_core::basin::{BasinSettings, FOLLOW_PERIODS, SAMPLES, THREADS, parse_span};
 use hypoid_core::map::BadValue;
 
 #[derive(Args, Debug, Clone)]
@@ -20,11 +20,11 @@ pub struct BoxArgs {
     pub v: Option<Grid>,
     /// Periods a trajectory follows the map before it is identified on its
     /// own (Newton, Lyapunov exponents).
-    #[arg(long, default_value_t = BasinSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(1..=100_000), allow_hyphen_values = true)]
+    #[arg(long, default_value_t = BasinSettings::default().max_periods, value_parser = clap::value_parser!(u32).range(clap_range(FOLLOW_PERIODS)), allow_hyphen_values = true)]
     pub follow_periods: u32,
     /// Worker threads (default: every core); the result does not depend on
     /// them.
-    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024), allow_hyphen_values = true)]
+    #[arg(long, value_parser = clap::value_parser!(u16).range(clap_range(THREADS)), allow_hyphen_values = true)]
     pub threads: Option<u16>,
 }
 
@@ -32,7 +32,7 @@ pub struct BoxArgs {
 pub struct SampleArgs {
     /// Random initial states drawn uniformly from the box, instead of the
     /// grid's nodes.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=10_000_000), allow_hyphen_values = true)]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(SAMPLES), allow_hyphen_values = true)]
     pub samples: Option<u64>,
     /// Seed of the random initial states: the same seed, the same states,
     /// on any number of threads.
@@ -56,4 +56,10 @@ impl BoxArgs {
             usize::from,
         )
     }
+}
+
+/// A core count range as clap takes it.
+pub fn clap_range(r: std::ops::RangeInclusive<u64>) -> std::ops::RangeInclusive<i64> {
+    let to_i = |n: u64| i64::try_from(n).unwrap_or(i64::MAX);
+    to_i(*r.start())..=to_i(*r.end())
 }

@@ -46,7 +46,7 @@ pub struct StabilityCmd {
     #[command(flatten)]
     pub region: BoxArgs,
     /// Random initial states at each ω.
-    #[arg(long, default_value_t = SAMPLES, value_parser = clap::value_parser!(u64).range(1..=10_000_000), allow_hyphen_values = true)]
+    #[arg(long, default_value_t = SAMPLES, value_parser = clap::value_parser!(u64).range(hypoid_core::basin::SAMPLES), allow_hyphen_values = true)]
     pub samples: u64,
     /// Seed of the random initial states: the same seed, the same states,
     /// on any number of threads.

@@ -31,8 +31,8 @@ pub use census::Census;
 pub use identify::same_attractor;
 pub use orbits::{BranchOrbit, match_branches, orbits_at_omega, unstable_orbits};
 pub use request::{
-    MAX_CELLS, Refused, attractors_extra, basins_extra, check_omega, omega_grid, span_text,
-    stability_extra, sweep_of, the_box, too_many_cells,
+    FOLLOW_PERIODS, MAX_CELLS, Refused, SAMPLES, THREADS, attractors_extra, basins_extra,
+    check_omega, omega_grid, span_text, stability_extra, sweep_of, the_box, too_many_cells,
 };
 pub use rng::SplitMix64;
 pub use run::{Progress, basins, samples};

@@ -9,10 +9,18 @@ use crate::model::Params;
 use crate::preset::Preset;
 use crate::sweep::{Grid, Metrics, SweepSettings};
 use crate::violation::short;
+use std::ops::RangeInclusive;
 
 /// Most cells of one run of basins (a 2000 × 2000 grid: minutes on a few
 /// cores; a typo in a step should not ask for days).
 pub const MAX_CELLS: usize = 4_000_000;
+
+/// The counts a basin request takes, as the CLI's flags and Python's
+/// keywords take them: worker threads, periods a trajectory is followed,
+/// random initial states.
+pub const THREADS: RangeInclusive<u64> = 1..=1024;
+pub const FOLLOW_PERIODS: RangeInclusive<u64> = 1..=100_000;
+pub const SAMPLES: RangeInclusive<u64> = 1..=10_000_000;
 
 /// The sweeps' settings of a basin request on `preset`: its grid, the
 /// defaults (identification and the continuation's starts use them).
