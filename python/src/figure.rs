@@ -11,6 +11,7 @@ use hypoid_core::map::Axis;
 use hypoid_core::spectrum::Signal;
 use hypoid_core::waterfall::{MAX_ORDER, TOP_ORDER};
 use hypoid_core::{Grid, Metric, Preset, SweepSettings};
+use hypoid_figure::data::DataError;
 use hypoid_figure::request::{
     DPI, FONT_SIZE, Field, FigureError, Given, Names, PANEL_PIXELS, Source, write,
 };
@@ -65,6 +66,16 @@ impl Fail {
             Fail::Py(e) => e,
             Fail::Figure(FigureError::Request(r)) => PyValueError::new_err(r.words(names)),
             Fail::Figure(e @ FigureError::Invalid(_)) => PyValueError::new_err(e.to_string()),
+            // (the CLI's words name its flag: here the keyword)
+            Fail::Figure(FigureError::Data(DataError::NotADirectory(p))) => {
+                PyOSError::new_err(format!("data={}: not a directory", p.display()))
+            }
+            Fail::Figure(FigureError::Data(DataError::CannotMake { path, source })) => {
+                PyOSError::new_err(format!(
+                    "data={}: cannot make the directory: {source}",
+                    path.display()
+                ))
+            }
             Fail::Figure(e @ (FigureError::Write(_) | FigureError::Data(_))) => {
                 PyOSError::new_err(e.to_string())
             }

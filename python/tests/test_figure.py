@@ -3,6 +3,8 @@ bytes (the CLI is the second method: it parses flags, Python keywords,
 and both reach the figure crate by their own paths), and a refused
 request names the keywords and writes nothing."""
 
+import re
+
 import pytest
 
 import hypoid
@@ -191,3 +193,13 @@ def test_a_bad_keyword_value_is_refused_by_name(tmp_path):
         with pytest.raises(ValueError, match=key):
             hypoid.figure(str(out), case="fig03", **kwargs)
         assert not out.exists()
+
+
+def test_a_data_path_that_is_a_file_is_refused_naming_the_keyword(tmp_path):
+    taken = tmp_path / "taken"
+    taken.write_text("a file, not a directory")
+    out = tmp_path / "f.svg"
+    # refused with the request's checks, before anything is solved
+    with pytest.raises(ValueError, match=re.escape(f"data='{taken}': not a directory")):
+        hypoid.figure(str(out), case="fig03", omega=(0.6, 0.7, 0.05), data=str(taken))
+    assert taken.read_text() == "a file, not a directory"
