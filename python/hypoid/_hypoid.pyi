@@ -66,6 +66,7 @@ class Case:
         direction: str = "both",
         method: str = "shoot",
         progress: bool = False,
+        units: str = "model",
         **settings: Union[float, str],
     ) -> Table:
         """Both sweeps (or "up" / "down") over (from, to, step): `hypoid sweep`'s columns.
@@ -79,6 +80,7 @@ class Case:
         periods: int = 3,
         samples: int = 200,
         progress: bool = False,
+        units: str = "model",
         **settings: Union[float, str],
     ) -> Table:
         """The steady state's time history at omega: `hypoid trace`'s columns t, p, v, f."""
@@ -89,6 +91,7 @@ class Case:
         signal: str = "f",
         orders: float = 6.0,
         progress: bool = False,
+        units: str = "model",
         **settings: Union[float, str],
     ) -> Table:
         """Every mesh order's amplitude at every point: `hypoid waterfall`'s columns."""
@@ -133,6 +136,8 @@ class Case:
         x: Optional[tuple[float, float, float]] = None,
         threads: Optional[int] = None,
         progress: bool = False,
+        units: str = "model",
+        **settings: Union[float, str],
     ) -> Table:
         """Both sweeps at each value of y ("rk=0.25:2:0.05") over x = omega's (from, to, step): `hypoid map`'s rows."""
     # continuation
@@ -147,8 +152,8 @@ class Case:
         max_points: int = ...,  # 5000, the CLI's
         rtol: float = ...,  # 1e-8
         max_evals: int = ...,  # 2e10
-
         progress: bool = False,
+        units: str = "model",
     ) -> Table:
         """Every branch through param's range lo..hi: `hypoid continue`'s columns; `.events`
         its --events columns. ValueError naming the keyword; nothing to continue or the

@@ -89,7 +89,7 @@ impl Case {
     #[pyo3(signature = (
         param="omega", lo=None, hi=None, omega=None, max_step=None, ends_only=false,
         max_points=ContinuationSettings::default().max_points,
-        rtol=Tolerances::default().rtol, max_evals=MAX_EVALS, progress=false,
+        rtol=Tolerances::default().rtol, max_evals=MAX_EVALS, progress=false, units="model",
     ))]
     #[allow(clippy::too_many_arguments)]
     fn branches(
@@ -105,7 +105,9 @@ impl Case {
         rtol: f64,
         max_evals: u64,
         progress: bool,
+        units: &str,
     ) -> PyResult<Table> {
+        let scales = self.scales(units)?;
         let request = ContinueRequest {
             param: self::param(param)?,
             from: lo,
@@ -125,7 +127,8 @@ impl Case {
         let (branches, work): (_, Work) = interruptible(py, progress.then_some("branches"), |w| {
             run.run(params, &ticked(w))
         })?;
-        let cols = export::branches_columns(run.param, &branches, None).map_err(invalid)?;
+        let cols =
+            export::branches_columns(run.param, &branches, scales.as_ref()).map_err(invalid)?;
         let events = export::events_columns(run.param, run.omega, &branches).map_err(invalid)?;
         let mut meta = self.meta(&run.sweep);
         meta.extra = Some(run.extra());

@@ -8,6 +8,7 @@ use hypoid_core::export::Meta;
 use hypoid_core::names::Named;
 use hypoid_core::short;
 use hypoid_core::spectrum::Signal;
+use hypoid_core::units::Scales;
 use hypoid_core::waterfall::{MAX_ORDER, waterfall_until};
 use hypoid_core::{
     Direction, Grid, Method, ParamId, Params, Preset, SweepPoint, SweepSettings, Until, Violation,
@@ -37,6 +38,19 @@ impl Case {
             &self.preset.params,
             settings,
         )
+    }
+
+    /// The SI scales `units` asks for: `"model"` (none) or `"si"` (the
+    /// preset's gear section's), as `--units` takes them.
+    pub(crate) fn scales(&self, units: &str) -> PyResult<Option<Scales>> {
+        let si = match units {
+            "model" => false,
+            "si" => true,
+            _ => return Err(invalid(format!("units={units}: expected model or si"))),
+        };
+        self.preset
+            .scales(si)
+            .map_err(|why| invalid(format!("units=si: {why}")))
     }
 
     pub fn load(name_or_path: &str) -> PyResult<Case> {
@@ -183,7 +197,7 @@ impl Case {
     /// `down_start="up-end"`, `max_evals=…`). The GIL is released while it
     /// runs; `progress=True` draws a bar on standard error (tqdm's where
     /// installed).
-    #[pyo3(signature = (omega=None, direction="both", method="shoot", progress=false, **settings))]
+    #[pyo3(signature = (omega=None, direction="both", method="shoot", progress=false, units="model", **settings))]
     fn sweep(
         &self,
         py: Python<'_>,
@@ -191,8 +205,10 @@ impl Case {
         direction: &str,
         method: &str,
         progress: bool,
+        units: &str,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
+        let scales = self.scales(units)?;
         let mut s = self.settings(omega, settings)?;
         s.method = Method::parse(method)
             .ok_or_else(|| invalid(format!("method `{method}`: expected {}", Method::choices())))?;
@@ -206,14 +222,14 @@ impl Case {
             };
             sweeps(params, &s, dirs, until)
         })?;
-        let cols = hypoid_core::export::sweep_columns(&points, None).map_err(invalid)?;
+        let cols = hypoid_core::export::sweep_columns(&points, scales.as_ref()).map_err(invalid)?;
         Ok(Table::new(py, cols)?.with_meta(&self.meta(&s)))
     }
 
     /// The time history at `omega` from rest: `periods` excitation periods
     /// of its steady state, `samples` a period (and every contact switch),
     /// as `hypoid trace` gives them: columns t, p, v, f.
-    #[pyo3(signature = (omega, periods=3, samples=200, progress=false, **settings))]
+    #[pyo3(signature = (omega, periods=3, samples=200, progress=false, units="model", **settings))]
     fn trace(
         &self,
         py: Python<'_>,
@@ -221,8 +237,10 @@ impl Case {
         periods: u32,
         samples: u32,
         progress: bool,
+        units: &str,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
+        let scales = self.scales(units)?;
         if !(omega.is_finite() && omega > 0.0) {
             return Err(invalid(format!("omega {}: must be > 0", short(omega))));
         }
@@ -248,7 +266,7 @@ impl Case {
                 st.name()
             ))
         })?;
-        let cols = hypoid_core::export::trace_columns(&tr, None).map_err(invalid)?;
+        let cols = hypoid_core::export::trace_columns(&tr, scales.as_ref()).map_err(invalid)?;
         let mut meta = self.meta(&s);
         meta.extra = Some(serde_json::json!({
             "omega": omega, "periods": periods, "samples": samples, "branch": None::<&str>,
@@ -259,7 +277,7 @@ impl Case {
     /// The order waterfall: every order of the mesh frequency up to
     /// `orders` at every point of the sweeps, of the mesh force (`"f"`) or
     /// the displacement (`"p"`), as `hypoid waterfall` gives it.
-    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0, progress=false, **settings))]
+    #[pyo3(signature = (omega=None, direction="both", signal="f", orders=6.0, progress=false, units="model", **settings))]
     fn waterfall(
         &self,
         py: Python<'_>,
@@ -268,8 +286,10 @@ impl Case {
         signal: &str,
         orders: f64,
         progress: bool,
+        units: &str,
         settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
+        let scales = self.scales(units)?;
         let s = self.settings(omega, settings)?;
         let dirs = directions(direction)?;
         let name = signal;
@@ -293,7 +313,8 @@ impl Case {
             };
             waterfall_until(params, &s, dirs, (signal, orders), until)
         })?;
-        let cols = hypoid_core::export::waterfall_columns(&lines, signal, None).map_err(invalid)?;
+        let cols = hypoid_core::export::waterfall_columns(&lines, signal, scales.as_ref())
+            .map_err(invalid)?;
         let mut meta = self.meta(&s);
         meta.extra = Some(serde_json::json!({ "signal": name, "orders": orders }));
         Ok(Table::new(py, cols)?.with_meta(&meta))

@@ -3,12 +3,13 @@
 //! the same lines, in the CLI's order; Ctrl-C stops the pool.
 
 use crate::basins::threads;
-use crate::case::{Case, invalid};
+use crate::case::{Case, invalid, setting_texts};
 use crate::columns::Table;
 use crate::run::interruptible;
 use hypoid_core::map::{self, Axis, Map, MapError, pool};
-use hypoid_core::{Grid, SweepSettings, Violation, short};
+use hypoid_core::{Grid, Violation, short};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use std::ops::ControlFlow;
 
 /// `y`: `"rk=0.25:2:0.05"` or `("rk", 0.25, 2.0, 0.05)`, read as the
@@ -29,7 +30,12 @@ fn axis(y: &Bound<'_, PyAny>) -> PyResult<Axis> {
 impl Case {
     /// The map of `y` over `x` (the preset's grid by default), checked as
     /// `hypoid map` checks it, each refusal naming its keyword.
-    fn map_of(&self, y: Axis, x: Option<(f64, f64, f64)>) -> PyResult<Map> {
+    fn map_of(
+        &self,
+        y: Axis,
+        x: Option<(f64, f64, f64)>,
+        (units, settings): (&str, &[(String, String)]),
+    ) -> PyResult<Map> {
         let grid = match x {
             Some((from, to, step)) => {
                 let g = Grid { from, to, step };
@@ -41,13 +47,9 @@ impl Case {
             }
             None => None,
         };
-        let settings = |preset: &hypoid_core::Preset| {
-            let s = SweepSettings {
-                grid: grid.unwrap_or(preset.grid),
-                ..SweepSettings::default()
-            };
-            Ok::<_, PyErr>((s, None))
-        };
+        let scales = self.scales(units)?;
+        let grid = grid.map(|g| (g.from, g.to, g.step));
+        let settings = |_: &hypoid_core::Preset| Ok((self.settings_of(grid, settings)?, scales));
         Map::resolve(&self.name, self.preset.clone(), y, settings).map_err(|e| match e {
             MapError::Unsettable(e) => invalid(format!("y={}=…: {e}", y.param.name())),
             MapError::Settings(e) => e,
@@ -63,7 +65,7 @@ impl Case {
     /// or `("rk", 0.25, 2.0, 0.05)`) over `x` = (from, to, step) of ω:
     /// the rows of `hypoid map`, y first, then the sweep's columns, then
     /// hysteresis. Ctrl-C stops it (KeyboardInterrupt).
-    #[pyo3(signature = (y, x=None, threads=None, progress=false))]
+    #[pyo3(signature = (y, x=None, threads=None, progress=false, units="model", **settings))]
     fn map(
         &self,
         py: Python<'_>,
@@ -71,8 +73,11 @@ impl Case {
         x: Option<(f64, f64, f64)>,
         threads: Option<u32>,
         progress: bool,
+        units: &str,
+        settings: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Table> {
-        let m = self.map_of(axis(y)?, x)?;
+        let texts = setting_texts(settings)?;
+        let m = self.map_of(axis(y)?, x, (units, &texts))?;
         let threads = self::threads(threads)?;
         let rows: Vec<usize> = (0..m.y.len()).collect();
         let solved = interruptible(py, progress.then_some("map"), |w| {

@@ -44,6 +44,11 @@ def assert_table_is_csv(table, text, what):
             assert same(v, row[j]), f"{what} {col} row {i}: {a[i]!r} against {row[j]!r}"
 
 
+def body(text):
+    """A file's CSV after its `#` lines."""
+    return "".join(l for l in text.splitlines(keepends=True) if not l.startswith("#"))
+
+
 def seconds_to_stop(setup, call, wait=0.5):
     """Runs `setup` then `call` (Python source) in a new interpreter, sends
     it SIGINT `wait` seconds into `call`, and gives how long it took to end

@@ -8,29 +8,13 @@ import pathlib
 import pytest
 
 import hypoid
-from compare import read_csv, same, seconds_to_stop
+from compare import assert_table_is_csv as equal_tables
+from compare import body, read_csv, same, seconds_to_stop
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 BOX = ["--p", "-1:3:0.5", "--v", "-2:2:0.5"]
 P, V = (-1.0, 3.0, 0.5), (-2.0, 2.0, 0.5)
-
-
-def equal_tables(table, text, what):
-    header, rows = read_csv(text)
-    assert table.columns == header, what
-    assert len(table) == len(rows), what
-    arrays = table.to_numpy()
-    for j, col in enumerate(header):
-        for i, row in enumerate(rows):
-            v = arrays[col][i]
-            v = v.item() if hasattr(v, "item") else v
-            assert same(v, row[j]), f"{what} {col} row {i}: {v!r} against {row[j]!r}"
-
-
-def body(text):
-    """A file's CSV after its `#` lines."""
-    return "".join(l for l in text.splitlines(keepends=True) if not l.startswith("#"))
 
 
 def test_the_attractors_are_the_clis(cli):

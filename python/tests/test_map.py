@@ -7,8 +7,8 @@ import json
 import pytest
 
 import hypoid
-from compare import seconds_to_stop
-from test_basins import body, equal_tables
+from compare import assert_table_is_csv as equal_tables
+from compare import body, seconds_to_stop
 
 ARGS = ["map", "--preset", "fig03", "--y", "rk=0.5:1.5:0.5", "--x", "omega=0.6:1.05:0.05"]
 
