@@ -15,7 +15,7 @@ use std::ops::{ControlFlow, RangeInclusive};
 type Span = (f64, f64, f64);
 
 /// A span of initial states given as `name=(from, to, step)`, checked.
-fn span(name: &str, given: Option<Span>) -> PyResult<Option<Grid>> {
+pub(crate) fn span(name: &str, given: Option<Span>) -> PyResult<Option<Grid>> {
     given
         .map(|(from, to, step)| {
             basin::check_span(Grid { from, to, step }).map_err(|why| {

@@ -11,7 +11,7 @@ use hypoid_core::names::Named;
 use hypoid_core::request::{
     BOUNDARY_KINDS, BoundariesRequest, ContinueRequest, Field, Refusal, RequestError,
 };
-use hypoid_core::{ContParam, ContinuationSettings, Event, MAX_EVALS, ParamId, SweepSettings};
+use hypoid_core::{ContParam, ContinuationSettings, Event, MAX_EVALS, SweepSettings};
 use hypoid_core::{Tolerances, Work};
 use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
@@ -39,12 +39,8 @@ fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
 }
 
 fn param(name: &str) -> PyResult<ContParam> {
-    ContParam::parse(name).ok_or_else(|| {
-        invalid(format!(
-            "param={name}: expected omega or one of {}",
-            ParamId::names()
-        ))
-    })
+    ContParam::parse(name)
+        .ok_or_else(|| invalid(format!("param={name}: expected {}", ContParam::choices())))
 }
 
 /// The warnings a run leaves: what the request found worth one, then why

@@ -10,9 +10,7 @@ use hypoid_core::short;
 use hypoid_core::spectrum::Signal;
 use hypoid_core::units::Scales;
 use hypoid_core::waterfall::{MAX_ORDER, waterfall_until};
-use hypoid_core::{
-    Direction, Grid, Method, ParamId, Params, Preset, SweepPoint, SweepSettings, Until, Violation,
-};
+use hypoid_core::{Direction, Grid, Method, ParamId, Preset, SweepSettings, Until, Violation};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -115,18 +113,6 @@ pub(crate) fn directions(direction: &str) -> PyResult<&'static [Direction]> {
     }
 }
 
-/// The sweeps in `dirs`, the up sweep's points first.
-fn sweeps(p: &Params, s: &SweepSettings, dirs: &[Direction], until: Until) -> Vec<SweepPoint> {
-    match dirs {
-        [dir] => hypoid_core::collect_until(p, s, *dir, until),
-        _ => {
-            let (mut up, down) = hypoid_core::collect_both_until(p, s, until);
-            up.extend(down);
-            up
-        }
-    }
-}
-
 /// A value as `--set` would take it: numbers in their shortest round-trip
 /// form, so the parameter is the very f64 given.
 fn as_text(v: &Bound<'_, PyAny>) -> PyResult<String> {
@@ -220,7 +206,7 @@ impl Case {
                 cancel: &|| w.stopped(),
                 seen: &|| w.tick(),
             };
-            sweeps(params, &s, dirs, until)
+            hypoid_core::collect_in(params, &s, dirs, until)
         })?;
         let cols = hypoid_core::export::sweep_columns(&points, scales.as_ref()).map_err(invalid)?;
         Ok(Table::new(py, cols)?.with_meta(&self.meta(&s)))

@@ -3,14 +3,15 @@
 //! atomically there), with the keywords for flags: a refused request
 //! raises ValueError naming the keywords, in the CLI's words.
 
-use crate::basins::count;
+use crate::basins::{count, span};
 use crate::case::{Case, directions, invalid, setting_texts};
 use crate::run::{Watch, interruptible};
-use hypoid_core::basin::{self, parse_span};
+use hypoid_core::basin;
 use hypoid_core::map::Axis;
+use hypoid_core::names::Named;
 use hypoid_core::spectrum::Signal;
 use hypoid_core::waterfall::{MAX_ORDER, TOP_ORDER};
-use hypoid_core::{Grid, Metric, Preset, SweepSettings};
+use hypoid_core::{Metric, Preset, SweepSettings};
 use hypoid_figure::data::DataError;
 use hypoid_figure::request::{
     DPI, FONT_SIZE, Field, FigureError, Given, Names, PANEL_PIXELS, Source, write,
@@ -29,7 +30,7 @@ struct Keywords(HashMap<&'static str, String>);
 fn keyword(field: Field) -> &'static str {
     match field {
         Field::From | Field::To | Field::Step => "omega",
-        f => f.key(),
+        f => f.name(),
     }
 }
 
@@ -127,11 +128,6 @@ fn parsed<T, E: std::fmt::Display>(
     parse: impl Fn(&str) -> Result<T, E>,
 ) -> PyResult<Option<T>> {
     v.map(|s| parse(s).map_err(|e| invalid(format!("{key}='{s}': {e}"))))
-        .transpose()
-}
-
-fn span(key: &str, v: Option<(f64, f64, f64)>) -> PyResult<Option<Grid>> {
-    v.map(|(a, b, c)| parse_span(key, &format!("{a:?}:{b:?}:{c:?}")).map_err(invalid))
         .transpose()
 }
 

@@ -36,20 +36,15 @@ impl Case {
         x: Option<(f64, f64, f64)>,
         (units, settings): (&str, &[(String, String)]),
     ) -> PyResult<Map> {
-        let grid = match x {
-            Some((from, to, step)) => {
-                let g = Grid { from, to, step };
-                g.validate().map_err(|e| {
-                    let (a, b, c) = (short(from), short(to), short(step));
-                    invalid(format!("x=({a}, {b}, {c}): {}", Violation::joined(&e)))
-                })?;
-                Some(g)
-            }
-            None => None,
-        };
+        // (checked here first, so that the message names x)
+        if let Some((from, to, step)) = x {
+            Grid { from, to, step }.validate().map_err(|e| {
+                let (a, b, c) = (short(from), short(to), short(step));
+                invalid(format!("x=({a}, {b}, {c}): {}", Violation::joined(&e)))
+            })?;
+        }
         let scales = self.scales(units)?;
-        let grid = grid.map(|g| (g.from, g.to, g.step));
-        let settings = |_: &hypoid_core::Preset| Ok((self.settings_of(grid, settings)?, scales));
+        let settings = |_: &hypoid_core::Preset| Ok((self.settings_of(x, settings)?, scales));
         Map::resolve(&self.name, self.preset.clone(), y, settings).map_err(|e| match e {
             MapError::Unsettable(e) => invalid(format!("y={}=…: {e}", y.param.name())),
             MapError::Settings(e) => e,

@@ -9,7 +9,7 @@ import pytest
 
 import hypoid
 from compare import assert_table_is_csv as equal_tables
-from compare import body, read_csv, same, seconds_to_stop
+from compare import body, same, seconds_to_stop
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 

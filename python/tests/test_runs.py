@@ -5,19 +5,8 @@ ending a long call."""
 import pytest
 
 import hypoid
-from compare import read_csv, same, seconds_to_stop
-
-
-def equal_tables(table, text, what):
-    header, rows = read_csv(text)
-    assert table.columns == header, what
-    assert len(table) == len(rows), what
-    arrays = table.to_numpy()
-    for j, col in enumerate(header):
-        a = arrays[col]
-        for i, row in enumerate(rows):
-            v = a[i].item() if hasattr(a[i], "item") else a[i]
-            assert same(v, row[j]), f"{what} {col} row {i}: {v!r} against {row[j]!r}"
+from compare import assert_table_is_csv as equal_tables
+from compare import seconds_to_stop
 
 
 @pytest.mark.parametrize("name,omega", [("fig03", 0.8), ("fig05d", 1.46), ("table1-heavy", 1.0)])

@@ -76,8 +76,6 @@ fn json(v: &impl serde::Serialize) -> String {
     serde_json::to_string(v).expect("parameters and settings serialize")
 }
 
-pub use basin::span_text as span;
-
 /// A progress bar on standard error, where it is a terminal (indicatif
 /// hides itself elsewhere).
 pub fn bar(prefix: &str, len: u64, what: &str) -> indicatif::ProgressBar {

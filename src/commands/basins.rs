@@ -1,17 +1,15 @@
 //! `hypoid basins`: every node of a grid of initial states labelled by the
 //! attractor it settles on, whole or in shards of v rows for `hypoid merge`.
 
-use super::basin_case::{self, bar, check_omega, span};
+use super::basin_case::{self, bar, check_omega};
 use super::{BoxArgs, CaseArgs, Run, emit};
 use crate::error::CliError;
 use clap::{Args, ValueEnum};
-use hypoid_core::basin::{Basins, Progress, basins_extra, too_many_cells};
+use hypoid_core::basin::{Basins, MAX_CELLS, Progress, basins_extra, span_text, too_many_cells};
 use hypoid_core::map::{SHARD_LINE, Shard};
 use hypoid_core::{Grid, export};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
-
-use hypoid_core::basin::MAX_CELLS;
 
 pub const LONG: &str =
     "Each node (p0, p0') of a grid of initial states at phase 0, labelled by the \
@@ -93,8 +91,8 @@ fn check_size(p: &Grid, v: &Grid, shard: Shard) -> Result<(), CliError> {
         };
         return Err(CliError::Input(format!(
             "--p {} × --v {}: {cells} cells{part}, more than the limit of {MAX_CELLS}; take coarser steps, or more shards (--shard K/N)",
-            span(p),
-            span(v)
+            span_text(p),
+            span_text(v)
         )));
     }
     Ok(())
@@ -148,8 +146,8 @@ fn run_basins(cmd: &BasinsCmd) -> Result<(), CliError> {
     }
     let lines = [
         ("omega", omega.to_string()),
-        ("p", span(&p)),
-        ("v", span(&v)),
+        ("p", span_text(&p)),
+        ("v", span_text(&v)),
         ("follow_periods", s.max_periods.to_string()),
     ];
     let text = match cmd.format {

@@ -7,9 +7,7 @@ use crate::error::CliError;
 use hypoid_core::export;
 use hypoid_core::names::Named;
 use hypoid_core::preset::Preset;
-use hypoid_core::{
-    self as core, Direction, Params, SweepPoint, SweepSettings, Tolerances, Violation,
-};
+use hypoid_core::{self as core, Params, SweepPoint, SweepSettings, Tolerances, Violation};
 
 type Result<T> = std::result::Result<T, CliError>;
 
@@ -109,13 +107,5 @@ pub fn settings(preset: &Preset, grid: &GridArgs, solve: &SolveArgs) -> Result<S
 }
 
 pub fn solve_sweeps(params: &Params, s: &SweepSettings, which: Which) -> Vec<SweepPoint> {
-    match which {
-        Which::Up => core::collect(params, s, Direction::Up),
-        Which::Down => core::collect(params, s, Direction::Down),
-        Which::Both => {
-            let (mut up, down) = core::collect_both(params, s);
-            up.extend(down);
-            up
-        }
-    }
+    core::collect_in(params, s, which.directions(), core::Until::NEVER)
 }

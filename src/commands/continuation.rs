@@ -6,15 +6,11 @@
 
 use crate::error::BadValue;
 use hypoid_core::ContParam;
+use hypoid_core::names::Named;
 use hypoid_core::request::{Field, Refusal};
 
 pub fn param(s: &str) -> Result<ContParam, BadValue> {
-    ContParam::parse(s).ok_or_else(|| {
-        BadValue(format!(
-            "expected omega or one of {}",
-            hypoid_core::ParamId::names()
-        ))
-    })
+    ContParam::parse(s).ok_or_else(|| BadValue(format!("expected {}", ContParam::choices())))
 }
 
 /// The help of both commands' `--max-evals`.

@@ -14,6 +14,7 @@ use crate::figure::request::{
 use crate::figure::{FigureRequest, Kind, Place};
 use clap::Args;
 use hypoid_core::map::Axis;
+use hypoid_core::names::Named;
 use hypoid_core::{Metric, Preset, SweepSettings};
 use std::path::PathBuf;
 
@@ -156,7 +157,7 @@ impl Names for Flags {
     fn flag(&self, field: Field) -> String {
         match field {
             Field::Figure => "a paper figure".into(),
-            f => format!("--{}", f.key().replace('_', "-")),
+            f => format!("--{}", f.name().replace('_', "-")),
         }
     }
 

@@ -2,11 +2,11 @@
 //! the same random initial states at every frequency of a grid, attractors
 //! followed by the continuation branch they lie on.
 
-use super::basin_case::{self, bar, span};
+use super::basin_case::{self, bar};
 use super::{BoxArgs, CaseArgs, Format, GridArgs, Run, emit};
 use crate::error::CliError;
 use clap::Args;
-use hypoid_core::basin::{self, Basins, stability_extra};
+use hypoid_core::basin::{self, Basins, span_text, stability_extra};
 use hypoid_core::map::{SHARD_LINE, Shard};
 use hypoid_core::{Direction, Grid, export};
 use std::ops::ControlFlow;
@@ -113,8 +113,8 @@ fn run_stability(cmd: &StabilityCmd) -> Result<(), CliError> {
                 grid.len()
             ),
         ),
-        ("p", span(&p)),
-        ("v", span(&v)),
+        ("p", span_text(&p)),
+        ("v", span_text(&v)),
         ("samples", cmd.samples.to_string()),
         ("seed", cmd.seed.to_string()),
         ("follow_periods", s.max_periods.to_string()),

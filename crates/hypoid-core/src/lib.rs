@@ -67,8 +67,8 @@ pub use sweep::trace::{MAX_TRACE_SAMPLES, Sample, Trace, strobe, trace, trace_ea
 pub use sweep::{
     Direction, DownStart, Floquet, Grid, Impact, Kind, Lyapunov, Method, Metrics, NEAR_BIFURCATION,
     Sampled, Settle, SolvedBy, Start, Status, SweepPoint, SweepSettings, Until, collect,
-    collect_both, collect_both_sampled, collect_both_until, collect_from, collect_until, end_start,
-    run, run_sampled, solve_point, solve_sampled, static_state,
+    collect_both, collect_both_sampled, collect_both_until, collect_from, collect_in,
+    collect_until, end_start, run, run_sampled, solve_point, solve_sampled, static_state,
 };
 /// What validation reports.
 pub use violation::{Violation, short};

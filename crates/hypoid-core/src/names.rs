@@ -30,10 +30,15 @@ pub trait Named: Serialize + DeserializeOwned + Copy + strum::VariantArray + 'st
     /// "a, b or c": the names, for error messages.
     fn choices() -> String {
         let names: Vec<_> = Self::all().iter().map(|v| v.name()).collect();
-        match names.split_last() {
-            Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
-            _ => names.join(""),
-        }
+        either(&names)
+    }
+}
+
+/// "a, b or c".
+pub fn either(names: &[&str]) -> String {
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => names.join(""),
     }
 }
 

@@ -69,8 +69,8 @@ pub fn omega_grid(
         step: step.unwrap_or(default.step),
     };
     let bad = |field, value, why: String| Err(Refused { field, value, why });
-    if !(grid.from.is_finite() && grid.from > 0.0) {
-        return bad("from", grid.from, "ω must be a finite number > 0".into());
+    if let Err(why) = check_omega(grid.from) {
+        return bad("from", grid.from, why.into());
     }
     if !(grid.to.is_finite() && grid.to >= grid.from) {
         let why = format!("must be finite and at least {}", name("from"));

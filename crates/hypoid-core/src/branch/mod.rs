@@ -67,6 +67,12 @@ impl ContParam {
         }
     }
 
+    /// The names [`ContParam::parse`] takes, for a refusal: "omega or one
+    /// of …".
+    pub fn choices() -> String {
+        format!("omega or one of {}", ParamId::names())
+    }
+
     /// The model parameter, if this is one.
     pub fn param_id(self) -> Option<ParamId> {
         match self {

@@ -36,7 +36,7 @@ pub use measure::{Impact, Metrics};
 
 pub use run::{
     Sampled, Until, collect, collect_both, collect_both_sampled, collect_both_until, collect_from,
-    collect_sampled, collect_until, end_start, run, run_sampled,
+    collect_in, collect_sampled, collect_until, end_start, run, run_sampled,
 };
 pub use solve::{Start, solve_point, solve_sampled};
 

@@ -76,7 +76,7 @@ fn first_start(
     match (dir, settings.down_start) {
         (Direction::Down, DownStart::UpEnd) => {
             let up = (Direction::Up, Start::Rest);
-            let up = gather(params, settings, up, (cancel, None), |p, _| p);
+            let up = gather(params, settings, up, (cancel, &|| (), None), |p, _| p);
             (!cancel()).then(|| end_start(&up))
         }
         _ => Some(Start::Rest),
@@ -143,11 +143,12 @@ pub fn collect_until(
     until: Until,
 ) -> Vec<SweepPoint> {
     first_start(params, settings, dir, until.cancel).map_or_else(Vec::new, |start| {
-        let keep = |p, _| {
-            (until.seen)();
-            p
-        };
-        gather(params, settings, (dir, start), (until.cancel, None), keep)
+        let how = (
+            until.cancel as &dyn Fn() -> bool,
+            until.seen as &dyn Fn(),
+            None,
+        );
+        gather(params, settings, (dir, start), how, |p, _| p)
     })
 }
 
@@ -161,11 +162,12 @@ pub fn collect_sampled(
     until: Until,
 ) -> Sampled {
     first_start(params, settings, dir, until.cancel).map_or_else(Vec::new, |start| {
-        let how = (until.cancel as &dyn Fn() -> bool, Some(per_period));
-        gather(params, settings, (dir, start), how, |p, s| {
-            (until.seen)();
-            (p, s)
-        })
+        let how = (
+            until.cancel as &dyn Fn() -> bool,
+            until.seen as &dyn Fn(),
+            Some(per_period),
+        );
+        gather(params, settings, (dir, start), how, |p, s| (p, s))
     })
 }
 
@@ -176,7 +178,13 @@ pub fn collect_from(
     dir: Direction,
     start: Start,
 ) -> Vec<SweepPoint> {
-    gather(params, settings, (dir, start), (&|| false, None), |p, _| p)
+    gather(
+        params,
+        settings,
+        (dir, start),
+        (&|| false, &|| (), None),
+        |p, _| p,
+    )
 }
 
 /// Both directions: from rest on two threads, or chained ([`DownStart::UpEnd`]),
@@ -196,13 +204,32 @@ pub fn collect_both_until(
     until: Until,
 ) -> (Vec<SweepPoint>, Vec<SweepPoint>) {
     let sweep = |dir, start| {
-        let how = (until.cancel as &dyn Fn() -> bool, None);
-        gather(params, settings, (dir, start), how, |p, _| {
-            (until.seen)();
-            p
-        })
+        let how = (
+            until.cancel as &dyn Fn() -> bool,
+            until.seen as &dyn Fn(),
+            None,
+        );
+        gather(params, settings, (dir, start), how, |p, _| p)
     };
     both(settings, &sweep, end_start)
+}
+
+/// The sweeps in `dirs` (one direction, or both as
+/// [`collect_both_until`] runs them), the up sweep's points first.
+pub fn collect_in(
+    params: &Params,
+    settings: &SweepSettings,
+    dirs: &[Direction],
+    until: Until,
+) -> Vec<SweepPoint> {
+    match dirs {
+        [dir] => collect_until(params, settings, *dir, until),
+        _ => {
+            let (mut up, down) = collect_both_until(params, settings, until);
+            up.extend(down);
+            up
+        }
+    }
 }
 
 /// [`collect_both_until`], every point with `per_period` samples a period
@@ -214,11 +241,12 @@ pub fn collect_both_sampled(
     until: Until,
 ) -> (Sampled, Sampled) {
     let sweep = |dir, start| {
-        let how = (until.cancel as &dyn Fn() -> bool, Some(per_period));
-        gather(params, settings, (dir, start), how, |p, s| {
-            (until.seen)();
-            (p, s)
-        })
+        let how = (
+            until.cancel as &dyn Fn() -> bool,
+            until.seen as &dyn Fn(),
+            Some(per_period),
+        );
+        gather(params, settings, (dir, start), how, |p, s| (p, s))
     };
     both(
         settings,
@@ -228,16 +256,18 @@ pub fn collect_both_sampled(
 }
 
 /// One direction from `start`, each point (with its samples if asked) as
-/// `keep` makes it.
+/// `keep` makes it, told to `seen` as it is done; `cancel` is asked every
+/// period.
 fn gather<T>(
     params: &Params,
     settings: &SweepSettings,
     from: (Direction, Start),
-    how: (&dyn Fn() -> bool, Option<usize>),
+    (cancel, seen, per_period): (&dyn Fn() -> bool, &dyn Fn(), Option<usize>),
     keep: impl Fn(SweepPoint, Option<Steady>) -> T,
 ) -> Vec<T> {
     let mut pts = Vec::with_capacity(settings.grid.len());
-    run_from(params, settings, from, how, &mut |p, s| {
+    run_from(params, settings, from, (cancel, per_period), &mut |p, s| {
+        seen();
         pts.push(keep(p, s));
         ControlFlow::Continue(())
     });

@@ -5,11 +5,16 @@
 use crate::DrawError;
 use crate::data::DataError;
 use hypoid_core::Violation;
+use hypoid_core::names::Named;
 use hypoid_files::WriteError;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use strum::VariantArray;
 
-/// A field of [`super::FigureRequest`] an error can name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A field of [`super::FigureRequest`] an error can name; its key, as a
+/// reason's text refers to it (`{trace}`), is [`Named::name`]'s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, VariantArray)]
+#[serde(rename_all = "snake_case")]
 pub enum Field {
     Figure,
     Trace,
@@ -37,69 +42,6 @@ pub enum Field {
     Direction,
     Signal,
     Orders,
-}
-
-impl Field {
-    const ALL: [Field; 26] = [
-        Field::Figure,
-        Field::Trace,
-        Field::Orbits,
-        Field::Map,
-        Field::Basins,
-        Field::Stability,
-        Field::Waterfall,
-        Field::Branches,
-        Field::Metric,
-        Field::Units,
-        Field::From,
-        Field::To,
-        Field::Step,
-        Field::Legend,
-        Field::Dpi,
-        Field::Format,
-        Field::Data,
-        Field::P,
-        Field::V,
-        Field::Threads,
-        Field::FollowPeriods,
-        Field::Samples,
-        Field::Seed,
-        Field::Direction,
-        Field::Signal,
-        Field::Orders,
-    ];
-
-    /// The field's name, as a reason's text refers to it (`{trace}`).
-    pub fn key(self) -> &'static str {
-        match self {
-            Field::Figure => "figure",
-            Field::Trace => "trace",
-            Field::Orbits => "orbits",
-            Field::Map => "map",
-            Field::Basins => "basins",
-            Field::Stability => "stability",
-            Field::Waterfall => "waterfall",
-            Field::Branches => "branches",
-            Field::Metric => "metric",
-            Field::Units => "units",
-            Field::From => "from",
-            Field::To => "to",
-            Field::Step => "step",
-            Field::Legend => "legend",
-            Field::Dpi => "dpi",
-            Field::Format => "format",
-            Field::Data => "data",
-            Field::P => "p",
-            Field::V => "v",
-            Field::Threads => "threads",
-            Field::FollowPeriods => "follow_periods",
-            Field::Samples => "samples",
-            Field::Seed => "seed",
-            Field::Direction => "direction",
-            Field::Signal => "signal",
-            Field::Orders => "orders",
-        }
-    }
 }
 
 /// A field as given, with its value where the CLI's message shows one.
@@ -136,13 +78,13 @@ pub struct Keys;
 
 impl Names for Keys {
     fn flag(&self, field: Field) -> String {
-        field.key().to_string()
+        field.name().to_string()
     }
 
     fn given(&self, g: &Given) -> String {
         match &g.value {
-            Some(v) => format!("{} {v}", g.field.key()),
-            None => g.field.key().to_string(),
+            Some(v) => format!("{} {v}", g.field.name()),
+            None => g.field.name().to_string(),
         }
     }
 }
@@ -171,8 +113,8 @@ pub enum RequestError {
 /// `{key}` in a reason, in the shell's words.
 fn fill(text: &str, names: &dyn Names) -> String {
     let mut out = text.to_string();
-    for f in Field::ALL {
-        let key = format!("{{{}}}", f.key());
+    for &f in Field::all() {
+        let key = format!("{{{}}}", f.name());
         if out.contains(&key) {
             out = out.replace(&key, &names.flag(f));
         }

@@ -14,13 +14,17 @@ pub use curves::{BOUNDARY_KINDS, BoundariesRequest, BoundariesRun};
 use super::ContinuationSettings;
 use crate::integrate::Work;
 use crate::model::Params;
-use crate::names::Named;
+use crate::names::{Named, either};
 use crate::param::ParamId;
 use crate::preset::Preset;
 use crate::violation::{Violation, short};
+use serde::{Deserialize, Serialize};
+use strum::VariantArray;
 
-/// A field of a request, named as the settings name it (`max_step`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A field of a request, named as the settings name it (`max_step`);
+/// its name is [`Named::name`]'s.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, VariantArray)]
+#[serde(rename_all = "snake_case")]
 pub enum Field {
     Param,
     From,
@@ -32,36 +36,6 @@ pub enum Field {
     Rtol,
     MaxEvals,
     Kinds,
-}
-
-impl Field {
-    pub const ALL: &'static [Field] = &[
-        Field::Param,
-        Field::From,
-        Field::To,
-        Field::Omega,
-        Field::MaxStep,
-        Field::EndsOnly,
-        Field::MaxPoints,
-        Field::Rtol,
-        Field::MaxEvals,
-        Field::Kinds,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Field::Param => "param",
-            Field::From => "from",
-            Field::To => "to",
-            Field::Omega => "omega",
-            Field::MaxStep => "max_step",
-            Field::EndsOnly => "ends_only",
-            Field::MaxPoints => "max_points",
-            Field::Rtol => "rtol",
-            Field::MaxEvals => "max_evals",
-            Field::Kinds => "kinds",
-        }
-    }
 }
 
 /// How a front end spells a field, with its value as given where there is
@@ -92,7 +66,7 @@ impl Refusal {
     /// `FIELD VALUE …: message`, in the front end's spelling.
     pub fn words(&self, spell: Spelling) -> String {
         let mut message = self.message.clone();
-        for &f in Field::ALL {
+        for &f in Field::all() {
             message = message.replace(&format!("{{{}}}", f.name()), &spell(f, None));
         }
         if self.at.is_empty() {
@@ -214,14 +188,6 @@ fn over_budget(work: &Work, s: &ContinuationSettings, name: &str) -> Option<Stri
             s.max_evals
         )
     })
-}
-
-/// "a, b or c".
-fn either(names: &[&str]) -> String {
-    match names.split_last() {
-        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
-        _ => names.join(""),
-    }
 }
 
 #[cfg(test)]
